@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.20)
+project(crush VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CRUSH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CRUSH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+# ---- dependencies: every one is installed by ci/setup.sh ----
+macro(crush_require pkg)
+  find_package(${pkg} ${ARGN} QUIET)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "crush: dependency '${pkg}' not found. Run `bash ci/setup.sh` "
+                        "(installs Debian packages and builds Kokkos into .deps/), then configure "
+                        "with a preset: `cmake --preset openmp`.")
+  endif()
+endmacro()
+
+list(APPEND CMAKE_PREFIX_PATH "${CMAKE_CURRENT_SOURCE_DIR}/.deps/kokkos-openmp")
+crush_require(Kokkos)
+crush_require(Eigen3 3.3 NO_MODULE)
+crush_require(yaml-cpp)
+set(HDF5_PREFER_PARALLEL OFF)
+find_package(HDF5 COMPONENTS C QUIET)
+if(NOT HDF5_FOUND)
+  message(FATAL_ERROR "crush: dependency 'HDF5' (C API) not found. Run `bash ci/setup.sh`.")
+endif()
+
+# provenance: the git hash goes into every summary.json
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE CRUSH_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CRUSH_GIT_HASH)
+  set(CRUSH_GIT_HASH "unknown")
+endif()
+
+# ---- kernels: device code, no I/O ----
+add_library(crush_kernels STATIC
+  kernels/mesh.cpp
+  kernels/setup.cpp
+  kernels/zone_forces.cpp
+  kernels/node_update.cpp
+  kernels/zone_update.cpp
+  kernels/integrator.cpp)
+target_include_directories(crush_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
+target_link_libraries(crush_kernels PUBLIC Kokkos::kokkos)
+target_compile_options(crush_kernels PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wall -Wextra>)
+
+# ---- drivers: decks, problem setup, output ----
+add_library(crush_drivers STATIC
+  drivers/deck.cpp
+  drivers/schema.cpp
+  drivers/mesh_gen.cpp
+  drivers/problem.cpp
+  drivers/output.cpp
+  drivers/run.cpp)
+target_include_directories(crush_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
+target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES})
+target_include_directories(crush_drivers PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(crush_drivers PUBLIC CRUSH_GIT_HASH="${CRUSH_GIT_HASH}"
+                           CRUSH_VERSION="${PROJECT_VERSION}")
+
+add_executable(crush drivers/main.cpp)
+target_link_libraries(crush PRIVATE crush_drivers)
+
+if(CRUSH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CRUSH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,216 @@
+#include "output.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace crush {
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+    o << text;
+    o.flush();
+    if (!o) throw std::runtime_error("write failed: " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+}
+
+std::string json_escape(const std::string& s) {
+  std::string r = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': r += "\\\""; break;
+      case '\\': r += "\\\\"; break;
+      case '\n': r += "\\n"; break;
+      case '\t': r += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          r += b;
+        } else {
+          r += c;
+        }
+    }
+  }
+  return r + "\"";
+}
+
+Json& Json::num(const std::string& k, double v) {
+  char b[64];
+  if (std::isfinite(v)) std::snprintf(b, sizeof b, "%.17g", v);
+  else std::snprintf(b, sizeof b, "null");
+  items_.emplace_back(k, b);
+  return *this;
+}
+Json& Json::integer(const std::string& k, long long v) {
+  items_.emplace_back(k, std::to_string(v));
+  return *this;
+}
+Json& Json::str(const std::string& k, const std::string& v) {
+  items_.emplace_back(k, json_escape(v));
+  return *this;
+}
+Json& Json::raw(const std::string& k, const std::string& j) {
+  items_.emplace_back(k, j);
+  return *this;
+}
+std::string Json::render(int indent) const {
+  const std::string pad(indent + 2, ' '), end(indent, ' ');
+  std::string s = "{\n";
+  for (size_t i = 0; i < items_.size(); ++i)
+    s += pad + json_escape(items_[i].first) + ": " + items_[i].second + (i + 1 < items_.size() ? ",\n" : "\n");
+  return s + end + "}";
+}
+
+ZoneFields gather_zone_fields(const Problem& P) {
+  const Mesh& m = P.mesh;
+  const ZoneState& zs = P.zs;
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
+  auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_u);
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_v);
+  auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
+  auto reg = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_region);
+  auto rho = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_rho);
+  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_p);
+  auto e = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_e);
+  auto cs = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_cs);
+  auto q = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_q);
+  ZoneFields f;
+  const int nz = m.num_zones;
+  f.cx.resize(nz), f.cy.resize(nz), f.u.resize(nz), f.v.resize(nz);
+  f.rho.resize(nz), f.p.resize(nz), f.e.resize(nz), f.cs.resize(nz), f.q.resize(nz), f.region.resize(nz);
+  for (int z = 0; z < nz; ++z) {
+    double cx = 0, cy = 0, u = 0, v = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int n = zn(z, k);
+      cx += 0.25 * hx(n), cy += 0.25 * hy(n), u += 0.25 * hu(n), v += 0.25 * hv(n);
+    }
+    f.cx[z] = cx, f.cy[z] = cy, f.u[z] = u, f.v[z] = v;
+    f.rho[z] = rho(z), f.p[z] = p(z), f.e[z] = e(z), f.cs[z] = cs(z), f.q[z] = q(z), f.region[z] = reg(z);
+  }
+  return f;
+}
+
+void write_final_zones_csv(const std::string& path, const Problem& P) {
+  const ZoneFields f = gather_zone_fields(P);
+  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q\n";
+  char b[512];
+  for (size_t z = 0; z < f.rho.size(); ++z) {
+    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", z,
+                  P.region_names[f.region[z]].c_str(), f.cx[z], f.cy[z], f.rho[z], f.p[z], f.e[z], f.u[z],
+                  f.v[z], f.cs[z], f.q[z]);
+    s += b;
+  }
+  write_file_atomic(path, s);
+}
+
+void write_gauges_csv(const std::string& path, const Problem& P, const GaugeHistory& g) {
+  std::string s = "time";
+  for (const auto& G : P.gauges) s += "," + G.name + "_u," + G.name + "_v";
+  s += "\n";
+  char b[64];
+  for (size_t i = 0; i < g.t.size(); ++i) {
+    std::snprintf(b, sizeof b, "%.17g", g.t[i]);
+    s += b;
+    for (size_t k = 0; k < P.gauges.size(); ++k) {
+      std::snprintf(b, sizeof b, ",%.17g,%.17g", g.u[k][i], g.v[k][i]);
+      s += b;
+    }
+    s += "\n";
+  }
+  write_file_atomic(path, s);
+}
+
+namespace {
+void h5_write(hid_t file, const char* name, hid_t type, const void* data, hsize_t n0, hsize_t n1 = 0) {
+  hsize_t dims[2] = {n0, n1};
+  hid_t space = H5Screate_simple(n1 ? 2 : 1, dims, nullptr);
+  hid_t ds = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
+  H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  H5Dclose(ds);
+  H5Sclose(space);
+}
+}  // namespace
+
+void SnapshotWriter::write(const Problem& P, double t, int cycle) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snap_%05d.h5", count());
+  const std::string path = dir_ + "/" + name, tmp = path + ".tmp";
+  const Mesh& m = P.mesh;
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
+  auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_u);
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_v);
+  auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
+  const int nn = m.num_nodes, nz = m.num_zones;
+  std::vector<double> xy(2 * static_cast<size_t>(nn));
+  for (int n = 0; n < nn; ++n) xy[2 * n] = hx(n), xy[2 * n + 1] = hy(n);
+  std::vector<int> conn(4 * static_cast<size_t>(nz));
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) conn[4 * z + k] = zn(z, k);
+  const ZoneFields f = gather_zone_fields(P);
+  std::vector<double> reg(f.region.begin(), f.region.end());
+  std::vector<double> nu(hu.data(), hu.data() + nn), nv(hv.data(), hv.data() + nn);
+
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("HDF5: cannot create " + tmp);
+  h5_write(file, "coordinates", H5T_NATIVE_DOUBLE, xy.data(), nn, 2);
+  h5_write(file, "connectivity", H5T_NATIVE_INT, conn.data(), nz, 4);
+  h5_write(file, "node_u", H5T_NATIVE_DOUBLE, nu.data(), nn);
+  h5_write(file, "node_v", H5T_NATIVE_DOUBLE, nv.data(), nn);
+  h5_write(file, "rho", H5T_NATIVE_DOUBLE, f.rho.data(), nz);
+  h5_write(file, "p", H5T_NATIVE_DOUBLE, f.p.data(), nz);
+  h5_write(file, "e", H5T_NATIVE_DOUBLE, f.e.data(), nz);
+  h5_write(file, "cs", H5T_NATIVE_DOUBLE, f.cs.data(), nz);
+  h5_write(file, "q", H5T_NATIVE_DOUBLE, f.q.data(), nz);
+  h5_write(file, "region", H5T_NATIVE_DOUBLE, reg.data(), nz);
+  const double tt = t;
+  const int cc = cycle;
+  h5_write(file, "time", H5T_NATIVE_DOUBLE, &tt, 1);
+  h5_write(file, "cycle", H5T_NATIVE_INT, &cc, 1);
+  H5Fclose(file);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  snaps_.push_back({t, name, nn, nz});
+  write_xdmf(P);
+}
+
+void SnapshotWriter::write_xdmf(const Problem& P) const {
+  (void)P;
+  std::ostringstream o;
+  o.precision(17);
+  o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"crush\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& s : snaps_) {
+    o << "   <Grid Name=\"mesh\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << s.t << "\"/>\n"
+      << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << s.nz << "\">\n"
+      << "     <DataItem Dimensions=\"" << s.nz << " 4\" NumberType=\"Int\" Format=\"HDF\">" << s.file
+      << ":/connectivity</DataItem>\n    </Topology>\n"
+      << "    <Geometry GeometryType=\"XY\">\n"
+      << "     <DataItem Dimensions=\"" << s.nn << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+      << s.file << ":/coordinates</DataItem>\n    </Geometry>\n";
+    for (const char* a : {"rho", "p", "e", "cs", "q", "region"})
+      o << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+        << "     <DataItem Dimensions=\"" << s.nz << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+        << s.file << ":/" << a << "</DataItem>\n    </Attribute>\n";
+    for (const char* a : {"node_u", "node_v"})
+      o << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+        << "     <DataItem Dimensions=\"" << s.nn << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+        << s.file << ":/" << a << "</DataItem>\n    </Attribute>\n";
+    o << "   </Grid>\n";
+  }
+  o << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  write_file_atomic(dir_ + "/fields.xdmf", o.str());
+}
+
+}  // namespace crush

@@ -1,0 +1,174 @@
+// crush: the deck schema -- every key with its type, units, default, range and meaning.
+// `crush keys` prints it and the README's deck reference is generated from it.
+// Units: cm, g, us; pressure Mbar, velocity cm/us, specific energy Mbar*cm^3/g.
+#include "deck.hpp"
+
+namespace crush {
+
+namespace {
+constexpr double inf = 1e300;
+
+KeySpec sec(const std::string& p, const std::string& doc, bool required = false, bool oneof = false) {
+  KeySpec s{p, KeyType::Section, "", "", -inf, inf, false, false, "", doc, required, oneof};
+  return s;
+}
+KeySpec named(const std::string& p, const std::string& doc, bool required = false) {
+  KeySpec s{p, KeyType::Named, "", "", -inf, inf, false, false, "", doc, required, false};
+  return s;
+}
+KeySpec list(const std::string& p, const std::string& doc, bool required = false) {
+  KeySpec s{p, KeyType::List, "", "", -inf, inf, false, false, "", doc, required, false};
+  return s;
+}
+// real with default ("" = required), range [lo, hi] (open ends with lo_open/hi_open)
+KeySpec real(const std::string& p, const std::string& units, const std::string& def, double lo,
+             double hi, const std::string& doc, bool lo_open = false, bool hi_open = false) {
+  KeySpec s{p, KeyType::Real, units, def, lo, hi, lo_open, hi_open, "", doc, def.empty(), false};
+  return s;
+}
+KeySpec opt_real(const std::string& p, const std::string& units, double lo, double hi,
+                 const std::string& doc, bool lo_open = false) {
+  KeySpec s{p, KeyType::Real, units, "", lo, hi, lo_open, false, "", doc, false, false};
+  return s;
+}
+KeySpec integer(const std::string& p, const std::string& def, double lo, double hi, const std::string& doc) {
+  KeySpec s{p, KeyType::Int, "", def, lo, hi, false, false, "", doc, def.empty(), false};
+  return s;
+}
+KeySpec choice(const std::string& p, const std::string& choices, const std::string& def, const std::string& doc) {
+  KeySpec s{p, KeyType::Enum, "", def, -inf, inf, false, false, choices, doc, def.empty(), false};
+  return s;
+}
+KeySpec text(const std::string& p, const std::string& def, const std::string& doc, bool required) {
+  KeySpec s{p, KeyType::String, "", def, -inf, inf, false, false, "", doc, required, false};
+  return s;
+}
+KeySpec reals(const std::string& p, const std::string& units, const std::string& def, double lo,
+              double hi, const std::string& doc) {
+  KeySpec s{p, KeyType::RealList, units, def, lo, hi, false, false, "", doc, false, false};
+  return s;
+}
+KeySpec boolean(const std::string& p, const std::string& def, const std::string& doc) {
+  KeySpec s{p, KeyType::Bool, "", def, -inf, inf, false, false, "", doc, false, false};
+  return s;
+}
+
+std::vector<KeySpec> build() {
+  std::vector<KeySpec> k;
+  k.push_back(text("title", "", "free text describing the problem", false));
+  k.push_back(choice("units", "cm-g-us", "cm-g-us",
+                     "unit system of every value in the deck: cm, g, us (pressure Mbar, velocity cm/us, "
+                     "specific energy Mbar*cm^3/g); the only one accepted"));
+
+  // ---- mesh ----
+  k.push_back(sec("mesh", "the mesh: exactly one generator", true, true));
+  k.push_back(sec("mesh.blocks", "rectangular blocks stacked along x (flyer | plate | sample | window strips)"));
+  k.push_back(real("mesh.blocks.height", "cm", "", 0, inf, "height of the strip (y extent)", true));
+  k.push_back(integer("mesh.blocks.ny", "1", 1, 1e6, "zones across the height"));
+  k.push_back(real("mesh.blocks.x0", "cm", "0", -inf, inf, "x of the left edge of the first block"));
+  k.push_back(real("mesh.blocks.y0", "cm", "0", -inf, inf, "y of the bottom edge"));
+  k.push_back(real("mesh.blocks.saltzman_skew", "", "0", 0, 1,
+                   "Saltzman skew amplitude: x += a (y_max - y) sin(pi (x - x0)/L) on every node "
+                   "(0 = off; the Saltzman problem uses 1 with height = L/10 and nx = 10 ny)"));
+  k.push_back(list("mesh.blocks.stack", "the blocks, left to right", true));
+  k.push_back(text("mesh.blocks.stack[].name", "", "block name (node sets <name>.xmin, <name>.xmax)", true));
+  k.push_back(text("mesh.blocks.stack[].region", "", "region (initial state, material) of the block's zones", true));
+  k.push_back(real("mesh.blocks.stack[].length", "cm", "", 0, inf, "x extent of the block", true));
+  k.push_back(integer("mesh.blocks.stack[].nx", "", 1, 1e7, "zones along x"));
+  k.push_back(integer("mesh.blocks.stack[].body", "0", 0, 1e6,
+                      "body id: neighbouring blocks of the same body share their interface nodes; "
+                      "different bodies get separate nodes (joined only by contact, later)"));
+  k.push_back(sec("mesh.polar", "polar (\"pie\") mesh about the origin for cylindrical problems in planar geometry"));
+  k.push_back(real("mesh.polar.radius", "cm", "", 0, inf, "outer radius", true));
+  k.push_back(integer("mesh.polar.nr", "", 1, 1e6, "zones along the radius"));
+  k.push_back(integer("mesh.polar.ntheta", "", 1, 1e6, "zones along the angle"));
+  k.push_back(real("mesh.polar.angle", "deg", "90", 0, 360, "opening angle of the pie, from the +x axis", true));
+  k.push_back(text("mesh.polar.region", "", "region of every zone", true));
+
+  // ---- materials ----
+  k.push_back(named("materials", "materials by name", true));
+  k.push_back(sec("materials.*.eos", "equation of state: exactly one model", true, true));
+  k.push_back(sec("materials.*.eos.ideal_gas", "gamma-law gas, p = (gamma-1) rho e"));
+  k.push_back(real("materials.*.eos.ideal_gas.gamma", "", "1.4", 1, 10, "ratio of specific heats", true));
+  k.push_back(sec("materials.*.eos.mie_gruneisen",
+                  "Mie-Grueneisen on a linear Us = c0 + s up Hugoniot, rho Gamma = rho0 Gamma0"));
+  k.push_back(real("materials.*.eos.mie_gruneisen.rho0", "g/cm^3", "", 0, inf, "reference density", true));
+  k.push_back(real("materials.*.eos.mie_gruneisen.c0", "cm/us", "", 0, inf, "bulk sound speed (Hugoniot intercept)", true));
+  k.push_back(real("materials.*.eos.mie_gruneisen.s", "", "", 0, 10, "Hugoniot slope dUs/dup"));
+  k.push_back(real("materials.*.eos.mie_gruneisen.gamma0", "", "", 0, 10, "Grueneisen parameter at rho0", true));
+
+  // ---- regions ----
+  k.push_back(named("regions", "initial state per region (the mesh names the regions)", true));
+  k.push_back(text("regions.*.material", "", "material of the region (a key of `materials`)", true));
+  k.push_back(real("regions.*.rho", "g/cm^3", "", 0, inf, "initial density", true));
+  k.push_back(opt_real("regions.*.p", "Mbar", -inf, inf, "initial pressure (give p or e, not both; default p = 0)"));
+  k.push_back(opt_real("regions.*.e", "Mbar*cm^3/g", -inf, inf, "initial specific internal energy"));
+  k.push_back(reals("regions.*.velocity", "cm/us", "0,0", -inf, inf, "initial velocity [u, v]"));
+  k.push_back(real("regions.*.radial_velocity", "cm/us", "0", -inf, inf,
+                   "added initial velocity along the unit vector from the origin (negative = inward)"));
+
+  // ---- initial conditions ----
+  k.push_back(sec("initial", "extra initial conditions"));
+  k.push_back(list("initial.energy_deposits", "energy added to the zone whose centre is nearest a point"));
+  k.push_back(real("initial.energy_deposits[].x", "cm", "", -inf, inf, "point x"));
+  k.push_back(real("initial.energy_deposits[].y", "cm", "", -inf, inf, "point y"));
+  k.push_back(real("initial.energy_deposits[].energy", "Mbar*cm^3/cm", "", 0, inf,
+                   "energy per unit depth added to that zone (planar 2D: per cm of depth)"));
+
+  // ---- boundaries ----
+  k.push_back(list("boundaries", "boundary conditions on named node sets (unlisted nodes are free surfaces)"));
+  k.push_back(text("boundaries[].nodes", "", "node set: xmin xmax ymin ymax, <block>.xmin/.xmax, or polar "
+                   "theta_min theta_max outer origin", true));
+  k.push_back(choice("boundaries[].type", "symmetry|free|velocity|fixed", "",
+                     "symmetry: no normal velocity (reflecting plane); velocity: prescribed (piston); fixed: u = v = 0"));
+  k.push_back(real("boundaries[].u", "cm/us", "0", -inf, inf, "prescribed x velocity (type velocity)"));
+  k.push_back(real("boundaries[].v", "cm/us", "0", -inf, inf, "prescribed y velocity (type velocity)"));
+
+  // ---- gauges ----
+  k.push_back(list("gauges", "Lagrangian velocity gauges: the node nearest each point, followed in time"));
+  k.push_back(text("gauges[].name", "", "gauge name (a column of gauges.csv)", true));
+  k.push_back(real("gauges[].x", "cm", "", -inf, inf, "initial x of the gauge point"));
+  k.push_back(real("gauges[].y", "cm", "", -inf, inf, "initial y of the gauge point"));
+
+  // ---- hydro ----
+  k.push_back(sec("hydro", "numerical parameters of the hydro scheme"));
+  k.push_back(real("hydro.cfl", "", "0.6", 0, 1, "Courant number on the zone length and sound speed", true));
+  k.push_back(real("hydro.cflv", "", "0.1", 0, 1, "largest relative zone volume change per step", true));
+  k.push_back(real("hydro.growth", "", "1.2", 1, 10, "largest dt growth factor per step"));
+  k.push_back(choice("hydro.viscosity", "tensor|edge", "tensor",
+                     "artificial viscosity: Campbell-Shashkov tensor or Caramana-Shashkov-Whalen edge"));
+  k.push_back(real("hydro.q1", "", "0.1", 0, 10, "linear viscosity coefficient"));
+  k.push_back(real("hydro.q2", "", "1.0", 0, 10, "quadratic viscosity coefficient"));
+  k.push_back(real("hydro.q_gamma", "", "1.6666666666666667", 1, 10,
+                   "gamma in the (gamma+1)/4 factor of the quadratic viscosity"));
+  k.push_back(real("hydro.hourglass", "", "0.5", 0, 10, "sub-zonal pressure (hourglass) coefficient; 0 = off"));
+  k.push_back(real("hydro.hourglass_cs_min", "cm/us", "0", 0, inf,
+                   "sound-speed floor in the sub-zonal pressure (cold gases, e.g. Noh)"));
+
+  // ---- time ----
+  k.push_back(sec("time", "time control", true));
+  k.push_back(real("time.end", "us", "", 0, inf, "stop time", true));
+  k.push_back(real("time.dt_init", "us", "0", 0, inf, "first dt; 0 = 0.1 of the initial CFL estimate"));
+  k.push_back(real("time.dt_max", "us", "1e300", 0, inf, "largest dt", true));
+  k.push_back(real("time.dt_min", "us", "1e-12", 0, inf,
+                   "dt floor: the run stops with a failure if dt collapses below it"));
+  k.push_back(integer("time.max_cycles", "100000000", 1, 2e9, "stop after this many cycles"));
+
+  // ---- output ----
+  k.push_back(sec("output", "what the run writes besides summary.json, final_zones.csv and gauges.csv"));
+  k.push_back(reals("output.snapshot_times", "us", "", 0, inf,
+                    "times of HDF5 field snapshots (fields.xdmf opens them in ParaView); the final "
+                    "state is always written"));
+  k.push_back(integer("output.gauge_every", "1", 1, 1e9, "record the gauges every N cycles"));
+  k.push_back(real("output.progress_interval", "s", "5", 0, inf,
+                   "wall seconds between one-line progress reports on stderr (0 = never)"));
+  return k;
+}
+}  // namespace
+
+const std::vector<KeySpec>& deck_schema() {
+  static const std::vector<KeySpec> s = build();
+  return s;
+}
+
+}  // namespace crush

@@ -1,0 +1,88 @@
+// crush: solid/gas equations of state as pure device functions behind one interface.
+// Every model returns p, c^2, dp/drho|e and dp/de|rho (the porous models need the derivatives).
+// Models are dispatched by a switch on EosParams::type: no virtual functions on the device.
+#pragma once
+#include "types.hpp"
+
+namespace crush {
+
+enum EosType : int { kEosIdealGas = 0, kEosMieGruneisen = 1 };
+
+// Status bits a kernel can raise (see kernels/cycle_status.hpp for how they surface).
+enum EosStatus : int { kEosOk = 0, kEosOutOfRange = 1 };
+
+struct EosParams {
+  int type = kEosIdealGas;
+  // ideal gas
+  Real gamma = 1.4;
+  // Mie-Grueneisen on a linear Us-up Hugoniot, rho*Gamma = rho0*Gamma0
+  Real rho0 = 1.0, c0 = 0.0, s = 0.0, gamma0 = 0.0;
+};
+
+struct EosResult {
+  Real p = 0.0;       // pressure
+  Real cs2 = 0.0;     // squared (isentropic) sound speed
+  Real dpdrho = 0.0;  // dp/drho at fixed e
+  Real dpde = 0.0;    // dp/de at fixed rho
+  int status = kEosOk;
+};
+
+KOKKOS_INLINE_FUNCTION EosResult ideal_gas_eval(const EosParams& m, Real rho, Real e) {
+  EosResult r;
+  const Real gm1 = m.gamma - 1.0;
+  r.p = gm1 * rho * e;
+  r.dpdrho = gm1 * e;
+  r.dpde = gm1 * rho;
+  r.cs2 = m.gamma * r.p / rho;
+  if (r.cs2 < 0.0) r.cs2 = 0.0;
+  return r;
+}
+
+// Mie-Grueneisen: eta = 1 - rho0/rho, P_H = rho0 c0^2 eta / (1 - s eta)^2 (eta > 0),
+// rho0 c0^2 eta in tension; E_H = P_H eta / (2 rho0); P = P_H + rho0 Gamma0 (e - E_H).
+KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_eval(const EosParams& m, Real rho, Real e) {
+  EosResult r;
+  const Real rc2 = m.rho0 * m.c0 * m.c0;
+  const Real eta = 1.0 - m.rho0 / rho;
+  Real ph, dph;  // P_H and dP_H/deta
+  if (eta > 0.0) {
+    Real den = 1.0 - m.s * eta;
+    if (den < 1.0e-3) {  // beyond the Hugoniot's validity: report, keep finite
+      r.status = kEosOutOfRange;
+      den = 1.0e-3;
+    }
+    const Real inv = 1.0 / den;
+    ph = rc2 * eta * inv * inv;
+    dph = rc2 * (1.0 + m.s * eta) * inv * inv * inv;
+  } else {
+    ph = rc2 * eta;
+    dph = rc2;
+  }
+  const Real eh = 0.5 * ph * eta / m.rho0;
+  const Real deh = 0.5 * (ph + eta * dph) / m.rho0;
+  const Real rg = m.rho0 * m.gamma0;
+  const Real detadrho = m.rho0 / (rho * rho);
+  r.p = ph + rg * (e - eh);
+  r.dpdrho = (dph - rg * deh) * detadrho;
+  r.dpde = rg;
+  r.cs2 = r.dpdrho + r.p / (rho * rho) * r.dpde;
+  if (r.cs2 < 1.0e-6 * m.c0 * m.c0) r.cs2 = 1.0e-6 * m.c0 * m.c0;  // keep dt finite in tension
+  return r;
+}
+
+KOKKOS_INLINE_FUNCTION EosResult eos_eval(const EosParams& m, Real rho, Real e) {
+  switch (m.type) {
+    case kEosMieGruneisen: return mie_gruneisen_eval(m, rho, e);
+    case kEosIdealGas:
+    default: return ideal_gas_eval(m, rho, e);
+  }
+}
+
+// Specific internal energy that gives pressure p at density rho (used to set initial states).
+// Both models are linear in e, so this is exact.
+KOKKOS_INLINE_FUNCTION Real eos_energy_from_pressure(const EosParams& m, Real rho, Real p) {
+  const EosResult r0 = eos_eval(m, rho, 0.0);
+  return (p - r0.p) / r0.dpde;
+}
+
+}  // namespace crush

@@ -1,0 +1,38 @@
+// crush: one place for the scalar type, execution/memory spaces and View aliases.
+// Naming scheme (used everywhere): the entity comes first (node_, zone_, corner_), the
+// time level last where it matters (_0 start of step, _h half step, none = end of step).
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+
+namespace crush {
+
+// Kokkos' math functions moved from Kokkos::Experimental to Kokkos in 3.7; crush supports both.
+#if KOKKOS_VERSION >= 30700
+namespace kmath = ::Kokkos;
+#else
+namespace kmath = ::Kokkos::Experimental;
+#endif
+
+using Real = double;
+using ExecSpace = Kokkos::DefaultExecutionSpace;
+using MemSpace = ExecSpace::memory_space;
+using HostSpace = Kokkos::HostSpace;
+
+// 1D fields over one entity, contiguous (structure of arrays).
+template <class T>
+using View1 = Kokkos::View<T*, Kokkos::LayoutRight, MemSpace>;
+// zone -> 4 node ids, counter-clockwise; the 4 ids of a zone are contiguous.
+using ZoneNodes = Kokkos::View<int* [4], Kokkos::LayoutRight, MemSpace>;
+
+template <class T>
+using ConstView1 = Kokkos::View<const T*, Kokkos::LayoutRight, MemSpace>;
+template <class T>
+using RandomView1 =
+    Kokkos::View<const T*, Kokkos::LayoutRight, MemSpace, Kokkos::MemoryTraits<Kokkos::RandomAccess>>;
+
+using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
+
+constexpr Real kTiny = 1.0e-300;
+
+}  // namespace crush
