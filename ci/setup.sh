@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # crush: install everything crush needs on a fresh Debian 12 machine. Idempotent: a second run costs seconds.
+# usage: bash ci/setup.sh [openmp] [debug] [serial]   (default: openmp)
 #  - Debian packages (compilers, Eigen, HDF5, yaml-cpp, GoogleTest, Google Benchmark, python plotting)
 #  - Kokkos 3.4.01 with OpenMP+Serial backends, built from Debian's trilinos source package
 #    into a cached prefix (default: <repo>/.deps/kokkos-openmp, ignored by git).
@@ -61,9 +62,15 @@ build_kokkos() {  # build_kokkos PREFIX extra-cmake-args...
   rm -rf "$bdir"
 }
 
-build_kokkos "$KOKKOS_PREFIX" -DKokkos_ENABLE_OPENMP=ON
-# a bounds-checked build for the debug preset
-if [ "${CRUSH_SETUP_DEBUG_KOKKOS:-1}" = 1 ]; then
-  build_kokkos "$DEPS/kokkos-openmp-debug" -DKokkos_ENABLE_OPENMP=ON -DKokkos_ENABLE_DEBUG=ON -DKokkos_ENABLE_DEBUG_BOUNDS_CHECK=ON -DCMAKE_BUILD_TYPE=Debug
-fi
-log "ready: Kokkos (OpenMP) in $KOKKOS_PREFIX"
+# which Kokkos builds: arguments (openmp debug serial), default openmp
+variants=("$@"); [ ${#variants[@]} -gt 0 ] || variants=(openmp)
+for v in "${variants[@]}"; do
+  case "$v" in
+    openmp) build_kokkos "$KOKKOS_PREFIX" -DKokkos_ENABLE_OPENMP=ON ;;
+    debug)  build_kokkos "$DEPS/kokkos-openmp-debug" -DKokkos_ENABLE_OPENMP=ON -DKokkos_ENABLE_DEBUG=ON \
+                         -DKokkos_ENABLE_DEBUG_BOUNDS_CHECK=ON -DCMAKE_BUILD_TYPE=Debug ;;
+    serial) build_kokkos "$DEPS/kokkos-serial" ;;
+    *) log "unknown variant '$v' (openmp, debug, serial)"; exit 2 ;;
+  esac
+  log "ready: Kokkos ($v)"
+done

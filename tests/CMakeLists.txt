@@ -1,1 +1,32 @@
+find_package(GTest QUIET)
+if(NOT GTest_FOUND)
+  message(FATAL_ERROR "crush: GoogleTest not found. Run `bash ci/setup.sh`.")
+endif()
+include(GoogleTest)
 
+add_executable(crush_tests
+  main.cpp
+  helpers.cpp
+  test_geometry.cpp
+  test_eos.cpp
+  test_viscosity.cpp
+  test_deck.cpp
+  test_hydro.cpp
+  test_verification.cpp)
+target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crush_tests PRIVATE crush_drivers GTest::gtest)
+target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CRUSH_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+gtest_discover_tests(crush_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+
+# Results are bit-identical on 1 and 2 OpenMP threads: run the executable both ways and compare.
+add_test(NAME Determinism.OneVsTwoThreads
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:crush>
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism
+                 ${PROJECT_SOURCE_DIR}/inputs/verification/sod.yaml
+                 ${PROJECT_SOURCE_DIR}/inputs/verification/sedov.yaml
+                 ${PROJECT_SOURCE_DIR}/inputs/verification/saltzman.yaml
+                 ${PROJECT_SOURCE_DIR}/inputs/verification/mg_piston_kelf.yaml)
+# The README's deck reference is generated from the schema and must match it.
+add_test(NAME Docs.DeckReferenceMatchesSchema
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)

@@ -1,0 +1,30 @@
+// crush tests: run a deck through the library and hand back the final state on the host.
+// No KOKKOS_LAMBDA here or in test bodies: device work goes through crush's own kernels or the
+// free functions in kernel_probes.hpp, so the suite also compiles for CUDA.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "output.hpp"
+#include "problem.hpp"
+#include "run.hpp"
+
+namespace crush_test {
+
+std::string deck_path(const std::string& rel);  // relative to inputs/
+std::string scratch_dir(const std::string& name);  // fresh empty directory under the build tree
+
+struct RunOut {
+  crush::RunResult result;
+  crush::ZoneFields zones;
+  std::vector<double> node_x, node_y, node_u, node_v;
+  crush::GaugeHistory gauges;
+  std::vector<std::string> gauge_names;
+};
+
+RunOut run_deck(const std::string& deck_rel, const std::vector<std::string>& sets = {});
+
+// Read a CSV written by crush (header + numeric columns except the region column).
+std::vector<std::vector<std::string>> read_csv(const std::string& path);
+
+}  // namespace crush_test
