@@ -1,1 +1,6 @@
-
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(FATAL_ERROR "crush: Google Benchmark not found. Run `bash ci/setup.sh`.")
+endif()
+add_executable(crush_bench bench_main.cpp bench_cycle.cpp bench_kernels.cpp bench_stream.cpp bench_problem.cpp)
+target_link_libraries(crush_bench PRIVATE crush_drivers benchmark::benchmark)

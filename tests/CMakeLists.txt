@@ -30,3 +30,10 @@ add_test(NAME Determinism.OneVsTwoThreads
 # The README's deck reference is generated from the schema and must match it.
 add_test(NAME Docs.DeckReferenceMatchesSchema
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)
+# The XDMF/HDF5 output opens as a ParaView time series (relative paths, Time per snapshot).
+add_test(NAME Output.XdmfTimeSeries
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py $<TARGET_FILE:crush>
+                 ${PROJECT_SOURCE_DIR}/inputs/verification/sedov.yaml ${CMAKE_CURRENT_BINARY_DIR}/scratch/xdmf)
+# Bad input: exit status 2, a message naming file:line and key, and nothing written.
+add_test(NAME Cli.BadDeckExitsTwoAndWritesNothing
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.sh $<TARGET_FILE:crush> ${CMAKE_CURRENT_BINARY_DIR}/scratch/baddeck)

@@ -1,0 +1,44 @@
+#include "bench_problem.hpp"
+
+#include <string>
+
+#include "integrator.hpp"
+
+namespace crush_bench {
+
+crush::Problem sedov_problem(int n) {
+  const std::string deck = R"(title: bench_sedov
+mesh:
+  blocks:
+    height: 1.2
+    ny: )" + std::to_string(n) + R"(
+    stack:
+      - {name: gas, region: gas, length: 1.2, nx: )" + std::to_string(n) + R"(}
+materials:
+  gas: {eos: {ideal_gas: {gamma: 1.4}}}
+regions:
+  gas: {material: gas, rho: 1.0, e: 1.0e-6}
+initial:
+  energy_deposits: [{x: 0.0, y: 0.0, energy: 0.25}]
+boundaries:
+  - {nodes: xmin, type: symmetry}
+  - {nodes: ymin, type: symmetry}
+  - {nodes: xmax, type: symmetry}
+  - {nodes: ymax, type: symmetry}
+time: {end: 1.0}
+)";
+  crush::Problem P = crush::build_problem(crush::Deck::from_string(deck, "bench_sedov"));
+  crush::zone_init(P.mesh, P.zs, P.hp);
+  return P;
+}
+
+void warm_up(crush::Problem& P, int cycles, double& dt) {
+  crush::DtCandidate c = crush::zone_init(P.mesh, P.zs, P.hp);
+  dt = 0.1 * c.dt;
+  for (int i = 0; i < cycles; ++i) {
+    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt);
+    dt = std::min(c.dt, 1.2 * dt);
+  }
+}
+
+}  // namespace crush_bench

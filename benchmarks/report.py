@@ -1,0 +1,35 @@
+#!/usr/bin/python3
+"""Print one table from crush_bench JSON on 1 and 2 threads: zone-cycles/s, ns per zone-cycle,
+2-thread speed-up, and the STREAM triad bandwidth measured in the same run."""
+import json
+import sys
+
+
+def load(path):
+    d = json.load(open(path))
+    rows = {}
+    for b in d["benchmarks"]:
+        rows[b["name"].replace("/real_time", "")] = b
+    return d["context"], rows
+
+
+def main(p1, p2):
+    c1, r1 = load(p1)
+    c2, r2 = load(p2)
+    print(f"machine: {c1.get('host_name', '?')}, {c1.get('num_cpus', '?')} cpus, backend {c1.get('kokkos_backend', '?')}")
+    print(f"{'benchmark':40s} {'zones':>9s} {'Mzc/s 1t':>9s} {'Mzc/s 2t':>9s} {'ns/zc 2t':>9s} {'2t/1t':>6s}")
+    for name, b1 in r1.items():
+        b2 = r2.get(name)
+        if "zone_cycles_per_s" not in b1 or b2 is None:
+            continue
+        z1, z2 = b1["zone_cycles_per_s"], b2["zone_cycles_per_s"]
+        zones = b1.get("zones", 0)
+        print(f"{name:40s} {zones:9.0f} {z1/1e6:9.2f} {z2/1e6:9.2f} {1e9/z2:9.1f} {z2/z1:6.2f}")
+    for name in r1:
+        if name.startswith("BM_StreamTriad"):
+            print(f"STREAM triad: {r1[name]['bytes_per_s']/1e9:.1f} GB/s (1 thread), "
+                  f"{r2[name]['bytes_per_s']/1e9:.1f} GB/s (2 threads)")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:3])

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# crush: run the benchmarks on 1 and 2 threads (OMP_PROC_BIND/OMP_PLACES set), write Google
+# Benchmark JSON, and print one table with zone-cycles/s and ns per zone-cycle.
+# usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S]
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+filter="BM_" out="build/bench" mt=0.5
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --filter) filter=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --min-time) mt=$2; shift 2 ;;
+    *) echo "unknown option $1"; exit 2 ;;
+  esac
+done
+bash ci/setup.sh openmp
+cmake --preset openmp >/dev/null
+cmake --build --preset openmp --target crush_bench
+mkdir -p "$out"
+for t in 1 2; do
+  OMP_NUM_THREADS=$t OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
+    --benchmark_filter="$filter" --benchmark_min_time="$mt" \
+    --benchmark_out="$out/bench_t$t.json" --benchmark_out_format=json >/dev/null
+done
+/usr/bin/python3 benchmarks/report.py "$out/bench_t1.json" "$out/bench_t2.json"
