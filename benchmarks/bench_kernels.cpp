@@ -43,7 +43,7 @@ void eos_only(const crush::ZoneState& zs, const crush::View1<double>& out) {
   const auto mats = zs.materials;
   const int nz = static_cast<int>(rho.extent(0));
   Kokkos::parallel_for("bench::eos", crush::RangePolicy(0, nz), KOKKOS_LAMBDA(const int z) {
-    const crush::EosResult r = crush::material_eval(mats(mat(z)), rho(z), e(z));
+    const crush::MaterialResult r = crush::material_update(mats(mat(z)), rho(z), e(z), 1.0);
     out(z) = r.p + r.cs2;
   });
 }

@@ -83,10 +83,13 @@ ZoneFields gather_zone_fields(const Problem& P) {
   auto e = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_e);
   auto cs = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_cs);
   auto q = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_q);
+  auto chi = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_chi);
+  auto it = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_iters);
   ZoneFields f;
   const int nz = m.num_zones;
   f.cx.resize(nz), f.cy.resize(nz), f.u.resize(nz), f.v.resize(nz);
   f.rho.resize(nz), f.p.resize(nz), f.e.resize(nz), f.cs.resize(nz), f.q.resize(nz), f.region.resize(nz);
+  f.chi.resize(nz), f.iters.resize(nz);
   for (int z = 0; z < nz; ++z) {
     double cx = 0, cy = 0, u = 0, v = 0;
     for (int k = 0; k < 4; ++k) {
@@ -95,18 +98,19 @@ ZoneFields gather_zone_fields(const Problem& P) {
     }
     f.cx[z] = cx, f.cy[z] = cy, f.u[z] = u, f.v[z] = v;
     f.rho[z] = rho(z), f.p[z] = p(z), f.e[z] = e(z), f.cs[z] = cs(z), f.q[z] = q(z), f.region[z] = reg(z);
+    f.chi[z] = chi(z), f.iters[z] = it(z);
   }
   return f;
 }
 
 void write_final_zones_csv(const std::string& path, const Problem& P) {
   const ZoneFields f = gather_zone_fields(P);
-  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q\n";
+  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters\n";
   char b[512];
   for (size_t z = 0; z < f.rho.size(); ++z) {
-    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", z,
+    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", z,
                   P.region_names[f.region[z]].c_str(), f.cx[z], f.cy[z], f.rho[z], f.p[z], f.e[z], f.u[z],
-                  f.v[z], f.cs[z], f.q[z]);
+                  f.v[z], f.cs[z], f.q[z], f.chi[z], f.iters[z]);
     s += b;
   }
   write_file_atomic(path, s);
@@ -174,6 +178,7 @@ void SnapshotWriter::write(const Problem& P, double t, int cycle) {
   h5_write(file, "cs", H5T_NATIVE_DOUBLE, f.cs.data(), nz);
   h5_write(file, "q", H5T_NATIVE_DOUBLE, f.q.data(), nz);
   h5_write(file, "region", H5T_NATIVE_DOUBLE, reg.data(), nz);
+  h5_write(file, "chi", H5T_NATIVE_DOUBLE, f.chi.data(), nz);
   const double tt = t;
   const int cc = cycle;
   h5_write(file, "time", H5T_NATIVE_DOUBLE, &tt, 1);
@@ -199,7 +204,7 @@ void SnapshotWriter::write_xdmf(const Problem& P) const {
       << "    <Geometry GeometryType=\"XY\">\n"
       << "     <DataItem Dimensions=\"" << s.nn << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
       << s.file << ":/coordinates</DataItem>\n    </Geometry>\n";
-    for (const char* a : {"rho", "p", "e", "cs", "q", "region"})
+    for (const char* a : {"rho", "p", "e", "cs", "q", "region", "chi"})
       o << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
         << "     <DataItem Dimensions=\"" << s.nz << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
         << s.file << ":/" << a << "</DataItem>\n    </Attribute>\n";

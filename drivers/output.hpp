@@ -30,8 +30,8 @@ std::string json_escape(const std::string& s);
 
 // Host copies of the zone-centred output fields.
 struct ZoneFields {
-  std::vector<double> cx, cy, rho, p, e, u, v, cs, q;
-  std::vector<int> region;
+  std::vector<double> cx, cy, rho, p, e, u, v, cs, q, chi;
+  std::vector<int> region, iters;
 };
 ZoneFields gather_zone_fields(const Problem& P);
 

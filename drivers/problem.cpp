@@ -39,6 +39,33 @@ Material make_material(const DeckNode& m) {
     mat.eos.s = e.real("s");
     mat.eos.gamma0 = e.real("gamma0");
   }
+  const DeckNode por = m.child("porous");
+  if (por.valid()) {
+    const std::string pk = por.only_key();
+    const DeckNode p = por.child(pk);
+    if (pk == "menikoff_kober") {
+      mat.porous.type = kPorousMK;
+      mat.porous.p_c = p.real("P_c");
+      mat.porous.chi_ref = p.real("chi_ref");
+      mat.porous.p_ref = p.real("P_ref");
+      const double vref = p.real("v_ref");
+      if (vref > 0.0) mat.porous.v_ref = vref;
+      else if (mat.eos.type == kEosMieGruneisen) mat.porous.v_ref = 1.0 / mat.eos.rho0;
+      else p.fail("v_ref", "needs a value: the solid EOS has no reference density");
+      mat.porous.reversible = p.boolean("reversible") ? 1 : 0;
+      mat.porous.tol = p.real("tolerance");
+      mat.porous.max_iter = p.integer("max_iterations");
+    } else {
+      mat.porous.type = kPorousPAlpha;
+      mat.porous.alpha0 = p.real("alpha0");
+      mat.porous.p_e = p.has("P_e") ? p.real("P_e") : 0.0;
+      mat.porous.p_sat = p.real("P_sat");
+      if (!(mat.porous.p_sat > mat.porous.p_e)) p.fail("P_sat", "must be larger than P_e");
+      mat.porous.curve = p.str("curve") == "quadratic" ? kCrushQuadratic : kCrushLinear;
+      mat.porous.tol = p.real("tolerance");
+      mat.porous.max_iter = p.integer("max_iterations");
+    }
+  }
   return mat;
 }
 
@@ -67,7 +94,7 @@ Problem build_problem(const Deck& deck) {
     P.materials.push_back(make_material(node));
   }
   // regions
-  struct RegionInit { double rho, e; bool has_e; double p, u, v, vr; };
+  struct RegionInit { double rho, e; bool has_e; double p, u, v, vr, chi; };
   std::vector<RegionInit> rinit;
   std::vector<DeckNode> rnode;
   for (const auto& [name, node] : root.child("regions").named()) {
@@ -77,8 +104,16 @@ Problem build_problem(const Deck& deck) {
     if (node.has("p") && node.has("e")) node.fail("e", "give the initial pressure p or the energy e, not both");
     const auto vel = node.reals("velocity");
     if (vel.size() != 2) node.fail("velocity", "must have two components [u, v]");
+    const Material& M = P.materials[mi];
+    double chi = material_initial_chi(M);
+    if (node.has("chi")) {
+      if (M.porous.type == kPorousNone) node.fail("chi", "material '" + mat + "' is not porous");
+      chi = node.real("chi");
+      if (M.porous.type == kPorousMK && chi < M.porous.chi_ref)
+        node.fail("chi", "must not be below the material's chi_ref");
+    }
     RegionInit r{node.real("rho"), node.has("e") ? node.real("e") : 0.0, node.has("e"),
-                 node.has("p") ? node.real("p") : 0.0, vel[0], vel[1], node.real("radial_velocity")};
+                 node.has("p") ? node.real("p") : 0.0, vel[0], vel[1], node.real("radial_velocity"), chi};
     P.region_names.push_back(name);
     P.region_material.push_back(mi);
     rinit.push_back(r);
@@ -135,20 +170,24 @@ Problem build_problem(const Deck& deck) {
   auto hmat = Kokkos::create_mirror_view(P.zs.zone_mat);
   auto hrho = Kokkos::create_mirror_view(P.zs.zone_rho);
   auto he = Kokkos::create_mirror_view(P.zs.zone_e);
+  auto hchi = Kokkos::create_mirror_view(P.zs.zone_chi);
   for (int z = 0; z < nz; ++z) {
     const int r = hm.zone_region[z];
     const RegionInit& ri = rinit[r];
     hmat(z) = P.region_material[r];
     hrho(z) = ri.rho;
-    he(z) = ri.has_e ? ri.e : eos_energy_from_pressure(P.materials[hmat(z)].eos, ri.rho, ri.p);
+    he(z) = ri.has_e ? ri.e : material_energy_from_pressure(P.materials[hmat(z)], ri.rho, ri.p, ri.chi);
+    hchi(z) = ri.chi;
   }
   for (size_t r = 0; r < rinit.size(); ++r) {
     const auto& eos = P.materials[P.region_material[r]].eos;
-    if (eos.type == kEosMieGruneisen && eos.s > 0.0 && 1.0 - eos.s * (1.0 - eos.rho0 / rinit[r].rho) <= 1.0e-3)
+    const double rhos = rinit[r].rho / rinit[r].chi;
+    if (eos.type == kEosMieGruneisen && eos.s > 0.0 && 1.0 - eos.s * (1.0 - eos.rho0 / rhos) <= 1.0e-3)
       rnode[r].fail("rho", "initial density is beyond the Mie-Grueneisen Hugoniot limit rho0 s/(s-1)");
   }
   Kokkos::deep_copy(P.zs.zone_mat, hmat);
   Kokkos::deep_copy(P.zs.zone_rho, hrho);
+  Kokkos::deep_copy(P.zs.zone_chi, hchi);
   initialize_masses(P.mesh, P.zs);
 
   // energy deposits: into the zone whose centre is nearest the point

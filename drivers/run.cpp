@@ -19,7 +19,8 @@ const char* limiter_name(int l) {
 const char* failure_name(int f) {
   static const char* names[] = {"none", "zone with non-positive volume (inverted zone)",
                                 "zone with a non-positive corner volume (tangled corner)",
-                                "NaN or Inf in the zone state", "EOS evaluated outside its range"};
+                                "NaN or Inf in the zone state", "EOS evaluated outside its range",
+                                "porous solve did not converge"};
   return (f >= 0 && f < kNumFailures) ? names[f] : "?";
 }
 
@@ -217,7 +218,8 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
       const int r = f.region[fail_zone];
       m << ", zone " << fail_zone << " at (" << f.cx[fail_zone] << ", " << f.cy[fail_zone] << "), region '"
         << P.region_names[r] << "', material '" << P.material_names[P.region_material[r]] << "' (rho "
-        << f.rho[fail_zone] << ", e " << f.e[fail_zone] << ", p " << f.p[fail_zone] << ")";
+        << f.rho[fail_zone] << ", e " << f.e[fail_zone] << ", p " << f.p[fail_zone] << ", chi " << f.chi[fail_zone]
+        << ")";
       fj.integer("zone", fail_zone).num("x", f.cx[fail_zone]).num("y", f.cy[fail_zone]);
       fj.str("region", P.region_names[r]).str("material", P.material_names[P.region_material[r]]);
     }
@@ -249,6 +251,12 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
   s.str("git_hash", CRUSH_GIT_HASH).str("crush_version", CRUSH_VERSION);
   s.str("kokkos_backend", backend_name()).integer("threads", ExecSpace().concurrency());
   s.integer("snapshots", snaps.count());
+  {
+    auto im = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_iters_max);
+    int mx = 0;
+    for (size_t z = 0; z < im.extent(0); ++z) mx = std::max(mx, im(z));
+    s.integer("porous_max_iterations", mx);
+  }
   write_file_atomic(opt.dir + "/summary.json", s.render() + "\n");
   return R;
 }

@@ -97,12 +97,45 @@ std::vector<KeySpec> build() {
   k.push_back(real("materials.*.eos.mie_gruneisen.s", "", "", 0, 10, "Hugoniot slope dUs/dup"));
   k.push_back(real("materials.*.eos.mie_gruneisen.gamma0", "", "", 0, 10, "Grueneisen parameter at rho0", true));
 
+  k.push_back(sec("materials.*.porous", "porous model wrapped around the EOS above (the solid): at most one", false, true));
+  k.push_back(sec("materials.*.porous.menikoff_kober",
+                  "Menikoff-Kober P-alpha: P = chi P_s(chi V, e - B(chi)), equilibrium "
+                  "P_s V_s = P_ref v_ref - P_c v_ref ln((1-chi)/(1-chi_ref)), implicit chi solve per zone"));
+  k.push_back(real("materials.*.porous.menikoff_kober.P_c", "Mbar", "", 0, inf,
+                   "compaction pressure scale ('crush-out pressure'; paper 1.18e-3)", true));
+  k.push_back(real("materials.*.porous.menikoff_kober.chi_ref", "", "", 0, 1,
+                   "reference solid fraction (initial, = 1 - porosity; paper 0.65)", true, true));
+  k.push_back(real("materials.*.porous.menikoff_kober.P_ref", "Mbar", "1e-6", 0, inf,
+                   "reference solid pressure (paper 1e-6: atmospheric)"));
+  k.push_back(real("materials.*.porous.menikoff_kober.v_ref", "cm^3/g", "0", 0, inf,
+                   "reference solid specific volume in the compaction law; 0 = 1/rho0 of the solid EOS "
+                   "(the paper's 0.633 is 1/1.5805 rounded; the initial state never depends on it)"));
+  k.push_back(boolean("materials.*.porous.menikoff_kober.reversible", "false",
+                      "false: irreversible compaction (chi never decreases, unloading at frozen chi); "
+                      "true: chi follows equilibrium both ways"));
+  k.push_back(real("materials.*.porous.menikoff_kober.tolerance", "", "1e-13", 0, 1e-3,
+                   "Newton stop: |F(chi)| <= tolerance * g(chi)", true));
+  k.push_back(integer("materials.*.porous.menikoff_kober.max_iterations", "60", 1, 1000,
+                      "iteration cap; a zone that does not converge stops the run"));
+  k.push_back(sec("materials.*.porous.p_alpha",
+                  "classical P-alpha (Herrmann, Carroll-Holt): P = P_s(alpha rho, e)/alpha, alpha on a crush curve"));
+  k.push_back(real("materials.*.porous.p_alpha.alpha0", "", "", 1, inf, "initial distension rho_s/rho", true));
+  k.push_back(real("materials.*.porous.p_alpha.P_e", "Mbar", "0", 0, inf, "elastic limit: compaction starts above it"));
+  k.push_back(real("materials.*.porous.p_alpha.P_sat", "Mbar", "", 0, inf, "pressure of full compaction (alpha = 1)", true));
+  k.push_back(choice("materials.*.porous.p_alpha.curve", "linear|quadratic", "linear",
+                     "crush curve: linear (paper Eq. S1) or Herrmann's quadratic"));
+  k.push_back(real("materials.*.porous.p_alpha.tolerance", "", "1e-13", 0, 1e-3,
+                   "Newton stop: |alpha - alpha_c(P)| <= tolerance * alpha", true));
+  k.push_back(integer("materials.*.porous.p_alpha.max_iterations", "60", 1, 1000, "iteration cap"));
+
   // ---- regions ----
   k.push_back(named("regions", "initial state per region (the mesh names the regions)", true));
   k.push_back(text("regions.*.material", "", "material of the region (a key of `materials`)", true));
   k.push_back(real("regions.*.rho", "g/cm^3", "", 0, inf, "initial density", true));
   k.push_back(opt_real("regions.*.p", "Mbar", -inf, inf, "initial pressure (give p or e, not both; default p = 0)"));
   k.push_back(opt_real("regions.*.e", "Mbar*cm^3/g", -inf, inf, "initial specific internal energy"));
+  k.push_back(opt_real("regions.*.chi", "", 0, 1,
+                       "initial solid fraction of a porous material (default: chi_ref, or 1/alpha0)", true));
   k.push_back(reals("regions.*.velocity", "cm/us", "0,0", -inf, inf, "initial velocity [u, v]"));
   k.push_back(real("regions.*.radial_velocity", "cm/us", "0", -inf, inf,
                    "added initial velocity along the unit vector from the origin (negative = inward)"));

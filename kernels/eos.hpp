@@ -40,10 +40,10 @@ KOKKOS_INLINE_FUNCTION EosResult ideal_gas_eval(const EosParams& m, Real rho, Re
 
 // Mie-Grueneisen: eta = 1 - rho0/rho, P_H = rho0 c0^2 eta / (1 - s eta)^2 (eta > 0),
 // rho0 c0^2 eta in tension; E_H = P_H eta / (2 rho0); P = P_H + rho0 Gamma0 (e - E_H).
-KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_eval(const EosParams& m, Real rho, Real e) {
+// The core takes eta directly so callers that know it more accurately can pass it.
+KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_core(const EosParams& m, Real eta, Real rho, Real e) {
   EosResult r;
   const Real rc2 = m.rho0 * m.c0 * m.c0;
-  const Real eta = 1.0 - m.rho0 / rho;
   Real ph, dph;  // P_H and dP_H/deta
   if (eta > 0.0) {
     Real den = 1.0 - m.s * eta;
@@ -68,6 +68,28 @@ KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_eval(const EosParams& m, Real rho
   r.cs2 = r.dpdrho + r.p / (rho * rho) * r.dpde;
   if (r.cs2 < 1.0e-6 * m.c0 * m.c0) r.cs2 = 1.0e-6 * m.c0 * m.c0;  // keep dt finite in tension
   return r;
+}
+
+KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_eval(const EosParams& m, Real rho, Real e) {
+  return mie_gruneisen_core(m, 1.0 - m.rho0 / rho, rho, e);
+}
+
+// a * b = hi + lo exactly (Dekker's product; no FMA needed, so identical on every backend)
+KOKKOS_INLINE_FUNCTION void two_product(Real a, Real b, Real& hi, Real& lo) {
+  hi = a * b;
+  constexpr Real split = 134217729.0;  // 2^27 + 1
+  const Real ca = split * a, cb = split * b;
+  const Real ah = ca - (ca - a), al = a - ah;
+  const Real bh = cb - (cb - b), bl = b - bh;
+  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
+}
+
+// 1 - a b c to nearly full relative precision even when a b c ~ 1.
+KOKKOS_INLINE_FUNCTION Real one_minus_product3(Real a, Real b, Real c) {
+  Real p1, e1, p2, e2;
+  two_product(a, b, p1, e1);
+  two_product(p1, c, p2, e2);
+  return (1.0 - p2) - (e2 + e1 * c);
 }
 
 KOKKOS_INLINE_FUNCTION EosResult eos_eval(const EosParams& m, Real rho, Real e) {

@@ -14,6 +14,9 @@ struct ZoneState {
   View1<Real> zone_dpdrho;  // dp/drho along the zone's path, for the half-step pressure
   View1<Real> zone_q;       // artificial viscosity (scalar measure, for output and predictor)
   View1<Real> zone_du;      // velocity scale for the time step (from the viscosity kernel)
+  View1<Real> zone_chi;     // solid fraction (1 for non-porous materials)
+  View1<int> zone_iters;    // iterations of the last porous solve
+  View1<int> zone_iters_max;  // most iterations any porous solve of this zone has taken
   Kokkos::View<Material*, MemSpace> materials;
 };
 
@@ -47,7 +50,8 @@ enum ZoneFailure : int {
   kFailNegativeCorner = 2,
   kFailNaN = 3,
   kFailEosRange = 4,
-  kNumFailures = 5
+  kFailPorousSolve = 5,
+  kNumFailures = 6
 };
 // Encoding of the dt reduction location: loc = zone * kLocStride + code.
 constexpr int kLocStride = 8;

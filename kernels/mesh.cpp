@@ -80,6 +80,10 @@ ZoneState make_zone_state(int nz) {
   s.zone_dpdrho = View1<Real>("zone_dpdrho", nz);
   s.zone_q = View1<Real>("zone_q", nz);
   s.zone_du = View1<Real>("zone_du", nz);
+  s.zone_chi = View1<Real>("zone_chi", nz);
+  Kokkos::deep_copy(s.zone_chi, 1.0);
+  s.zone_iters = View1<int>("zone_iters", nz);
+  s.zone_iters_max = View1<int>("zone_iters_max", nz);
   return s;
 }
 

@@ -16,7 +16,8 @@ struct ZoneEnd {
   ZoneNodes zn;
   View1<Real> nx, ny, nub, nvb, cfx, cfy;
   View1<int> zmat;
-  View1<Real> zmass, zarea, zrho, ze, zp, zcs, zdp, zdu;
+  View1<Real> zmass, zarea, zrho, ze, zp, zcs, zdp, zdu, zchi;
+  View1<int> zit, zitmax;
   Kokkos::View<Material*, MemSpace> mats;
   Real dt, cfl, cflv;
   bool do_work;
@@ -41,8 +42,9 @@ struct ZoneEnd {
     if (!(area > 0.0)) fail = kFailNegativeArea;
     else if (!(ac[0] > 0.0 && ac[1] > 0.0 && ac[2] > 0.0 && ac[3] > 0.0)) fail = kFailNegativeCorner;
     const Real rho = m / area;
-    const EosResult r = material_eval(mats(zmat(z)), rho, e);
+    const MaterialResult r = material_update(mats(zmat(z)), rho, e, zchi(z));
     if (fail == kFailNone && r.status != kEosOk) fail = kFailEosRange;
+    if (fail == kFailNone && !r.converged) fail = kFailPorousSolve;
     if (fail == kFailNone && !(kmath::isfinite(e) && kmath::isfinite(r.p) && kmath::isfinite(r.cs2)))
       fail = kFailNaN;
     const Real cs = kmath::sqrt(r.cs2 > 0.0 ? r.cs2 : 0.0);
@@ -51,7 +53,10 @@ struct ZoneEnd {
     ze(z) = e;
     zp(z) = r.p;
     zcs(z) = cs;
-    zdp(z) = r.cs2;  // isentropic slope for the next half-step pressure
+    zdp(z) = r.cs2_path;  // slope along the zone's path, for the next half-step pressure
+    zchi(z) = r.chi;
+    zit(z) = r.iters;
+    if (r.iters > zitmax(z)) zitmax(z) = r.iters;
     Real cand;
     int code;
     if (fail != kFailNone) {
@@ -86,8 +91,8 @@ DtCandidate run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParam
   ZoneEnd f{mesh.zone_nodes, mesh.node_x,  mesh.node_y,  mesh.node_ubar, mesh.node_vbar,
             mesh.corner_fx,  mesh.corner_fy, zs.zone_mat, zs.zone_mass,  zs.zone_area,
             zs.zone_rho,     zs.zone_e,    zs.zone_p,    zs.zone_cs,     zs.zone_dpdrho,
-            zs.zone_du,      zs.materials, dt,           hp.cfl,         hp.cflv,
-            do_work};
+            zs.zone_du,      zs.zone_chi,  zs.zone_iters, zs.zone_iters_max, zs.materials,
+            dt,              hp.cfl,       hp.cflv,       do_work};
   MinLocV best;
   Kokkos::parallel_reduce(name, RangePolicy(0, mesh.num_zones), f, MinLocT(best));
   DtCandidate c;

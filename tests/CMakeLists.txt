@@ -11,6 +11,7 @@ add_executable(crush_tests
   test_eos.cpp
   test_viscosity.cpp
   test_deck.cpp
+  test_porous.cpp
   test_hydro.cpp
   test_verification.cpp)
 target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,26 @@
+# Steady compaction wave in Menikoff-Kober porous sugar (no strength): a piston entering from
+# low x at up = 0.02 cm/us (override boundaries[0].u for other speeds). Sugar solid: rho0 1.5805,
+# c0 0.304 cm/us, Gamma0 1.04 (paper Table I), s 2.0 (not published; 1.5-2.5 changes the input
+# velocity < 0.3%); MK: P_c 1.18e-3 Mbar, chi_ref 0.65, P_ref 1e-6 Mbar, v_ref = 1/rho0.
+# The test compares the wave speed and the state behind it with a Rankine-Hugoniot solution of
+# the same EOS found by root-finding.
+title: mk_piston
+mesh:
+  blocks:
+    height: 0.002
+    ny: 1
+    stack:
+      - {name: sugar, region: sugar, length: 1.0, nx: 1000}
+materials:
+  sugar:
+    eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}
+    porous:
+      menikoff_kober: {P_c: 1.18e-3, chi_ref: 0.65, P_ref: 1.0e-6}
+regions:
+  sugar: {material: sugar, rho: 1.027325, p: 0.0}
+boundaries:
+  - {nodes: xmin, type: velocity, u: 0.02}
+  - {nodes: xmax, type: symmetry}
+  - {nodes: ymin, type: symmetry}
+  - {nodes: ymax, type: symmetry}
+time: {end: 8.0}

@@ -1,0 +1,271 @@
+// crush: porous models wrapped around any solid EOS, as per-zone device functions.
+//
+// Menikoff-Kober (MK, AIP Conf. Proc. 505, 129, 2000; the paper's Eq. 2 and supp. B.2):
+//   solid fraction chi (alpha = 1/chi), V_s = chi V, e = e_s + B(chi), P = chi P_s(V_s, e - B(chi)),
+//   equilibrium P_s V_s = g(chi) = P_ref v_ref - P_c v_ref ln((1-chi)/(1-chi_ref)),
+//   B(chi) = int_{chi_ref}^{chi} g(x)/x dx
+//          = (P_ref v_ref + P_c v_ref ln(1-chi_ref)) ln(chi/chi_ref) + P_c v_ref (Li2(chi) - Li2(chi_ref)).
+//   Each evaluation solves F(chi) = P_s(chi V, e - B(chi)) chi V - g(chi) = 0 by a bracketed,
+//   safeguarded Newton iteration on [chi_lo, 1) with analytic derivatives and a fixed cap.
+//   Irreversible (default): chi_lo = chi_old, chi never decreases; if F(chi_old) <= 0 the zone
+//   stays on the frozen branch (solid EOS at fixed chi). Reversible: chi_lo = chi_ref.
+//
+// Classical P-alpha (Herrmann 1969, Carroll-Holt pressure; supp. B.1): P = P_s(alpha rho, e)/alpha,
+//   alpha = alpha_c(P) on loading, piecewise linear (Eq. S1) or Herrmann's quadratic, alpha never
+//   increases; no stored energy: all compaction work heats the material.
+#pragma once
+#include "dilog.hpp"
+#include "eos.hpp"
+
+namespace crush {
+
+enum PorousType : int { kPorousNone = 0, kPorousMK = 1, kPorousPAlpha = 2 };
+enum CrushCurve : int { kCrushLinear = 0, kCrushQuadratic = 1 };
+
+struct PorousParams {
+  int type = kPorousNone;
+  int reversible = 0;
+  // MK
+  Real p_c = 1.18e-3, chi_ref = 0.65, p_ref = 1.0e-6, v_ref = 0.0;
+  // P-alpha
+  Real alpha0 = 1.0, p_e = 0.0, p_sat = 1.0;
+  int curve = kCrushLinear;
+  // the solve
+  Real tol = 1.0e-13;  // relative residual |F| / g (MK) or |G| (P-alpha)
+  int max_iter = 60;
+};
+
+struct PorousResult {
+  Real p = 0.0;
+  Real chi = 1.0;        // new solid fraction
+  Real delta = 0.0;      // MK: chi - chi_ref and 1 - chi; the smaller of the two is exact
+  Real phi = 0.0;
+  Real cs2 = 0.0;        // frozen sound speed^2 (solid at fixed chi): for dt and viscosity
+  Real cs2_path = 0.0;   // dp/drho along the loading path: equilibrium while compacting
+  Real cs2_eq = 0.0;     // equilibrium sound speed^2 (output)
+  int iters = 0;
+  int converged = 1;
+  int compacting = 0;    // 1 if chi moved this evaluation
+  int status = kEosOk;
+};
+
+// ---------------------------------------------------------------- Menikoff-Kober ----------
+// The unknown is carried as the pair (delta, phi) = (chi - chi_ref, 1 - chi), delta + phi =
+// 1 - chi_ref, with the smaller of the two exact: near the onset of compaction F changes by more
+// than 1e-12 g per ulp of chi, and near full density likewise per ulp of 1 - chi, so one double
+// for chi cannot resolve the root to the residual the solve promises. With the pair it can.
+struct MkVar {
+  Real d, f;  // delta = chi - chi_ref, phi = 1 - chi
+};
+KOKKOS_INLINE_FUNCTION MkVar mk_from_delta(const PorousParams& m, Real d) { return {d, (1.0 - m.chi_ref) - d}; }
+KOKKOS_INLINE_FUNCTION MkVar mk_from_phi(const PorousParams& m, Real f) { return {(1.0 - m.chi_ref) - f, f}; }
+KOKKOS_INLINE_FUNCTION Real mk_chi(const PorousParams& m, const MkVar& x) {
+  return x.d <= x.f ? m.chi_ref + x.d : 1.0 - x.f;
+}
+// order and distance of two points, each measured in its more precise variable
+KOKKOS_INLINE_FUNCTION bool mk_less(const MkVar& a, const MkVar& b) {
+  if (a.d <= a.f && b.d <= b.f) return a.d < b.d;
+  if (a.d > a.f && b.d > b.f) return a.f > b.f;
+  return a.d < b.d;
+}
+KOKKOS_INLINE_FUNCTION bool mk_tight(const MkVar& a, const MkVar& b) {  // a < b within round-off
+  if (b.d <= b.f) return b.d - a.d <= 4.0e-16 * b.d;
+  if (a.d > a.f) return a.f - b.f <= 4.0e-16 * a.f;
+  return false;
+}
+// Near full density F is nearly linear in ln(1 - chi) (g ~ -ln phi): there the bisection is
+// geometric in phi and the Newton step is taken in ln phi.
+KOKKOS_INLINE_FUNCTION MkVar mk_mid(const PorousParams& m, const MkVar& a, const MkVar& b) {
+  if (a.d > a.f) return mk_from_phi(m, kmath::sqrt(a.f * b.f));
+  return mk_from_delta(m, 0.5 * (a.d + b.d));
+}
+KOKKOS_INLINE_FUNCTION MkVar mk_step(const PorousParams& m, const MkVar& x, Real dchi) {
+  return x.d <= x.f ? mk_from_delta(m, x.d + dchi) : mk_from_phi(m, x.f * kmath::exp(-dchi / x.f));
+}
+
+KOKKOS_INLINE_FUNCTION Real mk_g_var(const PorousParams& m, const MkVar& x) {
+  const Real c = 1.0 - m.chi_ref;
+  const Real l = x.d <= x.f ? kmath::log1p(-x.d / c) : kmath::log(x.f / c);
+  return m.p_ref * m.v_ref - m.p_c * m.v_ref * l;
+}
+KOKKOS_INLINE_FUNCTION Real mk_g(const PorousParams& m, Real chi) {
+  return m.p_ref * m.v_ref - m.p_c * m.v_ref * kmath::log((1.0 - chi) / (1.0 - m.chi_ref));
+}
+KOKKOS_INLINE_FUNCTION Real mk_dg(const PorousParams& m, Real chi) { return m.p_c * m.v_ref / (1.0 - chi); }
+KOKKOS_INLINE_FUNCTION Real mk_B(const PorousParams& m, Real chi) {
+  const Real a = m.p_ref * m.v_ref + m.p_c * m.v_ref * kmath::log1p(-m.chi_ref);
+  return a * kmath::log(chi / m.chi_ref) + m.p_c * m.v_ref * (dilog(chi) - dilog(m.chi_ref));
+}
+// explicit equilibrium fraction for a given solid P_s V_s (>= chi_ref)
+KOKKOS_INLINE_FUNCTION Real mk_chi_eq(const PorousParams& m, Real psvs) {
+  if (psvs <= m.p_ref * m.v_ref) return m.chi_ref;
+  return 1.0 - (1.0 - m.chi_ref) * kmath::exp(-(psvs - m.p_ref * m.v_ref) / (m.p_c * m.v_ref));
+}
+
+struct MkEval {
+  Real F, dF, ps, g;
+  EosResult s;
+};
+// F = P_s(chi V, e - B(chi)) chi V - g(chi) at x, and dF/dchi.
+KOKKOS_INLINE_FUNCTION MkEval mk_residual(const EosParams& solid, const PorousParams& m, Real V, Real e,
+                                          const MkVar& x) {
+  MkEval r;
+  const Real chi = mk_chi(m, x);
+  const Real vs = chi * V;
+  const Real rhos = 1.0 / vs;
+  const Real es = e - mk_B(m, chi);
+  if (solid.type == kEosMieGruneisen) {  // eta = 1 - rho0 chi V without cancellation
+    const Real eta = x.d <= x.f ? one_minus_product3(solid.rho0, m.chi_ref, V) - solid.rho0 * V * x.d
+                                : one_minus_product3(solid.rho0, 1.0, V) + solid.rho0 * V * x.f;
+    r.s = mie_gruneisen_core(solid, eta, rhos, es);
+  } else {
+    r.s = eos_eval(solid, rhos, es);
+  }
+  r.ps = r.s.p;
+  r.g = mk_g_var(m, x);
+  r.F = r.ps * vs - r.g;
+  // dP_s/dchi = dP_s/dV_s V + dP_s/de_s (-B'), dP_s/dV_s = -rho_s^2 dP_s/drho_s, B' = g/chi
+  const Real dps = -rhos * rhos * r.s.dpdrho * V - r.s.dpde * r.g / chi;
+  r.dF = dps * vs + r.ps * V - m.p_c * m.v_ref / x.f;
+  return r;
+}
+
+// Equilibrium sound speed^2 (EOSlib EqPorous::c2): c_s^2 - (c_s^2 - P_s V_s)^2 / (c_s^2 + chi^2 B'').
+KOKKOS_INLINE_FUNCTION Real mk_cs2_eq(const PorousParams& m, Real cs2_solid, Real psvs, Real chi) {
+  const Real chi2B2 = chi * mk_dg(m, chi) - mk_g(m, chi);
+  const Real d = cs2_solid - psvs;
+  const Real den = cs2_solid + chi2B2;
+  Real c2 = den > 0.0 ? cs2_solid - d * d / den : cs2_solid;
+  return c2 > 0.0 ? c2 : 0.0;
+}
+
+KOKKOS_INLINE_FUNCTION PorousResult mk_eval(const EosParams& solid, const PorousParams& m, Real rho, Real e,
+                                            Real chi_old) {
+  PorousResult out;
+  const Real V = 1.0 / rho;
+  const Real c = 1.0 - m.chi_ref;
+  const MkVar top = mk_from_phi(m, 1.0e-15 * c);  // chi < 1
+  MkVar lo = mk_from_delta(m, 0.0);
+  if (!m.reversible && chi_old > m.chi_ref) lo = chi_old < 0.5 * (1.0 + m.chi_ref) ? mk_from_delta(m, chi_old - m.chi_ref)
+                                                                                  : mk_from_phi(m, 1.0 - chi_old);
+  if (mk_less(top, lo)) lo = top;
+  MkEval r = mk_residual(solid, m, V, e, lo);
+  MkVar x = lo;
+  int it = 0;
+  if (r.F > 0.0 && mk_less(lo, top)) {  // compaction: a root lies in (lo, 1) since g -> inf as chi -> 1
+    MkVar a = lo, b = top;
+    const MkEval rb = mk_residual(solid, m, V, e, b);
+    if (rb.F >= 0.0) {  // fully dense within round-off
+      x = b;
+      r = rb;
+    } else {
+      x = r.dF < 0.0 ? mk_step(m, a, -r.F / r.dF) : mk_mid(m, a, b);  // Newton off the lower bracket
+      if (!(mk_less(a, x) && mk_less(x, b))) x = mk_mid(m, a, b);
+      out.converged = 0;
+      for (it = 1; it <= m.max_iter; ++it) {
+        r = mk_residual(solid, m, V, e, x);
+        if (kmath::fabs(r.F) <= m.tol * kmath::fabs(r.g)) {
+          out.converged = 1;
+          break;
+        }
+        if (r.F > 0.0) a = x; else b = x;
+        if (mk_tight(a, b)) {  // bracket at round-off: converged as far as doubles allow
+          out.converged = 1;
+          break;
+        }
+        MkVar next = r.dF < 0.0 ? mk_step(m, x, -r.F / r.dF) : mk_mid(m, a, b);
+        if (!(mk_less(a, next) && mk_less(next, b))) next = mk_mid(m, a, b);
+        x = next;
+      }
+      if (it > m.max_iter) it = m.max_iter;
+    }
+  }
+  const Real chi = mk_chi(m, x);
+  out.delta = x.d;
+  out.phi = x.f;
+  out.chi = chi;
+  out.iters = it;
+  out.compacting = chi > chi_old ? 1 : 0;
+  const Real vs = chi * V;
+  out.p = chi * r.ps;
+  out.cs2 = r.s.cs2;
+  out.cs2_eq = mk_cs2_eq(m, r.s.cs2, r.ps * vs, chi);
+  // on the equilibrium branch (compacting, or reversible) the path slope is the equilibrium one
+  const bool on_eq = out.compacting || (m.reversible && x.d > 0.0);
+  out.cs2_path = on_eq ? out.cs2_eq : out.cs2;
+  out.status = r.s.status;
+  return out;
+}
+
+// ---------------------------------------------------------------- classical P-alpha -------
+KOKKOS_INLINE_FUNCTION Real palpha_curve(const PorousParams& m, Real p, Real& dadp) {
+  dadp = 0.0;
+  if (p <= m.p_e) return m.alpha0;
+  if (p >= m.p_sat) return 1.0;
+  const Real w = m.p_sat - m.p_e;
+  if (m.curve == kCrushQuadratic) {  // Herrmann: 1 + (alpha0 - 1) ((P_sat - P)/(P_sat - P_e))^2
+    const Real t = (m.p_sat - p) / w;
+    dadp = -2.0 * (m.alpha0 - 1.0) * t / w;
+    return 1.0 + (m.alpha0 - 1.0) * t * t;
+  }
+  dadp = -(m.alpha0 - 1.0) / w;  // Eq. S1
+  return m.alpha0 - (m.alpha0 - 1.0) * (p - m.p_e) / w;
+}
+
+KOKKOS_INLINE_FUNCTION PorousResult palpha_eval(const EosParams& solid, const PorousParams& m, Real rho, Real e,
+                                                Real chi_old) {
+  PorousResult out;
+  const Real a_old = 1.0 / chi_old;
+  EosResult s = eos_eval(solid, a_old * rho, e);
+  Real p = s.p / a_old;
+  Real dadp;
+  Real alpha = a_old;
+  int it = 0;
+  // G(alpha) = alpha - alpha_c(P(alpha)), G(1) <= 0: compaction if G(alpha_old) > 0
+  if (a_old > 1.0 && a_old - palpha_curve(m, p, dadp) > 0.0) {
+    s = eos_eval(solid, rho, e);
+    if (s.p >= m.p_sat) {  // fully compacted
+      alpha = 1.0;
+      it = 1;
+    } else {
+      Real lo = 1.0, hi = a_old;
+      out.converged = 0;
+      for (it = 1; it <= m.max_iter; ++it) {
+        s = eos_eval(solid, alpha * rho, e);
+        p = s.p / alpha;
+        const Real G = alpha - palpha_curve(m, p, dadp);
+        if (kmath::fabs(G) <= m.tol * alpha) {
+          out.converged = 1;
+          break;
+        }
+        if (G > 0.0) hi = alpha; else lo = alpha;
+        if (hi - lo <= 4.0e-16 * hi) {
+          out.converged = 1;
+          break;
+        }
+        const Real dG = 1.0 - dadp * (s.dpdrho * rho - p) / alpha;  // dP/dalpha = (dPs/drhos rho - P)/alpha
+        Real next = dG > 0.0 ? alpha - G / dG : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        alpha = next;
+      }
+      if (it > m.max_iter) it = m.max_iter;
+    }
+    s = eos_eval(solid, alpha * rho, e);
+    p = s.p / alpha;
+    palpha_curve(m, p, dadp);
+    out.compacting = alpha < a_old ? 1 : 0;
+  }
+  out.chi = 1.0 / alpha;
+  out.iters = it;
+  out.p = p;
+  out.cs2 = s.cs2;
+  // adiabatic slope along the crush curve: c_s^2 / (1 - (dPs/drhos rho - P) alpha'(P) / alpha)
+  const Real den = 1.0 - (s.dpdrho * rho - p) * dadp / alpha;
+  const Real c2c = den > 0.0 ? s.cs2 / den : s.cs2;
+  out.cs2_eq = c2c > 0.0 ? c2c : 0.0;
+  out.cs2_path = out.compacting ? out.cs2_eq : out.cs2;
+  out.status = s.status;
+  return out;
+}
+
+}  // namespace crush
