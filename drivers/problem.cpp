@@ -55,6 +55,7 @@ Material make_material(const DeckNode& m) {
       mat.porous.reversible = p.boolean("reversible") ? 1 : 0;
       mat.porous.tol = p.real("tolerance");
       mat.porous.max_iter = p.integer("max_iterations");
+      mk_prepare(mat.porous);
     } else {
       mat.porous.type = kPorousPAlpha;
       mat.porous.alpha0 = p.real("alpha0");

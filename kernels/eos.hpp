@@ -70,6 +70,41 @@ KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_core(const EosParams& m, Real eta
   return r;
 }
 
+// Mie-Grueneisen pressure and its strain derivative at fixed e, division-light (one divide):
+// E_H = c0^2 eta^2 / (2 (1 - s eta)^2), so no 1/rho0 is needed. For the porous solves, which call
+// it several times per zone and step.
+struct MgPressure {
+  Real p, dpdeta, dpde;
+  int status;
+};
+KOKKOS_INLINE_FUNCTION MgPressure mie_gruneisen_p_eta(const EosParams& m, Real eta, Real e) {
+  MgPressure r;
+  r.status = kEosOk;
+  const Real c2 = m.c0 * m.c0, rc2 = m.rho0 * c2, rg = m.rho0 * m.gamma0;
+  Real ph, dph, eh, deh;
+  if (eta > 0.0) {
+    Real den = 1.0 - m.s * eta;
+    if (den < 1.0e-3) {
+      r.status = kEosOutOfRange;
+      den = 1.0e-3;
+    }
+    const Real inv = 1.0 / den, inv2 = inv * inv;
+    ph = rc2 * eta * inv2;
+    dph = rc2 * (1.0 + m.s * eta) * inv2 * inv;
+    eh = 0.5 * c2 * eta * eta * inv2;
+    deh = c2 * eta * inv2 * inv;
+  } else {
+    ph = rc2 * eta;
+    dph = rc2;
+    eh = 0.5 * c2 * eta * eta;
+    deh = c2 * eta;
+  }
+  r.p = ph + rg * (e - eh);
+  r.dpdeta = dph - rg * deh;
+  r.dpde = rg;
+  return r;
+}
+
 KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_eval(const EosParams& m, Real rho, Real e) {
   return mie_gruneisen_core(m, 1.0 - m.rho0 / rho, rho, e);
 }

@@ -33,6 +33,9 @@ struct PorousParams {
   // the solve
   Real tol = 1.0e-13;  // relative residual |F| / g (MK) or |G| (P-alpha)
   int max_iter = 60;
+  // MK: Taylor coefficients of B(chi_ref + delta) = sum_n b_n delta^(n+1), set by mk_prepare
+  static constexpr int kBSeries = 14;
+  Real b_series[kBSeries] = {};
 };
 
 struct PorousResult {
@@ -96,6 +99,37 @@ KOKKOS_INLINE_FUNCTION Real mk_B(const PorousParams& m, Real chi) {
   const Real a = m.p_ref * m.v_ref + m.p_c * m.v_ref * kmath::log1p(-m.chi_ref);
   return a * kmath::log(chi / m.chi_ref) + m.p_c * m.v_ref * (dilog(chi) - dilog(m.chi_ref));
 }
+// B near the onset: the closed form loses ~1e-19 to cancellation (Li2(chi) - Li2(chi_ref)), as
+// large as the whole residual tolerance there. For delta <= 0.05 (1 - chi_ref) the Taylor series
+// of int_0^delta g(chi_ref + t)/(chi_ref + t) dt is used instead: exact to round-off of B, and a
+// 14-term Horner polynomial is much cheaper than the dilogarithm.
+// Host-side: fill b_series (called once per material at setup).
+inline void mk_prepare(PorousParams& m) {
+  const Real A = m.p_ref * m.v_ref, P = m.p_c * m.v_ref, c = 1.0 - m.chi_ref, x0 = m.chi_ref;
+  Real a[PorousParams::kBSeries], h[PorousParams::kBSeries];
+  a[0] = A;  // numerator g(chi_ref + t) = A + P sum_k (t/c)^k / k
+  Real ck = 1.0;
+  for (int k = 1; k < PorousParams::kBSeries; ++k) ck *= c, a[k] = P / (k * ck);
+  h[0] = 1.0 / x0;  // 1/(chi_ref + t) = (1/x0) sum_j (-t/x0)^j
+  for (int j = 1; j < PorousParams::kBSeries; ++j) h[j] = -h[j - 1] / x0;
+  for (int n = 0; n < PorousParams::kBSeries; ++n) {
+    Real Gn = 0.0;
+    for (int k = 0; k <= n; ++k) Gn += a[k] * h[n - k];
+    m.b_series[n] = Gn / (n + 1);
+  }
+}
+KOKKOS_INLINE_FUNCTION Real mk_B_var(const PorousParams& m, const MkVar& x) {
+  if (x.d > 0.05 * (1.0 - m.chi_ref)) return mk_B(m, m.chi_ref + x.d);
+  static_assert(PorousParams::kBSeries == 14, "Estrin scheme below is written for 14 terms");
+  const Real* b = m.b_series;
+  const Real t = x.d, t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;  // Estrin: short dependency chains
+  const Real r0 = (b[0] + b[1] * t) + (b[2] + b[3] * t) * t2;
+  const Real r1 = (b[4] + b[5] * t) + (b[6] + b[7] * t) * t2;
+  const Real r2 = (b[8] + b[9] * t) + (b[10] + b[11] * t) * t2;
+  const Real r3 = b[12] + b[13] * t;
+  return t * ((r0 + r1 * t4) + (r2 + r3 * t4) * t8);
+}
+
 // explicit equilibrium fraction for a given solid P_s V_s (>= chi_ref)
 KOKKOS_INLINE_FUNCTION Real mk_chi_eq(const PorousParams& m, Real psvs) {
   if (psvs <= m.p_ref * m.v_ref) return m.chi_ref;
@@ -104,7 +138,8 @@ KOKKOS_INLINE_FUNCTION Real mk_chi_eq(const PorousParams& m, Real psvs) {
 
 struct MkEval {
   Real F, dF, ps, g;
-  EosResult s;
+  Real cs2;  // solid sound speed^2 at this state (frozen porous sound speed)
+  int status;
 };
 // F = P_s(chi V, e - B(chi)) chi V - g(chi) at x, and dF/dchi.
 KOKKOS_INLINE_FUNCTION MkEval mk_residual(const EosParams& solid, const PorousParams& m, Real V, Real e,
@@ -112,25 +147,46 @@ KOKKOS_INLINE_FUNCTION MkEval mk_residual(const EosParams& solid, const PorousPa
   MkEval r;
   const Real chi = mk_chi(m, x);
   const Real vs = chi * V;
-  const Real rhos = 1.0 / vs;
-  const Real es = e - mk_B(m, chi);
+  const Real es = e - mk_B_var(m, x);
+  Real dpsdvs, dpde;
   if (solid.type == kEosMieGruneisen) {  // eta = 1 - rho0 chi V without cancellation
     const Real eta = x.d <= x.f ? one_minus_product3(solid.rho0, m.chi_ref, V) - solid.rho0 * V * x.d
                                 : one_minus_product3(solid.rho0, 1.0, V) + solid.rho0 * V * x.f;
-    r.s = mie_gruneisen_core(solid, eta, rhos, es);
+    const MgPressure s = mie_gruneisen_p_eta(solid, eta, es);
+    r.ps = s.p;
+    dpsdvs = -solid.rho0 * s.dpdeta;  // d eta / d V_s = -rho0
+    dpde = s.dpde;
+    r.status = s.status;
+    // c_s^2 = dP/drho_s + P/rho_s^2 dP/de = V_s^2 (rho0 dP/deta + P dP/de)
+    r.cs2 = vs * vs * (solid.rho0 * s.dpdeta + s.p * s.dpde);
+    const Real floor = 1.0e-6 * solid.c0 * solid.c0;
+    if (r.cs2 < floor) r.cs2 = floor;
   } else {
-    r.s = eos_eval(solid, rhos, es);
+    const EosResult s = eos_eval(solid, 1.0 / vs, es);
+    r.ps = s.p;
+    dpsdvs = -s.dpdrho / (vs * vs);
+    dpde = s.dpde;
+    r.status = s.status;
+    r.cs2 = s.cs2;
   }
-  r.ps = r.s.p;
   r.g = mk_g_var(m, x);
   r.F = r.ps * vs - r.g;
-  // dP_s/dchi = dP_s/dV_s V + dP_s/de_s (-B'), dP_s/dV_s = -rho_s^2 dP_s/drho_s, B' = g/chi
-  const Real dps = -rhos * rhos * r.s.dpdrho * V - r.s.dpde * r.g / chi;
-  r.dF = dps * vs + r.ps * V - m.p_c * m.v_ref / x.f;
+  // dP_s/dchi = dP_s/dV_s V + dP_s/de_s (-B'), B' = g/chi; one divide for 1/chi and 1/phi
+  const Real inv = 1.0 / (chi * x.f);
+  const Real dps = dpsdvs * V - dpde * r.g * x.f * inv;
+  r.dF = dps * vs + r.ps * V - m.p_c * m.v_ref * chi * inv;
   return r;
 }
 
-// Equilibrium sound speed^2 (EOSlib EqPorous::c2): c_s^2 - (c_s^2 - P_s V_s)^2 / (c_s^2 + chi^2 B'').
+// Equilibrium sound speed^2 (EOSlib EqPorous::c2): c_s^2 - (c_s^2 - P_s V_s)^2 / (c_s^2 + chi^2 B''),
+// chi^2 B'' = chi g'(chi) - g(chi).
+KOKKOS_INLINE_FUNCTION Real mk_cs2_eq_g(const PorousParams& m, Real cs2_solid, Real psvs, Real chi, Real phi, Real g) {
+  const Real chi2B2 = chi * m.p_c * m.v_ref / phi - g;
+  const Real d = cs2_solid - psvs;
+  const Real den = cs2_solid + chi2B2;
+  Real c2 = den > 0.0 ? cs2_solid - d * d / den : cs2_solid;
+  return c2 > 0.0 ? c2 : 0.0;
+}
 KOKKOS_INLINE_FUNCTION Real mk_cs2_eq(const PorousParams& m, Real cs2_solid, Real psvs, Real chi) {
   const Real chi2B2 = chi * mk_dg(m, chi) - mk_g(m, chi);
   const Real d = cs2_solid - psvs;
@@ -153,12 +209,8 @@ KOKKOS_INLINE_FUNCTION PorousResult mk_eval(const EosParams& solid, const Porous
   MkVar x = lo;
   int it = 0;
   if (r.F > 0.0 && mk_less(lo, top)) {  // compaction: a root lies in (lo, 1) since g -> inf as chi -> 1
-    MkVar a = lo, b = top;
-    const MkEval rb = mk_residual(solid, m, V, e, b);
-    if (rb.F >= 0.0) {  // fully dense within round-off
-      x = b;
-      r = rb;
-    } else {
+    MkVar a = lo, b = top;  // F(top) < 0 for any finite P_s: g(top) ~ 34 P_c v_ref
+    {
       x = r.dF < 0.0 ? mk_step(m, a, -r.F / r.dF) : mk_mid(m, a, b);  // Newton off the lower bracket
       if (!(mk_less(a, x) && mk_less(x, b))) x = mk_mid(m, a, b);
       out.converged = 0;
@@ -188,12 +240,12 @@ KOKKOS_INLINE_FUNCTION PorousResult mk_eval(const EosParams& solid, const Porous
   out.compacting = chi > chi_old ? 1 : 0;
   const Real vs = chi * V;
   out.p = chi * r.ps;
-  out.cs2 = r.s.cs2;
-  out.cs2_eq = mk_cs2_eq(m, r.s.cs2, r.ps * vs, chi);
+  out.cs2 = r.cs2;
+  out.cs2_eq = mk_cs2_eq_g(m, r.cs2, r.ps * vs, chi, x.f, r.g);
   // on the equilibrium branch (compacting, or reversible) the path slope is the equilibrium one
   const bool on_eq = out.compacting || (m.reversible && x.d > 0.0);
   out.cs2_path = on_eq ? out.cs2_eq : out.cs2;
-  out.status = r.s.status;
+  out.status = r.status;
   return out;
 }
 

@@ -21,6 +21,7 @@ PorousParams sugar_mk(bool reversible = false) {
   m.type = kPorousMK;
   m.p_c = 1.18e-3, m.chi_ref = 0.65, m.p_ref = 1e-6, m.v_ref = 1 / 1.5805;
   m.reversible = reversible;
+  mk_prepare(m);
   return m;
 }
 PorousParams sugar_palpha(int curve = kCrushLinear) {
@@ -53,6 +54,15 @@ TEST(MenikoffKober, CompactionPotentialIsTheIntegralOfGOverChi) {
     EXPECT_NEAR(mk_B(m, chi), s * h / 3, 1e-10 * std::fabs(s * h / 3)) << chi;
   }
   EXPECT_DOUBLE_EQ(mk_B(m, m.chi_ref), 0.0);
+  // the series used near the onset agrees with the closed form where both are accurate, and is
+  // continuous where the kernel switches between them (delta = 0.05 (1 - chi_ref))
+  for (double d : {1e-3, 5e-3, 0.0174999}) {
+    const double closed = mk_B(m, m.chi_ref + d), series = mk_B_var(m, mk_from_delta(m, d));
+    EXPECT_NEAR(series, closed, 1e-11 * closed) << d;
+  }
+  const double dsw = 0.05 * 0.35;
+  EXPECT_NEAR(mk_B_var(m, mk_from_delta(m, dsw * (1 - 1e-12))), mk_B_var(m, mk_from_delta(m, dsw * (1 + 1e-12))),
+              1e-11 * mk_B(m, m.chi_ref + dsw));
   // physics.md: B(1) ~ 0.029 MJ/kg = 2.9e-4 Mbar cm^3/g
   EXPECT_NEAR(mk_B(m, 1.0 - 1e-15), 2.9e-4, 0.1e-4);
 }

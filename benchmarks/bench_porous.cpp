@@ -1,0 +1,115 @@
+// The Menikoff-Kober EOS kernel alone, over states taken from a real compaction run (every
+// zone-solve that iterated while a piston drove a compaction wave through MK sugar, replicated to
+// 2^20 solves), and the whole cycle on a porous strip.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "deck.hpp"
+#include "integrator.hpp"
+#include "problem.hpp"
+
+namespace {
+
+std::string read_deck() {
+  std::ifstream in(std::string(CRUSH_SOURCE_DIR) + "/inputs/verification/mk_piston.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct SolveSet {
+  crush::View1<double> rho, e, chi_old, p, chi;
+  crush::View1<int> iters;
+  crush::Material mat;
+  double mean_iters = 0;
+  int max_iters = 0;
+};
+
+SolveSet& solve_set() {
+  static SolveSet* S = nullptr;
+  if (S) return *S;
+  S = new SolveSet;
+  crush::Problem P = crush::build_problem(crush::Deck::from_string(read_deck(), "mk_piston"));
+  S->mat = P.materials[0];
+  crush::DtCandidate c = crush::zone_init(P.mesh, P.zs, P.hp);
+  double dt = 0.1 * c.dt;
+  std::vector<double> r, e, x;
+  for (int cyc = 0; cyc < 3000 && r.size() < 200000; ++cyc) {
+    auto chi0 = Kokkos::create_mirror(Kokkos::HostSpace(), P.zs.zone_chi); Kokkos::deep_copy(chi0, P.zs.zone_chi);
+    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt);
+    dt = std::min(c.dt, 1.2 * dt);
+    if (cyc % 5) continue;
+    auto hr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.zs.zone_rho);
+    auto he = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.zs.zone_e);
+    auto hi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.zs.zone_iters);
+    for (int z = 0; z < P.mesh.num_zones; ++z)
+      if (hi(z) > 0) r.push_back(hr(z)), e.push_back(he(z)), x.push_back(chi0(z));
+  }
+  const int n = 1 << 20;
+  S->rho = crush::View1<double>("rho", n), S->e = crush::View1<double>("e", n);
+  S->chi_old = crush::View1<double>("chi_old", n), S->p = crush::View1<double>("p", n);
+  S->chi = crush::View1<double>("chi", n), S->iters = crush::View1<int>("iters", n);
+  auto hr = Kokkos::create_mirror_view(S->rho);
+  auto he = Kokkos::create_mirror_view(S->e);
+  auto hx = Kokkos::create_mirror_view(S->chi_old);
+  for (int i = 0; i < n; ++i) hr(i) = r[i % r.size()], he(i) = e[i % r.size()], hx(i) = x[i % r.size()];
+  Kokkos::deep_copy(S->rho, hr);
+  Kokkos::deep_copy(S->e, he);
+  Kokkos::deep_copy(S->chi_old, hx);
+  return *S;
+}
+
+void mk_solve(const SolveSet& S) {
+  const auto rho = S.rho, e = S.e, chi_old = S.chi_old, p = S.p, chi = S.chi;
+  const auto iters = S.iters;
+  const crush::Material mat = S.mat;
+  Kokkos::parallel_for("bench::mk_solve", crush::RangePolicy(0, static_cast<int>(rho.extent(0))),
+                       KOKKOS_LAMBDA(const int i) {
+                         const crush::MaterialResult r = crush::material_update(mat, rho(i), e(i), chi_old(i));
+                         p(i) = r.p;
+                         chi(i) = r.chi;
+                         iters(i) = r.iters;
+                       });
+}
+}  // namespace
+
+static void BM_Kernel_MKSolve(benchmark::State& st) {
+  SolveSet& S = solve_set();
+  for (auto _ : st) {
+    mk_solve(S);
+    Kokkos::fence();
+  }
+  auto hi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.iters);
+  double sum = 0;
+  int mx = 0;
+  for (size_t i = 0; i < hi.extent(0); ++i) sum += hi(i), mx = std::max(mx, hi(i));
+  const double n = static_cast<double>(S.rho.extent(0));
+  st.counters["zone_solves_per_s"] = benchmark::Counter(n * st.iterations(), benchmark::Counter::kIsRate);
+  st.counters["mean_iters"] = sum / n;
+  st.counters["max_iters"] = mx;
+}
+BENCHMARK(BM_Kernel_MKSolve)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_Cycle_PorousStrip(benchmark::State& st) {
+  // ~3e5 zones: 3000 x 100 MK sugar strip with a piston at 0.02 cm/us, after 400 cycles
+  crush::Problem P = crush::build_problem(crush::Deck::from_string(
+      read_deck(), "mk_strip", {"mesh.blocks.stack.sugar.nx=3000", "mesh.blocks.ny=100", "mesh.blocks.height=0.1"}));
+  crush::DtCandidate c = crush::zone_init(P.mesh, P.zs, P.hp);
+  double dt = 0.1 * c.dt;
+  for (int i = 0; i < 400; ++i) {
+    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt);
+    dt = std::min(c.dt, 1.2 * dt);
+  }
+  for (auto _ : st) {
+    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, 0.5 * dt);
+    benchmark::DoNotOptimize(c.dt);
+    Kokkos::fence();
+  }
+  st.counters["zones"] = P.mesh.num_zones;
+  st.counters["zone_cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(P.mesh.num_zones) * st.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Cycle_PorousStrip)->Unit(benchmark::kMillisecond)->UseRealTime();

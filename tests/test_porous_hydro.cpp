@@ -1,0 +1,133 @@
+// Porous models in the hydro: steady compaction waves driven by a piston against an independent
+// Rankine-Hugoniot solution of the same EOS (root-finding here, not the kernel's Newton solve),
+// and conservation of total energy (compaction potential included) in a closed problem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "helpers.hpp"
+#include "material.hpp"
+
+using namespace crush;
+using namespace crush_test;
+
+namespace {
+EosParams sugar_solid() {
+  EosParams s;
+  s.type = kEosMieGruneisen;
+  s.rho0 = 1.5805, s.c0 = 0.304, s.s = 2.0, s.gamma0 = 1.04;
+  return s;
+}
+double bisect(const std::function<double(double)>& f, double a, double b) {
+  double fa = f(a);
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (a + b), fm = f(m);
+    if ((fm > 0) == (fa > 0)) a = m, fa = fm; else b = m;
+  }
+  return 0.5 * (a + b);
+}
+struct Jump { double us, p, rho, chi; };
+
+// MK: behind the wave P V = g(chi) (equilibrium), so Us = up + g(chi)/up; chi is the root of
+// chi P_s(1/(chi V1), e1 - B(chi)) = P1 with the jump conditions giving V1, P1, e1.
+Jump mk_hugoniot(double up) {
+  const EosParams s = sugar_solid();
+  PorousParams m;
+  m.type = kPorousMK, m.p_c = 1.18e-3, m.chi_ref = 0.65, m.p_ref = 1e-6, m.v_ref = 1 / 1.5805;
+  const double rho0 = 0.65 * 1.5805, V0 = 1 / rho0;
+  auto state = [&](double chi, double& us, double& V1, double& P1) {
+    us = up + mk_g(m, chi) / up;
+    V1 = V0 * (1 - up / us);
+    P1 = rho0 * us * up;
+    return 0.5 * P1 * (V0 - V1);  // e1 (e0 = 0)
+  };
+  const double chi = bisect(
+      [&](double c) {
+        double us, V1, P1;
+        const double e1 = state(c, us, V1, P1);
+        return c * eos_eval(s, 1 / (c * V1), e1 - mk_B(m, c)).p - P1;
+      },
+      0.6500001, 0.99999);
+  double us, V1, P1;
+  state(chi, us, V1, P1);
+  return {us, P1, 1 / V1, chi};
+}
+
+// classical P-alpha: P_s(alpha_c(P1) / V1, e1) / alpha_c(P1) = P1, one equation in Us.
+Jump palpha_hugoniot(double up) {
+  const EosParams s = sugar_solid();
+  const double a0 = 1 / 0.65, pe = 1e-6, psat = 3e-3;
+  auto crush = [&](double p) { return p <= pe ? a0 : (p >= psat ? 1.0 : a0 - (a0 - 1) * (p - pe) / (psat - pe)); };
+  const double rho0 = 0.65 * 1.5805, V0 = 1 / rho0;
+  auto resid = [&](double us) {
+    const double V1 = V0 * (1 - up / us), P1 = rho0 * us * up, e1 = 0.5 * P1 * (V0 - V1);
+    const double a = crush(P1);
+    return eos_eval(s, a / V1, e1).p / a - P1;
+  };
+  const double us = bisect(resid, 1.05 * up, 0.29);
+  const double V1 = V0 * (1 - up / us), P1 = rho0 * us * up;
+  return {us, P1, 1 / V1, 1 / crush(P1)};
+}
+
+double crossing_p(const RunOut& r, double level) {  // rightmost fall of p through level
+  for (size_t z = r.zones.p.size() - 1; z > 0; --z)
+    if (r.zones.p[z - 1] >= level && r.zones.p[z] < level)
+      return r.zones.cx[z - 1] + (level - r.zones.p[z - 1]) * (r.zones.cx[z] - r.zones.cx[z - 1]) /
+                                     (r.zones.p[z] - r.zones.p[z - 1]);
+  return -1;
+}
+void check_wave(const std::string& deck, double up, const Jump& J) {
+  const double t2 = 0.6 / J.us, t1 = 0.5 * t2;
+  double xf[2];
+  for (int i = 0; i < 2; ++i) {
+    const RunOut r = run_deck(deck, {"boundaries.0.u=" + std::to_string(up), "time.end=" + std::to_string(i ? t2 : t1)});
+    ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+    xf[i] = crossing_p(r, 0.5 * J.p);
+    if (i == 1) {  // the plateau between the piston and the front
+      const double x0 = up * t2 + 0.1 * (xf[1] - up * t2), x1 = xf[1] - 0.15 * (xf[1] - up * t2);
+      double p = 0, rho = 0, chi = 0;
+      int n = 0;
+      for (size_t z = 0; z < r.zones.p.size(); ++z)
+        if (r.zones.cx[z] > x0 && r.zones.cx[z] < x1) p += r.zones.p[z], rho += r.zones.rho[z], chi += r.zones.chi[z], ++n;
+      ASSERT_GT(n, 50);
+      EXPECT_NEAR(p / n, J.p, 0.01 * J.p) << "up " << up;
+      EXPECT_NEAR(rho / n, J.rho, 0.01 * J.rho) << "up " << up;
+      EXPECT_NEAR(chi / n, J.chi, 0.01 * J.chi) << "up " << up;
+    }
+  }
+  EXPECT_NEAR((xf[1] - xf[0]) / (t2 - t1), J.us, 0.01 * J.us) << "up " << up;
+}
+}  // namespace
+
+TEST(MenikoffKober, HugoniotMatchesPhysicsNotes) {
+  // ../shared/docs/physics.md, checked there with an independent script (0.10/0.20/0.30 km/s)
+  const Jump a = mk_hugoniot(0.01), b = mk_hugoniot(0.02), c = mk_hugoniot(0.03);
+  EXPECT_NEAR(a.p, 0.054e-2, 0.03 * 0.054e-2);
+  EXPECT_NEAR(b.p, 0.142e-2, 0.03 * 0.142e-2);
+  EXPECT_NEAR(c.p, 0.273e-2, 0.03 * 0.273e-2);
+  EXPECT_NEAR(a.us, 0.052, 0.002);
+  EXPECT_NEAR(b.us, 0.069, 0.002);
+  EXPECT_NEAR(c.us, 0.089, 0.002);
+  EXPECT_NEAR(a.chi, 0.80, 0.01);
+  EXPECT_NEAR(c.chi, 0.97, 0.01);
+}
+
+class PorousPiston : public ::testing::TestWithParam<double> {};
+
+TEST_P(PorousPiston, MenikoffKoberSteadyWave) { check_wave("verification/mk_piston.yaml", GetParam(), mk_hugoniot(GetParam())); }
+TEST_P(PorousPiston, ClassicalPAlphaSteadyWave) {
+  check_wave("verification/palpha_piston.yaml", GetParam(), palpha_hugoniot(GetParam()));
+}
+INSTANTIATE_TEST_SUITE_P(PistonSpeeds, PorousPiston, ::testing::Values(0.01, 0.02, 0.04));
+
+TEST(MenikoffKober, ClosedProblemConservesTotalEnergy) {
+  // a porous slab thrown at a wall inside a closed box: compaction, release, tension
+  const RunOut r = run_deck("verification/mk_piston.yaml",
+                            {"boundaries.0.type=symmetry", "regions.sugar.velocity=[-0.03, 0.0]", "time.end=6.0"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  double chimax = 0;
+  for (double c : r.zones.chi) chimax = std::max(chimax, c);
+  EXPECT_GT(chimax, 0.9);  // it did compact
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
