@@ -89,7 +89,8 @@ ZoneFields gather_zone_fields(const Problem& P) {
   const int nz = m.num_zones;
   f.cx.resize(nz), f.cy.resize(nz), f.u.resize(nz), f.v.resize(nz);
   f.rho.resize(nz), f.p.resize(nz), f.e.resize(nz), f.cs.resize(nz), f.q.resize(nz), f.region.resize(nz);
-  f.chi.resize(nz), f.iters.resize(nz);
+  f.chi.resize(nz), f.iters.resize(nz), f.cs_eq.resize(nz);
+  auto mat = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_mat);
   for (int z = 0; z < nz; ++z) {
     double cx = 0, cy = 0, u = 0, v = 0;
     for (int k = 0; k < 4; ++k) {
@@ -99,18 +100,21 @@ ZoneFields gather_zone_fields(const Problem& P) {
     f.cx[z] = cx, f.cy[z] = cy, f.u[z] = u, f.v[z] = v;
     f.rho[z] = rho(z), f.p[z] = p(z), f.e[z] = e(z), f.cs[z] = cs(z), f.q[z] = q(z), f.region[z] = reg(z);
     f.chi[z] = chi(z), f.iters[z] = it(z);
+    // equilibrium sound speed (differs from cs, the frozen one used for dt, in porous zones)
+    const MaterialResult mr = material_update(P.materials[mat(z)], rho(z), e(z), chi(z));
+    f.cs_eq[z] = std::sqrt(mr.cs2_eq);
   }
   return f;
 }
 
 void write_final_zones_csv(const std::string& path, const Problem& P) {
   const ZoneFields f = gather_zone_fields(P);
-  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters\n";
+  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters,cs_eq\n";
   char b[512];
   for (size_t z = 0; z < f.rho.size(); ++z) {
-    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", z,
+    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g\n", z,
                   P.region_names[f.region[z]].c_str(), f.cx[z], f.cy[z], f.rho[z], f.p[z], f.e[z], f.u[z],
-                  f.v[z], f.cs[z], f.q[z], f.chi[z], f.iters[z]);
+                  f.v[z], f.cs[z], f.q[z], f.chi[z], f.iters[z], f.cs_eq[z]);
     s += b;
   }
   write_file_atomic(path, s);

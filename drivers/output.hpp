@@ -30,7 +30,7 @@ std::string json_escape(const std::string& s);
 
 // Host copies of the zone-centred output fields.
 struct ZoneFields {
-  std::vector<double> cx, cy, rho, p, e, u, v, cs, q, chi;
+  std::vector<double> cx, cy, rho, p, e, u, v, cs, q, chi, cs_eq;
   std::vector<int> region, iters;
 };
 ZoneFields gather_zone_fields(const Problem& P);

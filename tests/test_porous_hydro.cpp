@@ -131,3 +131,31 @@ TEST(MenikoffKober, ClosedProblemConservesTotalEnergy) {
   EXPECT_GT(chimax, 0.9);  // it did compact
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
+
+TEST(MenikoffKober, InitialStateIsAtRestAndStaysThere) {
+  // p = 0 at rho = chi_ref rho0: the solid sits at zero pressure (not at -66 bar, as taking the
+  // paper's v_ref = 0.633 as the solid's volume would give), on the frozen branch
+  const RunOut r = run_deck("verification/mk_piston.yaml", {"boundaries.0.type=symmetry", "time.end=2.0"});
+  ASSERT_EQ(r.result.exit_code, 0);
+  for (size_t z = 0; z < r.zones.p.size(); ++z) {
+    EXPECT_NEAR(r.zones.p[z], 0.0, 1e-15);
+    EXPECT_DOUBLE_EQ(r.zones.chi[z], 0.65);
+    EXPECT_LT(r.zones.cs_eq[z], 0.5 * r.zones.cs[z]);  // equilibrium slower than frozen (0.037 vs 0.304)
+  }
+  for (double u : r.node_u) EXPECT_NEAR(u, 0.0, 1e-15);
+  // the paper's v_ref, given explicitly, changes only the compaction law, not the initial state
+  const RunOut r2 = run_deck("verification/mk_piston.yaml",
+                             {"boundaries.0.type=symmetry", "time.end=2.0", "materials.sugar.porous.menikoff_kober.v_ref=0.633"});
+  for (double p : r2.zones.p) EXPECT_NEAR(p, 0.0, 1e-15);
+}
+
+TEST(MenikoffKober, NonConvergedSolveStopsTheRun) {
+  const RunOut r = run_deck("verification/mk_piston.yaml", {"materials.sugar.porous.menikoff_kober.max_iterations=1",
+                                                            "materials.sugar.porous.menikoff_kober.tolerance=1e-15"});
+  EXPECT_EQ(r.result.exit_code, 3);
+  EXPECT_EQ(r.result.status, "failed");
+  EXPECT_NE(r.result.message.find("porous solve did not converge"), std::string::npos) << r.result.message;
+  EXPECT_NE(r.result.message.find("zone "), std::string::npos);
+  EXPECT_NE(r.result.message.find("material 'sugar'"), std::string::npos);
+  EXPECT_NE(r.result.message.find("chi "), std::string::npos);
+}
