@@ -91,6 +91,13 @@ ZoneFields gather_zone_fields(const Problem& P) {
   f.rho.resize(nz), f.p.resize(nz), f.e.resize(nz), f.cs.resize(nz), f.q.resize(nz), f.region.resize(nz);
   f.chi.resize(nz), f.iters.resize(nz), f.cs_eq.resize(nz);
   auto mat = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_mat);
+  auto hsxx = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_sxx);
+  auto hsyy = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_syy);
+  auto hsxy = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_sxy);
+  auto heps = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_eps_p);
+  auto hwp = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_wp);
+  f.wp.resize(nz);
+  f.sxx.resize(nz), f.syy.resize(nz), f.sxy.resize(nz), f.eps_p.resize(nz), f.sigma_xx.resize(nz);
   for (int z = 0; z < nz; ++z) {
     double cx = 0, cy = 0, u = 0, v = 0;
     for (int k = 0; k < 4; ++k) {
@@ -103,18 +110,21 @@ ZoneFields gather_zone_fields(const Problem& P) {
     // equilibrium sound speed (differs from cs, the frozen one used for dt, in porous zones)
     const MaterialResult mr = material_update(P.materials[mat(z)], rho(z), e(z), chi(z));
     f.cs_eq[z] = std::sqrt(mr.cs2_eq);
+    f.sxx[z] = hsxx(z), f.syy[z] = hsyy(z), f.sxy[z] = hsxy(z), f.eps_p[z] = heps(z), f.wp[z] = hwp(z);
+    f.sigma_xx[z] = -(p(z) + q(z)) + hsxx(z);  // longitudinal stress, tension positive
   }
   return f;
 }
 
 void write_final_zones_csv(const std::string& path, const Problem& P) {
   const ZoneFields f = gather_zone_fields(P);
-  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters,cs_eq\n";
-  char b[512];
+  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters,cs_eq,s_xx,s_yy,s_xy,eps_p,sigma_xx\n";
+  char b[1024];
   for (size_t z = 0; z < f.rho.size(); ++z) {
-    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g\n", z,
+    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", z,
                   P.region_names[f.region[z]].c_str(), f.cx[z], f.cy[z], f.rho[z], f.p[z], f.e[z], f.u[z],
-                  f.v[z], f.cs[z], f.q[z], f.chi[z], f.iters[z], f.cs_eq[z]);
+                  f.v[z], f.cs[z], f.q[z], f.chi[z], f.iters[z], f.cs_eq[z], f.sxx[z], f.syy[z], f.sxy[z],
+                  f.eps_p[z], f.sigma_xx[z]);
     s += b;
   }
   write_file_atomic(path, s);
@@ -183,6 +193,8 @@ void SnapshotWriter::write(const Problem& P, double t, int cycle) {
   h5_write(file, "q", H5T_NATIVE_DOUBLE, f.q.data(), nz);
   h5_write(file, "region", H5T_NATIVE_DOUBLE, reg.data(), nz);
   h5_write(file, "chi", H5T_NATIVE_DOUBLE, f.chi.data(), nz);
+  h5_write(file, "eps_p", H5T_NATIVE_DOUBLE, f.eps_p.data(), nz);
+  h5_write(file, "sigma_xx", H5T_NATIVE_DOUBLE, f.sigma_xx.data(), nz);
   const double tt = t;
   const int cc = cycle;
   h5_write(file, "time", H5T_NATIVE_DOUBLE, &tt, 1);
@@ -208,7 +220,7 @@ void SnapshotWriter::write_xdmf(const Problem& P) const {
       << "    <Geometry GeometryType=\"XY\">\n"
       << "     <DataItem Dimensions=\"" << s.nn << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
       << s.file << ":/coordinates</DataItem>\n    </Geometry>\n";
-    for (const char* a : {"rho", "p", "e", "cs", "q", "region", "chi"})
+    for (const char* a : {"rho", "p", "e", "cs", "q", "region", "chi", "eps_p", "sigma_xx"})
       o << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
         << "     <DataItem Dimensions=\"" << s.nz << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
         << s.file << ":/" << a << "</DataItem>\n    </Attribute>\n";

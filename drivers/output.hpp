@@ -30,7 +30,7 @@ std::string json_escape(const std::string& s);
 
 // Host copies of the zone-centred output fields.
 struct ZoneFields {
-  std::vector<double> cx, cy, rho, p, e, u, v, cs, q, chi, cs_eq;
+  std::vector<double> cx, cy, rho, p, e, u, v, cs, q, chi, cs_eq, sxx, syy, sxy, eps_p, sigma_xx, wp;
   std::vector<int> region, iters;
 };
 ZoneFields gather_zone_fields(const Problem& P);

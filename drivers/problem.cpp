@@ -39,6 +39,30 @@ Material make_material(const DeckNode& m) {
     mat.eos.s = e.real("s");
     mat.eos.gamma0 = e.real("gamma0");
   }
+  const DeckNode str = m.child("strength");
+  if (str.valid()) {
+    StrengthParams& s = mat.strength;
+    s.G = str.real("shear_modulus");
+    const DeckNode y = str.child("yield");
+    const std::string yk = y.only_key();
+    const DeckNode yp = y.child(yk);
+    if (yk == "constant") {
+      s.type = kYieldConstant;
+      s.y0 = yp.real("Y0");
+    } else if (yk == "linear_hardening") {
+      s.type = kYieldLinear;
+      s.y0 = yp.real("Y0");
+      s.h = yp.real("H");
+      s.y_max = yp.real("Y_max");
+      if (s.y_max < s.y0) yp.fail("Y_max", "must not be below Y0");
+    } else {
+      s.type = kYieldPressure;
+      s.a = yp.real("a");
+      s.b = yp.real("b");
+      s.c = yp.real("c");
+      s.d = yp.real("d");
+    }
+  }
   const DeckNode por = m.child("porous");
   if (por.valid()) {
     const std::string pk = por.only_key();

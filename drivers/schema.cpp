@@ -128,6 +128,24 @@ std::vector<KeySpec> build() {
                    "Newton stop: |alpha - alpha_c(P)| <= tolerance * alpha", true));
   k.push_back(integer("materials.*.porous.p_alpha.max_iterations", "60", 1, 1000, "iteration cap"));
 
+  k.push_back(sec("materials.*.strength", "deviatoric strength: hypoelastic (Jaumann rate) with J2 radial return"));
+  k.push_back(real("materials.*.strength.shear_modulus", "Mbar", "", 0, inf, "shear modulus G", true));
+  k.push_back(sec("materials.*.strength.yield", "yield model: exactly one", true, true));
+  k.push_back(sec("materials.*.strength.yield.constant", "elastic-perfectly plastic: Y = Y0"));
+  k.push_back(real("materials.*.strength.yield.constant.Y0", "Mbar", "", 0, inf, "yield stress"));
+  k.push_back(sec("materials.*.strength.yield.linear_hardening", "Y = min(Y0 + H eps_p, Y_max)"));
+  k.push_back(real("materials.*.strength.yield.linear_hardening.Y0", "Mbar", "", 0, inf, "initial yield stress"));
+  k.push_back(real("materials.*.strength.yield.linear_hardening.H", "Mbar", "", 0, inf, "hardening modulus dY/d eps_p"));
+  k.push_back(real("materials.*.strength.yield.linear_hardening.Y_max", "Mbar", "1e300", 0, inf, "largest yield stress"));
+  k.push_back(sec("materials.*.strength.yield.pressure_sigmoid",
+                  "the paper's Eq. 4: Y(P) = a + b / (1 + exp(-(P - c)/d)), P the zone's bulk pressure"));
+  k.push_back(real("materials.*.strength.yield.pressure_sigmoid.a", "Mbar", "0", -inf, inf, "baseline yield (paper 0)"));
+  k.push_back(real("materials.*.strength.yield.pressure_sigmoid.b", "Mbar", "", 0, inf, "sigmoid height (paper 0.132)"));
+  k.push_back(real("materials.*.strength.yield.pressure_sigmoid.c", "Mbar", "", -inf, inf,
+                   "transition pressure (paper text 1.9e-3, supplementary table 1.9e-6)"));
+  k.push_back(real("materials.*.strength.yield.pressure_sigmoid.d", "Mbar", "", 0, inf,
+                   "transition width (paper 1e-4)", true));
+
   // ---- regions ----
   k.push_back(named("regions", "initial state per region (the mesh names the regions)", true));
   k.push_back(text("regions.*.material", "", "material of the region (a key of `materials`)", true));

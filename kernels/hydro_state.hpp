@@ -17,6 +17,9 @@ struct ZoneState {
   View1<Real> zone_chi;     // solid fraction (1 for non-porous materials)
   View1<int> zone_iters;    // iterations of the last porous solve
   View1<int> zone_iters_max;  // most iterations any porous solve of this zone has taken
+  View1<Real> zone_sxx, zone_syy, zone_sxy;  // deviatoric stress (s_zz = -(s_xx + s_yy))
+  View1<Real> zone_eps_p;   // equivalent plastic strain
+  View1<Real> zone_wp;      // plastic work per unit mass (diagnostic)
   Kokkos::View<Material*, MemSpace> materials;
 };
 

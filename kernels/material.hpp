@@ -4,12 +4,14 @@
 #pragma once
 #include "eos.hpp"
 #include "porous.hpp"
+#include "strength.hpp"
 
 namespace crush {
 
 struct Material {
   EosParams eos;
   PorousParams porous;
+  StrengthParams strength;
 };
 
 struct MaterialResult {

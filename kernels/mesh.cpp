@@ -84,6 +84,11 @@ ZoneState make_zone_state(int nz) {
   Kokkos::deep_copy(s.zone_chi, 1.0);
   s.zone_iters = View1<int>("zone_iters", nz);
   s.zone_iters_max = View1<int>("zone_iters_max", nz);
+  s.zone_sxx = View1<Real>("zone_sxx", nz);
+  s.zone_syy = View1<Real>("zone_syy", nz);
+  s.zone_sxy = View1<Real>("zone_sxy", nz);
+  s.zone_eps_p = View1<Real>("zone_eps_p", nz);
+  s.zone_wp = View1<Real>("zone_wp", nz);
   return s;
 }
 

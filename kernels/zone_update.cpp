@@ -18,19 +18,23 @@ struct ZoneEnd {
   View1<int> zmat;
   View1<Real> zmass, zarea, zrho, ze, zp, zcs, zdp, zdu, zchi;
   View1<int> zit, zitmax;
+  View1<Real> sxx, syy, sxy, zeps, zwp;
   Kokkos::View<Material*, MemSpace> mats;
   Real dt, cfl, cflv;
   bool do_work;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int z, MinLocV& best) const {
     Quad q;
+    Real ub[4], vb[4];
     Real e = ze(z);
     Real work = 0.0;
     for (int k = 0; k < 4; ++k) {
       const int n = zn(z, k);
       q.x[k] = nx(n);
       q.y[k] = ny(n);
-      if (do_work) work -= cfx(4 * z + k) * nub(n) + cfy(4 * z + k) * nvb(n);
+      ub[k] = nub(n);
+      vb[k] = nvb(n);
+      if (do_work) work -= cfx(4 * z + k) * ub[k] + cfy(4 * z + k) * vb[k];
     }
     const Real m = zmass(z);
     e += dt * work / m;
@@ -42,12 +46,31 @@ struct ZoneEnd {
     if (!(area > 0.0)) fail = kFailNegativeArea;
     else if (!(ac[0] > 0.0 && ac[1] > 0.0 && ac[2] > 0.0 && ac[3] > 0.0)) fail = kFailNegativeCorner;
     const Real rho = m / area;
-    const MaterialResult r = material_update(mats(zmat(z)), rho, e, zchi(z));
+    const Material& mat = mats(zmat(z));
+    const MaterialResult r = material_update(mat, rho, e, zchi(z));
     if (fail == kFailNone && r.status != kEosOk) fail = kFailEosRange;
     if (fail == kFailNone && !r.converged) fail = kFailPorousSolve;
     if (fail == kFailNone && !(kmath::isfinite(e) && kmath::isfinite(r.p) && kmath::isfinite(r.cs2)))
       fail = kFailNaN;
-    const Real cs = kmath::sqrt(r.cs2 > 0.0 ? r.cs2 : 0.0);
+    Real cs2 = r.cs2 > 0.0 ? r.cs2 : 0.0;
+    if (mat.strength.type != kYieldNone) {
+      if (do_work && fail == kFailNone) {
+        // strain rate and spin from the step-averaged velocity on the half-step geometry
+        Quad qh;
+        for (int k = 0; k < 4; ++k) qh.x[k] = q.x[k] - 0.5 * dt * ub[k], qh.y[k] = q.y[k] - 0.5 * dt * vb[k];
+        const VelGrad g = quad_velocity_gradient(qh, ub, vb);
+        DevStress s0;
+        s0.xx = sxx(z), s0.yy = syy(z), s0.xy = sxy(z);
+        const ReturnResult rr = strength_update(mat.strength, s0, g, dt, r.p, zeps(z));
+        sxx(z) = rr.s.xx, syy(z) = rr.s.yy, sxy(z) = rr.s.xy;
+        if (rr.plastic) {
+          zeps(z) += rr.deps_p;
+          zwp(z) += rr.y * rr.deps_p / rho;
+        }
+      }
+      cs2 += 4.0 * mat.strength.G / (3.0 * rho);  // longitudinal sound speed
+    }
+    const Real cs = kmath::sqrt(cs2);
     zarea(z) = area;
     zrho(z) = rho;
     ze(z) = e;
@@ -91,7 +114,8 @@ DtCandidate run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParam
   ZoneEnd f{mesh.zone_nodes, mesh.node_x,  mesh.node_y,  mesh.node_ubar, mesh.node_vbar,
             mesh.corner_fx,  mesh.corner_fy, zs.zone_mat, zs.zone_mass,  zs.zone_area,
             zs.zone_rho,     zs.zone_e,    zs.zone_p,    zs.zone_cs,     zs.zone_dpdrho,
-            zs.zone_du,      zs.zone_chi,  zs.zone_iters, zs.zone_iters_max, zs.materials,
+            zs.zone_du,      zs.zone_chi,  zs.zone_iters, zs.zone_iters_max, zs.zone_sxx,
+            zs.zone_syy,     zs.zone_sxy,  zs.zone_eps_p, zs.zone_wp,      zs.materials,
             dt,              hp.cfl,       hp.cflv,       do_work};
   MinLocV best;
   Kokkos::parallel_reduce(name, RangePolicy(0, mesh.num_zones), f, MinLocT(best));

@@ -13,6 +13,7 @@ add_executable(crush_tests
   test_deck.cpp
   test_porous.cpp
   test_porous_hydro.cpp
+  test_strength.cpp
   test_hydro.cpp
   test_verification.cpp)
 target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
