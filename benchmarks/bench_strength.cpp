@@ -1,0 +1,87 @@
+// The strength update alone (rotation, elastic trial, radial return) over 2^20 zones with
+// velocity gradients that keep half of them plastic, and the whole cycle on an elastic-plastic
+// strip (~3e5 zones, Mie-Grueneisen + J2) after the two-wave structure has formed.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "deck.hpp"
+#include "integrator.hpp"
+#include "problem.hpp"
+#include "strength.hpp"
+
+namespace {
+struct StrengthSet {
+  crush::View1<double> sxx, syy, sxy, eps, p, dudx, dudy, dvdx, dvdy;
+  crush::StrengthParams m;
+};
+StrengthSet& strength_set() {
+  static StrengthSet* S = nullptr;
+  if (S) return *S;
+  S = new StrengthSet;
+  const int n = 1 << 20;
+  S->m.type = crush::kYieldPressure, S->m.G = 0.1, S->m.b = 0.132, S->m.c = 1.9e-3, S->m.d = 1e-4;
+  crush::View1<double>* all[] = {&S->sxx, &S->syy, &S->sxy, &S->eps, &S->p, &S->dudx, &S->dudy, &S->dvdx, &S->dvdy};
+  for (auto* v : all) *v = crush::View1<double>("s", n);
+  std::mt19937 g(3);
+  std::uniform_real_distribution<double> d(-1, 1);
+  auto fill = [&](crush::View1<double>& v, double a, double b) {
+    auto h = Kokkos::create_mirror_view(v);
+    for (int i = 0; i < n; ++i) h(i) = a + b * d(g);
+    Kokkos::deep_copy(v, h);
+  };
+  fill(S->sxx, 0, 2e-3), fill(S->syy, 0, 2e-3), fill(S->sxy, 0, 1e-3), fill(S->p, 2e-3, 1e-3);
+  fill(S->dudx, -0.05, 0.05), fill(S->dudy, 0, 0.02), fill(S->dvdx, 0, 0.02), fill(S->dvdy, 0, 0.01);
+  return *S;
+}
+void strength_kernel(const StrengthSet& S, double dt) {
+  const auto sxx = S.sxx, syy = S.syy, sxy = S.sxy, eps = S.eps, p = S.p;
+  const auto a = S.dudx, b = S.dudy, c = S.dvdx, d = S.dvdy;
+  const crush::StrengthParams m = S.m;
+  Kokkos::parallel_for("bench::strength", crush::RangePolicy(0, static_cast<int>(sxx.extent(0))),
+                       KOKKOS_LAMBDA(const int i) {
+                         crush::DevStress s;
+                         s.xx = sxx(i), s.yy = syy(i), s.xy = sxy(i);
+                         const crush::ReturnResult r =
+                             crush::strength_update(m, s, crush::VelGrad{a(i), b(i), c(i), d(i)}, dt, p(i), eps(i));
+                         sxx(i) = r.s.xx, syy(i) = r.s.yy, sxy(i) = r.s.xy;
+                         eps(i) += r.deps_p;
+                       });
+}
+}  // namespace
+
+static void BM_Kernel_Strength(benchmark::State& st) {
+  StrengthSet& S = strength_set();
+  for (auto _ : st) {
+    strength_kernel(S, 1e-3);
+    Kokkos::fence();
+  }
+  st.counters["zone_cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(S.sxx.extent(0)) * st.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Kernel_Strength)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_Cycle_StrengthStrip(benchmark::State& st) {
+  std::ifstream in(std::string(CRUSH_SOURCE_DIR) + "/inputs/verification/ep_piston.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  crush::Problem P = crush::build_problem(crush::Deck::from_string(
+      ss.str(), "ep_strip", {"mesh.blocks.stack.bar.nx=3000", "mesh.blocks.ny=100", "mesh.blocks.height=0.0833"}));
+  crush::DtCandidate c = crush::zone_init(P.mesh, P.zs, P.hp);
+  double dt = 0.1 * c.dt;
+  for (int i = 0; i < 400; ++i) {
+    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt);
+    dt = std::min(c.dt, 1.2 * dt);
+  }
+  for (auto _ : st) {
+    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, 0.5 * dt);
+    benchmark::DoNotOptimize(c.dt);
+    Kokkos::fence();
+  }
+  st.counters["zones"] = P.mesh.num_zones;
+  st.counters["zone_cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(P.mesh.num_zones) * st.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Cycle_StrengthStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
