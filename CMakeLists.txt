@@ -61,6 +61,7 @@ add_library(crush_drivers STATIC
   drivers/mesh_gen.cpp
   drivers/problem.cpp
   drivers/output.cpp
+  drivers/metrics.cpp
   drivers/run.cpp)
 target_include_directories(crush_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
 target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES})

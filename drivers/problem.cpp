@@ -137,7 +137,11 @@ Problem build_problem(const Deck& deck) {
       if (M.porous.type == kPorousMK && chi < M.porous.chi_ref)
         node.fail("chi", "must not be below the material's chi_ref");
     }
-    RegionInit r{node.real("rho"), node.has("e") ? node.real("e") : 0.0, node.has("e"),
+    double rho0 = 0.0;
+    if (node.has("rho")) rho0 = node.real("rho");
+    else if (M.porous.type != kPorousNone && M.eos.type == kEosMieGruneisen) rho0 = chi * M.eos.rho0;
+    else node.fail("rho", "missing required key (initial density)");
+    RegionInit r{rho0, node.has("e") ? node.real("e") : 0.0, node.has("e"),
                  node.has("p") ? node.real("p") : 0.0, vel[0], vel[1], node.real("radial_velocity"), chi};
     P.region_names.push_back(name);
     P.region_material.push_back(mi);
@@ -355,6 +359,12 @@ Problem build_problem(const Deck& deck) {
   for (double s : P.snapshot_times)
     if (s > P.t_end) o.fail("snapshot_times", "snapshot time " + std::to_string(s) + " is after time.end");
   P.gauge_every = o.integer("gauge_every");
+  const DeckNode an = root.child("analysis");
+  P.analysis.time_zero = an.real("time_zero");
+  P.analysis.arrival_fraction = an.real("arrival_fraction");
+  P.analysis.onset_fraction = an.real("onset_fraction");
+  P.analysis.plateau_delay = an.real("plateau_delay");
+  P.analysis.plateau_window = an.real("plateau_window");
   P.progress_interval = o.real("progress_interval");
   return P;
 }

@@ -5,6 +5,7 @@
 
 #include "deck.hpp"
 #include "integrator.hpp"
+#include "analysis.hpp"
 
 namespace crush {
 
@@ -28,6 +29,7 @@ struct Problem {
   std::vector<Gauge> gauges;
   std::vector<double> snapshot_times;
   int gauge_every = 1;
+  AnalysisParams analysis;
   double progress_interval = 5.0;
 };
 

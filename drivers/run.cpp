@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "metrics.hpp"
 #include "output.hpp"
 
 namespace crush {
@@ -251,6 +252,8 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
   s.str("git_hash", CRUSH_GIT_HASH).str("crush_version", CRUSH_VERSION);
   s.str("kokkos_backend", backend_name()).integer("threads", ExecSpace().concurrency());
   s.integer("snapshots", snaps.count());
+  s.raw("gauge_metrics", gauge_metrics_json(P, gauges.history(), P.analysis));
+  s.raw("porosity_profile", porosity_profile_json(P, gather_zone_fields(P)));
   {
     auto im = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_iters_max);
     int mx = 0;

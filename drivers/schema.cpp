@@ -149,7 +149,9 @@ std::vector<KeySpec> build() {
   // ---- regions ----
   k.push_back(named("regions", "initial state per region (the mesh names the regions)", true));
   k.push_back(text("regions.*.material", "", "material of the region (a key of `materials`)", true));
-  k.push_back(real("regions.*.rho", "g/cm^3", "", 0, inf, "initial density", true));
+  k.push_back(opt_real("regions.*.rho", "g/cm^3", 0, inf,
+                       "initial (bulk) density; required unless the material is porous, where the "
+                       "default is chi rho0 of the solid", true));
   k.push_back(opt_real("regions.*.p", "Mbar", -inf, inf, "initial pressure (give p or e, not both; default p = 0)"));
   k.push_back(opt_real("regions.*.e", "Mbar*cm^3/g", -inf, inf, "initial specific internal energy"));
   k.push_back(opt_real("regions.*.chi", "", 0, 1,
@@ -213,6 +215,18 @@ std::vector<KeySpec> build() {
   k.push_back(integer("output.gauge_every", "1", 1, 1e9, "record the gauges every N cycles"));
   k.push_back(real("output.progress_interval", "s", "5", 0, inf,
                    "wall seconds between one-line progress reports on stderr (0 = never)"));
+  // ---- analysis ----
+  k.push_back(sec("analysis", "how summary.json derives the gauge metrics (see README 'Run metrics')"));
+  k.push_back(real("analysis.time_zero", "us", "0", -inf, inf,
+                   "simulation time reported as t = 0 in metrics and plots (the run starts at impact, "
+                   "simulation time 0)"));
+  k.push_back(real("analysis.arrival_fraction", "", "0.1", 0, 1, "arrival: first time u >= this fraction of max(u)", true));
+  k.push_back(real("analysis.onset_fraction", "", "0.95", 0, 1,
+                   "plateau onset: first time u >= this fraction of the plateau", true));
+  k.push_back(real("analysis.plateau_delay", "us", "0.3", 0, inf,
+                   "the plateau window starts this long after the arrival"));
+  k.push_back(real("analysis.plateau_window", "us", "1.0", 0, inf,
+                   "the plateau is the median of u over this window (the first plateau after arrival)", true));
   return k;
 }
 }  // namespace

@@ -1,0 +1,33 @@
+// crush: physics metrics of a run, for summary.json, sweeps and the nightly regression.
+// Gauge metrics (times relative to analysis.time_zero, velocities in the gauge's x component):
+//   arrival:  first time u >= arrival_fraction * max(u)
+//   plateau:  the first plateau: median of u over [arrival + plateau_delay,
+//             arrival + plateau_delay + plateau_window]
+//   onset:    first time after arrival that u >= onset_fraction * plateau
+//   peak_excess: max(u) from arrival to the end of the plateau window, minus the plateau (the
+//             "early peak" above the plateau)
+#pragma once
+#include <string>
+#include <vector>
+
+#include "analysis.hpp"
+#include "output.hpp"
+
+namespace crush {
+
+struct GaugeMetrics {
+  double arrival = -1, onset = -1, plateau = 0, peak = 0, peak_excess = 0;
+  bool valid = false;
+};
+
+GaugeMetrics gauge_metrics(const std::vector<double>& t, const std::vector<double>& u, const AnalysisParams& a);
+
+// {"<gauge>": {"arrival_us": .., "onset_us": .., "plateau_cm_per_us": .., "plateau_m_per_s": ..,
+//  "peak_excess_m_per_s": ..}, ...} as JSON text
+std::string gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisParams& a);
+
+// {"<region>": {"x": [...], "porosity": [...], "mean": ..}} for every porous region (1D along x:
+// zones averaged over y in columns)
+std::string porosity_profile_json(const Problem& P, const ZoneFields& f);
+
+}  // namespace crush

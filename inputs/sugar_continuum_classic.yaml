@@ -1,0 +1,60 @@
+# The sugar continuum case with the CLASSICAL P-alpha crush curve (supplementary B.1) in place of
+# Menikoff-Kober: alpha0 = 1/0.65, P_e = 1e-6 Mbar (= MK P_ref), P_sat = 3e-3 Mbar (where MK sugar
+# is ~97% dense). Otherwise identical to sugar_continuum.yaml (Seo, Luscher & Daphalapurkar, ../shared/paper): a Kel-F flyer at
+# 295 m/s hits a Kel-F cell whose impact face holds 4 mm of granular sugar at 65% TMD, backed by
+# PMMA. Uniaxial strain: a strip along x between symmetry walls. Gauges record the particle
+# velocity where the wave enters the sugar (Kel-F/sugar, "input") and where it leaves
+# (sugar/PMMA, "transmitted"), as Lagrangian gauge nodes, like the experiment's magnetic gauges.
+#
+# Choices the paper leaves open (each a deck key; the README says why):
+#  - flyer 15 mm: its back-face release reaches the input gauge after ~16 us, outside the
+#    12 us record;
+#  - impact face 5 mm: with time zero at impact it puts the input gauge's plateau onset at
+#    ~2.7 us, where the paper reports it (2.72 us); time zero = impact (analysis.time_zero 0);
+#  - PMMA backing 10 mm: its back-face echo returns after the record ends;
+#  - Hugoniot slopes: Kel-F 1.763 (Sheffield & Alcon 1991), PMMA 2.088 (Steinberg), sugar 2.0
+#    (not published; 1.5-2.5 changes the input velocity < 0.3%);
+#  - Y(P) transition c = 1.9e-3 Mbar (the paper's text; its supplementary table says 1.9e-6, see
+#    inputs/sweeps/sugar_yield_c.yaml and the README's validation section);
+#  - flyer and cell share their interface nodes (glued; contact lands with the mesoscale case).
+# Zones: 20 um everywhere (converged to < 0.05 us in arrival and onset times, see README).
+title: sugar_continuum_classic
+mesh:
+  blocks:
+    height: 0.002
+    ny: 1
+    stack:
+      - {name: flyer, region: flyer, length: 1.5, nx: 750}
+      - {name: face, region: face, length: 0.5, nx: 250}
+      - {name: sugar, region: sugar, length: 0.4, nx: 200}
+      - {name: backing, region: backing, length: 1.0, nx: 500}
+materials:
+  kelf:
+    eos: {mie_gruneisen: {rho0: 2.02, c0: 0.1772, s: 1.763, gamma0: 0.4}}
+    strength: {shear_modulus: 0.0126, yield: {constant: {Y0: 1.67e-4}}}
+  pmma:
+    eos: {mie_gruneisen: {rho0: 1.182, c0: 0.218, s: 2.088, gamma0: 0.85}}
+    strength: {shear_modulus: 0.0232, yield: {constant: {Y0: 4.2e-4}}}
+  sugar:
+    eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}
+    porous:
+      p_alpha: {alpha0: 1.5384615384615385, P_e: 1.0e-6, P_sat: 3.0e-3, curve: linear}
+    strength:
+      shear_modulus: 0.1
+      yield: {pressure_sigmoid: {a: 0.0, b: 0.132, c: 1.9e-3, d: 1.0e-4}}
+regions:
+  flyer: {material: kelf, rho: 2.02, p: 0.0, velocity: [0.0295, 0.0]}
+  face: {material: kelf, rho: 2.02, p: 0.0}
+  sugar: {material: sugar, p: 0.0}   # rho = rho0 / alpha0 (65% TMD)
+  backing: {material: pmma, rho: 1.182, p: 0.0}
+boundaries:
+  - {nodes: ymin, type: symmetry}
+  - {nodes: ymax, type: symmetry}
+gauges:
+  - {name: input, x: 2.0, y: 0.0}
+  - {name: transmitted, x: 2.4, y: 0.0}
+time: {end: 12.0}
+output:
+  snapshot_times: [1.0, 2.0, 2.72, 3.0, 4.0, 5.0, 6.0, 7.0, 7.12, 8.0, 9.0, 10.0, 11.0]
+  progress_interval: 2
+analysis: {time_zero: 0.0, arrival_fraction: 0.1, onset_fraction: 0.95, plateau_delay: 0.3, plateau_window: 1.0}
