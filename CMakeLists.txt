@@ -71,6 +71,7 @@ target_compile_definitions(crush_drivers PUBLIC CRUSH_GIT_HASH="${CRUSH_GIT_HASH
 
 add_executable(crush drivers/main.cpp)
 target_link_libraries(crush PRIVATE crush_drivers)
+target_compile_definitions(crush PRIVATE CRUSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(CRUSH_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,7 @@ namespace crush {
 
 struct AnalysisParams {
   double time_zero = 0.0;
-  double arrival_fraction = 0.1;
+  double arrival_fraction = 0.5;
   double onset_fraction = 0.95;
   double plateau_delay = 0.3;
   double plateau_window = 1.0;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <unistd.h>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@ int usage(const char* msg = nullptr) {
                "usage: crush run DECK [--out DIR] [--set key.path=value ...] [--force] [--quiet]\n"
                "       crush check DECK [--set key.path=value ...]\n"
                "       crush keys [--markdown]\n"
+               "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
                "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped)\n");
   return 2;
 }
@@ -53,6 +55,20 @@ int main(int argc, char** argv) {
     const bool md = own.size() > 1 && own[1] == "--markdown";
     std::fputs(schema_text(md).c_str(), stdout);
     return 0;
+  }
+  if (cmd == "sweep") {  // the sweep driver is a Python script next to this source (drivers/sweep.py)
+    const std::string script = std::string(CRUSH_SOURCE_DIR) + "/drivers/sweep.py";
+    std::vector<std::string> a{"/usr/bin/python3", script, "--crush", fs::absolute(fs::path("/proc/self/exe")).string()};
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) a[3] = self.string();
+    for (size_t i = 1; i < own.size(); ++i) a.push_back(own[i]);
+    std::vector<char*> av;
+    for (auto& s : a) av.push_back(s.data());
+    av.push_back(nullptr);
+    execv(av[0], av.data());
+    std::perror("crush sweep: cannot start /usr/bin/python3");
+    return 2;
   }
   if (cmd != "run" && cmd != "check") return usage(("unknown command '" + cmd + "'").c_str());
   std::string deck_file, out;

@@ -1,6 +1,6 @@
 // crush: physics metrics of a run, for summary.json, sweeps and the nightly regression.
 // Gauge metrics (times relative to analysis.time_zero, velocities in the gauge's x component):
-//   arrival:  first time u >= arrival_fraction * max(u)
+//   arrival:  first time u >= arrival_fraction * max(u) (default 0.5: the half-rise time)
 //   plateau:  the first plateau: median of u over [arrival + plateau_delay,
 //             arrival + plateau_delay + plateau_window]
 //   onset:    first time after arrival that u >= onset_fraction * plateau

@@ -356,8 +356,8 @@ Problem build_problem(const Deck& deck) {
   const DeckNode o = root.child("output");
   P.snapshot_times = o.reals("snapshot_times");
   std::sort(P.snapshot_times.begin(), P.snapshot_times.end());
-  for (double s : P.snapshot_times)
-    if (s > P.t_end) o.fail("snapshot_times", "snapshot time " + std::to_string(s) + " is after time.end");
+  // times after time.end are dropped (so a --set time.end=... shortens a run without editing them)
+  while (!P.snapshot_times.empty() && P.snapshot_times.back() > P.t_end) P.snapshot_times.pop_back();
   P.gauge_every = o.integer("gauge_every");
   const DeckNode an = root.child("analysis");
   P.analysis.time_zero = an.real("time_zero");

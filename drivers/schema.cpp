@@ -211,7 +211,7 @@ std::vector<KeySpec> build() {
   k.push_back(sec("output", "what the run writes besides summary.json, final_zones.csv and gauges.csv"));
   k.push_back(reals("output.snapshot_times", "us", "", 0, inf,
                     "times of HDF5 field snapshots (fields.xdmf opens them in ParaView); the final "
-                    "state is always written"));
+                    "state is always written; times after time.end are ignored"));
   k.push_back(integer("output.gauge_every", "1", 1, 1e9, "record the gauges every N cycles"));
   k.push_back(real("output.progress_interval", "s", "5", 0, inf,
                    "wall seconds between one-line progress reports on stderr (0 = never)"));
@@ -220,7 +220,9 @@ std::vector<KeySpec> build() {
   k.push_back(real("analysis.time_zero", "us", "0", -inf, inf,
                    "simulation time reported as t = 0 in metrics and plots (the run starts at impact, "
                    "simulation time 0)"));
-  k.push_back(real("analysis.arrival_fraction", "", "0.1", 0, 1, "arrival: first time u >= this fraction of max(u)", true));
+  k.push_back(real("analysis.arrival_fraction", "", "0.5", 0, 1,
+                   "arrival: first time u >= this fraction of max(u) (the half-rise time: independent "
+                   "of how wide the viscosity spreads the front)", true));
   k.push_back(real("analysis.onset_fraction", "", "0.95", 0, 1,
                    "plateau onset: first time u >= this fraction of the plateau", true));
   k.push_back(real("analysis.plateau_delay", "us", "0.3", 0, inf,

@@ -53,8 +53,9 @@ boundaries:
 gauges:
   - {name: input, x: 2.0, y: 0.0}
   - {name: transmitted, x: 2.4, y: 0.0}
+hydro: {q1: 0.3, q2: 1.0}
 time: {end: 12.0}
 output:
-  snapshot_times: [1.0, 2.0, 2.72, 3.0, 4.0, 5.0, 6.0, 7.0, 7.12, 8.0, 9.0, 10.0, 11.0]
+  snapshot_times: [0.5, 1.0, 1.5, 2.0, 2.5, 2.72, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.12, 7.5, 8.0, 8.5, 9.0, 9.5, 10.0, 10.5, 11.0, 11.5]
   progress_interval: 2
-analysis: {time_zero: 0.0, arrival_fraction: 0.1, onset_fraction: 0.95, plateau_delay: 0.3, plateau_window: 1.0}
+analysis: {time_zero: 0.0, arrival_fraction: 0.5, onset_fraction: 0.95, plateau_delay: 0.3, plateau_window: 1.0}

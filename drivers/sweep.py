@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""crush sweep: run a base deck over values of deck keys, two runs at a time.
+
+usage: crush sweep SPEC [--jobs N] [--out DIR]      (or: sweep.py --crush EXE SPEC ...)
+
+SPEC (YAML):
+  base: ../sugar_continuum.yaml      # relative to the spec file
+  jobs: 2                            # runs at a time (default 2: this machine's cores)
+  out: runs/sweeps/NAME              # default runs/sweeps/<spec file name>
+  sweeps:                            # each swept on its own around the base deck
+    - name: shear_modulus
+      label: "G (Mbar)"              # legend / table heading
+      values: [0.025, 0.05, 0.1, 0.2]          # or  range: {from: a, to: b, count: n, log: false}
+      set: {materials.sugar.strength.shear_modulus: "{v}"}   # arithmetic of {v}: + - * / ** int() round()
+Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error)
+and OUT/<name>_overlay.png (the gauge histories of every run of that sweep).
+"""
+import argparse
+import ast
+import concurrent.futures as cf
+import csv
+import json
+import math
+import operator
+import os
+import subprocess
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_run  # noqa: E402
+
+_OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
+        ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
+_FUNCS = {"int": int, "round": round, "float": float, "sqrt": math.sqrt, "log10": math.log10}
+
+
+def evaluate(expr, v):
+    """Safe arithmetic on the swept value v (no names but v and a few functions)."""
+    def ev(n):
+        if isinstance(n, ast.Expression):
+            return ev(n.body)
+        if isinstance(n, ast.Constant) and isinstance(n.value, (int, float)):
+            return n.value
+        if isinstance(n, ast.Name) and n.id == "v":
+            return v
+        if isinstance(n, ast.BinOp) and type(n.op) in _OPS:
+            return _OPS[type(n.op)](ev(n.left), ev(n.right))
+        if isinstance(n, ast.UnaryOp) and type(n.op) in _OPS:
+            return _OPS[type(n.op)](ev(n.operand))
+        if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id in _FUNCS and len(n.args) == 1:
+            return _FUNCS[n.func.id](ev(n.args[0]))
+        raise ValueError(f"not allowed in a sweep expression: {ast.dump(n)}")
+    return ev(ast.parse(str(expr).replace("{v}", "v"), mode="eval"))
+
+
+def fail(spec, msg):
+    print(f"crush sweep: error: {spec}: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+def load_spec(path):
+    try:
+        spec = yaml.safe_load(open(path))
+    except (OSError, yaml.YAMLError) as e:
+        fail(path, f"cannot read the spec: {e}")
+    if not isinstance(spec, dict):
+        fail(path, "must be a map with keys base, sweeps (and optionally jobs, out)")
+    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title"}
+    if unknown:
+        fail(path, f"unknown key(s): {', '.join(sorted(unknown))}")
+    if "base" not in spec or "sweeps" not in spec:
+        fail(path, "needs 'base' (the deck) and 'sweeps'")
+    base = os.path.normpath(os.path.join(os.path.dirname(path), spec["base"]))
+    if not os.path.exists(base):
+        fail(path, f"base deck {base} does not exist")
+    sweeps = []
+    for i, s in enumerate(spec["sweeps"]):
+        where = f"sweeps[{i}]"
+        if not isinstance(s, dict) or "name" not in s or "set" not in s:
+            fail(path, f"{where}: needs name, set and values (or range)")
+        bad = set(s) - {"name", "label", "values", "range", "set", "labels"}
+        if bad:
+            fail(path, f"{where}: unknown key(s): {', '.join(sorted(bad))}")
+        if "values" in s:
+            vals = [float(x) for x in s["values"]]
+        elif "range" in s:
+            r = s["range"]
+            n = int(r["count"])
+            if r.get("log"):
+                vals = [r["from"] * (r["to"] / r["from"]) ** (k / (n - 1)) for k in range(n)]
+            else:
+                vals = [r["from"] + (r["to"] - r["from"]) * k / (n - 1) for k in range(n)]
+        else:
+            fail(path, f"{where}: needs values or range")
+        for key, expr in s["set"].items():
+            try:
+                evaluate(expr, vals[0])
+            except (ValueError, SyntaxError) as e:
+                fail(path, f"{where}.set.{key}: {e}")
+        sweeps.append(dict(name=s["name"], label=s.get("label", s["name"]), values=vals, set=s["set"],
+                           labels=s.get("labels")))
+    return spec, base, sweeps
+
+
+METRIC_COLUMNS = ["input_arrival_us", "input_onset_us", "input_plateau_m_per_s", "input_peak_excess_m_per_s",
+                  "transmitted_arrival_us", "transmitted_onset_us", "transmitted_plateau_m_per_s",
+                  "transmitted_peak_excess_m_per_s", "mean_final_porosity", "wall_seconds", "cycles"]
+
+
+def run_one(exe, base, outdir, sets):
+    cmd = [exe, "run", base, "--out", outdir, "--quiet", "--force"]
+    for k, v in sets.items():
+        cmd += ["--set", f"{k}={v}"]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    err = ""
+    if p.returncode != 0:
+        lines = [l for l in p.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
+        err = lines[-1] if lines else f"exit {p.returncode}"
+    return p.returncode, err
+
+
+def metrics_row(outdir):
+    row = {c: "" for c in METRIC_COLUMNS}
+    try:
+        s = json.load(open(os.path.join(outdir, "summary.json")))
+    except OSError:
+        return row
+    for g, m in s.get("gauge_metrics", {}).items():
+        for key in ("arrival_us", "onset_us", "plateau_m_per_s", "peak_excess_m_per_s"):
+            if f"{g}_{key}" in row:
+                row[f"{g}_{key}"] = m.get(key, "")
+    por = s.get("porosity_profile", {})
+    if por:
+        row["mean_final_porosity"] = next(iter(por.values())).get("mean", "")
+    row["wall_seconds"] = s.get("wall_seconds", "")
+    row["cycles"] = s.get("cycles", "")
+    return row
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("spec")
+    ap.add_argument("--crush", default=os.environ.get("CRUSH_EXE", "crush"))
+    ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--out", default=None)
+    a = ap.parse_args()
+    spec, base, sweeps = load_spec(a.spec)
+    out = a.out or spec.get("out") or os.path.join("runs", "sweeps", os.path.splitext(os.path.basename(a.spec))[0])
+    jobs = a.jobs or int(spec.get("jobs", 2))
+    os.makedirs(out, exist_ok=True)
+    tasks = []
+    for s in sweeps:
+        for i, v in enumerate(s["values"]):
+            sets = {k: evaluate(e, v) for k, e in s["set"].items()}
+            label = s["labels"][i] if s.get("labels") else f"{s['label']} = {v:g}"
+            tasks.append(dict(sweep=s["name"], value=v, label=label, sets=sets,
+                              dir=os.path.join(out, "runs", f"{s['name']}_{i:02d}")))
+    print(f"crush sweep: {len(tasks)} runs of {base}, {jobs} at a time, into {out}")
+    with cf.ThreadPoolExecutor(max_workers=jobs) as pool:
+        futs = {pool.submit(run_one, a.crush, base, t["dir"], t["sets"]): t for t in tasks}
+        for f in cf.as_completed(futs):
+            t = futs[f]
+            t["rc"], t["error"] = f.result()
+            status = "ok" if t["rc"] == 0 else f"FAILED ({t['error']})"
+            print(f"  {t['sweep']} {t['value']:g}: {status}", flush=True)
+    with open(os.path.join(out, "sweep_metrics.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["sweep", "value", "label", "status", "exit_code", "error"] + METRIC_COLUMNS + ["run_dir"])
+        for t in tasks:
+            m = metrics_row(t["dir"]) if t["rc"] == 0 else {c: "" for c in METRIC_COLUMNS}
+            w.writerow([t["sweep"], t["value"], t["label"], "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]
+                       + [m[c] for c in METRIC_COLUMNS] + [t["dir"]])
+    for s in sweeps:
+        ok = [t for t in tasks if t["sweep"] == s["name"] and t["rc"] == 0]
+        if ok:
+            png = plot_run.plot_gauges([t["dir"] for t in ok], [t["label"] for t in ok],
+                                       os.path.join(out, f"{s['name']}_overlay.png"))
+            print(f"crush sweep: {png}")
+    print(f"crush sweep: {os.path.join(out, 'sweep_metrics.csv')}")
+    return 0 if all(t["rc"] == 0 for t in tasks) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
