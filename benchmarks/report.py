@@ -25,6 +25,14 @@ def main(p1, p2):
         z1, z2 = b1["zone_cycles_per_s"], b2["zone_cycles_per_s"]
         zones = b1.get("zones", 0)
         print(f"{name:40s} {zones:9.0f} {z1/1e6:9.2f} {z2/1e6:9.2f} {1e9/z2:9.1f} {z2/z1:6.2f}")
+    for name, b1 in r1.items():
+        b2 = r2.get(name)
+        if b2 and "zone_solves_per_s" in b1:
+            print(f"{name:40s} zone-solves/s: {b1['zone_solves_per_s']/1e6:.2f} M (1t), "
+                  f"{b2['zone_solves_per_s']/1e6:.2f} M (2t); Newton iterations mean {b2['mean_iters']:.2f}, "
+                  f"max {b2['max_iters']:.0f}")
+        if b2 and name.startswith("BM_Case_"):
+            print(f"{name:40s} wall time per run: {b1['real_time']:.2f} s (1t), {b2['real_time']:.2f} s (2t)")
     for name in r1:
         if name.startswith("BM_StreamTriad"):
             print(f"STREAM triad: {r1[name]['bytes_per_s']/1e9:.1f} GB/s (1 thread), "

@@ -40,3 +40,16 @@ add_test(NAME Output.XdmfTimeSeries
 # Bad input: exit status 2, a message naming file:line and key, and nothing written.
 add_test(NAME Cli.BadDeckExitsTwoAndWritesNothing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.sh $<TARGET_FILE:crush> ${CMAKE_CURRENT_BINARY_DIR}/scratch/baddeck)
+# The short version of the nightly gauge regression, and a check that it catches a change.
+add_test(NAME Nightly.QuickGaugeRegression
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --quick --no-plots --crush $<TARGET_FILE:crush>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly)
+add_test(NAME Nightly.DetectsAChangedGaugeHistory
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --quick --no-plots --crush $<TARGET_FILE:crush>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_perturbed --set hydro.q1=0.9)
+set_tests_properties(Nightly.DetectsAChangedGaugeHistory PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(Nightly.QuickGaugeRegression Nightly.DetectsAChangedGaugeHistory PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+add_test(NAME Sweep.FailedRunIsReportedOthersContinue
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/sweep)
+set_tests_properties(Sweep.FailedRunIsReportedOthersContinue PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")

@@ -23,4 +23,8 @@ boundaries:
   - {nodes: xmax, type: symmetry}
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
+gauges:
+  - {name: x05, x: 0.5, y: 0.0}
+  - {name: x10, x: 1.0, y: 0.0}
 time: {end: 2.0}
+analysis: {plateau_delay: 0.05, plateau_window: 0.2}

@@ -18,4 +18,7 @@ boundaries:
   - {nodes: xmax, type: symmetry}
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
+gauges:
+  - {name: x03, x: 0.3, y: 0.0}
 time: {end: 2.0}
+analysis: {plateau_delay: 0.1, plateau_window: 0.5}

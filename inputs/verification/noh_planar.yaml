@@ -17,4 +17,7 @@ boundaries:
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
 hydro: {cfl: 0.5, q1: 0.0, q2: 1.0, hourglass_cs_min: 0.1}
+gauges:
+  - {name: g03, x: 0.3, y: 0.0}
 time: {end: 0.6, dt_init: 1.0e-4}
+analysis: {plateau_delay: 0.02, plateau_window: 0.1}

@@ -23,4 +23,7 @@ boundaries:
   - {nodes: xmax, type: symmetry}
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
+gauges:
+  - {name: x02, x: 0.2, y: 0.0}
 time: {end: 8.0}
+analysis: {plateau_delay: 0.3, plateau_window: 1.0}

@@ -22,5 +22,9 @@ boundaries:
   - {nodes: xmax, type: symmetry}
   - {nodes: ymax, type: symmetry}
 hydro: {cfl: 0.5, q1: 0.1, q2: 1.0}
+gauges:
+  - {name: r05, x: 0.5, y: 0.0}
+  - {name: diag05, x: 0.36, y: 0.36}
 time: {end: 1.0, dt_init: 1.0e-6}
 output: {snapshot_times: [0.25, 0.5]}
+analysis: {plateau_delay: 0.02, plateau_window: 0.1}

@@ -20,5 +20,9 @@ boundaries:
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
 hydro: {cfl: 0.5, q1: 0.1, q2: 1.0}
+gauges:
+  - {name: contact, x: 0.6, y: 0.0}
+  - {name: shock, x: 0.8, y: 0.0}
 time: {end: 0.2}
 output: {snapshot_times: [0.1]}
+analysis: {plateau_delay: 0.005, plateau_window: 0.03}
