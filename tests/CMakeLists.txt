@@ -53,3 +53,8 @@ add_test(NAME Sweep.FailedRunIsReportedOthersContinue
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/sweep)
 set_tests_properties(Sweep.FailedRunIsReportedOthersContinue PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+# The bad-input corpus (tests/bad_decks/*.yaml, each with the message it must produce).
+add_test(NAME Cli.BadDeckCorpus
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_decks.sh $<TARGET_FILE:crush>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks ${CMAKE_CURRENT_BINARY_DIR}/scratch/bad_decks)
+set_tests_properties(Cli.BadDeckCorpus PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")

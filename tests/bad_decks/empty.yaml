@@ -1,0 +1,1 @@
+# expect: the deck is empty
