@@ -58,3 +58,8 @@ add_test(NAME Cli.BadDeckCorpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_decks.sh $<TARGET_FILE:crush>
                  ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks ${CMAKE_CURRENT_BINARY_DIR}/scratch/bad_decks)
 set_tests_properties(Cli.BadDeckCorpus PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+# Provoked failures: exit 3, cause / cycle / time / zone / position / material, final dump.
+add_test(NAME Cli.ProvokedFailuresAreDiagnosed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_failures.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/failures)
+set_tests_properties(Cli.ProvokedFailuresAreDiagnosed PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
