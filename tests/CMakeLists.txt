@@ -22,14 +22,12 @@ target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURC
                            CRUSH_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 gtest_discover_tests(crush_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 
-# Results are bit-identical on 1 and 2 OpenMP threads: run the executable both ways and compare.
+# Results are bit-identical on 1 and 2 OpenMP threads for every shipped deck: run the executable
+# both ways and compare gauges.csv and final_zones.csv byte for byte.
+file(GLOB CRUSH_SHIPPED_DECKS ${PROJECT_SOURCE_DIR}/inputs/*.yaml ${PROJECT_SOURCE_DIR}/inputs/verification/*.yaml)
 add_test(NAME Determinism.OneVsTwoThreads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:crush>
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism
-                 ${PROJECT_SOURCE_DIR}/inputs/verification/sod.yaml
-                 ${PROJECT_SOURCE_DIR}/inputs/verification/sedov.yaml
-                 ${PROJECT_SOURCE_DIR}/inputs/verification/saltzman.yaml
-                 ${PROJECT_SOURCE_DIR}/inputs/verification/mg_piston_kelf.yaml)
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism ${CRUSH_SHIPPED_DECKS})
 # The README's deck reference is generated from the schema and must match it.
 add_test(NAME Docs.DeckReferenceMatchesSchema
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)
