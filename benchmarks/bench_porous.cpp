@@ -9,6 +9,7 @@
 
 #include "deck.hpp"
 #include "integrator.hpp"
+#include "bench_problem.hpp"
 #include "problem.hpp"
 
 namespace {
@@ -97,19 +98,6 @@ static void BM_Cycle_PorousStrip(benchmark::State& st) {
   // ~3e5 zones: 3000 x 100 MK sugar strip with a piston at 0.02 cm/us, after 400 cycles
   crush::Problem P = crush::build_problem(crush::Deck::from_string(
       read_deck(), "mk_strip", {"mesh.blocks.stack.sugar.nx=3000", "mesh.blocks.ny=100", "mesh.blocks.height=0.1"}));
-  crush::DtCandidate c = crush::zone_init(P.mesh, P.zs, P.hp);
-  double dt = 0.1 * c.dt;
-  for (int i = 0; i < 400; ++i) {
-    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt);
-    dt = std::min(c.dt, 1.2 * dt);
-  }
-  for (auto _ : st) {
-    c = crush::hydro_cycle(P.mesh, P.zs, P.hp, 0.5 * dt);
-    benchmark::DoNotOptimize(c.dt);
-    Kokkos::fence();
-  }
-  st.counters["zones"] = P.mesh.num_zones;
-  st.counters["zone_cycles_per_s"] =
-      benchmark::Counter(static_cast<double>(P.mesh.num_zones) * st.iterations(), benchmark::Counter::kIsRate);
+  crush_bench::time_cycles(st, P, 400);
 }
 BENCHMARK(BM_Cycle_PorousStrip)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -41,4 +41,18 @@ void warm_up(crush::Problem& P, int cycles, double& dt) {
   }
 }
 
+void time_cycles(benchmark::State& st, crush::Problem& P, int warm_cycles) {
+  double dt;
+  warm_up(P, warm_cycles, dt);
+  const double dt_fixed = 0.5 * dt;  // a fixed, stable dt: every iteration does the same work
+  for (auto _ : st) {
+    const crush::DtCandidate c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt_fixed);
+    benchmark::DoNotOptimize(c.dt);
+    Kokkos::fence();
+  }
+  st.counters["zones"] = P.mesh.num_zones;
+  st.counters["zone_cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(P.mesh.num_zones) * st.iterations(), benchmark::Counter::kIsRate);
+}
+
 }  // namespace crush_bench

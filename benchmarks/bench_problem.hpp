@@ -1,10 +1,14 @@
 // crush benchmarks: a Sedov-like problem on an n x n quarter-plane mesh, built through the deck
 // path so the benchmark runs exactly what users run.
 #pragma once
+#include <benchmark/benchmark.h>
+
 #include "problem.hpp"
 
 namespace crush_bench {
 crush::Problem sedov_problem(int n);
 // advance a few cycles so the blast is developed (viscosity and hourglass forces are active)
 void warm_up(crush::Problem& P, int cycles, double& dt);
+// the timed loop of every whole-cycle benchmark: warm up, then cycles at half the stable dt, fenced
+void time_cycles(benchmark::State& st, crush::Problem& P, int warm_cycles);
 }  // namespace crush_bench

@@ -6,16 +6,13 @@
 #include <cmath>
 
 #include "material.hpp"
+#include "sugar_constants.hpp"
 
 using namespace crush;
 
+using crush_test::sugar_solid;
+
 namespace {
-EosParams sugar_solid() {
-  EosParams s;
-  s.type = kEosMieGruneisen;
-  s.rho0 = 1.5805, s.c0 = 0.304, s.s = 2.0, s.gamma0 = 1.04;
-  return s;
-}
 PorousParams sugar_mk(bool reversible = false) {
   PorousParams m;
   m.type = kPorousMK;

@@ -6,27 +6,15 @@
 #include <cmath>
 #include <functional>
 
+#include "exact/roots.hpp"
 #include "helpers.hpp"
+#include "sugar_constants.hpp"
 #include "material.hpp"
 
 using namespace crush;
 using namespace crush_test;
 
 namespace {
-EosParams sugar_solid() {
-  EosParams s;
-  s.type = kEosMieGruneisen;
-  s.rho0 = 1.5805, s.c0 = 0.304, s.s = 2.0, s.gamma0 = 1.04;
-  return s;
-}
-double bisect(const std::function<double(double)>& f, double a, double b) {
-  double fa = f(a);
-  for (int i = 0; i < 200; ++i) {
-    const double m = 0.5 * (a + b), fm = f(m);
-    if ((fm > 0) == (fa > 0)) a = m, fa = fm; else b = m;
-  }
-  return 0.5 * (a + b);
-}
 struct Jump { double us, p, rho, chi; };
 
 // MK: behind the wave P V = g(chi) (equilibrium), so Us = up + g(chi)/up; chi is the root of

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "eos.hpp"
+#include "exact/roots.hpp"
 #include "helpers.hpp"
 #include "strength.hpp"
 
@@ -110,14 +111,6 @@ TEST(PressureDependentYield, DeviatorEqualsYofPWhilePlastic) {
 }
 
 namespace {
-double bisect(const std::function<double(double)>& f, double a, double b) {
-  double fa = f(a);
-  for (int i = 0; i < 200; ++i) {
-    const double m = 0.5 * (a + b), fm = f(m);
-    if ((fm > 0) == (fa > 0)) a = m, fa = fm; else b = m;
-  }
-  return 0.5 * (a + b);
-}
 struct TwoWave { double ue, up1, sig1, ul, up2; };
 // Elastic precursor to the Hugoniot elastic limit (log strain ln(1-eta) = -Y/(2G) in uniaxial
 // strain), then a plastic shock to the piston speed with s_xx = -2/3 Y; Lagrangian jump conditions.
