@@ -158,8 +158,13 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
   double last_progress = 0.0;
   bool done = fail_code != 0;
   R.status = "completed";
+  std::string dt_log = "cycle,time,dt,limiter,zone\n";  // which limit and which zone set each dt
+  char dt_line[160];
   while (!done) {
     const double dt = choice.dt;
+    std::snprintf(dt_line, sizeof dt_line, "%lld,%.17g,%.17g,%s,%d\n", cycle + 1, t, dt, limiter_name(choice.limiter),
+                  choice.zone);
+    dt_log += dt_line;
     ++limit_count[choice.limiter];
     if (choice.zone >= 0) ++limit_zone[choice.zone];
     cand = hydro_cycle(mesh, zs, P.hp, dt);
@@ -231,6 +236,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
   snaps.write(P, t, static_cast<int>(cycle));  // the final (or failure) state, for ParaView
   write_final_zones_csv(opt.dir + "/final_zones.csv", P);
   write_gauges_csv(opt.dir + "/gauges.csv", P, gauges.history());
+  write_file_atomic(opt.dir + "/dt_history.csv", dt_log);
 
   std::string limits = "{";
   for (int l = 0; l < kNumDtLimits; ++l)
