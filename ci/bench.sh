@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # crush: run the benchmarks on 1 and 2 threads (OMP_PROC_BIND/OMP_PLACES set), write Google
 # Benchmark JSON, and print one table with zone-cycles/s and ns per zone-cycle.
-# usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S]
+# Then compares with the results stored under benchmarks/results/ (same machine class): prints the
+# speed-up over the previous one and fails when a rate drops more than 10% below the best stored.
+# usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S] [--store]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-filter="BM_" out="build/bench" mt=0.5
+filter="BM_" out="build/bench" mt=0.5 store=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --filter) filter=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --min-time) mt=$2; shift 2 ;;
+    --store) store=--store; shift ;;
     *) echo "unknown option $1"; exit 2 ;;
   esac
 done
@@ -23,3 +26,4 @@ for t in 1 2; do
     --benchmark_out="$out/bench_t$t.json" --benchmark_out_format=json >/dev/null
 done
 /usr/bin/python3 benchmarks/report.py "$out/bench_t1.json" "$out/bench_t2.json"
+/usr/bin/python3 benchmarks/track.py "$out/bench_t1.json" "$out/bench_t2.json" $store
