@@ -101,3 +101,15 @@ static void BM_Cycle_PorousStrip(benchmark::State& st) {
   crush_bench::time_cycles(st, P, 400);
 }
 BENCHMARK(BM_Cycle_PorousStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_Cycle_SugarStrip(benchmark::State& st) {
+  // ~3e5 zones of the paper's continuum sugar: Mie-Grueneisen + MK chi solve + J2 with Y(P)
+  crush::Problem P = crush::build_problem(crush::Deck::from_string(
+      read_deck(), "sugar_strip",
+      {"mesh.blocks.stack.sugar.nx=3000", "mesh.blocks.ny=100", "mesh.blocks.height=0.1",
+       "materials.sugar.strength.shear_modulus=0.1", "materials.sugar.strength.yield.pressure_sigmoid.b=0.132",
+       "materials.sugar.strength.yield.pressure_sigmoid.c=1.9e-3",
+       "materials.sugar.strength.yield.pressure_sigmoid.d=1e-4"}));
+  crush_bench::time_cycles(st, P, 400);
+}
+BENCHMARK(BM_Cycle_SugarStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
