@@ -62,7 +62,9 @@ add_library(crush_drivers STATIC
   drivers/problem.cpp
   drivers/output.cpp
   drivers/metrics.cpp
-  drivers/run.cpp)
+  drivers/run.cpp
+  drivers/h5io.cpp
+  drivers/checkpoint.cpp)
 target_include_directories(crush_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
 target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES})
 target_include_directories(crush_drivers PUBLIC ${HDF5_C_INCLUDE_DIRS})

@@ -1,8 +1,10 @@
 // crush: command line.
 //   crush run DECK [--out DIR] [--set key.path=value ...] [--force] [--quiet]
+//   crush run --restart FILE|DIR [--out DIR] [--set time.end=... ...]   continue from a checkpoint
 //   crush check DECK [--set ...]        validate a deck, write nothing
 //   crush keys [--markdown]             every deck key: type, units, default, range, meaning
-// Exit status: 0 ok, 2 bad input (nothing written), 3 the run failed (a dump was written).
+// Exit status: 0 ok, 2 bad input (nothing written), 3 the run failed (a dump was written),
+// 128+signal interrupted by SIGINT/SIGTERM (a checkpoint and the outputs so far were written).
 #include <Kokkos_Core.hpp>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +16,7 @@
 
 #include "deck.hpp"
 #include "problem.hpp"
+#include "checkpoint.hpp"
 #include "run.hpp"
 
 namespace fs = std::filesystem;
@@ -25,14 +28,37 @@ int usage(const char* msg = nullptr) {
   if (msg) std::fprintf(stderr, "crush: %s\n", msg);
   std::fprintf(stderr,
                "usage: crush run DECK [--out DIR] [--set key.path=value ...] [--force] [--quiet]\n"
+               "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--quiet]\n"
                "       crush check DECK [--set key.path=value ...]\n"
                "       crush keys [--markdown]\n"
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
-               "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped)\n");
+               "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped),\n"
+               "             130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
   return 2;
 }
 
 bool is_crush_run_dir(const fs::path& d) { return fs::exists(d / "summary.json") || fs::exists(d / "deck.yaml"); }
+
+// Keys that may change on a restart; anything else would make the continuation another problem.
+bool restart_may_set(const std::string& assignment) {
+  const std::string key = assignment.substr(0, assignment.find('='));
+  for (const char* p : {"time.end", "time.max_cycles", "output.", "checkpoint."})
+    if (key == p || (p[std::strlen(p) - 1] == '.' && key.rfind(p, 0) == 0)) return true;
+  return false;
+}
+
+std::string strip_partial(std::string d) {
+  const std::string suf = ".partial";
+  if (d.size() > suf.size() && d.compare(d.size() - suf.size(), suf.size(), suf) == 0) d.resize(d.size() - suf.size());
+  return d;
+}
+
+// Put a file into the new run directory: a hard link where possible, else a copy.
+void link_or_copy(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_hard_link(from, to, ec);
+  if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
 
 }  // namespace
 
@@ -71,7 +97,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (cmd != "run" && cmd != "check") return usage(("unknown command '" + cmd + "'").c_str());
-  std::string deck_file, out;
+  std::string deck_file, out, restart_arg;
   std::vector<std::string> sets;
   bool force = false, quiet = false;
   for (size_t i = 1; i < own.size(); ++i) {
@@ -79,21 +105,53 @@ int main(int argc, char** argv) {
     if (a == "--out" && i + 1 < own.size()) out = own[++i];
     else if (a == "--set" && i + 1 < own.size()) sets.push_back(own[++i]);
     else if (a.rfind("--set=", 0) == 0) sets.push_back(a.substr(6));
+    else if (a == "--restart" && i + 1 < own.size() && cmd == "run") restart_arg = own[++i];
     else if (a == "--force") force = true;
     else if (a == "--quiet") quiet = true;
     else if (!a.empty() && a[0] == '-') return usage(("unknown option '" + a + "'").c_str());
     else if (deck_file.empty()) deck_file = a;
     else return usage("only one deck per run");
   }
-  if (deck_file.empty()) return usage("no deck given");
+  if (!restart_arg.empty() && !deck_file.empty())
+    return usage("--restart takes the deck from the checkpoint: give no DECK (change time.end etc. with --set)");
+  if (deck_file.empty() && restart_arg.empty()) return usage("no deck given");
 
   int kargc = static_cast<int>(kargv.size());
   Kokkos::initialize(kargc, kargv.data());
   int rc = 0;
   {
     try {
-      const Deck deck = Deck::load(deck_file, sets);
+      // restart: the deck, its overrides and the state come from the checkpoint
+      std::string ckpt;
+      CheckpointMeta meta;
+      std::vector<std::string> all_sets = sets;
+      if (!restart_arg.empty()) {
+        ckpt = resolve_checkpoint(restart_arg);
+        meta = read_checkpoint_meta(ckpt);
+        for (const auto& a : sets)
+          if (!restart_may_set(a))
+            throw DeckError("--set " + a + ": on a restart only time.end, time.max_cycles, output.* and checkpoint.* "
+                            "may change (anything else would continue a different problem)");
+        all_sets = meta.overrides;
+        all_sets.insert(all_sets.end(), sets.begin(), sets.end());
+        deck_file = meta.deck_file;
+      }
+      const Deck deck = ckpt.empty() ? Deck::load(deck_file, all_sets)
+                                     : Deck::from_string(meta.deck_text, meta.deck_file, all_sets);
       Problem P = build_problem(deck);
+      RunState rs;
+      fs::path src_dir;  // the run directory the checkpoint came from
+      if (!ckpt.empty()) {
+        read_checkpoint_state(ckpt, P, rs);
+        const fs::path cp = fs::absolute(ckpt);
+        src_dir = cp.parent_path().filename() == "checkpoints" ? cp.parent_path().parent_path() : cp.parent_path();
+        if (out.empty() && cp.parent_path().filename() == "checkpoints") out = strip_partial(src_dir.string());
+        std::fprintf(stderr, "crush: restarting from %s (cycle %lld, t = %.6g, written at %s)\n", ckpt.c_str(),
+                     meta.cycle, meta.t, meta.reason.c_str());
+        if (meta.git_hash != CRUSH_GIT_HASH)
+          std::fprintf(stderr, "crush: warning: the checkpoint was written by build %s, this is %s: the continuation "
+                               "is bit-identical only with the same build\n", meta.git_hash.c_str(), CRUSH_GIT_HASH);
+      }
       if (cmd == "check") {
         std::printf("%s: ok (%d zones, %d nodes)\n", deck_file.c_str(), P.mesh.num_zones, P.mesh.num_nodes);
       } else {
@@ -105,13 +163,43 @@ int main(int argc, char** argv) {
                           "choose another or pass --force");
         // write into a staging directory, then swap it in: an existing DIR is never half-overwritten
         const fs::path stage = dir.string() + ".partial";
+        fs::path prev;  // a crashed run's staging directory we restart from, moved aside
+        if (!src_dir.empty() && fs::exists(stage) && fs::equivalent(src_dir, stage)) {
+          prev = dir.string() + ".partial.prev";
+          fs::remove_all(prev);
+          fs::rename(stage, prev);
+          src_dir = prev;
+          ckpt = (prev / "checkpoints" / fs::path(ckpt).filename()).string();
+        }
         fs::remove_all(stage);
         fs::create_directories(stage);
+        if (!src_dir.empty()) {
+          // carry over the checkpoints up to this one and the snapshots written so far
+          fs::create_directories(stage / "checkpoints");
+          const fs::path cdir = fs::absolute(ckpt).parent_path();
+          for (const auto& e : fs::directory_iterator(cdir)) {
+            const long long c = checkpoint_cycle_from_name(e.path().filename().string());
+            if (c >= 0 && c <= meta.cycle) link_or_copy(e.path(), stage / "checkpoints" / e.path().filename());
+          }
+          std::vector<SnapshotWriter::Snap> kept;
+          for (const auto& sn : rs.snaps) {
+            if (fs::exists(src_dir / sn.file)) {
+              link_or_copy(src_dir / sn.file, stage / sn.file);
+              kept.push_back(sn);
+            } else {
+              std::fprintf(stderr, "crush: warning: snapshot %s not found next to the checkpoint; fields.xdmf will "
+                                   "not list it\n", (src_dir / sn.file).c_str());
+            }
+          }
+          rs.snaps = kept;
+          if (!prev.empty()) fs::remove_all(prev);
+        }
         RunOptions opt;
         opt.dir = stage.string();
         opt.deck_file = deck_file;
         opt.quiet = quiet;
-        const RunResult R = run_problem(P, deck, opt);
+        opt.overrides = all_sets;
+        const RunResult R = run_problem(P, deck, opt, ckpt.empty() ? nullptr : &rs);
         if (fs::exists(dir)) {
           const fs::path old = dir.string() + ".old";
           fs::remove_all(old);
@@ -122,9 +210,12 @@ int main(int argc, char** argv) {
           fs::create_directories(dir.parent_path());
           fs::rename(stage, dir);
         }
-        if (R.exit_code != 0) {
+        if (R.exit_code == 3) {
           std::fprintf(stderr, "crush: run FAILED: %s\ncrush: state at failure written to %s\n", R.message.c_str(),
                        dir.c_str());
+        } else if (R.exit_code > 128) {
+          std::fprintf(stderr, "crush: %s; outputs so far in %s\ncrush: continue with: crush run --restart %s\n",
+                       R.message.c_str(), dir.c_str(), dir.c_str());
         }
         std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e\n",
                     P.title.empty() ? deck_file.c_str() : P.title.c_str(), R.status.c_str(), R.cycles, R.t, R.wall,

@@ -1,6 +1,6 @@
 #include "output.hpp"
 
-#include <hdf5.h>
+#include "h5io.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -147,22 +147,10 @@ void write_gauges_csv(const std::string& path, const Problem& P, const GaugeHist
   write_file_atomic(path, s);
 }
 
-namespace {
-void h5_write(hid_t file, const char* name, hid_t type, const void* data, hsize_t n0, hsize_t n1 = 0) {
-  hsize_t dims[2] = {n0, n1};
-  hid_t space = H5Screate_simple(n1 ? 2 : 1, dims, nullptr);
-  hid_t ds = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
-  H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  H5Dclose(ds);
-  H5Sclose(space);
-}
-}  // namespace
-
 void SnapshotWriter::write(const Problem& P, double t, int cycle) {
   char name[64];
   std::snprintf(name, sizeof name, "snap_%05d.h5", count());
-  const std::string path = dir_ + "/" + name, tmp = path + ".tmp";
+  const std::string path = dir_ + "/" + name;
   const Mesh& m = P.mesh;
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
   auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
@@ -179,28 +167,24 @@ void SnapshotWriter::write(const Problem& P, double t, int cycle) {
   std::vector<double> reg(f.region.begin(), f.region.end());
   std::vector<double> nu(hu.data(), hu.data() + nn), nv(hv.data(), hv.data() + nn);
 
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error("HDF5: cannot create " + tmp);
-  h5_write(file, "coordinates", H5T_NATIVE_DOUBLE, xy.data(), nn, 2);
-  h5_write(file, "connectivity", H5T_NATIVE_INT, conn.data(), nz, 4);
-  h5_write(file, "node_u", H5T_NATIVE_DOUBLE, nu.data(), nn);
-  h5_write(file, "node_v", H5T_NATIVE_DOUBLE, nv.data(), nn);
-  h5_write(file, "rho", H5T_NATIVE_DOUBLE, f.rho.data(), nz);
-  h5_write(file, "p", H5T_NATIVE_DOUBLE, f.p.data(), nz);
-  h5_write(file, "e", H5T_NATIVE_DOUBLE, f.e.data(), nz);
-  h5_write(file, "cs", H5T_NATIVE_DOUBLE, f.cs.data(), nz);
-  h5_write(file, "q", H5T_NATIVE_DOUBLE, f.q.data(), nz);
-  h5_write(file, "region", H5T_NATIVE_DOUBLE, reg.data(), nz);
-  h5_write(file, "chi", H5T_NATIVE_DOUBLE, f.chi.data(), nz);
-  h5_write(file, "eps_p", H5T_NATIVE_DOUBLE, f.eps_p.data(), nz);
-  h5_write(file, "sigma_xx", H5T_NATIVE_DOUBLE, f.sigma_xx.data(), nz);
-  const double tt = t;
+  H5Out h(path);
+  h.reals("coordinates", xy.data(), nn, 2);
+  h.ints("connectivity", conn.data(), nz, 4);
+  h.reals("node_u", nu);
+  h.reals("node_v", nv);
+  h.reals("rho", f.rho);
+  h.reals("p", f.p);
+  h.reals("e", f.e);
+  h.reals("cs", f.cs);
+  h.reals("q", f.q);
+  h.reals("region", reg);
+  h.reals("chi", f.chi);
+  h.reals("eps_p", f.eps_p);
+  h.reals("sigma_xx", f.sigma_xx);
+  h.real("time", t);
   const int cc = cycle;
-  h5_write(file, "time", H5T_NATIVE_DOUBLE, &tt, 1);
-  h5_write(file, "cycle", H5T_NATIVE_INT, &cc, 1);
-  H5Fclose(file);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  h.ints("cycle", &cc, 1);
+  h.commit();
   snaps_.push_back({t, name, nn, nz});
   write_xdmf(P);
 }

@@ -49,11 +49,14 @@ class SnapshotWriter {
   // Writes snap_NNNNN.h5 and rewrites fields.xdmf to list every snapshot so far.
   void write(const Problem& P, double t, int cycle);
   int count() const { return static_cast<int>(snaps_.size()); }
+  struct Snap { double t; std::string file; int nn, nz; };
+  const std::vector<Snap>& snaps() const { return snaps_; }
+  // After a restart: the snapshots the run had written so far (their files already in dir).
+  void restore(std::vector<Snap> s, const Problem& P) { snaps_ = std::move(s); if (!snaps_.empty()) write_xdmf(P); }
 
  private:
   void write_xdmf(const Problem& P) const;
   std::string dir_;
-  struct Snap { double t; std::string file; int nn, nz; };
   std::vector<Snap> snaps_;
 };
 

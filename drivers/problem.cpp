@@ -366,6 +366,20 @@ Problem build_problem(const Deck& deck) {
   P.analysis.plateau_delay = an.real("plateau_delay");
   P.analysis.plateau_window = an.real("plateau_window");
   P.progress_interval = o.real("progress_interval");
+  const DeckNode ck = root.child("checkpoint");
+  P.ckpt.every_cycles = ck.integer("every_cycles");
+  P.ckpt.every_seconds = ck.real("every_seconds");
+  P.ckpt.keep = ck.integer("keep");
+  P.ckpt.at_end = ck.boolean("at_end");
+  P.ckpt.on_signal = ck.boolean("on_signal");
+  const DeckNode dbg = root.child("debug");
+  P.fault.nan_cycle = dbg.integer("inject_nan_cycle");
+  P.fault.nan_field = dbg.str("inject_nan_field");
+  P.fault.nan_index = dbg.integer("inject_nan_index");
+  const int limit = P.fault.nan_field.rfind("node", 0) == 0 ? P.mesh.num_nodes : P.mesh.num_zones;
+  if (P.fault.nan_cycle > 0 && P.fault.nan_index >= limit)
+    dbg.fail("inject_nan_index", "index " + std::to_string(P.fault.nan_index) + " is outside the mesh (" +
+                                     std::to_string(limit) + (limit == P.mesh.num_nodes ? " nodes)" : " zones)"));
   return P;
 }
 

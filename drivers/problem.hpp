@@ -15,6 +15,21 @@ struct Gauge {
   double x = 0.0, y = 0.0;  // where the deck asked for it
 };
 
+struct CheckpointParams {
+  long long every_cycles = 0;   // 0 = off
+  double every_seconds = 0.0;   // wall-clock interval, 0 = off
+  int keep = 2;                 // periodic checkpoints kept (older ones are deleted)
+  bool at_end = false;          // one more when the run ends (completed or max_cycles)
+  bool on_signal = true;        // SIGINT/SIGTERM: checkpoint, then stop
+};
+
+// Fault injection for testing the failure diagnostics (deck section `debug`).
+struct FaultInjection {
+  long long nan_cycle = 0;  // 0 = off: after this cycle, write a NaN into ...
+  std::string nan_field;    // node_u | node_x | zone_e | zone_s_xx
+  int nan_index = 0;        // ... this node / zone
+};
+
 struct Problem {
   std::string title;
   Mesh mesh;
@@ -31,6 +46,8 @@ struct Problem {
   int gauge_every = 1;
   AnalysisParams analysis;
   double progress_interval = 5.0;
+  CheckpointParams ckpt;
+  FaultInjection fault;
 };
 
 // Throws DeckError for semantic problems (unknown material or region, gauge outside the mesh...)

@@ -1,6 +1,12 @@
 #include "run.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -56,6 +62,11 @@ class GaugeRecorder {
   const GaugeHistory& history() {
     flush();
     return hist_;
+  }
+  void restore(const GaugeHistory& h) {
+    hist_ = h;
+    rows_ = 0;
+    times_.clear();
   }
 
  private:
@@ -115,9 +126,79 @@ class BoundaryWork {
 
 std::string backend_name() { return ExecSpace::name(); }
 
+// SIGINT / SIGTERM: the first one asks the run loop to checkpoint and stop; the handler then
+// restores the default action so that a second signal kills at once.
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+  static const char msg[] = "\n[crush] signal received: writing a checkpoint and stopping (again to kill)\n";
+  ssize_t r = ::write(2, msg, sizeof msg - 1);
+  (void)r;
+  std::signal(sig, SIG_DFL);
+}
+class SignalGuard {
+ public:
+  explicit SignalGuard(bool on) : on_(on) {
+    g_signal = 0;
+    if (on_) old_int_ = std::signal(SIGINT, on_signal), old_term_ = std::signal(SIGTERM, on_signal);
+  }
+  ~SignalGuard() {
+    if (on_) std::signal(SIGINT, old_int_), std::signal(SIGTERM, old_term_);
+  }
+
+ private:
+  bool on_;
+  void (*old_int_)(int) = SIG_DFL;
+  void (*old_term_)(int) = SIG_DFL;
+};
+
+void inject_nan(const Problem& P) {
+  const auto& f = P.fault;
+  const View1<Real> v = f.nan_field == "node_u"   ? P.mesh.node_u
+                        : f.nan_field == "node_x" ? P.mesh.node_x
+                        : f.nan_field == "zone_e" ? P.zs.zone_e
+                                                  : P.zs.zone_sxx;
+  const auto sub = Kokkos::subview(v, std::make_pair(f.nan_index, f.nan_index + 1));
+  Kokkos::deep_copy(sub, std::numeric_limits<Real>::quiet_NaN());
+}
+
+// Centroid of the zone's nodes that still have a finite position (a NaN failure may have hit some).
+std::pair<double, double> finite_centroid(const Mesh& m, int z) {
+  auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
+  auto y = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
+  double sx = 0, sy = 0;
+  int k = 0;
+  for (int j = 0; j < 4; ++j) {
+    const int n = zn(z, j);
+    if (std::isfinite(x(n)) && std::isfinite(y(n))) sx += x(n), sy += y(n), ++k;
+  }
+  return k ? std::make_pair(sx / k, sy / k) : std::make_pair(std::nan(""), std::nan(""));
+}
+
+// The first node with a non-finite position or velocity, for the failure report.
+std::string first_bad_node(const Mesh& m) {
+  auto x = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
+  auto y = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
+  auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_u);
+  auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_v);
+  for (int pass = 0; pass < 2; ++pass) {  // a bad position first: velocities go bad in its wake
+    for (int n = 0; n < m.num_nodes; ++n) {
+      const bool bx = !std::isfinite(x(n)) || !std::isfinite(y(n)), bu = !std::isfinite(u(n)) || !std::isfinite(v(n));
+      if (pass == 0 ? bx : bu) {
+        std::ostringstream o;
+        o << "; node " << n << " has a non-finite " << (bx ? "position" : "velocity") << " (x " << x(n) << ", y "
+          << y(n) << ", u " << u(n) << ", v " << v(n) << ")";
+        return o.str();
+      }
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
-RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
+RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto wall = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
@@ -131,85 +212,155 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
   SnapshotWriter snaps(opt.dir);
   GaugeRecorder gauges(P);
   BoundaryWork bwork(mesh);
+  SignalGuard signals(P.ckpt.on_signal);
 
-  DtCandidate cand = zone_init(mesh, zs, P.hp);
-  const double e_start = total_kinetic_energy(mesh) + total_internal_energy(zs);
-  double w_boundary = 0.0;
-  double t = 0.0;
-  long long cycle = 0;
-  std::vector<long long> limit_count(kNumDtLimits, 0);
-  std::map<int, long long> limit_zone;  // zone -> how often it set dt (cfl/volume)
+  RunState rs;
+  if (restart) {
+    rs = *restart;
+    ++rs.segment;
+    gauges.restore(rs.gauges);
+    snaps.restore(rs.snaps, P);
+  }
+  const long long cycle_start = rs.cycle;
   int fail_code = 0, fail_zone = -1;
   std::string fail_msg;
+  R.status = "completed";
+  // snapshot times already written (all of them up to rs.t on a restart)
+  size_t next_snap = 0;
+  while (next_snap < P.snapshot_times.size() && rs.t >= P.snapshot_times[next_snap] * (1.0 - 1e-12)) ++next_snap;
 
   DtChoice choice;
-  if (cand.dt < 0.0) {
-    fail_code = cand.code, fail_zone = cand.zone;
-  } else {
-    choice.dt = P.dt_init > 0.0 ? std::min(P.dt_init, cand.dt) : 0.1 * cand.dt;
-    choice.limiter = kDtInit;
+  if (!restart) {
+    rs.cand = zone_init(mesh, zs, P.hp);
+    rs.e_start = total_kinetic_energy(mesh) + total_internal_energy(zs);
+    rs.dt_log = "cycle,time,dt,limiter,zone\n";  // which limit and which zone set each dt
+    if (rs.cand.dt < 0.0) {
+      fail_code = rs.cand.code, fail_zone = rs.cand.zone;
+    } else {
+      choice.dt = P.dt_init > 0.0 ? std::min(P.dt_init, rs.cand.dt) : 0.1 * rs.cand.dt;
+      choice.limiter = kDtInit;
+    }
+    for (size_t i = 0; i < next_snap; ++i) snaps.write(P, 0.0, 0);
+    gauges.record(mesh, 0.0);
   }
-  size_t next_snap = 0;
-  while (next_snap < P.snapshot_times.size() && P.snapshot_times[next_snap] <= 0.0) {
-    snaps.write(P, 0.0, 0);
-    ++next_snap;
+
+  // checkpoints
+  const std::string ckdir = opt.dir + "/checkpoints";
+  std::vector<std::string> periodic;  // periodic checkpoints, oldest first (for checkpoint.keep)
+  if (restart && std::filesystem::is_directory(ckdir)) {  // those carried over from the earlier segments
+    for (const auto& e : std::filesystem::directory_iterator(ckdir))
+      if (checkpoint_cycle_from_name(e.path().filename().string()) >= 0) periodic.push_back(e.path().string());
+    std::sort(periodic.begin(), periodic.end());
   }
-  gauges.record(mesh, 0.0);
+  double last_ckpt_wall = 0.0;
+  auto checkpoint = [&](const std::string& reason, bool is_periodic) {
+    std::filesystem::create_directories(ckdir);
+    rs.gauges = gauges.history();
+    rs.snaps = snaps.snaps();
+    const double wall_before = rs.wall_before;
+    rs.wall_before += wall();
+    CheckpointMeta meta;
+    meta.deck_file = opt.deck_file;
+    meta.deck_text = deck.text();
+    meta.overrides = opt.overrides;
+    meta.reason = reason;
+    const std::string path = ckdir + "/" + checkpoint_name(rs.cycle);
+    write_checkpoint(path, P, rs, meta);
+    rs.wall_before = wall_before;
+    R.last_checkpoint = path;
+    last_ckpt_wall = wall();
+    if (is_periodic) {
+      periodic.push_back(path);
+      while (static_cast<int>(periodic.size()) > P.ckpt.keep) {
+        std::filesystem::remove(periodic.front());
+        periodic.erase(periodic.begin());
+      }
+    }
+    if (!opt.quiet)
+      std::fprintf(stderr, "[crush] checkpoint %s (cycle %lld, t %.6g, %s)\n", path.c_str(), rs.cycle, rs.t,
+                   reason.c_str());
+  };
+
   double last_progress = 0.0;
   bool done = fail_code != 0;
-  R.status = "completed";
-  std::string dt_log = "cycle,time,dt,limiter,zone\n";  // which limit and which zone set each dt
   char dt_line[160];
   while (!done) {
+    if (rs.cycle > 0) {
+      // after a step (or on entry after a restart): stop tests, checkpoints, the next dt
+      if (rs.t >= P.t_end * (1.0 - 1e-14)) break;
+      if (rs.cycle >= P.max_cycles) {
+        R.status = "max_cycles";
+        break;
+      }
+      if (g_signal != 0) {
+        R.status = "interrupted";
+        R.exit_code = 128 + g_signal;
+        R.message = std::string("interrupted by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM");
+        checkpoint(g_signal == SIGINT ? "SIGINT" : "SIGTERM", false);
+        break;
+      }
+      if (rs.cycle > cycle_start) {
+        const bool by_cycle = P.ckpt.every_cycles > 0 && rs.cycle % P.ckpt.every_cycles == 0;
+        const bool by_wall = P.ckpt.every_seconds > 0.0 && wall() - last_ckpt_wall >= P.ckpt.every_seconds;
+        if (by_cycle || by_wall) checkpoint(by_cycle ? "every_cycles" : "every_seconds", true);
+      }
+      const double stop =
+          next_snap < P.snapshot_times.size() ? std::min(P.snapshot_times[next_snap], P.t_end) : P.t_end;
+      choice = choose_dt(rs.cand, rs.dt_last, rs.t, stop, P.sc);
+      if (choice.dt < P.dt_min && choice.limiter != kDtEnd) {
+        fail_msg = std::string("time step collapsed: dt ") + std::to_string(choice.dt) + " < time.dt_min " +
+                   std::to_string(P.dt_min) + " (limited by " + limiter_name(choice.limiter) + ")";
+        fail_zone = choice.zone;
+        break;
+      }
+      if (!opt.quiet && P.progress_interval > 0.0 && wall() - last_progress >= P.progress_interval) {
+        last_progress = wall();
+        const double t_seg0 = restart ? restart->t : 0.0;
+        const double eta = rs.t > t_seg0 ? last_progress * (P.t_end - rs.t) / (rs.t - t_seg0) : 0.0;
+        std::fprintf(stderr,
+                     "[crush] cycle %lld  t %.6g / %.6g (%.1f%%)  dt %.3g (%s%s)  elapsed %.1f s  left ~%.1f s\n",
+                     rs.cycle, rs.t, P.t_end, 100.0 * rs.t / P.t_end, choice.dt, limiter_name(choice.limiter),
+                     choice.zone >= 0 ? (" zone " + std::to_string(choice.zone)).c_str() : "",
+                     rs.wall_before + last_progress, eta);
+      }
+    }
     const double dt = choice.dt;
-    std::snprintf(dt_line, sizeof dt_line, "%lld,%.17g,%.17g,%s,%d\n", cycle + 1, t, dt, limiter_name(choice.limiter),
-                  choice.zone);
-    dt_log += dt_line;
-    ++limit_count[choice.limiter];
-    if (choice.zone >= 0) ++limit_zone[choice.zone];
-    cand = hydro_cycle(mesh, zs, P.hp, dt);
-    w_boundary += bwork.step(mesh, dt);
-    t += dt;
-    ++cycle;
-    if (cand.dt < 0.0) {
-      fail_code = cand.code, fail_zone = cand.zone;
+    std::snprintf(dt_line, sizeof dt_line, "%lld,%.17g,%.17g,%s,%d\n", rs.cycle + 1, rs.t, dt,
+                  limiter_name(choice.limiter), choice.zone);
+    rs.dt_log += dt_line;
+    ++rs.limit_count[choice.limiter];
+    if (choice.zone >= 0) ++rs.limit_zone[choice.zone];
+    rs.cand = hydro_cycle(mesh, zs, P.hp, dt);
+    rs.w_boundary += bwork.step(mesh, dt);
+    rs.t += dt;
+    rs.dt_last = dt;
+    ++rs.cycle;
+    if (rs.cand.dt < 0.0) {
+      fail_code = rs.cand.code, fail_zone = rs.cand.zone;
       break;
     }
-    if (cycle % P.gauge_every == 0) gauges.record(mesh, t);
-    while (next_snap < P.snapshot_times.size() && t >= P.snapshot_times[next_snap] * (1.0 - 1e-12)) {
-      snaps.write(P, t, static_cast<int>(cycle));
+    if (P.fault.nan_cycle > 0 && rs.cycle == P.fault.nan_cycle) inject_nan(P);
+    if (rs.cycle % P.gauge_every == 0) gauges.record(mesh, rs.t);
+    while (next_snap < P.snapshot_times.size() && rs.t >= P.snapshot_times[next_snap] * (1.0 - 1e-12)) {
+      snaps.write(P, rs.t, static_cast<int>(rs.cycle));
       ++next_snap;
     }
-    if (t >= P.t_end * (1.0 - 1e-14)) break;
-    if (cycle >= P.max_cycles) {
-      R.status = "max_cycles";
-      break;
-    }
-    const double stop = next_snap < P.snapshot_times.size() ? std::min(P.snapshot_times[next_snap], P.t_end) : P.t_end;
-    choice = choose_dt(cand, dt, t, stop, P.sc);
-    if (choice.dt < P.dt_min && choice.limiter != kDtEnd) {
-      fail_msg = std::string("time step collapsed: dt ") + std::to_string(choice.dt) + " < time.dt_min " +
-                 std::to_string(P.dt_min) + " (limited by " + limiter_name(choice.limiter) + ")";
-      fail_zone = choice.zone;
-      break;
-    }
-    if (!opt.quiet && P.progress_interval > 0.0 && wall() - last_progress >= P.progress_interval) {
-      last_progress = wall();
-      const double eta = t > 0.0 ? last_progress * (P.t_end - t) / t : 0.0;
-      std::fprintf(stderr, "[crush] cycle %lld  t %.6g / %.6g (%.1f%%)  dt %.3g (%s%s)  elapsed %.1f s  left ~%.1f s\n",
-                   cycle, t, P.t_end, 100.0 * t / P.t_end, choice.dt, limiter_name(choice.limiter),
-                   choice.zone >= 0 ? (" zone " + std::to_string(choice.zone)).c_str() : "", last_progress, eta);
-    }
   }
+  const long long cycle = rs.cycle;
+  const double t = rs.t;
   if (cycle % P.gauge_every != 0 && fail_code == 0) gauges.record(mesh, t);
   Kokkos::fence();
+  if (fail_code == 0 && fail_msg.empty() && R.exit_code == 0 && P.ckpt.at_end) {
+    rs.gauges = gauges.history();  // the end-of-run sample is part of the history a restart extends
+    checkpoint("end of run", false);
+  }
   R.wall = wall();
   R.cycles = cycle;
   R.t = t;
-  R.zone_cycles_per_s = R.wall > 0 ? static_cast<double>(cycle) * mesh.num_zones / R.wall : 0.0;
+  R.zone_cycles_per_s = R.wall > 0 ? static_cast<double>(cycle - cycle_start) * mesh.num_zones / R.wall : 0.0;
   const double e_end = total_kinetic_energy(mesh) + total_internal_energy(zs);
-  const double e_scale = std::max({std::fabs(e_start), std::fabs(e_end), 1e-300});
-  R.energy_rel_change = (e_end - e_start - w_boundary) / e_scale;
+  const double e_scale = std::max({std::fabs(rs.e_start), std::fabs(e_end), 1e-300});
+  R.energy_rel_change = (e_end - rs.e_start - rs.w_boundary) / e_scale;
 
   // failure report
   Json fj;
@@ -222,13 +373,15 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
     m << fail_msg << " at cycle " << cycle << ", t = " << t;
     if (fail_zone >= 0 && fail_zone < mesh.num_zones) {
       const int r = f.region[fail_zone];
-      m << ", zone " << fail_zone << " at (" << f.cx[fail_zone] << ", " << f.cy[fail_zone] << "), region '"
+      const auto [zx, zy] = finite_centroid(mesh, fail_zone);
+      m << ", zone " << fail_zone << " at (" << zx << ", " << zy << "), region '"
         << P.region_names[r] << "', material '" << P.material_names[P.region_material[r]] << "' (rho "
         << f.rho[fail_zone] << ", e " << f.e[fail_zone] << ", p " << f.p[fail_zone] << ", chi " << f.chi[fail_zone]
         << ")";
-      fj.integer("zone", fail_zone).num("x", f.cx[fail_zone]).num("y", f.cy[fail_zone]);
+      fj.integer("zone", fail_zone).num("x", zx).num("y", zy);
       fj.str("region", P.region_names[r]).str("material", P.material_names[P.region_material[r]]);
     }
+    if (fail_code == kFailNaN) m << first_bad_node(mesh);
     R.message = m.str();
     fj.str("cause", fail_msg).integer("cycle", cycle).num("time", t);
   }
@@ -236,23 +389,27 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt) {
   snaps.write(P, t, static_cast<int>(cycle));  // the final (or failure) state, for ParaView
   write_final_zones_csv(opt.dir + "/final_zones.csv", P);
   write_gauges_csv(opt.dir + "/gauges.csv", P, gauges.history());
-  write_file_atomic(opt.dir + "/dt_history.csv", dt_log);
+  write_file_atomic(opt.dir + "/dt_history.csv", rs.dt_log);
 
   std::string limits = "{";
   for (int l = 0; l < kNumDtLimits; ++l)
-    limits += std::string(l ? ", " : "") + "\"" + limiter_name(l) + "\": " + std::to_string(limit_count[l]);
+    limits += std::string(l ? ", " : "") + "\"" + limiter_name(l) + "\": " + std::to_string(rs.limit_count[l]);
   limits += "}";
   int top_zone = -1;
   long long top_count = 0;
-  for (const auto& [z, c] : limit_zone)
+  for (const auto& [z, c] : rs.limit_zone)
     if (c > top_count) top_zone = z, top_count = c;
   Json s;
   s.str("status", R.status).str("title", P.title).str("deck", opt.deck_file);
-  if (!R.message.empty()) s.str("message", R.message).raw("failure", fj.render(2));
+  if (!R.message.empty()) s.str("message", R.message);
+  if (R.status == "failed") s.raw("failure", fj.render(2));
   s.integer("cycles", cycle).num("final_time", t).num("wall_seconds", R.wall);
+  s.num("wall_seconds_total", rs.wall_before + R.wall).integer("restarts", rs.segment);
+  if (restart) s.integer("restarted_at_cycle", cycle_start);
+  if (!R.last_checkpoint.empty()) s.str("last_checkpoint", R.last_checkpoint.substr(opt.dir.size() + 1));
   s.integer("zones", mesh.num_zones).integer("nodes", mesh.num_nodes);
   s.num("zone_cycles_per_second", R.zone_cycles_per_s);
-  s.num("energy_initial", e_start).num("energy_final", e_end).num("boundary_work", w_boundary);
+  s.num("energy_initial", rs.e_start).num("energy_final", e_end).num("boundary_work", rs.w_boundary);
   s.num("relative_energy_change", R.energy_rel_change);
   s.raw("dt_limiter_counts", limits).integer("dt_most_limiting_zone", top_zone);
   s.str("git_hash", CRUSH_GIT_HASH).str("crush_version", CRUSH_VERSION);

@@ -215,6 +215,24 @@ std::vector<KeySpec> build() {
   k.push_back(integer("output.gauge_every", "1", 1, 1e9, "record the gauges every N cycles"));
   k.push_back(real("output.progress_interval", "s", "5", 0, inf,
                    "wall seconds between one-line progress reports on stderr (0 = never)"));
+
+  // ---- checkpoint / restart ----
+  k.push_back(sec("checkpoint", "HDF5 checkpoints in <out>/checkpoints/ckpt_<cycle>.h5; `crush run --restart FILE|DIR` "
+                                "goes on bit-identically"));
+  k.push_back(integer("checkpoint.every_cycles", "0", 0, 2e9, "write a checkpoint every N cycles (0 = off)"));
+  k.push_back(real("checkpoint.every_seconds", "s", "0", 0, inf,
+                   "write a checkpoint every this many seconds of wall-clock time (0 = off)"));
+  k.push_back(integer("checkpoint.keep", "2", 1, 1e6, "periodic checkpoints kept; older ones are deleted"));
+  k.push_back(boolean("checkpoint.at_end", "false",
+                      "also write one when the run ends (so it can be extended with --restart --set time.end=...)"));
+  k.push_back(boolean("checkpoint.on_signal", "true",
+                      "on SIGINT/SIGTERM write a checkpoint and the outputs so far, then stop with exit 128+signal "
+                      "(a second signal kills at once)"));
+  // ---- fault injection (tests of the failure diagnostics) ----
+  k.push_back(sec("debug", "fault injection, for testing that failures are caught and reported"));
+  k.push_back(integer("debug.inject_nan_cycle", "0", 0, 2e9, "after this cycle write a NaN into one value (0 = off)"));
+  k.push_back(choice("debug.inject_nan_field", "node_u|node_x|zone_e|zone_s_xx", "node_u", "the field that gets the NaN"));
+  k.push_back(integer("debug.inject_nan_index", "0", 0, 2e9, "the node or zone that gets the NaN"));
   // ---- analysis ----
   k.push_back(sec("analysis", "how summary.json derives the gauge metrics (see README 'Run metrics')"));
   k.push_back(real("analysis.time_zero", "us", "0", -inf, inf,

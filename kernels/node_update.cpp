@@ -35,8 +35,10 @@ void node_update(const Mesh& mesh, Real dt) {
         const Real ub = 0.5 * (u0 + u1), vb = 0.5 * (v0 + v1);
         nub(n) = ub;
         nvb(n) = vb;
-        nx(n) += dt * ub;
-        ny(n) += dt * vb;
+        if (kmath::isfinite(ub) && kmath::isfinite(vb)) {  // a NaN velocity leaves the node in place, so
+          nx(n) += dt * ub;                                 // the failure report has a position to name
+          ny(n) += dt * vb;
+        }
         nu(n) = u1;
         nv(n) = v1;
       });

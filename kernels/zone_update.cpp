@@ -43,7 +43,8 @@ struct ZoneEnd {
     Real ac[4];
     corner_areas(q, ac);
     int fail = kFailNone;
-    if (!(area > 0.0)) fail = kFailNegativeArea;
+    if (!(kmath::isfinite(area) && kmath::isfinite(e))) fail = kFailNaN;  // a NaN/Inf node or energy
+    else if (!(area > 0.0)) fail = kFailNegativeArea;
     else if (!(ac[0] > 0.0 && ac[1] > 0.0 && ac[2] > 0.0 && ac[3] > 0.0)) fail = kFailNegativeCorner;
     const Real rho = m / area;
     const Material& mat = mats(zmat(z));
@@ -63,6 +64,7 @@ struct ZoneEnd {
         s0.xx = sxx(z), s0.yy = syy(z), s0.xy = sxy(z);
         const ReturnResult rr = strength_update(mat.strength, s0, g, dt, r.p, zeps(z));
         sxx(z) = rr.s.xx, syy(z) = rr.s.yy, sxy(z) = rr.s.xy;
+        if (!kmath::isfinite(rr.s.xx + rr.s.yy + rr.s.xy)) fail = kFailNaN;
         if (rr.plastic) {
           zeps(z) += rr.deps_p;
           zwp(z) += rr.y * rr.deps_p / rho;

@@ -61,3 +61,13 @@ add_test(NAME Cli.ProvokedFailuresAreDiagnosed
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_failures.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/failures)
 set_tests_properties(Cli.ProvokedFailuresAreDiagnosed PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+# Checkpoint / restart: bit-identical continuation from several cycles (hydro, porous, strength,
+# the sugar case), SIGINT and SIGKILL mid-run, refusal of foreign checkpoints, extending a run.
+add_test(NAME Restart.BitIdenticalContinuation
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart)
+# The deck loader under libFuzzer + ASan + UBSan: regressions replayed, then 20 s of fuzzing
+# (skipped, exit 77, when clang is not installed; `bash ci/fuzz.sh 600` for a long run).
+add_test(NAME Fuzz.DeckLoader
+         COMMAND bash -c "command -v clang++ >/dev/null || exit 77; CRUSH_FUZZ_NO_INSTALL=1 bash ${PROJECT_SOURCE_DIR}/ci/fuzz.sh 20")
+set_tests_properties(Fuzz.DeckLoader PROPERTIES SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

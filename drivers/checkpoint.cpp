@@ -1,0 +1,329 @@
+#include "checkpoint.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <type_traits>
+
+#include "h5io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace crush {
+
+namespace {
+
+constexpr long long kFormatVersion = 1;
+constexpr const char* kFormatName = "crush-checkpoint";
+
+// Adding a field to ZoneState without adding it to the checkpoint would break bit-identical
+// restarts of the models that use it: this fails to compile until the list below is updated.
+static_assert(sizeof(ZoneState) == 19 * sizeof(View1<Real>),
+              "ZoneState changed: add the new field to visit_zone_fields() in drivers/checkpoint.cpp");
+
+// Every zone field that evolves (or is fixed at setup from the state, like the masses).
+template <class F>
+void visit_zone_fields(ZoneState& zs, F&& f) {
+  f("zones/mass", zs.zone_mass);
+  f("zones/area", zs.zone_area);
+  f("zones/rho", zs.zone_rho);
+  f("zones/e", zs.zone_e);
+  f("zones/p", zs.zone_p);
+  f("zones/cs", zs.zone_cs);
+  f("zones/dpdrho", zs.zone_dpdrho);
+  f("zones/q", zs.zone_q);
+  f("zones/du", zs.zone_du);
+  f("zones/chi", zs.zone_chi);
+  f("zones/iters", zs.zone_iters);
+  f("zones/iters_max", zs.zone_iters_max);
+  f("zones/s_xx", zs.zone_sxx);
+  f("zones/s_yy", zs.zone_syy);
+  f("zones/s_xy", zs.zone_sxy);
+  f("zones/eps_p", zs.zone_eps_p);
+  f("zones/w_p", zs.zone_wp);
+}
+template <class F>
+void visit_node_fields(Mesh& m, F&& f) {
+  f("nodes/x", m.node_x);
+  f("nodes/y", m.node_y);
+  f("nodes/u", m.node_u);
+  f("nodes/v", m.node_v);
+  f("nodes/ubar", m.node_ubar);
+  f("nodes/vbar", m.node_vbar);
+  f("nodes/mass", m.node_mass);
+  f("nodes/bc_ax", m.node_bc_ax);
+  f("nodes/bc_ay", m.node_bc_ay);
+  f("corners/mass", m.corner_mass);
+  f("corners/fx", m.corner_fx);
+  f("corners/fy", m.corner_fy);
+}
+// Connectivity and ids: written, and on restart compared with the mesh built from the deck.
+template <class F>
+void visit_topology(Mesh& m, ZoneState& zs, F&& f) {
+  f("mesh/zone_region", m.zone_region);
+  f("mesh/zone_body", m.zone_body);
+  f("mesh/zone_material", zs.zone_mat);
+  f("mesh/node_body", m.node_body);
+  f("mesh/node_bc", m.node_bc);
+  f("mesh/node_corner_offset", m.node_corner_offset);
+  f("mesh/node_corner_list", m.node_corner_list);
+}
+
+template <class V>
+void put(H5Out& h, const std::string& name, const V& v) {
+  auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
+  using T = typename V::non_const_value_type;
+  if constexpr (std::is_same_v<T, Real>) h.reals(name, m.data(), m.extent(0));
+  else h.ints(name, m.data(), m.extent(0));
+}
+
+template <class T>
+std::vector<T> take(const H5In& h, const std::string& name, size_t n) {
+  if constexpr (std::is_same_v<T, Real>) return h.reals(name, n);
+  else return h.ints(name, n);
+}
+
+std::vector<int> host_zone_nodes(const Mesh& m) {
+  auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
+  std::vector<int> c(4 * static_cast<size_t>(m.num_zones));
+  for (int z = 0; z < m.num_zones; ++z)
+    for (int k = 0; k < 4; ++k) c[4 * z + k] = zn(z, k);
+  return c;
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& why) {
+  throw DeckError("--restart " + path + ": " + why);
+}
+
+std::string join_lines(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += x + "\n";
+  return s;
+}
+std::vector<std::string> split_lines(const std::string& s) {
+  std::vector<std::string> v;
+  size_t pos = 0;
+  while (pos < s.size()) {
+    const size_t e = s.find('\n', pos);
+    v.push_back(s.substr(pos, e == std::string::npos ? std::string::npos : e - pos));
+    if (e == std::string::npos) break;
+    pos = e + 1;
+  }
+  return v;
+}
+
+}  // namespace
+
+std::string schema_fingerprint() {
+  const std::string s = schema_text(false);
+  unsigned long long h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", h);
+  return b;
+}
+
+std::string checkpoint_name(long long cycle) {
+  char b[40];
+  std::snprintf(b, sizeof b, "ckpt_%09lld.h5", cycle);
+  return b;
+}
+
+long long checkpoint_cycle_from_name(const std::string& f) {
+  long long c = -1;
+  char tail[8] = {0};
+  if (std::sscanf(f.c_str(), "ckpt_%lld.%3s", &c, tail) == 2 && std::string(tail) == "h5" &&
+      f.size() == checkpoint_name(c).size())
+    return c;
+  return -1;
+}
+
+void write_checkpoint(const std::string& path, const Problem& Pc, const RunState& rs, const CheckpointMeta& meta) {
+  Problem& P = const_cast<Problem&>(Pc);  // visitors take non-const views; nothing is modified
+  Kokkos::fence();
+  H5Out h(path);
+  h.group("meta");
+  h.text("meta/format", kFormatName);
+  h.integer("meta/format_version", kFormatVersion);
+  h.text("meta/crush_version", CRUSH_VERSION);
+  h.text("meta/git_hash", CRUSH_GIT_HASH);
+  h.text("meta/schema_hash", schema_fingerprint());
+  h.text("meta/deck_file", meta.deck_file);
+  h.text("meta/deck_text", meta.deck_text);
+  h.text("meta/deck_overrides", join_lines(meta.overrides));
+  h.text("meta/reason", meta.reason);
+  h.text("meta/backend", ExecSpace::name());
+  h.integer("meta/num_zones", P.mesh.num_zones);
+  h.integer("meta/num_nodes", P.mesh.num_nodes);
+
+  h.group("mesh");
+  h.group("nodes");
+  h.group("zones");
+  h.group("corners");
+  const auto zn = host_zone_nodes(P.mesh);
+  h.ints("mesh/zone_nodes", zn.data(), P.mesh.num_zones, 4);
+  auto w = [&](const std::string& name, const auto& v) { put(h, name, v); };
+  visit_topology(P.mesh, P.zs, w);
+  visit_node_fields(P.mesh, w);
+  visit_zone_fields(P.zs, w);
+
+  h.group("run");
+  h.real("run/t", rs.t);
+  h.integer("run/cycle", rs.cycle);
+  h.real("run/cand_dt", rs.cand.dt);
+  h.integer("run/cand_zone", rs.cand.zone);
+  h.integer("run/cand_code", rs.cand.code);
+  h.real("run/dt_last", rs.dt_last);
+  h.real("run/e_start", rs.e_start);
+  h.real("run/w_boundary", rs.w_boundary);
+  h.longs("run/limit_count", rs.limit_count.data(), rs.limit_count.size());
+  std::vector<long long> lz_zone, lz_count;
+  for (const auto& [z, c] : rs.limit_zone) lz_zone.push_back(z), lz_count.push_back(c);
+  h.longs("run/limit_zone_ids", lz_zone.data(), lz_zone.size());
+  h.longs("run/limit_zone_counts", lz_count.data(), lz_count.size());
+  h.text("run/dt_log", rs.dt_log);
+  h.real("run/wall_before", rs.wall_before);
+  h.integer("run/segment", rs.segment);
+
+  h.group("gauges");
+  const size_t ng = rs.gauges.u.size(), ns = rs.gauges.t.size();
+  std::vector<double> gu(ng * ns), gv(ng * ns);
+  for (size_t g = 0; g < ng; ++g)
+    for (size_t i = 0; i < ns; ++i) gu[g * ns + i] = rs.gauges.u[g][i], gv[g * ns + i] = rs.gauges.v[g][i];
+  h.reals("gauges/t", rs.gauges.t);
+  h.integer("gauges/count", static_cast<long long>(ng));
+  h.reals("gauges/u", gu.data(), ng, ns);
+  h.reals("gauges/v", gv.data(), ng, ns);
+
+  h.group("snapshots");
+  std::vector<double> st;
+  std::vector<int> snn, snz;
+  std::string files;
+  for (const auto& s : rs.snaps) st.push_back(s.t), snn.push_back(s.nn), snz.push_back(s.nz), files += s.file + "\n";
+  h.reals("snapshots/t", st);
+  h.ints("snapshots/nn", snn);
+  h.ints("snapshots/nz", snz);
+  h.text("snapshots/files", files);
+  h.commit();
+}
+
+CheckpointMeta read_checkpoint_meta(const std::string& path) {
+  if (!fs::is_regular_file(path)) refuse(path, "no such file");
+  CheckpointMeta m;
+  try {
+    const H5In h(path);
+    if (!h.has("meta/format") || h.text("meta/format") != kFormatName) refuse(path, "not a crush checkpoint");
+    const long long fv = h.integer("meta/format_version");
+    if (fv != kFormatVersion)
+      refuse(path, "checkpoint format " + std::to_string(fv) + ", this crush reads format " +
+                       std::to_string(kFormatVersion));
+    m.crush_version = h.text("meta/crush_version");
+    m.git_hash = h.text("meta/git_hash");
+    m.schema_hash = h.text("meta/schema_hash");
+    if (m.crush_version != CRUSH_VERSION)
+      refuse(path, "written by crush " + m.crush_version + " (" + m.git_hash + "), this is crush " + CRUSH_VERSION +
+                       " (" + CRUSH_GIT_HASH + "); restart it with the crush that wrote it");
+    if (m.schema_hash != schema_fingerprint())
+      refuse(path, "written with another deck schema (fingerprint " + m.schema_hash + ", this crush has " +
+                       schema_fingerprint() + "); restart it with the crush that wrote it (" + m.git_hash + ")");
+    m.deck_file = h.text("meta/deck_file");
+    m.deck_text = h.text("meta/deck_text");
+    m.overrides = split_lines(h.text("meta/deck_overrides"));
+    m.reason = h.text("meta/reason");
+    m.cycle = h.integer("run/cycle");
+    m.t = h.real("run/t");
+  } catch (const DeckError&) {
+    throw;
+  } catch (const std::exception& e) {
+    refuse(path, std::string("unreadable checkpoint: ") + e.what());
+  }
+  return m;
+}
+
+void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
+  try {
+    const H5In h(path);
+    if (h.integer("meta/num_zones") != P.mesh.num_zones || h.integer("meta/num_nodes") != P.mesh.num_nodes)
+      refuse(path, "its mesh has " + std::to_string(h.integer("meta/num_zones")) + " zones and " +
+                       std::to_string(h.integer("meta/num_nodes")) + " nodes, the deck's has " +
+                       std::to_string(P.mesh.num_zones) + " and " + std::to_string(P.mesh.num_nodes));
+    if (h.ints("mesh/zone_nodes", 4 * static_cast<size_t>(P.mesh.num_zones)) != host_zone_nodes(P.mesh))
+      refuse(path, "its connectivity differs from the mesh the deck builds");
+    auto check = [&](const std::string& name, const auto& v) {
+      using T = typename std::decay_t<decltype(v)>::non_const_value_type;
+      auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
+      const auto d = take<T>(h, name, m.extent(0));
+      if (!std::equal(d.begin(), d.end(), m.data())) refuse(path, "'" + name + "' differs from the mesh the deck builds");
+    };
+    visit_topology(P.mesh, P.zs, check);
+    auto load = [&](const std::string& name, const auto& v) {
+      using T = typename std::decay_t<decltype(v)>::non_const_value_type;
+      auto m = Kokkos::create_mirror_view(v);
+      const auto d = take<T>(h, name, m.extent(0));
+      std::copy(d.begin(), d.end(), m.data());
+      Kokkos::deep_copy(v, m);
+    };
+    visit_node_fields(P.mesh, load);
+    visit_zone_fields(P.zs, load);
+
+    rs.t = h.real("run/t");
+    rs.cycle = h.integer("run/cycle");
+    rs.cand.dt = h.real("run/cand_dt");
+    rs.cand.zone = static_cast<int>(h.integer("run/cand_zone"));
+    rs.cand.code = static_cast<int>(h.integer("run/cand_code"));
+    rs.dt_last = h.real("run/dt_last");
+    rs.e_start = h.real("run/e_start");
+    rs.w_boundary = h.real("run/w_boundary");
+    rs.limit_count = h.longs("run/limit_count", kNumDtLimits);
+    const auto lz = h.longs("run/limit_zone_ids"), lc = h.longs("run/limit_zone_counts", lz.size());
+    rs.limit_zone.clear();
+    for (size_t i = 0; i < lz.size(); ++i) rs.limit_zone[static_cast<int>(lz[i])] = lc[i];
+    rs.dt_log = h.text("run/dt_log");
+    rs.wall_before = h.real("run/wall_before");
+    rs.segment = static_cast<int>(h.integer("run/segment"));
+
+    const size_t ng = static_cast<size_t>(h.integer("gauges/count"));
+    if (ng != P.gauges.size())
+      refuse(path, "it has " + std::to_string(ng) + " gauges, the deck has " + std::to_string(P.gauges.size()));
+    rs.gauges.t = h.reals("gauges/t");
+    const size_t ns = rs.gauges.t.size();
+    const auto gu = h.reals("gauges/u", ng * ns), gv = h.reals("gauges/v", ng * ns);
+    rs.gauges.u.assign(ng, {});
+    rs.gauges.v.assign(ng, {});
+    for (size_t g = 0; g < ng; ++g) {
+      rs.gauges.u[g].assign(gu.begin() + g * ns, gu.begin() + (g + 1) * ns);
+      rs.gauges.v[g].assign(gv.begin() + g * ns, gv.begin() + (g + 1) * ns);
+    }
+    const auto st = h.reals("snapshots/t");
+    const auto snn = h.ints("snapshots/nn", st.size()), snz = h.ints("snapshots/nz", st.size());
+    const auto files = split_lines(h.text("snapshots/files"));
+    if (files.size() != st.size()) refuse(path, "inconsistent snapshot list");
+    rs.snaps.clear();
+    for (size_t i = 0; i < st.size(); ++i) rs.snaps.push_back({st[i], files[i], snn[i], snz[i]});
+  } catch (const DeckError&) {
+    throw;
+  } catch (const std::exception& e) {
+    refuse(path, std::string("unreadable checkpoint: ") + e.what());
+  }
+}
+
+std::string resolve_checkpoint(const std::string& arg) {
+  if (fs::is_regular_file(arg)) return arg;
+  std::string d = arg;
+  while (d.size() > 1 && d.back() == '/') d.pop_back();
+  if (!fs::is_directory(d) && !fs::is_directory(d + ".partial"))
+    refuse(arg, "no such checkpoint file or run directory");
+  std::string best;
+  long long best_cycle = -1;
+  for (const std::string& dir : {d + "/checkpoints", d + ".partial/checkpoints", d}) {
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const long long c = checkpoint_cycle_from_name(e.path().filename().string());
+      if (c > best_cycle) best_cycle = c, best = e.path().string();
+    }
+  }
+  if (best.empty()) refuse(arg, "no checkpoint (checkpoints/ckpt_*.h5) in this run directory or its .partial");
+  return best;
+}
+
+}  // namespace crush

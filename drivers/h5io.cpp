@@ -1,0 +1,129 @@
+#include "h5io.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace crush {
+
+namespace {
+struct Quiet {  // HDF5 prints its own error stack by default; we report errors ourselves
+  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const Quiet quiet_hdf5;
+}  // namespace
+
+H5Out::H5Out(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+  file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("HDF5: cannot create " + tmp_);
+}
+
+H5Out::~H5Out() {
+  if (file_ >= 0) {
+    H5Fclose(file_);
+    std::remove(tmp_.c_str());
+  }
+}
+
+void H5Out::write(const std::string& name, hid_t type, const void* data, size_t n0, size_t n1) {
+  hsize_t dims[2] = {n0, n1};
+  const hid_t space = H5Screate_simple(n1 ? 2 : 1, dims, nullptr);
+  const hid_t ds = H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t st = -1;
+  if (ds >= 0) st = (n0 == 0) ? 0 : H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  if (ds >= 0) H5Dclose(ds);
+  H5Sclose(space);
+  if (ds < 0 || st < 0) throw std::runtime_error("HDF5: cannot write dataset '" + name + "' to " + tmp_);
+}
+
+void H5Out::reals(const std::string& name, const double* d, size_t n0, size_t n1) {
+  write(name, H5T_NATIVE_DOUBLE, d, n0, n1);
+}
+void H5Out::ints(const std::string& name, const int* d, size_t n0, size_t n1) { write(name, H5T_NATIVE_INT, d, n0, n1); }
+void H5Out::longs(const std::string& name, const long long* d, size_t n) { write(name, H5T_NATIVE_LLONG, d, n, 0); }
+void H5Out::text(const std::string& name, const std::string& s) { write(name, H5T_NATIVE_CHAR, s.data(), s.size(), 0); }
+
+void H5Out::group(const std::string& name) {
+  const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) throw std::runtime_error("HDF5: cannot create group '" + name + "' in " + tmp_);
+  H5Gclose(g);
+}
+
+void H5Out::commit() {
+  const bool ok = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0 && H5Fclose(file_) >= 0;
+  file_ = -1;
+  if (!ok) {
+    std::remove(tmp_.c_str());
+    throw std::runtime_error("HDF5: cannot finish " + tmp_);
+  }
+  const int fd = ::open(tmp_.c_str(), O_RDONLY);  // the data must be on disk before the rename
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp_ + " to " + path_);
+}
+
+H5In::H5In(std::string path) : path_(std::move(path)) {
+  file_ = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error(path_ + ": cannot open as an HDF5 file");
+}
+H5In::~H5In() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+bool H5In::has(const std::string& name) const {
+  // check each path component, since H5Lexists fails on a missing parent
+  size_t pos = 0;
+  while (true) {
+    const size_t slash = name.find('/', pos + 1);
+    const std::string part = name.substr(0, slash);
+    if (!part.empty() && part != "/" && H5Lexists(file_, part.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (slash == std::string::npos) return true;
+    pos = slash;
+  }
+}
+
+std::vector<size_t> H5In::dims(const std::string& name) const {
+  if (!has(name)) throw std::runtime_error(path_ + ": dataset '" + name + "' is missing");
+  const hid_t ds = H5Dopen2(file_, name.c_str(), H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error(path_ + ": cannot open dataset '" + name + "'");
+  const hid_t sp = H5Dget_space(ds);
+  hsize_t d[8] = {0};
+  const int nd = H5Sget_simple_extent_dims(sp, d, nullptr);
+  H5Sclose(sp);
+  H5Dclose(ds);
+  if (nd < 0 || nd > 8) throw std::runtime_error(path_ + ": bad dataspace for '" + name + "'");
+  return std::vector<size_t>(d, d + nd);
+}
+
+template <class T>
+std::vector<T> H5In::read(const std::string& name, hid_t type, size_t expect) const {
+  const auto d = dims(name);
+  size_t n = 1;
+  for (size_t x : d) n *= x;
+  if (expect != size_t(-1) && n != expect)
+    throw std::runtime_error(path_ + ": dataset '" + name + "' has " + std::to_string(n) + " values, expected " +
+                             std::to_string(expect));
+  std::vector<T> v(n);
+  if (n == 0) return v;
+  const hid_t ds = H5Dopen2(file_, name.c_str(), H5P_DEFAULT);
+  const herr_t st = ds >= 0 ? H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : -1;
+  if (ds >= 0) H5Dclose(ds);
+  if (st < 0) throw std::runtime_error(path_ + ": cannot read dataset '" + name + "'");
+  return v;
+}
+
+std::vector<double> H5In::reals(const std::string& name, size_t e) const { return read<double>(name, H5T_NATIVE_DOUBLE, e); }
+std::vector<int> H5In::ints(const std::string& name, size_t e) const { return read<int>(name, H5T_NATIVE_INT, e); }
+std::vector<long long> H5In::longs(const std::string& name, size_t e) const {
+  return read<long long>(name, H5T_NATIVE_LLONG, e);
+}
+std::string H5In::text(const std::string& name) const {
+  const auto v = read<char>(name, H5T_NATIVE_CHAR, size_t(-1));
+  return std::string(v.begin(), v.end());
+}
+
+}  // namespace crush

@@ -1,0 +1,2 @@
+title: a
+title: b
