@@ -39,7 +39,7 @@ export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=print_stacktrace=1
 if [ -d tests/fuzz/regressions ] && [ -n "$(ls tests/fuzz/regressions)" ]; then
   echo "[fuzz] replaying tests/fuzz/regressions"
-  "$out/fuzz_deck" -runs=0 tests/fuzz/regressions/* 2>&1 | tail -3
+  "$out/fuzz_deck" tests/fuzz/regressions/* 2>&1 | grep -c "^Executed" | sed "s/^/[fuzz] replayed /"
 fi
 echo "[fuzz] fuzzing for ${secs}s"
 "$out/fuzz_deck" "$out/corpus" -dict="$out/deck.dict" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
