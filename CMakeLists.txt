@@ -10,6 +10,10 @@ endif()
 
 option(CRUSH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CRUSH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# Compile for this machine's CPU (AVX2/AVX-512, ...) and let sqrt be one instruction
+# (-fno-math-errno: crush never reads errno). Not -ffast-math: the NaN checks must hold, and
+# with -std=c++17 GCC does not contract a*b+c into FMAs, so results do not depend on it.
+option(CRUSH_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 
 # ---- dependencies: every one is installed by ci/setup.sh ----
 macro(crush_require pkg)
@@ -40,6 +44,16 @@ execute_process(COMMAND git describe --always --dirty --abbrev=12
                 OUTPUT_VARIABLE CRUSH_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT CRUSH_GIT_HASH)
   set(CRUSH_GIT_HASH "unknown")
+endif()
+
+if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
+  set(CRUSH_NATIVE OFF)  # the GPU build: host flags are nvcc_wrapper's business
+endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-fno-math-errno)
+  if(CRUSH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
 endif()
 
 # ---- kernels: device code, no I/O ----

@@ -270,7 +270,7 @@ KOKKOS_INLINE_FUNCTION PorousResult palpha_eval(const EosParams& solid, const Po
   const Real a_old = 1.0 / chi_old;
   EosResult s = eos_eval(solid, a_old * rho, e);
   Real p = s.p / a_old;
-  Real dadp;
+  Real dadp = 0.0;
   Real alpha = a_old;
   int it = 0;
   // G(alpha) = alpha - alpha_c(P(alpha)), G(1) <= 0: compaction if G(alpha_old) > 0

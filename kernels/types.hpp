@@ -35,4 +35,12 @@ using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 
 constexpr Real kTiny = 1.0e-300;
 
+// A loop over the 4 corners of a zone that the CPU compiler should evaluate in one SIMD register
+// (OpenMP's `simd`; nothing on a GPU, where each zone is a thread already).
+#if defined(_OPENMP) && !defined(__CUDA_ARCH__) && !defined(__CUDACC__)
+#define CRUSH_SIMD _Pragma("omp simd")
+#else
+#define CRUSH_SIMD
+#endif
+
 }  // namespace crush

@@ -22,16 +22,15 @@ KOKKOS_INLINE_FUNCTION ViscosityOut tensor_viscosity(const Quad& q, const Real u
   const Real zy = 0.25 * (q.y[0] + q.y[1] + q.y[2] + q.y[3]);
   const Real zu = 0.25 * (u[0] + u[1] + u[2] + u[3]);
   const Real zv = 0.25 * (v[0] + v[1] + v[2] + v[3]);
-  Real elen[4];  // edge k joins node k and k+1
+  Real elen[4], ielen[4];  // edge k joins node k and k+1; 1/length (0 for a collapsed edge)
   Real dumax = 0.0;
   for (int k = 0; k < 4; ++k) {
     const int kp = (k + 1) & 3;
     const Real dx = q.x[kp] - q.x[k], dy = q.y[kp] - q.y[k];
     elen[k] = kmath::sqrt(dx * dx + dy * dy);
-    if (elen[k] > 0.0) {
-      const Real dux = kmath::fabs((u[kp] - u[k]) * dx + (v[kp] - v[k]) * dy) / elen[k];
-      dumax = dux > dumax ? dux : dumax;
-    }
+    ielen[k] = elen[k] > 0.0 ? 1.0 / elen[k] : 0.0;
+    const Real dux = kmath::fabs((u[kp] - u[k]) * dx + (v[kp] - v[k]) * dy) * ielen[k];
+    dumax = dux > dumax ? dux : dumax;
   }
   out.du = q1 * cs + 2.0 * q2 * dumax;
 
@@ -55,11 +54,12 @@ KOKKOS_INLINE_FUNCTION ViscosityOut tensor_viscosity(const Quad& q, const Real u
     const Real u3 = 0.5 * (u[km] + u[k]), v3 = 0.5 * (v[km] + v[k]);
     const Real cvol = 0.5 * cross2(zx - x0, zy - y0, x3 - x1, y3 - y1);
     if (!(cvol > 0.0)) continue;
-    const Real c = 4.0 * ((x3 - x0) * (x1 - x0) + (y3 - y0) * (y1 - y0)) / (de1 * de2);
-    const Real div =
-        (cross2(zu - u0, zv - v0, x3 - x1, y3 - y1) - cross2(u3 - u1, v3 - v1, zx - x0, zy - y0)) /
-        (2.0 * cvol);
-    if (!(div < 0.0)) continue;
+    // corner divergence (x 2 cvol); only compressing corners get a viscosity
+    const Real div2 = cross2(zu - u0, zv - v0, x3 - x1, y3 - y1) - cross2(u3 - u1, v3 - v1, zx - x0, zy - y0);
+    if (!(div2 < 0.0)) continue;
+    const Real div = div2 / (2.0 * cvol);
+    const Real ide1 = ielen[km], ide2 = ielen[k];
+    const Real c = 4.0 * ((x3 - x0) * (x1 - x0) + (y3 - y0) * (y1 - y0)) * (ide1 * ide2);
     // evolution length and velocity jump across the corner
     const Real dxx1 = 0.5 * (x1 + zx - x0 - x3), dyy1 = 0.5 * (y1 + zy - y0 - y3);
     const Real dxx2 = 0.5 * (zx + x3 - x0 - x1), dyy2 = 0.5 * (zy + y3 - y0 - y1);
@@ -81,20 +81,22 @@ KOKKOS_INLINE_FUNCTION ViscosityOut tensor_viscosity(const Quad& q, const Real u
     const Real rmu = kur * rho * evol;
     qsum += -rmu * div;
     ++ncomp;
-    qex0[k] = rmu * (u[k] - u[km]) / de1;
-    qey0[k] = rmu * (v[k] - v[km]) / de1;
-    qex1[k] = rmu * (u[kp] - u[k]) / de2;
-    qey1[k] = rmu * (v[kp] - v[k]) / de2;
+    const Real r1 = rmu * ide1, r2 = rmu * ide2;
+    qex0[k] = r1 * (u[k] - u[km]);
+    qey0[k] = r1 * (v[k] - v[km]);
+    qex1[k] = r2 * (u[kp] - u[k]);
+    qey1[k] = r2 * (v[kp] - v[k]);
     const Real sin2 = 1.0 - c * c;
     w[k] = sin2 < 1.0e-4 ? 0.0 : cvol / sin2;
     ccos[k] = sin2 < 1.0e-4 ? 0.0 : c;
   }
-  if (ncomp > 0) out.q = qsum / ncomp;
+  if (ncomp == 0) return out;  // no compressing corner: no viscous force
+  out.q = qsum / ncomp;
   for (int k = 0; k < 4; ++k) {  // edge k: corners k (c1) and k+1 (c2)
     const int kp = (k + 1) & 3;
     if (elen[k] < 1.0e-12) continue;
-    const Real sx = (w[k] * (qex1[k] + ccos[k] * qex0[k]) + w[kp] * (qex0[kp] + ccos[kp] * qex1[kp])) / elen[k];
-    const Real sy = (w[k] * (qey1[k] + ccos[k] * qey0[k]) + w[kp] * (qey0[kp] + ccos[kp] * qey1[kp])) / elen[k];
+    const Real sx = (w[k] * (qex1[k] + ccos[k] * qex0[k]) + w[kp] * (qex0[kp] + ccos[kp] * qex1[kp])) * ielen[k];
+    const Real sy = (w[k] * (qey1[k] + ccos[k] * qey0[k]) + w[kp] * (qey0[kp] + ccos[kp] * qey1[kp])) * ielen[k];
     fx[k] += sx;
     fy[k] += sy;
     fx[kp] -= sx;
