@@ -1,16 +1,53 @@
 // crush: building the device mesh from a host description (setup only, not in the cycle).
 #include "mesh.hpp"
 
+#include <cstdint>
 #include <stdexcept>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "hydro_state.hpp"
 
 namespace crush {
 
 namespace {
+// Large fields live on 2 MB pages (Linux transparent huge pages, "madvise" mode as on Debian):
+// a cycle streams through ~40 arrays, and with 4 kB pages the TLB misses cost ~15% of the gas
+// cycle on a 3e5-zone mesh (measured: best of 5, 11.5 vs 13.5 M zone-cycles/s on 2 threads).
+// The field is a 2 MB-aligned subview of a padded allocation, advised before its first touch.
+constexpr size_t kHugePage = size_t(2) << 20;
+constexpr size_t kHugeMin = size_t(1) << 20;  // smaller fields: plain allocation
+
+template <class T>
+View1<T> field_uninit(const std::string& name, size_t n) {
+  if constexpr (Kokkos::SpaceAccessibility<HostSpace, MemSpace>::accessible) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (n * sizeof(T) >= kHugeMin && kHugePage % sizeof(T) == 0) {
+      const size_t pad = 2 * kHugePage / sizeof(T);
+      View1<T> raw(Kokkos::view_alloc(name, Kokkos::WithoutInitializing), n + pad);
+      const auto addr = reinterpret_cast<std::uintptr_t>(raw.data());
+      const std::uintptr_t start = (addr + kHugePage - 1) / kHugePage * kHugePage;
+      const size_t off = (start - addr) / sizeof(T);
+      const std::uintptr_t end = (start + n * sizeof(T) + kHugePage - 1) / kHugePage * kHugePage;
+      madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);  // advice only: failure is harmless
+      return Kokkos::subview(raw, std::make_pair(off, off + n));
+    }
+#endif
+  }
+  return View1<T>(Kokkos::view_alloc(name, Kokkos::WithoutInitializing), n);
+}
+
+template <class T>
+View1<T> field(const std::string& name, size_t n) {
+  View1<T> v = field_uninit<T>(name, n);
+  Kokkos::deep_copy(v, T(0));  // the first touch, in parallel
+  return v;
+}
+
 template <class T>
 View1<T> to_device(const std::string& name, const std::vector<T>& h) {
-  View1<T> d(Kokkos::view_alloc(name, Kokkos::WithoutInitializing), h.size());
+  View1<T> d = field_uninit<T>(name, h.size());
   auto m = Kokkos::create_mirror_view(d);
   for (size_t i = 0; i < h.size(); ++i) m(i) = h[i];
   Kokkos::deep_copy(d, m);
@@ -28,15 +65,15 @@ Mesh make_device_mesh(const HostMesh& hm) {
   const int nn = m.num_nodes, nz = m.num_zones;
   m.node_x = to_device("node_x", hm.x);
   m.node_y = to_device("node_y", hm.y);
-  m.node_u = View1<Real>("node_u", nn);
-  m.node_v = View1<Real>("node_v", nn);
-  m.node_ubar = View1<Real>("node_ubar", nn);
-  m.node_vbar = View1<Real>("node_vbar", nn);
-  m.node_mass = View1<Real>("node_mass", nn);
+  m.node_u = field<Real>("node_u", nn);
+  m.node_v = field<Real>("node_v", nn);
+  m.node_ubar = field<Real>("node_ubar", nn);
+  m.node_vbar = field<Real>("node_vbar", nn);
+  m.node_mass = field<Real>("node_mass", nn);
   m.node_body = to_device("node_body", hm.node_body.empty() ? std::vector<int>(nn, 0) : hm.node_body);
-  m.node_bc = View1<int>("node_bc", nn);
-  m.node_bc_ax = View1<Real>("node_bc_ax", nn);
-  m.node_bc_ay = View1<Real>("node_bc_ay", nn);
+  m.node_bc = field<int>("node_bc", nn);
+  m.node_bc_ax = field<Real>("node_bc_ax", nn);
+  m.node_bc_ay = field<Real>("node_bc_ay", nn);
 
   m.zone_nodes = ZoneNodes(Kokkos::view_alloc("zone_nodes", Kokkos::WithoutInitializing), nz);
   auto hzn = Kokkos::create_mirror_view(m.zone_nodes);
@@ -59,9 +96,9 @@ Mesh make_device_mesh(const HostMesh& hm) {
   m.node_corner_offset = to_device("node_corner_offset", count);
   m.node_corner_list = to_device("node_corner_list", list);
 
-  m.corner_mass = View1<Real>("corner_mass", 4 * nz);
-  m.corner_fx = View1<Real>("corner_fx", 4 * nz);
-  m.corner_fy = View1<Real>("corner_fy", 4 * nz);
+  m.corner_mass = field<Real>("corner_mass", 4 * nz);
+  m.corner_fx = field<Real>("corner_fx", 4 * nz);
+  m.corner_fy = field<Real>("corner_fy", 4 * nz);
   m.node_sets = hm.node_sets;
   m.node_set_normal = hm.node_set_normal;
   m.edge_sets = hm.edge_sets;
@@ -70,25 +107,25 @@ Mesh make_device_mesh(const HostMesh& hm) {
 
 ZoneState make_zone_state(int nz) {
   ZoneState s;
-  s.zone_mat = View1<int>("zone_mat", nz);
-  s.zone_mass = View1<Real>("zone_mass", nz);
-  s.zone_area = View1<Real>("zone_area", nz);
-  s.zone_rho = View1<Real>("zone_rho", nz);
-  s.zone_e = View1<Real>("zone_e", nz);
-  s.zone_p = View1<Real>("zone_p", nz);
-  s.zone_cs = View1<Real>("zone_cs", nz);
-  s.zone_dpdrho = View1<Real>("zone_dpdrho", nz);
-  s.zone_q = View1<Real>("zone_q", nz);
-  s.zone_du = View1<Real>("zone_du", nz);
-  s.zone_chi = View1<Real>("zone_chi", nz);
+  s.zone_mat = field<int>("zone_mat", nz);
+  s.zone_mass = field<Real>("zone_mass", nz);
+  s.zone_area = field<Real>("zone_area", nz);
+  s.zone_rho = field<Real>("zone_rho", nz);
+  s.zone_e = field<Real>("zone_e", nz);
+  s.zone_p = field<Real>("zone_p", nz);
+  s.zone_cs = field<Real>("zone_cs", nz);
+  s.zone_dpdrho = field<Real>("zone_dpdrho", nz);
+  s.zone_q = field<Real>("zone_q", nz);
+  s.zone_du = field<Real>("zone_du", nz);
+  s.zone_chi = field<Real>("zone_chi", nz);
   Kokkos::deep_copy(s.zone_chi, 1.0);
-  s.zone_iters = View1<int>("zone_iters", nz);
-  s.zone_iters_max = View1<int>("zone_iters_max", nz);
-  s.zone_sxx = View1<Real>("zone_sxx", nz);
-  s.zone_syy = View1<Real>("zone_syy", nz);
-  s.zone_sxy = View1<Real>("zone_sxy", nz);
-  s.zone_eps_p = View1<Real>("zone_eps_p", nz);
-  s.zone_wp = View1<Real>("zone_wp", nz);
+  s.zone_iters = field<int>("zone_iters", nz);
+  s.zone_iters_max = field<int>("zone_iters_max", nz);
+  s.zone_sxx = field<Real>("zone_sxx", nz);
+  s.zone_syy = field<Real>("zone_syy", nz);
+  s.zone_sxy = field<Real>("zone_sxy", nz);
+  s.zone_eps_p = field<Real>("zone_eps_p", nz);
+  s.zone_wp = field<Real>("zone_wp", nz);
   return s;
 }
 
