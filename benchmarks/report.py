@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Print one table from crush_bench JSON on 1 and 2 threads: zone-cycles/s, ns per zone-cycle,
-2-thread speed-up, and the STREAM triad bandwidth measured in the same run."""
+2-thread speed-up, the fraction of the cycle's bandwidth floor, and the STREAM triad bandwidth
+measured in the same run."""
 import json
 import sys
 
@@ -13,18 +14,39 @@ def load(path):
     return d["context"], rows
 
 
+# Bytes a cycle must move per zone (fields read + written per phase; benchmarks/README.md has the
+# table). The floor is the 2-thread STREAM triad bandwidth of the same run divided by these.
+CYCLE_BYTES = {
+    "BM_Cycle_Sedov": 652,          # ideal gas, tensor Q, sub-zonal pressures
+    "BM_Cycle_PorousStrip": 652,    # MG + MK: same fields (chi is read and written in every cycle)
+    "BM_Cycle_StrengthStrip": 764,  # + s_xx s_yy s_xy eps_p (read twice, written once), w_p
+    "BM_Cycle_SugarStrip": 764,     # MG + MK + J2 with Y(P)
+}
+
+
+def cycle_bytes(name):
+    for k, v in CYCLE_BYTES.items():
+        if name.startswith(k):
+            return v
+    return None
+
+
 def main(p1, p2):
     c1, r1 = load(p1)
     c2, r2 = load(p2)
     print(f"machine: {c1.get('host_name', '?')}, {c1.get('num_cpus', '?')} cpus, backend {c1.get('kokkos_backend', '?')}")
-    print(f"{'benchmark':40s} {'zones':>9s} {'Mzc/s 1t':>9s} {'Mzc/s 2t':>9s} {'ns/zc 2t':>9s} {'2t/1t':>6s}")
+    stream2 = next((b["bytes_per_s"] for n, b in r2.items() if n.startswith("BM_StreamTriad")), None)
+    print(f"{'benchmark':40s} {'zones':>9s} {'Mzc/s 1t':>9s} {'Mzc/s 2t':>9s} {'ns/zc 2t':>9s} {'2t/1t':>6s}"
+          f" {'floor 2t':>9s} {'of floor':>8s}")
     for name, b1 in r1.items():
         b2 = r2.get(name)
         if "zone_cycles_per_s" not in b1 or b2 is None:
             continue
         z1, z2 = b1["zone_cycles_per_s"], b2["zone_cycles_per_s"]
         zones = b1.get("zones", 0)
-        print(f"{name:40s} {zones:9.0f} {z1/1e6:9.2f} {z2/1e6:9.2f} {1e9/z2:9.1f} {z2/z1:6.2f}")
+        nb = cycle_bytes(name)
+        floor = f"{stream2 / nb / 1e6:7.1f} M {100 * z2 * nb / stream2:7.0f}%" if nb and stream2 else ""
+        print(f"{name:40s} {zones:9.0f} {z1/1e6:9.2f} {z2/1e6:9.2f} {1e9/z2:9.1f} {z2/z1:6.2f} {floor}")
     for name, b1 in r1.items():
         b2 = r2.get(name)
         if b2 and "zone_solves_per_s" in b1:
