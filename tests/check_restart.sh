@@ -109,6 +109,19 @@ else
   same_run "$ref" "$work/crash" "SIGKILL ($at) + restart" && say "ok   SIGKILL: restart from $at in crash.partial is bit-identical"
 fi
 
+# ---- 3b. wall-clock checkpoints, checkpoint.keep ----
+OMP_NUM_THREADS=1 "$exe" run "$deck" --out "$work/wall" --quiet --set checkpoint.every_seconds=0.25 \
+  --set checkpoint.keep=2 >/dev/null 2>&1 || bad "every_seconds: run failed"
+nw=$(ls "$work/wall/checkpoints/" 2>/dev/null | grep -c '^ckpt_.*\.h5$')
+if [ "$nw" -lt 1 ] || [ "$nw" -gt 2 ]; then bad "every_seconds/keep=2: $nw checkpoints kept"
+else
+  first=$(ls "$work/wall/checkpoints/" | head -1)
+  OMP_NUM_THREADS=2 "$exe" run --restart "$work/wall/checkpoints/$first" --out "$work/wall.r" --quiet >/dev/null 2>&1 ||
+    bad "every_seconds: restart failed"
+  same_run "$ref" "$work/wall.r" "wall-clock checkpoint $first + restart" &&
+    say "ok   every_seconds: $nw checkpoint(s) kept (keep=2), restart from $first bit-identical"
+fi
+
 # ---- 4. refusals ----
 ck=$(ls "$work/sod.ck/checkpoints/"* | head -1)
 refuse() {  # label expected-message args...
