@@ -138,7 +138,8 @@ long long checkpoint_cycle_from_name(const std::string& f) {
   return -1;
 }
 
-void write_checkpoint(const std::string& path, const Problem& Pc, const RunState& rs, const CheckpointMeta& meta) {
+void write_checkpoint(const std::string& path, const Problem& Pc, const RunState& rs, const CheckpointMeta& meta,
+                      double wall_total) {
   Problem& P = const_cast<Problem&>(Pc);  // visitors take non-const views; nothing is modified
   Kokkos::fence();
   H5Out h(path);
@@ -182,7 +183,7 @@ void write_checkpoint(const std::string& path, const Problem& Pc, const RunState
   h.longs("run/limit_zone_ids", lz_zone.data(), lz_zone.size());
   h.longs("run/limit_zone_counts", lz_count.data(), lz_count.size());
   h.text("run/dt_log", rs.dt_log);
-  h.real("run/wall_before", rs.wall_before);
+  h.real("run/wall_before", wall_total);
   h.integer("run/segment", rs.segment);
 
   h.group("gauges");

@@ -41,7 +41,9 @@ struct CheckpointMeta {
 // Fingerprint of the deck schema (FNV-1a of `crush keys`), stored in every checkpoint.
 std::string schema_fingerprint();
 
-void write_checkpoint(const std::string& path, const Problem& P, const RunState& rs, const CheckpointMeta& meta);
+// wall_total: wall seconds of the run so far (all segments), stored as the next segment's wall_before.
+void write_checkpoint(const std::string& path, const Problem& P, const RunState& rs, const CheckpointMeta& meta,
+                      double wall_total);
 
 // Reads and checks the header. Throws DeckError naming the file for a file that is not a crush
 // checkpoint, or one written by another crush version or deck schema.

@@ -257,16 +257,13 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     std::filesystem::create_directories(ckdir);
     rs.gauges = gauges.history();
     rs.snaps = snaps.snaps();
-    const double wall_before = rs.wall_before;
-    rs.wall_before += wall();
     CheckpointMeta meta;
     meta.deck_file = opt.deck_file;
     meta.deck_text = deck.text();
     meta.overrides = opt.overrides;
     meta.reason = reason;
     const std::string path = ckdir + "/" + checkpoint_name(rs.cycle);
-    write_checkpoint(path, P, rs, meta);
-    rs.wall_before = wall_before;
+    write_checkpoint(path, P, rs, meta, rs.wall_before + wall());
     R.last_checkpoint = path;
     last_ckpt_wall = wall();
     if (is_periodic) {
@@ -351,7 +348,6 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   if (cycle % P.gauge_every != 0 && fail_code == 0) gauges.record(mesh, t);
   Kokkos::fence();
   if (fail_code == 0 && fail_msg.empty() && R.exit_code == 0 && P.ckpt.at_end) {
-    rs.gauges = gauges.history();  // the end-of-run sample is part of the history a restart extends
     checkpoint("end of run", false);
   }
   R.wall = wall();

@@ -69,5 +69,5 @@ add_test(NAME Restart.BitIdenticalContinuation
 # The deck loader under libFuzzer + ASan + UBSan: regressions replayed, then 20 s of fuzzing
 # (skipped, exit 77, when clang is not installed; `bash ci/fuzz.sh 600` for a long run).
 add_test(NAME Fuzz.DeckLoader
-         COMMAND bash -c "command -v clang++ >/dev/null || exit 77; CRUSH_FUZZ_NO_INSTALL=1 bash ${PROJECT_SOURCE_DIR}/ci/fuzz.sh 20")
+         COMMAND bash -c "command -v clang++ >/dev/null || exit 77; bash ${PROJECT_SOURCE_DIR}/ci/fuzz.sh 20")
 set_tests_properties(Fuzz.DeckLoader PROPERTIES SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
