@@ -50,7 +50,7 @@ if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
   set(CRUSH_NATIVE OFF)  # the GPU build: host flags are nvcc_wrapper's business
 endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  add_compile_options(-fno-math-errno)
+  add_compile_options(-fno-math-errno -ffp-contract=off)
   if(CRUSH_NATIVE)
     add_compile_options(-march=native)
   endif()

@@ -1,10 +1,63 @@
 // crush: phase 1 of the cycle -- corner forces at the half step.
+// One body (corner_forces, a template on the value type) serves two launches: one zone per
+// iteration on a GPU, and on the host backends a pack of kSimdWidth consecutive zones per
+// iteration (simd.hpp), which gives the same bits about four times faster on AVX-512.
 #include "geometry.hpp"
 #include "hydro.hpp"
 #include "strength.hpp"
 #include "viscosity.hpp"
 
 namespace crush {
+
+namespace {
+
+// Deviatoric stress predicted to the half step: elastic rate from the current velocities,
+// limited to the yield surface. A force from s at the start of the step would make the
+// predictor-corrector unstable for the elastic waves. Per zone (the strength model is the zone's).
+KOKKOS_INLINE_FUNCTION DevStress half_step_deviator(const StrengthParams& sp, const Quad& q, const Real u[4],
+                                                    const Real v[4], Real dt, Real p_h, const DevStress& s0,
+                                                    Real eps_p) {
+  DevStress s;
+  if (sp.type == kYieldNone) return s;
+  const VelGrad g = quad_velocity_gradient(q, u, v);
+  const Real third = (g.dudx + g.dvdy) / 3.0, gdt = sp.G * dt;  // 2 G (dt/2)
+  DevStress sh;
+  sh.xx = s0.xx + gdt * (g.dudx - third);
+  sh.yy = s0.yy + gdt * (g.dvdy - third);
+  sh.xy = s0.xy + gdt * 0.5 * (g.dudy + g.dvdx);
+  const Real seq = von_mises(sh), y = yield_stress(sp, p_h, eps_p);
+  const Real f = seq > y ? y / seq : 1.0;
+  s.xx = f * sh.xx, s.yy = f * sh.yy, s.xy = f * sh.xy;
+  return s;
+}
+
+// Corner forces of a zone from the half-step geometry q, velocities u, v, density, pressure and
+// deviatoric stress: total stress -(p + q) I + s, f_k = -sigma . dA/dx_k, plus the sub-zonal
+// pressures (Caramana & Shashkov 1998) that resist hourglass motion and the viscosity.
+template <class T>
+KOKKOS_INLINE_FUNCTION ViscosityOutT<T> corner_forces(const QuadT<T>& q, const T u[4], const T v[4], T rho_h,
+                                                      T p_h, T s_xx, T s_yy, T s_xy, T cs, const T cmass[4],
+                                                      const HydroParams& h, T fx[4], T fy[4]) {
+  T gx[4], gy[4];
+  quad_area_gradient(q, gx, gy);
+  for (int k = 0; k < 4; ++k) {
+    fx[k] = (p_h - s_xx) * gx[k] - s_xy * gy[k];
+    fy[k] = (p_h - s_yy) * gy[k] - s_xy * gx[k];
+  }
+  if (h.hg_alpha > 0.0) {
+    T ac[4], dp[4];
+    corner_areas(q, ac);
+    const T csh = choose(cs > h.hg_cs_min, cs, h.hg_cs_min);
+    const T coef = h.hg_alpha * csh * csh;
+    for (int k = 0; k < 4; ++k)
+      dp[k] = choose(mand(cmass[k] > 0.0, ac[k] > 0.0), coef * (cmass[k] / ac[k] - rho_h), 0.0);
+    add_corner_pressure_forces(q, dp, fx, fy);
+  }
+  return h.viscosity == 1 ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy)
+                          : tensor_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy);
+}
+
+}  // namespace
 
 void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
   const auto zn = mesh.zone_nodes;
@@ -18,60 +71,73 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
   const auto mats = zs.materials;
   const Real dth = 0.5 * dt;
   const HydroParams h = hp;
+  const int nz = mesh.num_zones;
+#if CRUSH_HOST_SIMD
+  constexpr int W = kSimdWidth;
   Kokkos::parallel_for(
-      "crush::zone_forces", RangePolicy(0, mesh.num_zones), KOKKOS_LAMBDA(const int z) {
+      "crush::zone_forces", RangePolicy(0, (nz + W - 1) / W), KOKKOS_LAMBDA(const int b) {
+        const int z0 = b * W;
+        QuadT<VReal> q;
+        VReal u[4], v[4], cm[4];
+        for (int i = 0; i < W; ++i) {
+          const int z = z0 + i < nz ? z0 + i : nz - 1;
+          for (int k = 0; k < 4; ++k) {
+            const int n = zn(z, k);
+            u[k][i] = nu(n);
+            v[k][i] = nv(n);
+            q.x[k][i] = nx(n);
+            q.y[k][i] = ny(n);
+            cm[k][i] = cmass(4 * z + k);
+          }
+        }
+        for (int k = 0; k < 4; ++k) {
+          q.x[k] = q.x[k] + dth * u[k];
+          q.y[k] = q.y[k] + dth * v[k];
+        }
+        const VReal rho_h = load_lanes(zmass, z0, nz) / quad_area(q);
+        // half-step pressure, linearised along the zone's path (PENNANT's predictor form)
+        const VReal p_h = load_lanes(zp, z0, nz) + load_lanes(zdp, z0, nz) * (rho_h - load_lanes(zrho, z0, nz));
+        VReal s_xx = splat(0.0), s_yy = splat(0.0), s_xy = splat(0.0);
+        for (int i = 0; i < W && z0 + i < nz; ++i) {
+          const int z = z0 + i;
+          const StrengthParams& sp = mats(zmat(z)).strength;
+          if (sp.type == kYieldNone) continue;
+          Quad qi;
+          Real ui[4], vi[4];
+          for (int k = 0; k < 4; ++k) qi.x[k] = q.x[k][i], qi.y[k] = q.y[k][i], ui[k] = u[k][i], vi[k] = v[k][i];
+          const DevStress s = half_step_deviator(sp, qi, ui, vi, dt, p_h[i], DevStress{sxx(z), syy(z), sxy(z)}, zeps(z));
+          s_xx[i] = s.xx, s_yy[i] = s.yy, s_xy[i] = s.xy;
+        }
+        VReal fx[4], fy[4];
+        const ViscosityOutT<VReal> vo =
+            corner_forces(q, u, v, rho_h, p_h, s_xx, s_yy, s_xy, load_lanes(zcs, z0, nz), cm, h, fx, fy);
+        store_lanes(zq, z0, nz, vo.q);
+        store_lanes(zdu, z0, nz, vo.du);
+        for (int i = 0; i < W && z0 + i < nz; ++i)
+          for (int k = 0; k < 4; ++k) {
+            cfx(4 * (z0 + i) + k) = fx[k][i];
+            cfy(4 * (z0 + i) + k) = fy[k][i];
+          }
+      });
+#else
+  Kokkos::parallel_for(
+      "crush::zone_forces", RangePolicy(0, nz), KOKKOS_LAMBDA(const int z) {
         Quad q;
-        Real u[4], v[4];
+        Real u[4], v[4], cm[4];
         for (int k = 0; k < 4; ++k) {
           const int n = zn(z, k);
           u[k] = nu(n);
           v[k] = nv(n);
           q.x[k] = nx(n) + dth * u[k];
           q.y[k] = ny(n) + dth * v[k];
+          cm[k] = cmass(4 * z + k);
         }
-        const Real area = quad_area(q);
-        const Real rho_h = zmass(z) / area;
-        // half-step pressure, linearised along the zone's path (PENNANT's predictor form)
+        const Real rho_h = zmass(z) / quad_area(q);
         const Real p_h = zp(z) + zdp(z) * (rho_h - zrho(z));
-        Real gx[4], gy[4], fx[4], fy[4];
-        quad_area_gradient(q, gx, gy);
-        // total stress -(p + q) I + s: f_k = -sigma . dA/dx_k (the viscosity is added below).
-        // Like the pressure, the deviatoric stress is predicted to the half step (elastic rate from
-        // the current velocities, limited to the yield surface): a force from s at the start of the
-        // step would make the predictor-corrector unstable for the elastic waves.
-        Real s_xx = 0.0, s_yy = 0.0, s_xy = 0.0;
-        const StrengthParams& sp = mats(zmat(z)).strength;
-        if (sp.type != kYieldNone) {
-          const VelGrad g = quad_velocity_gradient(q, u, v);
-          const Real third = (g.dudx + g.dvdy) / 3.0, gdt = sp.G * dt;  // 2 G (dt/2)
-          DevStress sh;
-          sh.xx = sxx(z) + gdt * (g.dudx - third);
-          sh.yy = syy(z) + gdt * (g.dvdy - third);
-          sh.xy = sxy(z) + gdt * 0.5 * (g.dudy + g.dvdx);
-          const Real seq = von_mises(sh), y = yield_stress(sp, p_h, zeps(z));
-          const Real f = seq > y ? y / seq : 1.0;
-          s_xx = f * sh.xx, s_yy = f * sh.yy, s_xy = f * sh.xy;
-        }
-        for (int k = 0; k < 4; ++k) {
-          fx[k] = (p_h - s_xx) * gx[k] - s_xy * gy[k];
-          fy[k] = (p_h - s_yy) * gy[k] - s_xy * gx[k];
-        }
-        // sub-zonal pressures (Caramana & Shashkov 1998) resist hourglass motion
-        if (h.hg_alpha > 0.0) {
-          Real ac[4], dp[4];
-          corner_areas(q, ac);
-          const Real cs = zcs(z) > h.hg_cs_min ? zcs(z) : h.hg_cs_min;
-          const Real coef = h.hg_alpha * cs * cs;
-          for (int k = 0; k < 4; ++k) {
-            const Real mc = cmass(4 * z + k);
-            dp[k] = (mc > 0.0 && ac[k] > 0.0) ? coef * (mc / ac[k] - rho_h) : 0.0;
-          }
-          add_corner_pressure_forces(q, dp, fx, fy);
-        }
-        const ViscosityOut vo =
-            h.viscosity == 1
-                ? edge_viscosity(q, u, v, rho_h, zcs(z), h.q1, h.q2, h.q_gamma, fx, fy)
-                : tensor_viscosity(q, u, v, rho_h, zcs(z), h.q1, h.q2, h.q_gamma, fx, fy);
+        const DevStress s =
+            half_step_deviator(mats(zmat(z)).strength, q, u, v, dt, p_h, DevStress{sxx(z), syy(z), sxy(z)}, zeps(z));
+        Real fx[4], fy[4];
+        const ViscosityOut vo = corner_forces(q, u, v, rho_h, p_h, s.xx, s.yy, s.xy, zcs(z), cm, h, fx, fy);
         zq(z) = vo.q;
         zdu(z) = vo.du;
         for (int k = 0; k < 4; ++k) {
@@ -79,6 +145,7 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
           cfy(4 * z + k) = fy[k];
         }
       });
+#endif
 }
 
 }  // namespace crush

@@ -10,6 +10,7 @@ add_executable(crush_tests
   test_geometry.cpp
   test_eos.cpp
   test_viscosity.cpp
+  test_simd.cpp
   test_deck.cpp
   test_porous.cpp
   test_porous_hydro.cpp

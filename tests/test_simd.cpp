@@ -1,0 +1,127 @@
+// The host SIMD packs (simd.hpp) evaluate kSimdWidth zones in one call of the same templated
+// geometry and viscosity functions the GPU runs per zone. Every lane must equal the scalar call
+// bit for bit -- on quads at rest, compressing, expanding, sheared, with a collapsed edge or a
+// repeated node -- or the host and GPU builds would drift apart (and the nightly would not know
+// which one is right).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+
+#include "viscosity.hpp"
+
+using namespace crush;
+
+#if CRUSH_HOST_SIMD
+namespace {
+std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+struct Lanes {
+  Quad q[kSimdWidth];
+  double u[kSimdWidth][4], v[kSimdWidth][4];
+};
+// lane i gets case (seed + i) % 6
+Lanes make_lanes(std::mt19937& g, int seed) {
+  std::uniform_real_distribution<double> d(-0.2, 0.2), s(-1.0, 1.0);
+  Lanes L;
+  for (int i = 0; i < kSimdWidth; ++i) {
+    Quad& q = L.q[i];
+    const double bx[4] = {0, 1, 1, 0}, by[4] = {0, 0, 1, 1};
+    for (int k = 0; k < 4; ++k) q.x[k] = bx[k] + d(g), q.y[k] = by[k] + d(g);
+    const int c = (seed + i) % 6;
+    for (int k = 0; k < 4; ++k) {
+      const double cx = q.x[k] - 0.5, cy = q.y[k] - 0.5;
+      switch (c) {
+        case 0: L.u[i][k] = L.v[i][k] = 0.0; break;                           // at rest
+        case 1: L.u[i][k] = -cx + 0.1 * s(g), L.v[i][k] = -cy + 0.1 * s(g); break;  // compressing
+        case 2: L.u[i][k] = cx, L.v[i][k] = cy; break;                        // expanding
+        case 3: L.u[i][k] = s(g), L.v[i][k] = s(g); break;                    // random (shear)
+        case 4: L.u[i][k] = -cx, L.v[i][k] = 0.0; break;                      // 1D compression
+        default: L.u[i][k] = -cx * s(g), L.v[i][k] = -cy * s(g); break;
+      }
+    }
+    if ((seed + i) % 7 == 3) q.x[2] = q.x[1], q.y[2] = q.y[1];  // collapsed edge (a triangle)
+  }
+  return L;
+}
+void pack(const Lanes& L, QuadT<VReal>& q, VReal u[4], VReal v[4]) {
+  for (int i = 0; i < kSimdWidth; ++i)
+    for (int k = 0; k < 4; ++k) {
+      q.x[k][i] = L.q[i].x[k], q.y[k][i] = L.q[i].y[k];
+      u[k][i] = L.u[i][k], v[k][i] = L.v[i][k];
+    }
+}
+}  // namespace
+
+TEST(SimdPack, GeometryLanesEqualScalarBitForBit) {
+  std::mt19937 g(11);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Lanes L = make_lanes(g, trial);
+    QuadT<VReal> q;
+    VReal u[4], v[4];
+    pack(L, q, u, v);
+    const VReal a = quad_area(q), dl = quad_char_length(q);
+    VReal ac[4], gx[4], gy[4], dp[4], fx[4], fy[4];
+    corner_areas(q, ac);
+    quad_area_gradient(q, gx, gy);
+    for (int k = 0; k < 4; ++k) dp[k] = u[k], fx[k] = fy[k] = splat(0.0);
+    add_corner_pressure_forces(q, dp, fx, fy);
+    for (int i = 0; i < kSimdWidth; ++i) {
+      const Quad& s = L.q[i];
+      ASSERT_EQ(bits(a[i]), bits(quad_area(s)));
+      ASSERT_EQ(bits(dl[i]), bits(quad_char_length(s))) << "lane " << i << " trial " << trial;
+      double sac[4], sgx[4], sgy[4], sfx[4] = {0, 0, 0, 0}, sfy[4] = {0, 0, 0, 0};
+      corner_areas(s, sac);
+      quad_area_gradient(s, sgx, sgy);
+      add_corner_pressure_forces(s, L.u[i], sfx, sfy);
+      for (int k = 0; k < 4; ++k) {
+        ASSERT_EQ(bits(ac[k][i]), bits(sac[k]));
+        ASSERT_EQ(bits(gx[k][i]), bits(sgx[k]));
+        ASSERT_EQ(bits(gy[k][i]), bits(sgy[k]));
+        ASSERT_EQ(bits(fx[k][i]), bits(sfx[k]));
+        ASSERT_EQ(bits(fy[k][i]), bits(sfy[k]));
+      }
+    }
+  }
+}
+
+TEST(SimdPack, ViscosityLanesEqualScalarBitForBit) {
+  std::mt19937 g(12);
+  int compressing = 0;
+  for (int kind = 0; kind < 2; ++kind)
+    for (int trial = 0; trial < 300; ++trial) {
+      const Lanes L = make_lanes(g, trial);
+      QuadT<VReal> q;
+      VReal u[4], v[4], fx[4], fy[4];
+      pack(L, q, u, v);
+      VReal rho, cs;
+      for (int i = 0; i < kSimdWidth; ++i) rho[i] = 1.0 + 0.1 * i, cs[i] = 0.5 + 0.05 * i;
+      for (int k = 0; k < 4; ++k) fx[k] = splat(0.01 * k), fy[k] = splat(-0.02 * k);
+      const ViscosityOutT<VReal> o = kind == 0 ? tensor_viscosity(q, u, v, rho, cs, 0.1, 1.0, 5.0 / 3.0, fx, fy)
+                                               : edge_viscosity(q, u, v, rho, cs, 0.1, 1.0, 5.0 / 3.0, fx, fy);
+      for (int i = 0; i < kSimdWidth; ++i) {
+        double sfx[4], sfy[4];
+        for (int k = 0; k < 4; ++k) sfx[k] = 0.01 * k, sfy[k] = -0.02 * k;
+        const ViscosityOut so = kind == 0 ? tensor_viscosity(L.q[i], L.u[i], L.v[i], rho[i], cs[i], 0.1, 1.0,
+                                                             5.0 / 3.0, sfx, sfy)
+                                          : edge_viscosity(L.q[i], L.u[i], L.v[i], rho[i], cs[i], 0.1, 1.0,
+                                                           5.0 / 3.0, sfx, sfy);
+        compressing += so.q > 0.0;
+        ASSERT_EQ(bits(o.q[i]), bits(so.q)) << "kind " << kind << " lane " << i << " trial " << trial;
+        ASSERT_EQ(bits(o.du[i]), bits(so.du));
+        for (int k = 0; k < 4; ++k) {
+          ASSERT_EQ(bits(fx[k][i]), bits(sfx[k])) << "kind " << kind << " lane " << i << " trial " << trial;
+          ASSERT_EQ(bits(fy[k][i]), bits(sfy[k]));
+        }
+      }
+    }
+  EXPECT_GT(compressing, 600);  // the cases really exercise the viscous branch
+}
+#else
+TEST(SimdPack, GeometryLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
+TEST(SimdPack, ViscosityLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
+#endif
