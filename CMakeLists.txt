@@ -11,8 +11,10 @@ endif()
 option(CRUSH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CRUSH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 # Compile for this machine's CPU (AVX2/AVX-512, ...) and let sqrt be one instruction
-# (-fno-math-errno: crush never reads errno). Not -ffast-math: the NaN checks must hold, and
-# with -std=c++17 GCC does not contract a*b+c into FMAs, so results do not depend on it.
+# (-fno-math-errno: crush never reads errno). Not -ffast-math: the NaN checks must hold.
+# -ffp-contract=off (and nvcc's --fmad=false): no a*b+c is fused into an FMA, so the host SIMD
+# packs, the scalar code and the GPU do the same roundings. GCC fuses by default with
+# -march=native, and the sugar case turns such round-off into 1e-3 relative gauge differences.
 option(CRUSH_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 
 # ---- dependencies: every one is installed by ci/setup.sh ----
@@ -48,6 +50,7 @@ endif()
 
 if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
   set(CRUSH_NATIVE OFF)  # the GPU build: host flags are nvcc_wrapper's business
+  add_compile_options(--fmad=false)
 endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-fno-math-errno -ffp-contract=off)

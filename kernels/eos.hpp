@@ -2,7 +2,7 @@
 // Every model returns p, c^2, dp/drho|e and dp/de|rho (the porous models need the derivatives).
 // Models are dispatched by a switch on EosParams::type: no virtual functions on the device.
 #pragma once
-#include "types.hpp"
+#include "simd.hpp"
 
 namespace crush {
 
@@ -19,22 +19,30 @@ struct EosParams {
   Real rho0 = 1.0, c0 = 0.0, s = 0.0, gamma0 = 0.0;
 };
 
-struct EosResult {
-  Real p = 0.0;       // pressure
-  Real cs2 = 0.0;     // squared (isentropic) sound speed
-  Real dpdrho = 0.0;  // dp/drho at fixed e
-  Real dpde = 0.0;    // dp/de at fixed rho
-  int status = kEosOk;
+template <class T>
+struct EosResultT {
+  T p;       // pressure
+  T cs2;     // squared (isentropic) sound speed
+  T dpdrho;  // dp/drho at fixed e
+  T dpde;    // dp/de at fixed rho
+  int status;
+};
+struct EosResult : EosResultT<Real> {
+  KOKKOS_INLINE_FUNCTION EosResult() : EosResultT<Real>{0.0, 0.0, 0.0, 0.0, kEosOk} {}
+  KOKKOS_INLINE_FUNCTION EosResult(const EosResultT<Real>& r) : EosResultT<Real>(r) {}
 };
 
-KOKKOS_INLINE_FUNCTION EosResult ideal_gas_eval(const EosParams& m, Real rho, Real e) {
-  EosResult r;
+// (a template on the value type: also evaluated on host SIMD packs of zones, see simd.hpp)
+template <class T>
+KOKKOS_INLINE_FUNCTION EosResultT<T> ideal_gas_eval(const EosParams& m, T rho, T e) {
+  EosResultT<T> r;
   const Real gm1 = m.gamma - 1.0;
   r.p = gm1 * rho * e;
   r.dpdrho = gm1 * e;
   r.dpde = gm1 * rho;
   r.cs2 = m.gamma * r.p / rho;
-  if (r.cs2 < 0.0) r.cs2 = 0.0;
+  r.cs2 = choose(r.cs2 < 0.0, 0.0, r.cs2);
+  r.status = kEosOk;
   return r;
 }
 

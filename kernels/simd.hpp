@@ -108,6 +108,114 @@ inline void store_lanes(const V& view, int z0, int n, const VReal& r) {
     for (int i = 0; z0 + i < n; ++i) view(z0 + i) = r[i];
   }
 }
+
+// Indexed loads for the zones of one full block (z0 + kSimdWidth <= number of zones), with the
+// hardware gathers where there are some (AVX2, AVX-512).
+typedef int VInt __attribute__((vector_size(sizeof(int) * kSimdWidth)));
+inline VInt lane_offsets(int stride) {  // {0, stride, 2 stride, ...}
+  VInt r;
+  for (int i = 0; i < kSimdWidth; ++i) r[i] = i * stride;
+  return r;
+}
+// p[stride * i]
+inline VInt gather_int(const int* p, int stride) {
+#if defined(__AVX512F__)
+  return (VInt)_mm256_i32gather_epi32(p, (__m256i)lane_offsets(stride), 4);
+#elif defined(__AVX2__)
+  return (VInt)_mm_i32gather_epi32(p, (__m128i)lane_offsets(stride), 4);
+#else
+  VInt r;
+  for (int i = 0; i < kSimdWidth; ++i) r[i] = p[stride * i];
+  return r;
+#endif
+}
+// p[idx[i]]
+inline VReal gather(const Real* p, VInt idx) {
+#if defined(__AVX512F__)
+  return (VReal)_mm512_i32gather_pd((__m256i)idx, p, 8);
+#elif defined(__AVX2__)
+  return (VReal)_mm256_i32gather_pd(p, (__m128i)idx, 8);
+#else
+  VReal r;
+  for (int i = 0; i < kSimdWidth; ++i) r[i] = p[idx[i]];
+  return r;
+#endif
+}
+// p[idx[i]], as one vector load when the ids are consecutive (most blocks of a mesh numbered
+// row by row): `consecutive(idx)` is tested once per index vector.
+inline bool consecutive(VInt idx) {
+  const VInt d = idx - (lane_offsets(1) + idx[0]);
+  int r = 0;
+  for (int i = 0; i < kSimdWidth; ++i) r |= d[i];
+  return r == 0;
+}
+inline VReal gather(const Real* p, VInt idx, bool consec) {
+  if (consec) {
+    VReal r;
+    std::memcpy(&r, p + idx[0], sizeof r);
+    return r;
+  }
+  return gather(p, idx);
+}
+
+// The 4 corners of the zones of a full block: c[k][i] = p[4 i + k] for p = &field(4 z0), and back.
+// A 4 x kSimdWidth transpose in registers (GCC's __builtin_shuffle), else lane by lane.
+typedef long long VI64 __attribute__((vector_size(sizeof(Real) * kSimdWidth)));
+inline void load_corners(const Real* p, VReal c[4]) {
+#if defined(__GNUC__) && !defined(__clang__)
+  VReal a[4];
+  std::memcpy(a, p, sizeof a);
+  if constexpr (kSimdWidth == 8) {  // a[j] = corners 0-3 of zones 2j, 2j+1
+    const VI64 lo = {0, 4, 8, 12, 1, 5, 9, 13}, hi = {2, 6, 10, 14, 3, 7, 11, 15};
+    const VReal b0 = __builtin_shuffle(a[0], a[1], lo), b1 = __builtin_shuffle(a[0], a[1], hi);
+    const VReal b2 = __builtin_shuffle(a[2], a[3], lo), b3 = __builtin_shuffle(a[2], a[3], hi);
+    const VI64 first = {0, 1, 2, 3, 8, 9, 10, 11}, second = {4, 5, 6, 7, 12, 13, 14, 15};
+    c[0] = __builtin_shuffle(b0, b2, first);
+    c[1] = __builtin_shuffle(b0, b2, second);
+    c[2] = __builtin_shuffle(b1, b3, first);
+    c[3] = __builtin_shuffle(b1, b3, second);
+    return;
+  } else if constexpr (kSimdWidth == 4) {  // a[j] = corners 0-3 of zone j
+    const VI64 lo = {0, 4, 1, 5}, hi = {2, 6, 3, 7};
+    const VReal b0 = __builtin_shuffle(a[0], a[1], lo), b1 = __builtin_shuffle(a[0], a[1], hi);
+    const VReal b2 = __builtin_shuffle(a[2], a[3], lo), b3 = __builtin_shuffle(a[2], a[3], hi);
+    const VI64 first = {0, 1, 4, 5}, second = {2, 3, 6, 7};
+    c[0] = __builtin_shuffle(b0, b2, first);
+    c[1] = __builtin_shuffle(b0, b2, second);
+    c[2] = __builtin_shuffle(b1, b3, first);
+    c[3] = __builtin_shuffle(b1, b3, second);
+    return;
+  }
+#endif
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < kSimdWidth; ++i) c[k][i] = p[4 * i + k];
+}
+inline void store_corners(Real* p, const VReal c[4]) {
+#if defined(__GNUC__) && !defined(__clang__)
+  if constexpr (kSimdWidth == 8) {
+    const VI64 lo = {0, 8, 1, 9, 2, 10, 3, 11}, hi = {4, 12, 5, 13, 6, 14, 7, 15};
+    const VReal b0 = __builtin_shuffle(c[0], c[1], lo), b1 = __builtin_shuffle(c[0], c[1], hi);
+    const VReal b2 = __builtin_shuffle(c[2], c[3], lo), b3 = __builtin_shuffle(c[2], c[3], hi);
+    // b0 = (z0c0 z0c1 z1c0 z1c1 z2c0 z2c1 z3c0 z3c1), b2 the same for corners 2, 3
+    const VI64 p0 = {0, 1, 8, 9, 2, 3, 10, 11}, p1 = {4, 5, 12, 13, 6, 7, 14, 15};
+    VReal a[4] = {__builtin_shuffle(b0, b2, p0), __builtin_shuffle(b0, b2, p1), __builtin_shuffle(b1, b3, p0),
+                  __builtin_shuffle(b1, b3, p1)};
+    std::memcpy(p, a, sizeof a);
+    return;
+  } else if constexpr (kSimdWidth == 4) {
+    const VI64 lo = {0, 4, 1, 5}, hi = {2, 6, 3, 7};
+    const VReal b0 = __builtin_shuffle(c[0], c[1], lo), b1 = __builtin_shuffle(c[0], c[1], hi);
+    const VReal b2 = __builtin_shuffle(c[2], c[3], lo), b3 = __builtin_shuffle(c[2], c[3], hi);
+    const VI64 first = {0, 1, 4, 5}, second = {2, 3, 6, 7};
+    VReal a[4] = {__builtin_shuffle(b0, b2, first), __builtin_shuffle(b0, b2, second),
+                  __builtin_shuffle(b1, b3, first), __builtin_shuffle(b1, b3, second)};
+    std::memcpy(p, a, sizeof a);
+    return;
+  }
+#endif
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < kSimdWidth; ++i) p[4 * i + k] = c[k][i];
+}
 #endif
 
 }  // namespace crush
