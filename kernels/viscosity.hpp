@@ -71,7 +71,8 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> tensor_viscosity(const QuadT<T>& q, cons
     const T uav = 0.25 * (u0 + u1 + zu + u3), vav = 0.25 * (v0 + v1 + zv + v3);
     const T t1 = vabs((dxx1 * uav + dyy1 * vav) * dl2);
     const T t2 = vabs((dxx2 * uav + dyy2 * vav) * dl1);
-    const T r = choose(t1 > t2, dl1 / dl2, dl2 / dl1);
+    const auto big1 = t1 > t2;  // r = dl1/dl2 or dl2/dl1, with one division
+    const T r = choose(big1, dl1, dl2) / choose(big1, dl2, dl1);
     T evol = vsqrt(4.0 * cvol * r);
     const T minelen = choose(de1 < de2, de1, de2);
     evol = choose(evol < 2.0 * minelen, evol, 2.0 * minelen);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "viscosity.hpp"
 
@@ -121,7 +122,39 @@ TEST(SimdPack, ViscosityLanesEqualScalarBitForBit) {
     }
   EXPECT_GT(compressing, 600);  // the cases really exercise the viscous branch
 }
+TEST(SimdPack, GathersAndCornerTransposes) {
+  std::vector<double> field(64 * kSimdWidth), corners(4 * kSimdWidth);
+  for (std::size_t j = 0; j < field.size(); ++j) field[j] = 1.0 + 0.5 * j;
+  for (std::size_t j = 0; j < corners.size(); ++j) corners[j] = -3.0 + 0.25 * j;
+  // ids: consecutive, scattered, repeated
+  VInt ids[3];
+  for (int i = 0; i < kSimdWidth; ++i) ids[0][i] = 7 + i, ids[1][i] = (13 * i + 5) % (64 * kSimdWidth), ids[2][i] = 3;
+  EXPECT_TRUE(consecutive(ids[0]));
+  EXPECT_FALSE(consecutive(ids[1]));
+  EXPECT_FALSE(consecutive(ids[2]));
+  for (const VInt& id : ids) {
+    const VReal a = gather(field.data(), id), b = gather(field.data(), id, consecutive(id));
+    for (int i = 0; i < kSimdWidth; ++i) {
+      EXPECT_EQ(a[i], field[id[i]]);
+      EXPECT_EQ(b[i], field[id[i]]);
+    }
+  }
+  std::vector<int> zn(4 * kSimdWidth);
+  for (std::size_t j = 0; j < zn.size(); ++j) zn[j] = static_cast<int>(100 + j);
+  for (int k = 0; k < 4; ++k) {
+    const VInt n = gather_int(zn.data() + k, 4);
+    for (int i = 0; i < kSimdWidth; ++i) EXPECT_EQ(n[i], zn[4 * i + k]);
+  }
+  VReal c[4];
+  load_corners(corners.data(), c);
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < kSimdWidth; ++i) EXPECT_EQ(c[k][i], corners[4 * i + k]) << "corner " << k << " lane " << i;
+  std::vector<double> back(4 * kSimdWidth, 0.0);
+  store_corners(back.data(), c);
+  EXPECT_EQ(back, corners);
+}
 #else
+TEST(SimdPack, GathersAndCornerTransposes) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, GeometryLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, ViscosityLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 #endif
