@@ -162,10 +162,10 @@ inline VReal gather(const Real* p, VInt idx, bool consec) {
 // A 4 x kSimdWidth transpose in registers (GCC's __builtin_shuffle), else lane by lane.
 typedef long long VI64 __attribute__((vector_size(sizeof(Real) * kSimdWidth)));
 inline void load_corners(const Real* p, VReal c[4]) {
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
   VReal a[4];
   std::memcpy(a, p, sizeof a);
-  if constexpr (kSimdWidth == 8) {  // a[j] = corners 0-3 of zones 2j, 2j+1
+  {  // kSimdWidth 8: a[j] = corners 0-3 of zones 2j, 2j+1
     const VI64 lo = {0, 4, 8, 12, 1, 5, 9, 13}, hi = {2, 6, 10, 14, 3, 7, 11, 15};
     const VReal b0 = __builtin_shuffle(a[0], a[1], lo), b1 = __builtin_shuffle(a[0], a[1], hi);
     const VReal b2 = __builtin_shuffle(a[2], a[3], lo), b3 = __builtin_shuffle(a[2], a[3], hi);
@@ -175,7 +175,11 @@ inline void load_corners(const Real* p, VReal c[4]) {
     c[2] = __builtin_shuffle(b1, b3, first);
     c[3] = __builtin_shuffle(b1, b3, second);
     return;
-  } else if constexpr (kSimdWidth == 4) {  // a[j] = corners 0-3 of zone j
+  }
+#elif defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
+  VReal a[4];
+  std::memcpy(a, p, sizeof a);
+  {  // kSimdWidth 4: a[j] = corners 0-3 of zone j
     const VI64 lo = {0, 4, 1, 5}, hi = {2, 6, 3, 7};
     const VReal b0 = __builtin_shuffle(a[0], a[1], lo), b1 = __builtin_shuffle(a[0], a[1], hi);
     const VReal b2 = __builtin_shuffle(a[2], a[3], lo), b3 = __builtin_shuffle(a[2], a[3], hi);
@@ -191,8 +195,8 @@ inline void load_corners(const Real* p, VReal c[4]) {
     for (int i = 0; i < kSimdWidth; ++i) c[k][i] = p[4 * i + k];
 }
 inline void store_corners(Real* p, const VReal c[4]) {
-#if defined(__GNUC__) && !defined(__clang__)
-  if constexpr (kSimdWidth == 8) {
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+  {  // kSimdWidth 8
     const VI64 lo = {0, 8, 1, 9, 2, 10, 3, 11}, hi = {4, 12, 5, 13, 6, 14, 7, 15};
     const VReal b0 = __builtin_shuffle(c[0], c[1], lo), b1 = __builtin_shuffle(c[0], c[1], hi);
     const VReal b2 = __builtin_shuffle(c[2], c[3], lo), b3 = __builtin_shuffle(c[2], c[3], hi);
@@ -202,7 +206,9 @@ inline void store_corners(Real* p, const VReal c[4]) {
                   __builtin_shuffle(b1, b3, p1)};
     std::memcpy(p, a, sizeof a);
     return;
-  } else if constexpr (kSimdWidth == 4) {
+  }
+#elif defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
+  {  // kSimdWidth 4
     const VI64 lo = {0, 4, 1, 5}, hi = {2, 6, 3, 7};
     const VReal b0 = __builtin_shuffle(c[0], c[1], lo), b1 = __builtin_shuffle(c[0], c[1], hi);
     const VReal b2 = __builtin_shuffle(c[2], c[3], lo), b3 = __builtin_shuffle(c[2], c[3], hi);
