@@ -21,16 +21,13 @@ struct EosParams {
 
 template <class T>
 struct EosResultT {
-  T p;       // pressure
-  T cs2;     // squared (isentropic) sound speed
-  T dpdrho;  // dp/drho at fixed e
-  T dpde;    // dp/de at fixed rho
-  int status;
+  T p{};       // pressure
+  T cs2{};     // squared (isentropic) sound speed
+  T dpdrho{};  // dp/drho at fixed e
+  T dpde{};    // dp/de at fixed rho
+  int status = kEosOk;
 };
-struct EosResult : EosResultT<Real> {
-  KOKKOS_INLINE_FUNCTION EosResult() : EosResultT<Real>{0.0, 0.0, 0.0, 0.0, kEosOk} {}
-  KOKKOS_INLINE_FUNCTION EosResult(const EosResultT<Real>& r) : EosResultT<Real>(r) {}
-};
+using EosResult = EosResultT<Real>;
 
 // (a template on the value type: also evaluated on host SIMD packs of zones, see simd.hpp)
 template <class T>
@@ -42,7 +39,6 @@ KOKKOS_INLINE_FUNCTION EosResultT<T> ideal_gas_eval(const EosParams& m, T rho, T
   r.dpde = gm1 * rho;
   r.cs2 = m.gamma * r.p / rho;
   r.cs2 = choose(r.cs2 < 0.0, 0.0, r.cs2);
-  r.status = kEosOk;
   return r;
 }
 

@@ -222,6 +222,51 @@ inline void store_corners(Real* p, const VReal c[4]) {
   for (int k = 0; k < 4; ++k)
     for (int i = 0; i < kSimdWidth; ++i) p[4 * i + k] = c[k][i];
 }
+
+// The node ids of the 4 corners of block z0's zones (a partial last block repeats zone n - 1),
+// and whether each set is consecutive; then node and corner fields over the block.
+struct BlockNodes {
+  VInt id[4];
+  bool consec[4];
+};
+template <class ZN>
+inline BlockNodes block_nodes(const ZN& zn, int z0, int n) {
+  BlockNodes b;
+  for (int k = 0; k < 4; ++k) {
+    if (z0 + kSimdWidth <= n) {
+      b.id[k] = gather_int(&zn(z0, k), 4);
+      b.consec[k] = consecutive(b.id[k]);
+    } else {
+      for (int i = 0; i < kSimdWidth; ++i) b.id[k][i] = zn(z0 + i < n ? z0 + i : n - 1, k);
+      b.consec[k] = false;
+    }
+  }
+  return b;
+}
+// out[k][i] = field(node of corner k of zone z0 + i)
+template <class V>
+inline void gather_nodes(const V& field, const BlockNodes& b, VReal out[4]) {
+  for (int k = 0; k < 4; ++k) out[k] = gather(field.data(), b.id[k], b.consec[k]);
+}
+// out[k][i] = field(4 (z0 + i) + k), a corner field
+template <class V>
+inline void load_corner_lanes(const V& field, int z0, int n, VReal out[4]) {
+  if (z0 + kSimdWidth <= n) {
+    load_corners(field.data() + 4 * z0, out);
+  } else {
+    for (int i = 0; i < kSimdWidth; ++i)
+      for (int k = 0; k < 4; ++k) out[k][i] = field(4 * (z0 + i < n ? z0 + i : n - 1) + k);
+  }
+}
+template <class V>
+inline void store_corner_lanes(const V& field, int z0, int n, const VReal c[4]) {
+  if (z0 + kSimdWidth <= n) {
+    store_corners(field.data() + 4 * z0, c);
+  } else {
+    for (int i = 0; z0 + i < n; ++i)
+      for (int k = 0; k < 4; ++k) field(4 * (z0 + i) + k) = c[k][i];
+  }
+}
 #endif
 
 }  // namespace crush

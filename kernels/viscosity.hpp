@@ -13,8 +13,8 @@ namespace crush {
 
 template <class T>
 struct ViscosityOutT {
-  T q;   // zone viscous pressure (mean over compressing corners), for output
-  T du;  // velocity scale for the time step: q1*cs + 2*q2*max edge |du.dx|/|dx|
+  T q{};   // zone viscous pressure (mean over compressing corners), for output
+  T du{};  // velocity scale for the time step: q1*cs + 2*q2*max edge |du.dx|/|dx|
 };
 using ViscosityOut = ViscosityOutT<Real>;
 
@@ -38,7 +38,6 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> tensor_viscosity(const QuadT<T>& q, cons
     dumax = choose(dux > dumax, dux, dumax);
   }
   out.du = q1 * cs + 2.0 * q2 * dumax;
-  out.q = fill<T>(0.0);
 
   const Real cf = 0.25 * (q_gamma + 1.0);
   T w[4], ccos[4], qex0[4], qey0[4], qex1[4], qey1[4];

@@ -79,29 +79,12 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
         const int z0 = b * W;
         QuadT<VReal> q;
         VReal u[4], v[4], cm[4];
-        if (z0 + W <= nz) {
-          for (int k = 0; k < 4; ++k) {
-            const VInt n = gather_int(&zn(z0, k), 4);
-            const bool c = consecutive(n);
-            u[k] = gather(nu.data(), n, c);
-            v[k] = gather(nv.data(), n, c);
-            q.x[k] = gather(nx.data(), n, c);
-            q.y[k] = gather(ny.data(), n, c);
-          }
-          load_corners(&cmass(4 * z0), cm);
-        } else {
-          for (int i = 0; i < W; ++i) {
-            const int z = z0 + i < nz ? z0 + i : nz - 1;
-            for (int k = 0; k < 4; ++k) {
-              const int n = zn(z, k);
-              u[k][i] = nu(n);
-              v[k][i] = nv(n);
-              q.x[k][i] = nx(n);
-              q.y[k][i] = ny(n);
-              cm[k][i] = cmass(4 * z + k);
-            }
-          }
-        }
+        const BlockNodes nodes = block_nodes(zn, z0, nz);
+        gather_nodes(nu, nodes, u);
+        gather_nodes(nv, nodes, v);
+        gather_nodes(nx, nodes, q.x);
+        gather_nodes(ny, nodes, q.y);
+        load_corner_lanes(cmass, z0, nz, cm);
         for (int k = 0; k < 4; ++k) {
           q.x[k] = q.x[k] + dth * u[k];
           q.y[k] = q.y[k] + dth * v[k];
@@ -125,16 +108,8 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
             corner_forces(q, u, v, rho_h, p_h, s_xx, s_yy, s_xy, load_lanes(zcs, z0, nz), cm, h, fx, fy);
         store_lanes(zq, z0, nz, vo.q);
         store_lanes(zdu, z0, nz, vo.du);
-        if (z0 + W <= nz) {
-          store_corners(&cfx(4 * z0), fx);
-          store_corners(&cfy(4 * z0), fy);
-        } else {
-          for (int i = 0; z0 + i < nz; ++i)
-            for (int k = 0; k < 4; ++k) {
-              cfx(4 * (z0 + i) + k) = fx[k][i];
-              cfy(4 * (z0 + i) + k) = fy[k][i];
-            }
-        }
+        store_corner_lanes(cfx, z0, nz, fx);
+        store_corner_lanes(cfy, z0, nz, fy);
       });
 #else
   Kokkos::parallel_for(

@@ -129,33 +129,15 @@ struct ZoneEnd {
     const int z0 = b * W;
     Geometry<VReal> g;
     VReal fx[4], fy[4];
-    if (z0 + W <= nz) {
-      for (int k = 0; k < 4; ++k) {
-        const VInt n = gather_int(&zn(z0, k), 4);
-        const bool c = consecutive(n);
-        g.q.x[k] = gather(nx.data(), n, c);
-        g.q.y[k] = gather(ny.data(), n, c);
-        g.ub[k] = gather(nub.data(), n, c);
-        g.vb[k] = gather(nvb.data(), n, c);
-        fx[k] = fy[k] = splat(0.0);
-      }
-      if (do_work) {
-        load_corners(&cfx(4 * z0), fx);
-        load_corners(&cfy(4 * z0), fy);
-      }
-    } else {
-      for (int i = 0; i < W; ++i) {
-        const int z = z0 + i < nz ? z0 + i : nz - 1;
-        for (int k = 0; k < 4; ++k) {
-          const int n = zn(z, k);
-          g.q.x[k][i] = nx(n);
-          g.q.y[k][i] = ny(n);
-          g.ub[k][i] = nub(n);
-          g.vb[k][i] = nvb(n);
-          fx[k][i] = do_work ? cfx(4 * z + k) : 0.0;
-          fy[k][i] = do_work ? cfy(4 * z + k) : 0.0;
-        }
-      }
+    const BlockNodes nodes = block_nodes(zn, z0, nz);
+    gather_nodes(nx, nodes, g.q.x);
+    gather_nodes(ny, nodes, g.q.y);
+    gather_nodes(nub, nodes, g.ub);
+    gather_nodes(nvb, nodes, g.vb);
+    for (int k = 0; k < 4; ++k) fx[k] = fy[k] = splat(0.0);
+    if (do_work) {
+      load_corner_lanes(cfx, z0, nz, fx);
+      load_corner_lanes(cfy, z0, nz, fy);
     }
     geometry(g, load_lanes(ze, z0, nz), load_lanes(zmass, z0, nz), fx, fy);
     VReal p = g.e, cs2 = g.e, dpdrho = g.e, chi = g.e;
