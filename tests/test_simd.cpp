@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "eos.hpp"
 #include "viscosity.hpp"
 
 using namespace crush;
@@ -153,7 +154,48 @@ TEST(SimdPack, GathersAndCornerTransposes) {
   store_corners(back.data(), c);
   EXPECT_EQ(back, corners);
 }
+TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) {
+  EosParams m;
+  m.gamma = 5.0 / 3.0;
+  VReal rho, e;
+  for (int i = 0; i < kSimdWidth; ++i) rho[i] = 0.3 + 0.7 * i, e[i] = (i % 3 == 2 ? -0.1 : 0.05) * (i + 1);
+  const EosResultT<VReal> r = ideal_gas_eval(m, rho, e);
+  for (int i = 0; i < kSimdWidth; ++i) {
+    const EosResult s = ideal_gas_eval(m, rho[i], e[i]);
+    EXPECT_EQ(bits(r.p[i]), bits(s.p));
+    EXPECT_EQ(bits(r.cs2[i]), bits(s.cs2));  // clamped to 0 where e < 0
+    EXPECT_EQ(bits(r.dpdrho[i]), bits(s.dpdrho));
+    EXPECT_EQ(bits(r.dpde[i]), bits(s.dpde));
+  }
+}
+
+TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) {
+  const int n = kSimdWidth + 3;  // block 1 holds 3 zones
+  Kokkos::View<int* [4], Kokkos::LayoutRight, Kokkos::HostSpace> zn("zn", n);
+  Kokkos::View<double*, Kokkos::HostSpace> node("node", 4 * n), corner("corner", 4 * n);
+  for (int z = 0; z < n; ++z)
+    for (int k = 0; k < 4; ++k) zn(z, k) = 4 * z + (k * 3) % 4, corner(4 * z + k) = 10.0 * z + k;
+  for (int j = 0; j < 4 * n; ++j) node(j) = 0.5 * j;
+  const int z0 = kSimdWidth;
+  const BlockNodes b = block_nodes(zn, z0, n);
+  VReal x[4], c[4];
+  gather_nodes(node, b, x);
+  load_corner_lanes(corner, z0, n, c);
+  for (int i = 0; i < kSimdWidth; ++i) {
+    const int z = z0 + i < n ? z0 + i : n - 1;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(x[k][i], node(zn(z, k)));
+      EXPECT_EQ(c[k][i], corner(4 * z + k));
+    }
+  }
+  for (int k = 0; k < 4; ++k) c[k] = c[k] + 1000.0;
+  store_corner_lanes(corner, z0, n, c);  // writes the 3 real zones only
+  for (int z = 0; z < n; ++z)
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(corner(4 * z + k), 10.0 * z + k + (z >= z0 ? 1000.0 : 0.0));
+}
 #else
+TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
+TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, GathersAndCornerTransposes) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, GeometryLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, ViscosityLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
