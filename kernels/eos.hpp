@@ -25,11 +25,12 @@ struct EosResultT {
   T cs2{};     // squared (isentropic) sound speed
   T dpdrho{};  // dp/drho at fixed e
   T dpde{};    // dp/de at fixed rho
-  int status = kEosOk;
+  IntT<T> status{};  // kEosOk (0) or kEosOutOfRange, per zone
 };
 using EosResult = EosResultT<Real>;
 
-// (a template on the value type: also evaluated on host SIMD packs of zones, see simd.hpp)
+// Every model is a template on the value type: one zone (Real), or a host SIMD pack of zones
+// (simd.hpp) that gives each lane the bits of the one-zone call.
 template <class T>
 KOKKOS_INLINE_FUNCTION EosResultT<T> ideal_gas_eval(const EosParams& m, T rho, T e) {
   EosResultT<T> r;
@@ -45,93 +46,86 @@ KOKKOS_INLINE_FUNCTION EosResultT<T> ideal_gas_eval(const EosParams& m, T rho, T
 // Mie-Grueneisen: eta = 1 - rho0/rho, P_H = rho0 c0^2 eta / (1 - s eta)^2 (eta > 0),
 // rho0 c0^2 eta in tension; E_H = P_H eta / (2 rho0); P = P_H + rho0 Gamma0 (e - E_H).
 // The core takes eta directly so callers that know it more accurately can pass it.
-KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_core(const EosParams& m, Real eta, Real rho, Real e) {
-  EosResult r;
+template <class T>
+KOKKOS_INLINE_FUNCTION EosResultT<T> mie_gruneisen_core(const EosParams& m, T eta, T rho, T e) {
+  EosResultT<T> r;
   const Real rc2 = m.rho0 * m.c0 * m.c0;
-  Real ph, dph;  // P_H and dP_H/deta
-  if (eta > 0.0) {
-    Real den = 1.0 - m.s * eta;
-    if (den < 1.0e-3) {  // beyond the Hugoniot's validity: report, keep finite
-      r.status = kEosOutOfRange;
-      den = 1.0e-3;
-    }
-    const Real inv = 1.0 / den;
-    ph = rc2 * eta * inv * inv;
-    dph = rc2 * (1.0 + m.s * eta) * inv * inv * inv;
-  } else {
-    ph = rc2 * eta;
-    dph = rc2;
-  }
-  const Real eh = 0.5 * ph * eta / m.rho0;
-  const Real deh = 0.5 * (ph + eta * dph) / m.rho0;
+  const auto comp = eta > 0.0;
+  T den = 1.0 - m.s * eta;
+  const auto bad = mand(comp, den < 1.0e-3);  // beyond the Hugoniot's validity: report, keep finite
+  r.status = choose(bad, kEosOutOfRange, r.status);
+  den = choose(bad, 1.0e-3, den);
+  const T inv = 1.0 / den;
+  const T ph = choose(comp, rc2 * eta * inv * inv, rc2 * eta);  // P_H and dP_H/deta
+  const T dph = choose(comp, rc2 * (1.0 + m.s * eta) * inv * inv * inv, fill<T>(rc2));
+  const T eh = 0.5 * ph * eta / m.rho0;
+  const T deh = 0.5 * (ph + eta * dph) / m.rho0;
   const Real rg = m.rho0 * m.gamma0;
-  const Real detadrho = m.rho0 / (rho * rho);
+  const T detadrho = m.rho0 / (rho * rho);
   r.p = ph + rg * (e - eh);
   r.dpdrho = (dph - rg * deh) * detadrho;
-  r.dpde = rg;
+  r.dpde = fill<T>(rg);
   r.cs2 = r.dpdrho + r.p / (rho * rho) * r.dpde;
-  if (r.cs2 < 1.0e-6 * m.c0 * m.c0) r.cs2 = 1.0e-6 * m.c0 * m.c0;  // keep dt finite in tension
+  const Real floor = 1.0e-6 * m.c0 * m.c0;  // keep dt finite in tension
+  r.cs2 = choose(r.cs2 < floor, floor, r.cs2);
   return r;
 }
 
 // Mie-Grueneisen pressure and its strain derivative at fixed e, division-light (one divide):
 // E_H = c0^2 eta^2 / (2 (1 - s eta)^2), so no 1/rho0 is needed. For the porous solves, which call
 // it several times per zone and step.
-struct MgPressure {
-  Real p, dpdeta, dpde;
-  int status;
+template <class T>
+struct MgPressureT {
+  T p, dpdeta, dpde;
+  IntT<T> status;
 };
-KOKKOS_INLINE_FUNCTION MgPressure mie_gruneisen_p_eta(const EosParams& m, Real eta, Real e) {
-  MgPressure r;
-  r.status = kEosOk;
+template <class T>
+KOKKOS_INLINE_FUNCTION MgPressureT<T> mie_gruneisen_p_eta(const EosParams& m, T eta, T e) {
+  MgPressureT<T> r;
   const Real c2 = m.c0 * m.c0, rc2 = m.rho0 * c2, rg = m.rho0 * m.gamma0;
-  Real ph, dph, eh, deh;
-  if (eta > 0.0) {
-    Real den = 1.0 - m.s * eta;
-    if (den < 1.0e-3) {
-      r.status = kEosOutOfRange;
-      den = 1.0e-3;
-    }
-    const Real inv = 1.0 / den, inv2 = inv * inv;
-    ph = rc2 * eta * inv2;
-    dph = rc2 * (1.0 + m.s * eta) * inv2 * inv;
-    eh = 0.5 * c2 * eta * eta * inv2;
-    deh = c2 * eta * inv2 * inv;
-  } else {
-    ph = rc2 * eta;
-    dph = rc2;
-    eh = 0.5 * c2 * eta * eta;
-    deh = c2 * eta;
-  }
+  const auto comp = eta > 0.0;
+  T den = 1.0 - m.s * eta;
+  const auto bad = mand(comp, den < 1.0e-3);
+  r.status = choose(bad, kEosOutOfRange, kEosOk);
+  den = choose(bad, 1.0e-3, den);
+  const T inv = 1.0 / den, inv2 = inv * inv;
+  const T ph = choose(comp, rc2 * eta * inv2, rc2 * eta);
+  const T dph = choose(comp, rc2 * (1.0 + m.s * eta) * inv2 * inv, fill<T>(rc2));
+  const T eh = choose(comp, 0.5 * c2 * eta * eta * inv2, 0.5 * c2 * eta * eta);
+  const T deh = choose(comp, c2 * eta * inv2 * inv, c2 * eta);
   r.p = ph + rg * (e - eh);
   r.dpdeta = dph - rg * deh;
-  r.dpde = rg;
+  r.dpde = fill<T>(rg);
   return r;
 }
 
-KOKKOS_INLINE_FUNCTION EosResult mie_gruneisen_eval(const EosParams& m, Real rho, Real e) {
+template <class T>
+KOKKOS_INLINE_FUNCTION EosResultT<T> mie_gruneisen_eval(const EosParams& m, T rho, T e) {
   return mie_gruneisen_core(m, 1.0 - m.rho0 / rho, rho, e);
 }
 
 // a * b = hi + lo exactly (Dekker's product; no FMA needed, so identical on every backend)
-KOKKOS_INLINE_FUNCTION void two_product(Real a, Real b, Real& hi, Real& lo) {
+template <class T>
+KOKKOS_INLINE_FUNCTION void two_product(T a, T b, T& hi, T& lo) {
   hi = a * b;
   constexpr Real split = 134217729.0;  // 2^27 + 1
-  const Real ca = split * a, cb = split * b;
-  const Real ah = ca - (ca - a), al = a - ah;
-  const Real bh = cb - (cb - b), bl = b - bh;
+  const T ca = split * a, cb = split * b;
+  const T ah = ca - (ca - a), al = a - ah;
+  const T bh = cb - (cb - b), bl = b - bh;
   lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
 }
 
 // 1 - a b c to nearly full relative precision even when a b c ~ 1.
-KOKKOS_INLINE_FUNCTION Real one_minus_product3(Real a, Real b, Real c) {
-  Real p1, e1, p2, e2;
+template <class T>
+KOKKOS_INLINE_FUNCTION T one_minus_product3(T a, T b, T c) {
+  T p1, e1, p2, e2;
   two_product(a, b, p1, e1);
   two_product(p1, c, p2, e2);
   return (1.0 - p2) - (e2 + e1 * c);
 }
 
-KOKKOS_INLINE_FUNCTION EosResult eos_eval(const EosParams& m, Real rho, Real e) {
+template <class T>
+KOKKOS_INLINE_FUNCTION EosResultT<T> eos_eval(const EosParams& m, T rho, T e) {
   switch (m.type) {
     case kEosMieGruneisen: return mie_gruneisen_eval(m, rho, e);
     case kEosIdealGas:

@@ -14,29 +14,52 @@ struct Material {
   StrengthParams strength;
 };
 
-struct MaterialResult {
-  Real p = 0.0;
-  Real cs2 = 0.0;       // for dt and viscosity (frozen for porous materials)
-  Real cs2_path = 0.0;  // slope dp/drho along the zone's path, for the half-step pressure
-  Real cs2_eq = 0.0;    // equilibrium sound speed^2 (= cs2 without porosity)
-  Real chi = 1.0;       // solid fraction after the update
-  int iters = 0;
-  int converged = 1;
-  int status = kEosOk;
+template <class T>
+struct MaterialResultT {
+  T p{};
+  T cs2{};               // for dt and viscosity (frozen for porous materials)
+  T cs2_path{};          // slope dp/drho along the zone's path, for the half-step pressure
+  T cs2_eq{};            // equilibrium sound speed^2 (= cs2 without porosity)
+  T chi = fill<T>(1.0);  // solid fraction after the update
+  IntT<T> iters{};
+  IntT<T> converged = choose(fill_mask<T>(true), 1, 0);
+  IntT<T> status{};      // kEosOk
 };
+using MaterialResult = MaterialResultT<Real>;
 
-// Evaluate the material at (rho, e) given the zone's previous solid fraction.
-KOKKOS_INLINE_FUNCTION MaterialResult material_update(const Material& m, Real rho, Real e, Real chi_old) {
-  MaterialResult r;
+// The classical P-alpha solve is written for one zone: on a pack, lane by lane.
+KOKKOS_INLINE_FUNCTION PorousResult palpha_lanes(const EosParams& s, const PorousParams& m, Real rho, Real e,
+                                                 Real chi_old) {
+  return palpha_eval(s, m, rho, e, chi_old);
+}
+#if CRUSH_HOST_SIMD
+inline PorousResultT<VReal> palpha_lanes(const EosParams& s, const PorousParams& m, VReal rho, VReal e,
+                                         VReal chi_old) {
+  PorousResultT<VReal> r;
+  for (int i = 0; i < kSimdWidth; ++i) {
+    const PorousResult q = palpha_eval(s, m, rho[i], e[i], chi_old[i]);
+    r.p[i] = q.p, r.chi[i] = q.chi, r.delta[i] = q.delta, r.phi[i] = q.phi;
+    r.cs2[i] = q.cs2, r.cs2_path[i] = q.cs2_path, r.cs2_eq[i] = q.cs2_eq;
+    r.iters[i] = q.iters, r.converged[i] = q.converged, r.compacting[i] = q.compacting, r.status[i] = q.status;
+  }
+  return r;
+}
+#endif
+
+// Evaluate the material at (rho, e) given the zone's previous solid fraction: one zone, or a pack
+// of zones of the same material.
+template <class T>
+KOKKOS_INLINE_FUNCTION MaterialResultT<T> material_update(const Material& m, T rho, T e, T chi_old) {
+  MaterialResultT<T> r;
   if (m.porous.type == kPorousNone) {
-    const EosResult s = eos_eval(m.eos, rho, e);
+    const EosResultT<T> s = eos_eval(m.eos, rho, e);
     r.p = s.p;
     r.cs2 = r.cs2_path = r.cs2_eq = s.cs2;
     r.status = s.status;
     return r;
   }
-  const PorousResult pr = m.porous.type == kPorousMK ? mk_eval(m.eos, m.porous, rho, e, chi_old)
-                                                     : palpha_eval(m.eos, m.porous, rho, e, chi_old);
+  const PorousResultT<T> pr = m.porous.type == kPorousMK ? mk_eval(m.eos, m.porous, rho, e, chi_old)
+                                                         : palpha_lanes(m.eos, m.porous, rho, e, chi_old);
   r.p = pr.p;
   r.cs2 = pr.cs2;
   r.cs2_path = pr.cs2_path;

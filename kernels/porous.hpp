@@ -38,57 +38,79 @@ struct PorousParams {
   Real b_series[kBSeries] = {};
 };
 
-struct PorousResult {
-  Real p = 0.0;
-  Real chi = 1.0;        // new solid fraction
-  Real delta = 0.0;      // MK: chi - chi_ref and 1 - chi; the smaller of the two is exact
-  Real phi = 0.0;
-  Real cs2 = 0.0;        // frozen sound speed^2 (solid at fixed chi): for dt and viscosity
-  Real cs2_path = 0.0;   // dp/drho along the loading path: equilibrium while compacting
-  Real cs2_eq = 0.0;     // equilibrium sound speed^2 (output)
-  int iters = 0;
-  int converged = 1;
-  int compacting = 0;    // 1 if chi moved this evaluation
-  int status = kEosOk;
+template <class T>
+struct PorousResultT {
+  T p{};
+  T chi = fill<T>(1.0);  // new solid fraction
+  T delta{};             // MK: chi - chi_ref and 1 - chi; the smaller of the two is exact
+  T phi{};
+  T cs2{};               // frozen sound speed^2 (solid at fixed chi): for dt and viscosity
+  T cs2_path{};          // dp/drho along the loading path: equilibrium while compacting
+  T cs2_eq{};            // equilibrium sound speed^2 (output)
+  IntT<T> iters{};
+  IntT<T> converged = choose(fill_mask<T>(true), 1, 0);
+  IntT<T> compacting{};  // 1 if chi moved this evaluation
+  IntT<T> status{};      // kEosOk
 };
+using PorousResult = PorousResultT<Real>;
 
 // ---------------------------------------------------------------- Menikoff-Kober ----------
 // The unknown is carried as the pair (delta, phi) = (chi - chi_ref, 1 - chi), delta + phi =
 // 1 - chi_ref, with the smaller of the two exact: near the onset of compaction F changes by more
 // than 1e-12 g per ulp of chi, and near full density likewise per ulp of 1 - chi, so one double
 // for chi cannot resolve the root to the residual the solve promises. With the pair it can.
-struct MkVar {
-  Real d, f;  // delta = chi - chi_ref, phi = 1 - chi
+template <class T>
+struct MkVarT {
+  T d, f;  // delta = chi - chi_ref, phi = 1 - chi
 };
-KOKKOS_INLINE_FUNCTION MkVar mk_from_delta(const PorousParams& m, Real d) { return {d, (1.0 - m.chi_ref) - d}; }
-KOKKOS_INLINE_FUNCTION MkVar mk_from_phi(const PorousParams& m, Real f) { return {(1.0 - m.chi_ref) - f, f}; }
-KOKKOS_INLINE_FUNCTION Real mk_chi(const PorousParams& m, const MkVar& x) {
-  return x.d <= x.f ? m.chi_ref + x.d : 1.0 - x.f;
+using MkVar = MkVarT<Real>;
+// Every MK function below is a template on the value type (one zone, or a host SIMD pack of
+// zones, simd.hpp): branches are masks, libm calls are made only on the lanes that take them.
+template <class T>
+KOKKOS_INLINE_FUNCTION MkVarT<T> mk_select(MaskT<T> m, const MkVarT<T>& a, const MkVarT<T>& b) {
+  return {choose(m, a.d, b.d), choose(m, a.f, b.f)};
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION MkVarT<T> mk_from_delta(const PorousParams& m, T d) {
+  return {d, (1.0 - m.chi_ref) - d};
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION MkVarT<T> mk_from_phi(const PorousParams& m, T f) {
+  return {(1.0 - m.chi_ref) - f, f};
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T mk_chi(const PorousParams& m, const MkVarT<T>& x) {
+  return choose(x.d <= x.f, m.chi_ref + x.d, 1.0 - x.f);
 }
 // order and distance of two points, each measured in its more precise variable
-KOKKOS_INLINE_FUNCTION bool mk_less(const MkVar& a, const MkVar& b) {
-  if (a.d <= a.f && b.d <= b.f) return a.d < b.d;
-  if (a.d > a.f && b.d > b.f) return a.f > b.f;
-  return a.d < b.d;
+template <class T>
+KOKKOS_INLINE_FUNCTION MaskT<T> mk_less(const MkVarT<T>& a, const MkVarT<T>& b) {
+  const auto both_phi = mand(a.d > a.f, b.d > b.f);
+  return choose(both_phi, a.f > b.f, a.d < b.d);
 }
-KOKKOS_INLINE_FUNCTION bool mk_tight(const MkVar& a, const MkVar& b) {  // a < b within round-off
-  if (b.d <= b.f) return b.d - a.d <= 4.0e-16 * b.d;
-  if (a.d > a.f) return a.f - b.f <= 4.0e-16 * a.f;
-  return false;
+template <class T>
+KOKKOS_INLINE_FUNCTION MaskT<T> mk_tight(const MkVarT<T>& a, const MkVarT<T>& b) {  // a < b within round-off
+  const auto in_delta = b.d - a.d <= 4.0e-16 * b.d, in_phi = a.f - b.f <= 4.0e-16 * a.f;
+  return choose(b.d <= b.f, in_delta, mand(a.d > a.f, in_phi));
 }
 // Near full density F is nearly linear in ln(1 - chi) (g ~ -ln phi): there the bisection is
 // geometric in phi and the Newton step is taken in ln phi.
-KOKKOS_INLINE_FUNCTION MkVar mk_mid(const PorousParams& m, const MkVar& a, const MkVar& b) {
-  if (a.d > a.f) return mk_from_phi(m, kmath::sqrt(a.f * b.f));
-  return mk_from_delta(m, 0.5 * (a.d + b.d));
+template <class T>
+KOKKOS_INLINE_FUNCTION MkVarT<T> mk_mid(const PorousParams& m, const MkVarT<T>& a, const MkVarT<T>& b) {
+  return mk_select(a.d > a.f, mk_from_phi(m, vsqrt(a.f * b.f)), mk_from_delta(m, 0.5 * (a.d + b.d)));
 }
-KOKKOS_INLINE_FUNCTION MkVar mk_step(const PorousParams& m, const MkVar& x, Real dchi) {
-  return x.d <= x.f ? mk_from_delta(m, x.d + dchi) : mk_from_phi(m, x.f * kmath::exp(-dchi / x.f));
+// (active: the lanes whose result is used)
+template <class T>
+KOKKOS_INLINE_FUNCTION MkVarT<T> mk_step(const PorousParams& m, const MkVarT<T>& x, T dchi, MaskT<T> active) {
+  const auto lin = x.d <= x.f;
+  const T shrink = vexp(mand(mnot(lin), active), -dchi / x.f);
+  return mk_select(lin, mk_from_delta(m, x.d + dchi), mk_from_phi(m, x.f * shrink));
 }
 
-KOKKOS_INLINE_FUNCTION Real mk_g_var(const PorousParams& m, const MkVar& x) {
+template <class T>
+KOKKOS_INLINE_FUNCTION T mk_g_var(const PorousParams& m, const MkVarT<T>& x, MaskT<T> active) {
   const Real c = 1.0 - m.chi_ref;
-  const Real l = x.d <= x.f ? kmath::log1p(-x.d / c) : kmath::log(x.f / c);
+  const T l = vlog1p_or_log(x.d <= x.f, -x.d / c, x.f / c, active);
   return m.p_ref * m.v_ref - m.p_c * m.v_ref * l;
 }
 KOKKOS_INLINE_FUNCTION Real mk_g(const PorousParams& m, Real chi) {
@@ -118,16 +140,18 @@ inline void mk_prepare(PorousParams& m) {
     m.b_series[n] = Gn / (n + 1);
   }
 }
-KOKKOS_INLINE_FUNCTION Real mk_B_var(const PorousParams& m, const MkVar& x) {
-  if (x.d > 0.05 * (1.0 - m.chi_ref)) return mk_B(m, m.chi_ref + x.d);
+template <class T>
+KOKKOS_INLINE_FUNCTION T mk_B_var(const PorousParams& m, const MkVarT<T>& x, MaskT<T> active = fill_mask<T>(true)) {
   static_assert(PorousParams::kBSeries == 14, "Estrin scheme below is written for 14 terms");
   const Real* b = m.b_series;
-  const Real t = x.d, t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;  // Estrin: short dependency chains
-  const Real r0 = (b[0] + b[1] * t) + (b[2] + b[3] * t) * t2;
-  const Real r1 = (b[4] + b[5] * t) + (b[6] + b[7] * t) * t2;
-  const Real r2 = (b[8] + b[9] * t) + (b[10] + b[11] * t) * t2;
-  const Real r3 = b[12] + b[13] * t;
-  return t * ((r0 + r1 * t4) + (r2 + r3 * t4) * t8);
+  const T t = x.d, t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;  // Estrin: short dependency chains
+  const T r0 = (b[0] + b[1] * t) + (b[2] + b[3] * t) * t2;
+  const T r1 = (b[4] + b[5] * t) + (b[6] + b[7] * t) * t2;
+  const T r2 = (b[8] + b[9] * t) + (b[10] + b[11] * t) * t2;
+  const T r3 = b[12] + b[13] * t;
+  const T series = t * ((r0 + r1 * t4) + (r2 + r3 * t4) * t8);
+  const auto far = mand(active, x.d > 0.05 * (1.0 - m.chi_ref));
+  return choose(far, lane_map(far, x.d, [&](Real d) { return mk_B(m, m.chi_ref + d); }), series);
 }
 
 // explicit equilibrium fraction for a given solid P_s V_s (>= chi_ref)
@@ -136,23 +160,34 @@ KOKKOS_INLINE_FUNCTION Real mk_chi_eq(const PorousParams& m, Real psvs) {
   return 1.0 - (1.0 - m.chi_ref) * kmath::exp(-(psvs - m.p_ref * m.v_ref) / (m.p_c * m.v_ref));
 }
 
-struct MkEval {
-  Real F, dF, ps, g;
-  Real cs2;  // solid sound speed^2 at this state (frozen porous sound speed)
-  int status;
+template <class T>
+struct MkEvalT {
+  T F{}, dF{}, ps{}, g{};
+  T cs2{};  // solid sound speed^2 at this state (frozen porous sound speed)
+  IntT<T> status{};
 };
-// F = P_s(chi V, e - B(chi)) chi V - g(chi) at x, and dF/dchi.
-KOKKOS_INLINE_FUNCTION MkEval mk_residual(const EosParams& solid, const PorousParams& m, Real V, Real e,
-                                          const MkVar& x) {
-  MkEval r;
-  const Real chi = mk_chi(m, x);
-  const Real vs = chi * V;
-  const Real es = e - mk_B_var(m, x);
-  Real dpsdvs, dpde;
+using MkEval = MkEvalT<Real>;
+template <class T>
+KOKKOS_INLINE_FUNCTION MkEvalT<T> mk_select(MaskT<T> m, const MkEvalT<T>& a, const MkEvalT<T>& b) {
+  MkEvalT<T> r;
+  r.F = choose(m, a.F, b.F), r.dF = choose(m, a.dF, b.dF), r.ps = choose(m, a.ps, b.ps), r.g = choose(m, a.g, b.g);
+  r.cs2 = choose(m, a.cs2, b.cs2), r.status = choose(m, a.status, b.status);
+  return r;
+}
+// F = P_s(chi V, e - B(chi)) chi V - g(chi) at x, and dF/dchi (active: the lanes whose result is used).
+template <class T>
+KOKKOS_INLINE_FUNCTION MkEvalT<T> mk_residual(const EosParams& solid, const PorousParams& m, T V, T e,
+                                              const MkVarT<T>& x, MaskT<T> active = fill_mask<T>(true)) {
+  MkEvalT<T> r;
+  const T chi = mk_chi(m, x);
+  const T vs = chi * V;
+  const T es = e - mk_B_var(m, x, active);
+  T dpsdvs, dpde;
   if (solid.type == kEosMieGruneisen) {  // eta = 1 - rho0 chi V without cancellation
-    const Real eta = x.d <= x.f ? one_minus_product3(solid.rho0, m.chi_ref, V) - solid.rho0 * V * x.d
-                                : one_minus_product3(solid.rho0, 1.0, V) + solid.rho0 * V * x.f;
-    const MgPressure s = mie_gruneisen_p_eta(solid, eta, es);
+    const T rho0 = fill<T>(solid.rho0);
+    const T eta = choose(x.d <= x.f, one_minus_product3(rho0, fill<T>(m.chi_ref), V) - solid.rho0 * V * x.d,
+                         one_minus_product3(rho0, fill<T>(1.0), V) + solid.rho0 * V * x.f);
+    const MgPressureT<T> s = mie_gruneisen_p_eta(solid, eta, es);
     r.ps = s.p;
     dpsdvs = -solid.rho0 * s.dpdeta;  // d eta / d V_s = -rho0
     dpde = s.dpde;
@@ -160,32 +195,33 @@ KOKKOS_INLINE_FUNCTION MkEval mk_residual(const EosParams& solid, const PorousPa
     // c_s^2 = dP/drho_s + P/rho_s^2 dP/de = V_s^2 (rho0 dP/deta + P dP/de)
     r.cs2 = vs * vs * (solid.rho0 * s.dpdeta + s.p * s.dpde);
     const Real floor = 1.0e-6 * solid.c0 * solid.c0;
-    if (r.cs2 < floor) r.cs2 = floor;
+    r.cs2 = choose(r.cs2 < floor, floor, r.cs2);
   } else {
-    const EosResult s = eos_eval(solid, 1.0 / vs, es);
+    const EosResultT<T> s = eos_eval(solid, 1.0 / vs, es);
     r.ps = s.p;
     dpsdvs = -s.dpdrho / (vs * vs);
     dpde = s.dpde;
     r.status = s.status;
     r.cs2 = s.cs2;
   }
-  r.g = mk_g_var(m, x);
+  r.g = mk_g_var(m, x, active);
   r.F = r.ps * vs - r.g;
   // dP_s/dchi = dP_s/dV_s V + dP_s/de_s (-B'), B' = g/chi; one divide for 1/chi and 1/phi
-  const Real inv = 1.0 / (chi * x.f);
-  const Real dps = dpsdvs * V - dpde * r.g * x.f * inv;
+  const T inv = 1.0 / (chi * x.f);
+  const T dps = dpsdvs * V - dpde * r.g * x.f * inv;
   r.dF = dps * vs + r.ps * V - m.p_c * m.v_ref * chi * inv;
   return r;
 }
 
 // Equilibrium sound speed^2 (EOSlib EqPorous::c2): c_s^2 - (c_s^2 - P_s V_s)^2 / (c_s^2 + chi^2 B''),
 // chi^2 B'' = chi g'(chi) - g(chi).
-KOKKOS_INLINE_FUNCTION Real mk_cs2_eq_g(const PorousParams& m, Real cs2_solid, Real psvs, Real chi, Real phi, Real g) {
-  const Real chi2B2 = chi * m.p_c * m.v_ref / phi - g;
-  const Real d = cs2_solid - psvs;
-  const Real den = cs2_solid + chi2B2;
-  Real c2 = den > 0.0 ? cs2_solid - d * d / den : cs2_solid;
-  return c2 > 0.0 ? c2 : 0.0;
+template <class T>
+KOKKOS_INLINE_FUNCTION T mk_cs2_eq_g(const PorousParams& m, T cs2_solid, T psvs, T chi, T phi, T g) {
+  const T chi2B2 = chi * m.p_c * m.v_ref / phi - g;
+  const T d = cs2_solid - psvs;
+  const T den = cs2_solid + chi2B2;
+  const T c2 = choose(den > 0.0, cs2_solid - d * d / den, cs2_solid);
+  return choose(c2 > 0.0, c2, 0.0);
 }
 KOKKOS_INLINE_FUNCTION Real mk_cs2_eq(const PorousParams& m, Real cs2_solid, Real psvs, Real chi) {
   const Real chi2B2 = chi * mk_dg(m, chi) - mk_g(m, chi);
@@ -195,56 +231,65 @@ KOKKOS_INLINE_FUNCTION Real mk_cs2_eq(const PorousParams& m, Real cs2_solid, Rea
   return c2 > 0.0 ? c2 : 0.0;
 }
 
-KOKKOS_INLINE_FUNCTION PorousResult mk_eval(const EosParams& solid, const PorousParams& m, Real rho, Real e,
-                                            Real chi_old) {
-  PorousResult out;
-  const Real V = 1.0 / rho;
+// The solve of one zone, or of a pack of zones in lock step: each lane iterates exactly as it
+// would alone (its own brackets, steps and stopping test) and then stays put while the others
+// finish; a pack of zones at rest (no lane compacting) costs one residual.
+template <class T>
+KOKKOS_INLINE_FUNCTION PorousResultT<T> mk_eval(const EosParams& solid, const PorousParams& m, T rho, T e,
+                                                T chi_old) {
+  PorousResultT<T> out;
+  const T V = 1.0 / rho;
   const Real c = 1.0 - m.chi_ref;
-  const MkVar top = mk_from_phi(m, 1.0e-15 * c);  // chi < 1
-  MkVar lo = mk_from_delta(m, 0.0);
-  if (!m.reversible && chi_old > m.chi_ref) lo = chi_old < 0.5 * (1.0 + m.chi_ref) ? mk_from_delta(m, chi_old - m.chi_ref)
-                                                                                  : mk_from_phi(m, 1.0 - chi_old);
-  if (mk_less(top, lo)) lo = top;
-  MkEval r = mk_residual(solid, m, V, e, lo);
-  MkVar x = lo;
-  int it = 0;
-  if (r.F > 0.0 && mk_less(lo, top)) {  // compaction: a root lies in (lo, 1) since g -> inf as chi -> 1
-    MkVar a = lo, b = top;  // F(top) < 0 for any finite P_s: g(top) ~ 34 P_c v_ref
-    {
-      x = r.dF < 0.0 ? mk_step(m, a, -r.F / r.dF) : mk_mid(m, a, b);  // Newton off the lower bracket
-      if (!(mk_less(a, x) && mk_less(x, b))) x = mk_mid(m, a, b);
-      out.converged = 0;
-      for (it = 1; it <= m.max_iter; ++it) {
-        r = mk_residual(solid, m, V, e, x);
-        if (kmath::fabs(r.F) <= m.tol * kmath::fabs(r.g)) {
-          out.converged = 1;
-          break;
-        }
-        if (r.F > 0.0) a = x; else b = x;
-        if (mk_tight(a, b)) {  // bracket at round-off: converged as far as doubles allow
-          out.converged = 1;
-          break;
-        }
-        MkVar next = r.dF < 0.0 ? mk_step(m, x, -r.F / r.dF) : mk_mid(m, a, b);
-        if (!(mk_less(a, next) && mk_less(next, b))) next = mk_mid(m, a, b);
-        x = next;
-      }
-      if (it > m.max_iter) it = m.max_iter;
+  const MkVarT<T> top = mk_from_phi(m, fill<T>(1.0e-15 * c));  // chi < 1
+  MkVarT<T> lo = mk_from_delta(m, fill<T>(0.0));
+  if (!m.reversible)
+    lo = mk_select(chi_old > m.chi_ref,
+                   mk_select(chi_old < 0.5 * (1.0 + m.chi_ref), mk_from_delta(m, chi_old - m.chi_ref),
+                             mk_from_phi(m, 1.0 - chi_old)),
+                   lo);
+  lo = mk_select(mk_less(top, lo), top, lo);
+  MkEvalT<T> r = mk_residual(solid, m, V, e, lo);
+  MkVarT<T> x = lo;
+  IntT<T> it{};
+  // compaction: a root lies in (lo, 1) since g -> inf as chi -> 1
+  auto run = mand(r.F > 0.0, mk_less(lo, top));
+  out.converged = choose(run, 0, 1);
+  if (any_of(run)) {
+    MkVarT<T> a = lo, b = top;  // F(top) < 0 for any finite P_s: g(top) ~ 34 P_c v_ref
+    MkVarT<T> x0 = mk_select(r.dF < 0.0, mk_step(m, a, -r.F / r.dF, run), mk_mid(m, a, b));  // Newton off lo
+    x0 = mk_select(mand(mk_less(a, x0), mk_less(x0, b)), x0, mk_mid(m, a, b));
+    x = mk_select(run, x0, x);
+    for (int k = 1; k <= m.max_iter && any_of(run); ++k) {
+      r = mk_select(run, mk_residual(solid, m, V, e, x, run), r);
+      it = choose(run, k, it);
+      const auto small = mand(run, vabs(r.F) <= m.tol * vabs(r.g));
+      out.converged = choose(small, 1, out.converged);
+      run = mand(run, mnot(small));
+      const auto up = r.F > 0.0;
+      a = mk_select(mand(run, up), x, a);
+      b = mk_select(mand(run, mnot(up)), x, b);
+      const auto tight = mand(run, mk_tight(a, b));  // bracket at round-off: as far as doubles allow
+      out.converged = choose(tight, 1, out.converged);
+      run = mand(run, mnot(tight));
+      MkVarT<T> next = mk_select(r.dF < 0.0, mk_step(m, x, -r.F / r.dF, run), mk_mid(m, a, b));
+      next = mk_select(mand(mk_less(a, next), mk_less(next, b)), next, mk_mid(m, a, b));
+      x = mk_select(run, next, x);  // (a lane that runs out of iterations keeps its last step)
     }
   }
-  const Real chi = mk_chi(m, x);
+  const T chi = mk_chi(m, x);
   out.delta = x.d;
   out.phi = x.f;
   out.chi = chi;
   out.iters = it;
-  out.compacting = chi > chi_old ? 1 : 0;
-  const Real vs = chi * V;
+  const auto compacting = chi > chi_old;
+  out.compacting = choose(compacting, 1, 0);
+  const T vs = chi * V;
   out.p = chi * r.ps;
   out.cs2 = r.cs2;
   out.cs2_eq = mk_cs2_eq_g(m, r.cs2, r.ps * vs, chi, x.f, r.g);
   // on the equilibrium branch (compacting, or reversible) the path slope is the equilibrium one
-  const bool on_eq = out.compacting || (m.reversible && x.d > 0.0);
-  out.cs2_path = on_eq ? out.cs2_eq : out.cs2;
+  const auto on_eq = mor(compacting, mand(fill_mask<T>(m.reversible != 0), x.d > 0.0));
+  out.cs2_path = choose(on_eq, out.cs2_eq, out.cs2);
   out.status = r.status;
   return out;
 }

@@ -34,10 +34,63 @@ KOKKOS_INLINE_FUNCTION bool mnot(bool a) { return !a; }
 KOKKOS_INLINE_FUNCTION bool any_of(bool m) { return m; }
 KOKKOS_INLINE_FUNCTION Real vsqrt(Real x) { return kmath::sqrt(x); }
 KOKKOS_INLINE_FUNCTION Real vabs(Real x) { return kmath::fabs(x); }
+KOKKOS_INLINE_FUNCTION int choose(bool m, int a, int b) { return m ? a : b; }
+KOKKOS_INLINE_FUNCTION bool choose(bool m, bool a, bool b) { return m ? a : b; }
+KOKKOS_INLINE_FUNCTION bool visfinite(Real x) { return kmath::isfinite(x); }
 template <class T>  // a T with every lane x
 KOKKOS_INLINE_FUNCTION T fill(Real x) {
   return x;
 }
+
+// The mask and integer types that go with a value type: bool and int for one zone; for a pack,
+// one 64-bit integer lane per zone (a mask is all ones or zero, an integer holds a count or code).
+template <class T>
+struct PackTraits {
+  using Mask = bool;
+  using Int = int;
+};
+template <class T>
+using MaskT = typename PackTraits<T>::Mask;
+template <class T>
+using IntT = typename PackTraits<T>::Int;
+template <class T>  // every lane b
+KOKKOS_INLINE_FUNCTION MaskT<T> fill_mask(bool b) {
+  return b;
+}
+
+// Transcendentals on the lanes that need them (the others are returned unchanged): one libm call
+// per active lane on the host, so a pack gives the scalar bits; on one zone, a plain call.
+KOKKOS_INLINE_FUNCTION Real vexp(bool m, Real x) { return m ? kmath::exp(x) : x; }
+KOKKOS_INLINE_FUNCTION Real vexp(Real x) { return kmath::exp(x); }
+// m ? log1p(a) : log(b), on active lanes
+KOKKOS_INLINE_FUNCTION Real vlog1p_or_log(bool m, Real a, Real b, bool active) {
+  return active ? (m ? kmath::log1p(a) : kmath::log(b)) : a;
+}
+// lanes in m: f(x) for a scalar device function f; else x
+template <class F>
+KOKKOS_INLINE_FUNCTION Real lane_map(bool m, Real x, F f) {
+  return m ? f(x) : x;
+}
+
+// Zone fields read and written by a kernel body written over T: zone z0 (T = Real), or the zones
+// [z0, z0 + kSimdWidth) of a pack (of n zones in all: a partial last block is clamped).
+template <class T>
+struct ZoneIO {
+  template <class V>
+  KOKKOS_INLINE_FUNCTION static Real load(const V& v, int z, int) { return v(z); }
+  template <class V>
+  KOKKOS_INLINE_FUNCTION static void store(const V& v, int z, int, Real x) { v(z) = x; }
+  template <class V>  // only where m
+  KOKKOS_INLINE_FUNCTION static void store_if(const V& v, int z, int, bool m, Real x) {
+    if (m) v(z) = x;
+  }
+  template <class V>  // an int field
+  KOKKOS_INLINE_FUNCTION static void store_int(const V& v, int z, int, int x) { v(z) = x; }
+  template <class V>  // an int field: v = max(v, x)
+  KOKKOS_INLINE_FUNCTION static void max_int(const V& v, int z, int, int x) {
+    if (x > v(z)) v(z) = x;
+  }
+};
 
 #if CRUSH_HOST_SIMD
 // ---- packs of doubles for the host backends ----
@@ -63,6 +116,19 @@ inline VReal fill<VReal>(Real x) {
 inline VReal choose(VMask m, VReal a, VReal b) { return m ? a : b; }
 inline VReal choose(VMask m, VReal a, Real b) { return m ? a : splat(b); }
 inline VReal choose(VMask m, Real a, VReal b) { return m ? splat(a) : b; }
+inline VMask choose(VMask m, VMask a, VMask b) { return m ? a : b; }  // masks and integer lanes
+inline VMask choose(VMask m, VMask a, long long b) { return m ? a : VMask{} + b; }
+inline VMask choose(VMask m, long long a, VMask b) { return m ? VMask{} + a : b; }
+inline VMask choose(VMask m, long long a, long long b) { return m ? VMask{} + a : VMask{} + b; }
+template <>
+struct PackTraits<VReal> {
+  using Mask = VMask;
+  using Int = VMask;
+};
+template <>
+inline VMask fill_mask<VReal>(bool b) {
+  return VMask{} - (b ? 1 : 0);
+}
 inline VMask mand(VMask a, VMask b) { return a & b; }
 inline VMask mor(VMask a, VMask b) { return a | b; }
 inline VMask mnot(VMask a) { return ~a; }
@@ -88,6 +154,28 @@ inline VReal vabs(VReal x) {  // clears the sign bit, exactly like fabs
   std::memcpy(&x, &b, sizeof x);
   return x;
 }
+inline VMask visfinite(VReal x) { return vabs(x) <= 1.7976931348623157e308; }  // false for inf, NaN
+inline VReal vexp(VMask m, VReal x) {
+  for (int i = 0; i < kSimdWidth; ++i)
+    if (m[i]) x[i] = kmath::exp(x[i]);
+  return x;
+}
+inline VReal vexp(VReal x) {
+  for (int i = 0; i < kSimdWidth; ++i) x[i] = kmath::exp(x[i]);
+  return x;
+}
+inline VReal vlog1p_or_log(VMask m, VReal a, VReal b, VMask active) {
+  for (int i = 0; i < kSimdWidth; ++i)
+    if (active[i]) a[i] = m[i] ? kmath::log1p(a[i]) : kmath::log(b[i]);
+  return a;
+}
+template <class F>
+inline VReal lane_map(VMask m, VReal x, F f) {
+  for (int i = 0; i < kSimdWidth; ++i)
+    if (m[i]) x[i] = f(x[i]);
+  return x;
+}
+
 // Lanes of consecutive zones [z0, z0 + kSimdWidth); a last, partial block repeats zone n - 1 in
 // its surplus lanes (their results are never stored).
 template <class V>
@@ -108,6 +196,28 @@ inline void store_lanes(const V& view, int z0, int n, const VReal& r) {
     for (int i = 0; z0 + i < n; ++i) view(z0 + i) = r[i];
   }
 }
+
+template <>
+struct ZoneIO<VReal> {
+  template <class V>
+  static VReal load(const V& v, int z0, int n) { return load_lanes(v, z0, n); }
+  template <class V>
+  static void store(const V& v, int z0, int n, const VReal& x) { store_lanes(v, z0, n, x); }
+  template <class V>
+  static void store_if(const V& v, int z0, int n, VMask m, const VReal& x) {
+    for (int i = 0; i < kSimdWidth && z0 + i < n; ++i)
+      if (m[i]) v(z0 + i) = x[i];
+  }
+  template <class V>
+  static void store_int(const V& v, int z0, int n, VMask x) {
+    for (int i = 0; i < kSimdWidth && z0 + i < n; ++i) v(z0 + i) = static_cast<int>(x[i]);
+  }
+  template <class V>
+  static void max_int(const V& v, int z0, int n, VMask x) {
+    for (int i = 0; i < kSimdWidth && z0 + i < n; ++i)
+      if (x[i] > v(z0 + i)) v(z0 + i) = static_cast<int>(x[i]);
+  }
+};
 
 // Indexed loads for the zones of one full block (z0 + kSimdWidth <= number of zones), with the
 // hardware gathers where there are some (AVX2, AVX-512).

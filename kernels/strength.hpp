@@ -23,43 +23,55 @@ struct StrengthParams {
   Real a = 0.0, b = 0.0, c = 0.0, d = 1.0;  // Y(P) = a + b / (1 + exp(-(P - c)/d))
 };
 
-struct DevStress {
-  Real xx = 0.0, yy = 0.0, xy = 0.0;
+// Every function below is a template on the value type: one zone (Real), or a host SIMD pack of
+// zones of one material (simd.hpp), each lane with the bits of the one-zone call.
+template <class T>
+struct DevStressT {
+  T xx{}, yy{}, xy{};
 };
+using DevStress = DevStressT<Real>;
 
-KOKKOS_INLINE_FUNCTION Real yield_stress(const StrengthParams& m, Real p, Real eps_p) {
+template <class T>
+KOKKOS_INLINE_FUNCTION T yield_stress(const StrengthParams& m, T p, T eps_p) {
   switch (m.type) {
-    case kYieldConstant: return m.y0;
+    case kYieldConstant: return fill<T>(m.y0);
     case kYieldLinear: {
-      const Real y = m.y0 + m.h * eps_p;
-      return y < m.y_max ? y : m.y_max;
+      const T y = m.y0 + m.h * eps_p;
+      return choose(y < m.y_max, y, m.y_max);
     }
     case kYieldPressure: {
-      const Real y = m.a + m.b / (1.0 + kmath::exp(-(p - m.c) / m.d));
-      return y > 0.0 ? y : 0.0;
+      const T y = m.b / (1.0 + vexp(-(p - m.c) / m.d));
+      const T ya = m.a + y;
+      return choose(ya > 0.0, ya, 0.0);
     }
-    default: return 0.0;
+    default: return fill<T>(0.0);
   }
 }
-KOKKOS_INLINE_FUNCTION Real hardening_modulus(const StrengthParams& m, Real eps_p) {
-  return (m.type == kYieldLinear && m.y0 + m.h * eps_p < m.y_max) ? m.h : 0.0;
+template <class T>
+KOKKOS_INLINE_FUNCTION T hardening_modulus(const StrengthParams& m, T eps_p) {
+  if (m.type != kYieldLinear) return fill<T>(0.0);
+  return choose(m.y0 + m.h * eps_p < m.y_max, fill<T>(m.h), 0.0);
 }
 
 // von Mises equivalent stress sqrt(3/2 s:s), plane strain
-KOKKOS_INLINE_FUNCTION Real von_mises(const DevStress& s) {
-  const Real zz = -(s.xx + s.yy);
-  return kmath::sqrt(1.5 * (s.xx * s.xx + s.yy * s.yy + zz * zz + 2.0 * s.xy * s.xy));
+template <class T>
+KOKKOS_INLINE_FUNCTION T von_mises(const DevStressT<T>& s) {
+  const T zz = -(s.xx + s.yy);
+  return vsqrt(1.5 * (s.xx * s.xx + s.yy * s.yy + zz * zz + 2.0 * s.xy * s.xy));
 }
 
 // Velocity gradient of a quad from its node velocities (area-weighted, consistent with dA/dt).
-struct VelGrad {
-  Real dudx, dudy, dvdx, dvdy;
+template <class T>
+struct VelGradT {
+  T dudx, dudy, dvdx, dvdy;
 };
-KOKKOS_INLINE_FUNCTION VelGrad quad_velocity_gradient(const Quad& q, const Real u[4], const Real v[4]) {
-  Real gx[4], gy[4];
+using VelGrad = VelGradT<Real>;
+template <class T>
+KOKKOS_INLINE_FUNCTION VelGradT<T> quad_velocity_gradient(const QuadT<T>& q, const T u[4], const T v[4]) {
+  T gx[4], gy[4];
   quad_area_gradient(q, gx, gy);
-  const Real inv = 1.0 / quad_area(q);
-  VelGrad g{0.0, 0.0, 0.0, 0.0};
+  const T inv = 1.0 / quad_area(q);
+  VelGradT<T> g{fill<T>(0.0), fill<T>(0.0), fill<T>(0.0), fill<T>(0.0)};
   for (int k = 0; k < 4; ++k) {
     g.dudx += u[k] * gx[k];
     g.dudy += u[k] * gy[k];
@@ -72,56 +84,66 @@ KOKKOS_INLINE_FUNCTION VelGrad quad_velocity_gradient(const Quad& q, const Real 
 
 // Rotate s by the spin omega = 1/2 (dv/dx - du/dy) over dt (Cayley: cos = (1-a^2)/(1+a^2),
 // sin = 2a/(1+a^2), a = omega dt / 2), s <- R s R^T.
-KOKKOS_INLINE_FUNCTION DevStress jaumann_rotate(const DevStress& s, Real omega, Real dt) {
-  const Real a = 0.5 * omega * dt;
-  const Real inv = 1.0 / (1.0 + a * a);
-  const Real c = (1.0 - a * a) * inv, sn = 2.0 * a * inv;
+template <class T>
+KOKKOS_INLINE_FUNCTION DevStressT<T> jaumann_rotate(const DevStressT<T>& s, T omega, Real dt) {
+  const T a = 0.5 * omega * dt;
+  const T inv = 1.0 / (1.0 + a * a);
+  const T c = (1.0 - a * a) * inv, sn = 2.0 * a * inv;
   // R = [[c, -sn], [sn, c]]
-  const Real c2 = c * c, s2 = sn * sn, cs = c * sn;
-  DevStress r;
+  const T c2 = c * c, s2 = sn * sn, cs = c * sn;
+  DevStressT<T> r;
   r.xx = c2 * s.xx - 2.0 * cs * s.xy + s2 * s.yy;
   r.yy = s2 * s.xx + 2.0 * cs * s.xy + c2 * s.yy;
   r.xy = cs * (s.xx - s.yy) + (c2 - s2) * s.xy;
   return r;
 }
 
-struct ReturnResult {
-  DevStress s;
-  Real deps_p = 0.0;  // equivalent plastic strain increment
-  Real y = 0.0;       // yield stress after the increment
-  int plastic = 0;
+template <class T>
+struct ReturnResultT {
+  DevStressT<T> s;
+  T deps_p{};         // equivalent plastic strain increment
+  T y{};              // yield stress after the increment
+  IntT<T> plastic{};  // 1 where the step yielded
 };
+using ReturnResult = ReturnResultT<Real>;
 
 // Radial return of a trial deviatoric stress at bulk pressure p and plastic strain eps_p.
-KOKKOS_INLINE_FUNCTION ReturnResult radial_return(const StrengthParams& m, const DevStress& trial, Real p,
-                                                  Real eps_p) {
-  ReturnResult r;
+template <class T>
+KOKKOS_INLINE_FUNCTION ReturnResultT<T> radial_return(const StrengthParams& m, const DevStressT<T>& trial, T p,
+                                                      T eps_p) {
+  ReturnResultT<T> r;
   r.s = trial;
-  const Real y = yield_stress(m, p, eps_p);
+  const T y = yield_stress(m, p, eps_p);
   r.y = y;
-  const Real seq = von_mises(trial);
-  if (seq > y) {
-    const Real h = hardening_modulus(m, eps_p);
-    r.deps_p = (seq - y) / (3.0 * m.G + h);
-    Real ynew = yield_stress(m, p, eps_p + r.deps_p);
-    if (m.type == kYieldLinear && ynew >= m.y_max) {  // hardened up to the cap within this step
-      ynew = m.y_max;
-      r.deps_p = (seq - ynew) / (3.0 * m.G);
-    }
-    const Real f = seq > 0.0 ? ynew / seq : 0.0;
-    r.s.xx *= f, r.s.yy *= f, r.s.xy *= f;
-    r.y = ynew;
-    r.plastic = 1;
+  const T seq = von_mises(trial);
+  const auto yields = seq > y;
+  if (!any_of(yields)) return r;
+  const T h = hardening_modulus(m, eps_p);
+  T deps = (seq - y) / (3.0 * m.G + h);
+  // only the hardening model's yield stress depends on eps_p: the others are y again
+  T ynew = m.type == kYieldLinear ? yield_stress(m, p, eps_p + deps) : y;
+  if (m.type == kYieldLinear) {  // hardened up to the cap within this step
+    const auto cap = ynew >= m.y_max;
+    ynew = choose(cap, m.y_max, ynew);
+    deps = choose(cap, (seq - ynew) / (3.0 * m.G), deps);
   }
+  const T f = choose(seq > 0.0, ynew / seq, 0.0);
+  r.s.xx = choose(yields, trial.xx * f, trial.xx);
+  r.s.yy = choose(yields, trial.yy * f, trial.yy);
+  r.s.xy = choose(yields, trial.xy * f, trial.xy);
+  r.y = choose(yields, ynew, y);
+  r.deps_p = choose(yields, deps, 0.0);
+  r.plastic = choose(yields, 1, 0);
   return r;
 }
 
 // One zone's stress update over dt: rotate, elastic trial with the deviatoric strain rate, return.
-KOKKOS_INLINE_FUNCTION ReturnResult strength_update(const StrengthParams& m, const DevStress& s0, const VelGrad& g,
-                                                    Real dt, Real p, Real eps_p) {
-  const Real omega = 0.5 * (g.dvdx - g.dudy);
-  DevStress t = jaumann_rotate(s0, omega, dt);
-  const Real third = (g.dudx + g.dvdy) / 3.0;
+template <class T>
+KOKKOS_INLINE_FUNCTION ReturnResultT<T> strength_update(const StrengthParams& m, const DevStressT<T>& s0,
+                                                        const VelGradT<T>& g, Real dt, T p, T eps_p) {
+  const T omega = 0.5 * (g.dvdx - g.dudy);
+  DevStressT<T> t = jaumann_rotate(s0, omega, dt);
+  const T third = (g.dudx + g.dvdy) / 3.0;
   const Real twoG = 2.0 * m.G * dt;
   t.xx += twoG * (g.dudx - third);
   t.yy += twoG * (g.dvdy - third);

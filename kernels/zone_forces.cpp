@@ -13,20 +13,22 @@ namespace {
 
 // Deviatoric stress predicted to the half step: elastic rate from the current velocities,
 // limited to the yield surface. A force from s at the start of the step would make the
-// predictor-corrector unstable for the elastic waves. Per zone (the strength model is the zone's).
-KOKKOS_INLINE_FUNCTION DevStress half_step_deviator(const StrengthParams& sp, const Quad& q, const Real u[4],
-                                                    const Real v[4], Real dt, Real p_h, const DevStress& s0,
-                                                    Real eps_p) {
-  DevStress s;
+// predictor-corrector unstable for the elastic waves. One zone, or a pack of zones of one material.
+template <class T>
+KOKKOS_INLINE_FUNCTION DevStressT<T> half_step_deviator(const StrengthParams& sp, const QuadT<T>& q, const T u[4],
+                                                        const T v[4], Real dt, T p_h, const DevStressT<T>& s0,
+                                                        T eps_p) {
+  DevStressT<T> s;
   if (sp.type == kYieldNone) return s;
-  const VelGrad g = quad_velocity_gradient(q, u, v);
-  const Real third = (g.dudx + g.dvdy) / 3.0, gdt = sp.G * dt;  // 2 G (dt/2)
-  DevStress sh;
+  const VelGradT<T> g = quad_velocity_gradient(q, u, v);
+  const T third = (g.dudx + g.dvdy) / 3.0;
+  const Real gdt = sp.G * dt;  // 2 G (dt/2)
+  DevStressT<T> sh;
   sh.xx = s0.xx + gdt * (g.dudx - third);
   sh.yy = s0.yy + gdt * (g.dvdy - third);
   sh.xy = s0.xy + gdt * 0.5 * (g.dudy + g.dvdx);
-  const Real seq = von_mises(sh), y = yield_stress(sp, p_h, eps_p);
-  const Real f = seq > y ? y / seq : 1.0;
+  const T seq = von_mises(sh), y = yield_stress(sp, p_h, eps_p);
+  const T f = choose(seq > y, y / seq, 1.0);
   s.xx = f * sh.xx, s.yy = f * sh.yy, s.xy = f * sh.xy;
   return s;
 }
@@ -92,20 +94,32 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
         const VReal rho_h = load_lanes(zmass, z0, nz) / quad_area(q);
         // half-step pressure, linearised along the zone's path (PENNANT's predictor form)
         const VReal p_h = load_lanes(zp, z0, nz) + load_lanes(zdp, z0, nz) * (rho_h - load_lanes(zrho, z0, nz));
-        VReal s_xx = splat(0.0), s_yy = splat(0.0), s_xy = splat(0.0);
-        for (int i = 0; i < W && z0 + i < nz; ++i) {
-          const int z = z0 + i;
-          const StrengthParams& sp = mats(zmat(z)).strength;
-          if (sp.type == kYieldNone) continue;
-          Quad qi;
-          Real ui[4], vi[4];
-          for (int k = 0; k < 4; ++k) qi.x[k] = q.x[k][i], qi.y[k] = q.y[k][i], ui[k] = u[k][i], vi[k] = v[k][i];
-          const DevStress s = half_step_deviator(sp, qi, ui, vi, dt, p_h[i], DevStress{sxx(z), syy(z), sxy(z)}, zeps(z));
-          s_xx[i] = s.xx, s_yy[i] = s.yy, s_xy[i] = s.xy;
+        // the deviator: in packs when the block is one material, else zone by zone
+        DevStressT<VReal> s;
+        const int mat0 = zmat(z0);
+        bool uniform = z0 + W <= nz;
+        for (int i = 1; i < W && uniform; ++i) uniform = zmat(z0 + i) == mat0;
+        if (uniform) {
+          const StrengthParams& sp = mats(mat0).strength;
+          if (sp.type != kYieldNone) {
+            const DevStressT<VReal> s0{load_lanes(sxx, z0, nz), load_lanes(syy, z0, nz), load_lanes(sxy, z0, nz)};
+            s = half_step_deviator(sp, q, u, v, dt, p_h, s0, load_lanes(zeps, z0, nz));
+          }
+        } else {
+          for (int i = 0; i < W && z0 + i < nz; ++i) {
+            const int z = z0 + i;
+            const StrengthParams& sp = mats(zmat(z)).strength;
+            if (sp.type == kYieldNone) continue;
+            Quad qi;
+            Real ui[4], vi[4];
+            for (int k = 0; k < 4; ++k) qi.x[k] = q.x[k][i], qi.y[k] = q.y[k][i], ui[k] = u[k][i], vi[k] = v[k][i];
+            const DevStress si = half_step_deviator(sp, qi, ui, vi, dt, p_h[i], DevStress{sxx(z), syy(z), sxy(z)}, zeps(z));
+            s.xx[i] = si.xx, s.yy[i] = si.yy, s.xy[i] = si.xy;
+          }
         }
         VReal fx[4], fy[4];
         const ViscosityOutT<VReal> vo =
-            corner_forces(q, u, v, rho_h, p_h, s_xx, s_yy, s_xy, load_lanes(zcs, z0, nz), cm, h, fx, fy);
+            corner_forces(q, u, v, rho_h, p_h, s.xx, s.yy, s.xy, load_lanes(zcs, z0, nz), cm, h, fx, fy);
         store_lanes(zq, z0, nz, vo.q);
         store_lanes(zdu, z0, nz, vo.du);
         store_corner_lanes(cfx, z0, nz, fx);

@@ -22,6 +22,7 @@ struct ZoneEnd {
   Kokkos::View<Material*, MemSpace> mats;
   Real dt, cfl, cflv;
   bool do_work;
+  KOKKOS_INLINE_FUNCTION int mesh_zones() const { return static_cast<int>(zmass.extent(0)); }
 
   // The end-of-step geometry of a zone, or of a pack of kSimdWidth zones (simd.hpp): positions,
   // step-averaged velocities, energy after the compatible work, area, corner areas, length
@@ -44,54 +45,65 @@ struct ZoneEnd {
     g.rho = m / g.area;
   }
 
-  // What the material of one zone gives: pressure, sound speed^2 (with the shear part),
-  // path slope, solid fraction, and the failure found, if any.
+  // What the material of a zone (or of each lane) gives: pressure, sound speed^2 (with the
+  // shear part), path slope, solid fraction, and the failure found, if any.
+  template <class T>
   struct ZoneEos {
-    Real p, cs2, dpdrho, chi;
-    int fail;
+    T p, cs2, dpdrho, chi;
+    IntT<T> fail;
   };
-  // EOS, porous solve, strength update and failure checks of zone z (per zone: the material is
-  // the zone's). Writes the strength state and the iteration counts.
   // The failure, if any, of a zone with this geometry and material result (before strength).
-  KOKKOS_INLINE_FUNCTION static int fail_code(Real area, Real e, const Real ac[4], const MaterialResult& r) {
-    int fail = kFailNone;
-    if (!(kmath::isfinite(area) && kmath::isfinite(e))) fail = kFailNaN;  // a NaN/Inf node or energy
-    else if (!(area > 0.0)) fail = kFailNegativeArea;
-    else if (!(ac[0] > 0.0 && ac[1] > 0.0 && ac[2] > 0.0 && ac[3] > 0.0)) fail = kFailNegativeCorner;
-    if (fail == kFailNone && r.status != kEosOk) fail = kFailEosRange;
-    if (fail == kFailNone && !r.converged) fail = kFailPorousSolve;
-    if (fail == kFailNone && !(kmath::isfinite(e) && kmath::isfinite(r.p) && kmath::isfinite(r.cs2)))
-      fail = kFailNaN;
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static IntT<T> fail_code(T area, T e, const T ac[4], const MaterialResultT<T>& r) {
+    IntT<T> fail{};
+    const auto nan = mnot(mand(visfinite(area), visfinite(e)));  // a NaN/Inf node or energy
+    fail = choose(nan, kFailNaN, fail);
+    const auto neg = mand(mnot(nan), mnot(area > 0.0));
+    fail = choose(neg, kFailNegativeArea, fail);
+    const auto corners = mand(mand(ac[0] > 0.0, ac[1] > 0.0), mand(ac[2] > 0.0, ac[3] > 0.0));
+    fail = choose(mand(mnot(mor(nan, neg)), mnot(corners)), kFailNegativeCorner, fail);
+    fail = choose(mand(fail == 0, r.status != 0), kFailEosRange, fail);
+    fail = choose(mand(fail == 0, r.converged == 0), kFailPorousSolve, fail);
+    const auto finite = mand(visfinite(e), mand(visfinite(r.p), visfinite(r.cs2)));
+    fail = choose(mand(fail == 0, mnot(finite)), kFailNaN, fail);
     return fail;
   }
-  KOKKOS_INLINE_FUNCTION ZoneEos material(const int z, const Geometry<Real>& g) const {
-    const Real rho = g.rho;
-    const Material& mat = mats(zmat(z));
-    const MaterialResult r = material_update(mat, rho, g.e, zchi(z));
-    int fail = fail_code(g.area, g.e, g.ac, r);
-    Real cs2 = r.cs2 > 0.0 ? r.cs2 : 0.0;
+  // EOS, porous solve, strength update and failure checks of zone z0 (T = Real) or of the pack of
+  // zones from z0, all of material mat. Writes the strength state and the iteration counts.
+  template <class T>
+  KOKKOS_INLINE_FUNCTION ZoneEos<T> material(const Material& mat, const int z0, const int nz,
+                                             const Geometry<T>& g) const {
+    using IO = ZoneIO<T>;
+    const T rho = g.rho;
+    const MaterialResultT<T> r = material_update(mat, rho, g.e, IO::load(zchi, z0, nz));
+    IntT<T> fail = fail_code(g.area, g.e, g.ac, r);
+    T cs2 = choose(r.cs2 > 0.0, r.cs2, 0.0);
     if (mat.strength.type != kYieldNone) {
-      if (do_work && fail == kFailNone) {
+      const auto ok = fail == 0;
+      if (do_work && any_of(ok)) {
         // strain rate and spin from the step-averaged velocity on the half-step geometry
-        Quad qh;
+        QuadT<T> qh;
         for (int k = 0; k < 4; ++k)
           qh.x[k] = g.q.x[k] - 0.5 * dt * g.ub[k], qh.y[k] = g.q.y[k] - 0.5 * dt * g.vb[k];
-        const VelGrad vg = quad_velocity_gradient(qh, g.ub, g.vb);
-        DevStress s0;
-        s0.xx = sxx(z), s0.yy = syy(z), s0.xy = sxy(z);
-        const ReturnResult rr = strength_update(mat.strength, s0, vg, dt, r.p, zeps(z));
-        sxx(z) = rr.s.xx, syy(z) = rr.s.yy, sxy(z) = rr.s.xy;
-        if (!kmath::isfinite(rr.s.xx + rr.s.yy + rr.s.xy)) fail = kFailNaN;
-        if (rr.plastic) {
-          zeps(z) += rr.deps_p;
-          zwp(z) += rr.y * rr.deps_p / rho;
+        const VelGradT<T> vg = quad_velocity_gradient(qh, g.ub, g.vb);
+        const DevStressT<T> s0{IO::load(sxx, z0, nz), IO::load(syy, z0, nz), IO::load(sxy, z0, nz)};
+        const T eps = IO::load(zeps, z0, nz);
+        const ReturnResultT<T> rr = strength_update(mat.strength, s0, vg, dt, r.p, eps);
+        IO::store_if(sxx, z0, nz, ok, rr.s.xx);
+        IO::store_if(syy, z0, nz, ok, rr.s.yy);
+        IO::store_if(sxy, z0, nz, ok, rr.s.xy);
+        fail = choose(mand(ok, mnot(visfinite(rr.s.xx + rr.s.yy + rr.s.xy))), kFailNaN, fail);
+        const auto plastic = mand(ok, rr.plastic != 0);
+        if (any_of(plastic)) {
+          IO::store_if(zeps, z0, nz, plastic, eps + rr.deps_p);
+          IO::store_if(zwp, z0, nz, plastic, IO::load(zwp, z0, nz) + rr.y * rr.deps_p / rho);
         }
       }
       cs2 += 4.0 * mat.strength.G / (3.0 * rho);  // longitudinal sound speed
     }
-    zit(z) = r.iters;
-    if (r.iters > zitmax(z)) zitmax(z) = r.iters;
-    return ZoneEos{r.p, cs2, r.cs2_path, r.chi, fail};
+    IO::store_int(zit, z0, nz, r.iters);
+    IO::max_int(zitmax, z0, nz, r.iters);
+    return ZoneEos<T>{r.p, cs2, r.cs2_path, r.chi, fail};
   }
 
   // Time-step candidate of a zone (or pack): CFL on the length scale with the larger of the sound
@@ -140,43 +152,27 @@ struct ZoneEnd {
       load_corner_lanes(cfy, z0, nz, fy);
     }
     geometry(g, load_lanes(ze, z0, nz), load_lanes(zmass, z0, nz), fx, fy);
-    VReal p = g.e, cs2 = g.e, dpdrho = g.e, chi = g.e;
-    int fail[W];
-    // a full block of one ideal gas (no porosity, no strength): the EOS in packs too
+    // the material: in packs when the block is one material, else zone by zone
+    ZoneEos<VReal> r;
     const int mat0 = zmat(z0);
-    bool gas = z0 + W <= nz;
-    for (int i = 1; i < W && gas; ++i) gas = zmat(z0 + i) == mat0;
-    const Material& m0 = mats(mat0);
-    gas = gas && m0.eos.type == kEosIdealGas && m0.porous.type == kPorousNone && m0.strength.type == kYieldNone;
-    if (gas) {
-      const EosResultT<VReal> r = ideal_gas_eval(m0.eos, g.rho, g.e);
-      p = r.p;
-      dpdrho = r.cs2;  // material_update: the path slope of a plain EOS is its cs^2
-      cs2 = choose(r.cs2 > 0.0, r.cs2, 0.0);
-      chi = splat(1.0);
+    bool uniform = z0 + W <= nz;
+    for (int i = 1; i < W && uniform; ++i) uniform = zmat(z0 + i) == mat0;
+    if (uniform) {
+      r = material(mats(mat0), z0, nz, g);
+    } else {
       for (int i = 0; i < W; ++i) {
-        MaterialResult ri;
-        ri.p = r.p[i], ri.cs2 = r.cs2[i];
-        const Real ac[4] = {g.ac[0][i], g.ac[1][i], g.ac[2][i], g.ac[3][i]};
-        fail[i] = fail_code(g.area[i], g.e[i], ac, ri);
-        zit(z0 + i) = 0;
-        if (0 > zitmax(z0 + i)) zitmax(z0 + i) = 0;
+        const int z = z0 + i < nz ? z0 + i : nz - 1;  // surplus lanes of the last block: never stored
+        Geometry<Real> s;
+        for (int k = 0; k < 4; ++k) {
+          s.q.x[k] = g.q.x[k][i], s.q.y[k] = g.q.y[k][i];
+          s.ub[k] = g.ub[k][i], s.vb[k] = g.vb[k][i], s.ac[k] = g.ac[k][i];
+        }
+        s.e = g.e[i], s.area = g.area[i], s.dl = g.dl[i], s.rho = g.rho[i];
+        const ZoneEos<Real> ri = z0 + i < nz ? material(mats(zmat(z)), z, nz, s) : ZoneEos<Real>{};
+        r.p[i] = ri.p, r.cs2[i] = ri.cs2, r.dpdrho[i] = ri.dpdrho, r.chi[i] = ri.chi, r.fail[i] = ri.fail;
       }
     }
-    for (int i = 0; i < W && !gas; ++i) {
-      if (z0 + i >= nz) {  // surplus lanes of the last block: copy lane 0, never stored
-        p[i] = p[0], cs2[i] = cs2[0], dpdrho[i] = dpdrho[0], chi[i] = chi[0], fail[i] = fail[0];
-        continue;
-      }
-      Geometry<Real> s;
-      for (int k = 0; k < 4; ++k) {
-        s.q.x[k] = g.q.x[k][i], s.q.y[k] = g.q.y[k][i];
-        s.ub[k] = g.ub[k][i], s.vb[k] = g.vb[k][i], s.ac[k] = g.ac[k][i];
-      }
-      s.e = g.e[i], s.area = g.area[i], s.dl = g.dl[i], s.rho = g.rho[i];
-      const ZoneEos r = material(z0 + i, s);
-      p[i] = r.p, cs2[i] = r.cs2, dpdrho[i] = r.dpdrho, chi[i] = r.chi, fail[i] = r.fail;
-    }
+    const VReal p = r.p, cs2 = r.cs2, dpdrho = r.dpdrho, chi = r.chi;
     const VReal cs = vsqrt(cs2);
     const VReal area_old = load_lanes(zarea, z0, nz);
     store_lanes(zarea, z0, nz, g.area);
@@ -188,7 +184,7 @@ struct ZoneEnd {
     store_lanes(zchi, z0, nz, chi);
     VReal vol;
     const VReal cand = dt_candidate(g.dl, cs, load_lanes(zdu, z0, nz), g.area, area_old, vol);
-    for (int i = 0; i < W && z0 + i < nz; ++i) keep_min(best, z0 + i, fail[i], cand[i], vol[i]);
+    for (int i = 0; i < W && z0 + i < nz; ++i) keep_min(best, z0 + i, static_cast<int>(r.fail[i]), cand[i], vol[i]);
   }
 #else
   KOKKOS_INLINE_FUNCTION void operator()(const int z, MinLocV& best) const {
@@ -204,7 +200,7 @@ struct ZoneEnd {
       fy[k] = do_work ? cfy(4 * z + k) : 0.0;
     }
     geometry(g, ze(z), zmass(z), fx, fy);
-    const ZoneEos r = material(z, g);
+    const ZoneEos<Real> r = material(mats(zmat(z)), z, mesh_zones(), g);
     const Real cs = kmath::sqrt(r.cs2);
     const Real area_old = zarea(z);
     zarea(z) = g.area;
