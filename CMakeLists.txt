@@ -57,6 +57,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   if(CRUSH_NATIVE)
     add_compile_options(-march=native)
   endif()
+  # GCC 12's SLP vectoriser still fuses alternating a*b - c / a*b + c (the Jaumann rotation's
+  # pattern) into vfmaddsub despite -ffp-contract=off; the host SIMD packs are explicit vector
+  # types and do not need it. The FmaFreeBinaries test checks the result.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
+    add_compile_options(-fno-tree-slp-vectorize)
+  endif()
 endif()
 
 # ---- kernels: device code, no I/O ----

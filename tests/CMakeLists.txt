@@ -72,3 +72,7 @@ add_test(NAME Restart.BitIdenticalContinuation
 add_test(NAME Fuzz.DeckLoader
          COMMAND bash -c "command -v clang++ >/dev/null || exit 77; bash ${PROJECT_SOURCE_DIR}/ci/fuzz.sh 20")
 set_tests_properties(Fuzz.DeckLoader PROPERTIES SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# No fused multiply-add in the host binaries (host SIMD packs, scalar code and GPU round alike).
+add_test(NAME Build.FmaFreeBinaries
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fma_free.sh $<TARGET_FILE:crush> $<TARGET_FILE:crush_tests>)
+set_tests_properties(Build.FmaFreeBinaries PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,5 +1,5 @@
 // The host SIMD packs (simd.hpp) evaluate kSimdWidth zones in one call of the same templated
-// geometry and viscosity functions the GPU runs per zone. Every lane must equal the scalar call
+// geometry, viscosity, EOS, porous and strength functions the GPU runs per zone. Every lane must equal the scalar call
 // bit for bit -- on quads at rest, compressing, expanding, sheared, with a collapsed edge or a
 // repeated node -- or the host and GPU builds would drift apart (and the nightly would not know
 // which one is right).
@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "eos.hpp"
+#include "material.hpp"
+#include "strength.hpp"
+#include "sugar_constants.hpp"
 #include "viscosity.hpp"
 
 using namespace crush;
@@ -193,7 +196,152 @@ TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) {
   for (int z = 0; z < n; ++z)
     for (int k = 0; k < 4; ++k) EXPECT_EQ(corner(4 * z + k), 10.0 * z + k + (z >= z0 ? 1000.0 : 0.0));
 }
+
+namespace {
+VReal lanes_of(const std::vector<double>& a, int i0) {  // a[i0 + i], wrapping around
+  VReal r;
+  for (int i = 0; i < kSimdWidth; ++i) r[i] = a[(i0 + i) % a.size()];
+  return r;
+}
+}  // namespace
+
+TEST(SimdPack, MieGruneisenLanesEqualScalarBitForBit) {
+  const EosParams m = crush_test::sugar_solid();
+  std::vector<double> rho, e;
+  for (int i = 0; i < 61; ++i) {  // tension, compression, and beyond the Hugoniot's validity (rho > 3.16)
+    rho.push_back(1.0 + 0.04 * i);
+    e.push_back(i % 4 == 0 ? 0.0 : 1e-3 * ((i * 7) % 11) - 2e-3);
+  }
+  int out_of_range = 0;
+  for (int i0 = 0; i0 < 61; ++i0) {
+    const VReal r = lanes_of(rho, i0), en = lanes_of(e, 3 * i0);
+    const EosResultT<VReal> pr = eos_eval(m, r, en);
+    const VReal eta = 1.0 - m.rho0 / r;
+    const MgPressureT<VReal> pe = mie_gruneisen_p_eta(m, eta, en);
+    for (int i = 0; i < kSimdWidth; ++i) {
+      const EosResult s = eos_eval(m, r[i], en[i]);
+      const MgPressureT<double> se = mie_gruneisen_p_eta(m, eta[i], en[i]);
+      ASSERT_EQ(bits(pr.p[i]), bits(s.p)) << r[i];
+      ASSERT_EQ(bits(pr.cs2[i]), bits(s.cs2));
+      ASSERT_EQ(bits(pr.dpdrho[i]), bits(s.dpdrho));
+      ASSERT_EQ(bits(pr.dpde[i]), bits(s.dpde));
+      ASSERT_EQ(pr.status[i], s.status);
+      ASSERT_EQ(bits(pe.p[i]), bits(se.p));
+      ASSERT_EQ(bits(pe.dpdeta[i]), bits(se.dpdeta));
+      ASSERT_EQ(pe.status[i], se.status);
+      out_of_range += s.status != kEosOk;
+    }
+  }
+  EXPECT_GT(out_of_range, 10);
+}
+
+// The MK solve in lock step: lanes that start at rest, compact from chi_ref or from a partly
+// compacted state, end near full density (the 1 - chi variable), or run out of iterations, mixed
+// in one pack, each give the bits of their own one-zone solve.
+TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) {
+  const EosParams solid = crush_test::sugar_solid();
+  for (int variant = 0; variant < 4; ++variant) {
+    Material mat;
+    mat.eos = solid;
+    PorousParams& m = mat.porous;
+    if (variant < 3) {
+      m.type = kPorousMK;
+      m.p_c = 1.18e-3, m.chi_ref = 0.65, m.p_ref = 1e-6, m.v_ref = 1 / 1.5805;
+      m.reversible = variant == 1;
+      if (variant == 2) m.max_iter = 2;  // some lanes do not converge
+      mk_prepare(m);
+    } else {
+      m.type = kPorousPAlpha;
+      m.alpha0 = 1 / 0.65, m.p_e = 1e-6, m.p_sat = 3e-3;
+    }
+    std::vector<double> rho, e, chi_old;
+    for (int i = 0; i < 97; ++i) {
+      rho.push_back(0.65 * 1.5805 * (0.98 + 0.0075 * i));  // expanded to beyond full density
+      e.push_back(i % 5 == 0 ? 0.0 : 2e-5 * ((i * 13) % 17));
+      chi_old.push_back(i % 3 == 0 ? 0.65 : (i % 3 == 1 ? 0.7 + 0.0029 * i : 1.0 - 1e-9 * (i + 1)));
+    }
+    int iterated = 0, mixed = 0, unconverged = 0, phi_branch = 0;
+    for (int i0 = 0; i0 < 97; ++i0) {
+      const VReal r = lanes_of(rho, i0), en = lanes_of(e, 5 * i0), c0 = lanes_of(chi_old, 7 * i0);
+      const MaterialResultT<VReal> pr = material_update(mat, r, en, c0);
+      int lo = 1000, hi = -1;
+      for (int i = 0; i < kSimdWidth; ++i) {
+        const MaterialResult s = material_update(mat, r[i], en[i], c0[i]);
+        ASSERT_EQ(bits(pr.p[i]), bits(s.p)) << "variant " << variant << " rho " << r[i] << " e " << en[i] << " chi0 " << c0[i];
+        ASSERT_EQ(bits(pr.chi[i]), bits(s.chi));
+        ASSERT_EQ(bits(pr.cs2[i]), bits(s.cs2));
+        ASSERT_EQ(bits(pr.cs2_path[i]), bits(s.cs2_path));
+        ASSERT_EQ(bits(pr.cs2_eq[i]), bits(s.cs2_eq));
+        ASSERT_EQ(pr.iters[i], s.iters);
+        ASSERT_EQ(pr.converged[i], s.converged);
+        ASSERT_EQ(pr.status[i], s.status);
+        iterated += s.iters > 0, unconverged += !s.converged, phi_branch += s.chi > 0.99;
+        lo = std::min(lo, s.iters), hi = std::max(hi, s.iters);
+      }
+      mixed += hi > lo;
+    }
+    EXPECT_GT(iterated, 100) << variant;
+    EXPECT_GT(mixed, 30) << variant;  // packs whose lanes needed different numbers of iterations
+    if (variant < 3) EXPECT_GT(phi_branch, 20) << variant;
+    if (variant == 2) EXPECT_GT(unconverged, 10);
+  }
+}
+
+// Not inlined into the test loop: there GCC 12's SLP vectoriser fuses the rotation's alternating
+// a*b - c / a*b + c into vfmaddsub despite -ffp-contract=off (the kernels are checked free of
+// FMA instructions by the FmaFreeBinaries test).
+__attribute__((noinline)) ReturnResult scalar_strength_update(const StrengthParams& m, const DevStress& s0,
+                                                              const VelGrad& g, double dt, double p, double eps) {
+  return strength_update(m, s0, g, dt, p, eps);
+}
+
+TEST(SimdPack, StrengthLanesEqualScalarBitForBit) {
+  std::mt19937 g(13);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (int type = kYieldConstant; type <= kYieldPressure; ++type) {
+    StrengthParams m;
+    m.type = type;
+    m.G = 0.1, m.y0 = 2e-3, m.h = 0.05, m.y_max = 3e-3;  // the cap is reached within some steps
+    m.a = 1e-4, m.b = 0.132, m.c = 1.9e-3, m.d = 1e-4;
+    int plastic = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      DevStressT<VReal> s0;
+      VelGradT<VReal> vg;
+      VReal p, eps;
+      for (int i = 0; i < kSimdWidth; ++i) {
+        s0.xx[i] = 2e-3 * d(g), s0.yy[i] = 2e-3 * d(g), s0.xy[i] = 1e-3 * d(g);
+        vg.dudx[i] = 0.05 * d(g), vg.dudy[i] = 0.05 * d(g), vg.dvdx[i] = 0.05 * d(g), vg.dvdy[i] = 0.05 * d(g);
+        p[i] = 2e-3 + 1e-3 * d(g), eps[i] = 0.01 * (1 + d(g));
+      }
+      const ReturnResultT<VReal> r = strength_update(m, s0, vg, 0.1, p, eps);
+      for (int i = 0; i < kSimdWidth; ++i) {
+        const VelGrad gi{vg.dudx[i], vg.dudy[i], vg.dvdx[i], vg.dvdy[i]};
+        const ReturnResult s = scalar_strength_update(m, DevStress{s0.xx[i], s0.yy[i], s0.xy[i]}, gi, 0.1, p[i], eps[i]);
+        ASSERT_EQ(bits(r.s.xx[i]), bits(s.s.xx)) << "type " << type << " trial " << trial << " lane " << i;
+        ASSERT_EQ(bits(r.s.yy[i]), bits(s.s.yy));
+        ASSERT_EQ(bits(r.s.xy[i]), bits(s.s.xy));
+        ASSERT_EQ(bits(r.deps_p[i]), bits(s.deps_p));
+        ASSERT_EQ(bits(r.y[i]), bits(s.y));
+        ASSERT_EQ(r.plastic[i], s.plastic);
+        plastic += s.plastic;
+      }
+    }
+    EXPECT_GT(plastic, 200) << type;
+    EXPECT_LT(plastic, 1500) << type;  // and some lanes stay elastic
+  }
+}
 #else
+TEST(SimdPack, MieGruneisenLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
+TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
+// Not inlined into the test loop: there GCC 12's SLP vectoriser fuses the rotation's alternating
+// a*b - c / a*b + c into vfmaddsub despite -ffp-contract=off (the kernels are checked free of
+// FMA instructions by the FmaFreeBinaries test).
+__attribute__((noinline)) ReturnResult scalar_strength_update(const StrengthParams& m, const DevStress& s0,
+                                                              const VelGrad& g, double dt, double p, double eps) {
+  return strength_update(m, s0, g, dt, p, eps);
+}
+
+TEST(SimdPack, StrengthLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, GathersAndCornerTransposes) { GTEST_SKIP() << "no host SIMD packs in this build"; }
