@@ -9,8 +9,16 @@ namespace crush {
 
 namespace {
 
-using MinLocT = Kokkos::MinLoc<Real, int>;
-using MinLocV = typename MinLocT::value_type;
+// The reduction's value: the smallest candidate and its location (zone * kLocStride + code).
+// Ties go to the smaller location whatever order threads join in, so the dynamically scheduled
+// launch names the same zone on any number of threads.
+struct MinLocV {
+  Real val;
+  int loc;
+};
+KOKKOS_INLINE_FUNCTION bool min_loc_better(Real v, int loc, Real best_v, int best_loc) {
+  return v < best_v || (v == best_v && loc < best_loc);
+}
 
 struct ZoneEnd {
   ZoneNodes zn;
@@ -127,10 +135,23 @@ struct ZoneEnd {
   KOKKOS_INLINE_FUNCTION static void keep_min(MinLocV& best, int z, int fail, Real cand, Real vol) {
     const int code = fail != kFailNone ? fail : (vol > 0.0 ? kDtVolume : kDtCfl);
     if (fail != kFailNone) cand = -static_cast<Real>(fail);
-    if (cand < best.val) {
+    const int loc = z * kLocStride + code;
+    if (min_loc_better(cand, loc, best.val, best.loc)) {
       best.val = cand;
-      best.loc = z * kLocStride + code;
+      best.loc = loc;
     }
+  }
+  // the reduction (Kokkos 3.x joins through volatile references, 4.x through plain ones)
+  using value_type = MinLocV;
+  KOKKOS_INLINE_FUNCTION void init(MinLocV& v) const {
+    v.val = 1.7976931348623157e308;
+    v.loc = 2147483647;
+  }
+  KOKKOS_INLINE_FUNCTION void join(MinLocV& d, const MinLocV& s) const {
+    if (min_loc_better(s.val, s.loc, d.val, d.loc)) d.val = s.val, d.loc = s.loc;
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile MinLocV& d, const volatile MinLocV& s) const {
+    if (min_loc_better(s.val, s.loc, d.val, d.loc)) d.val = s.val, d.loc = s.loc;
   }
 
 #if CRUSH_HOST_SIMD
@@ -231,7 +252,7 @@ DtCandidate run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParam
 #else
   const int n = mesh.num_zones;
 #endif
-  Kokkos::parallel_reduce(name, RangePolicy(0, n), f, MinLocT(best));
+  Kokkos::parallel_reduce(name, ZonePolicy(0, n, Kokkos::ChunkSize(kZoneChunk)), f, best);
   DtCandidate c;
   c.dt = best.val;
   c.zone = best.loc / kLocStride;
