@@ -63,17 +63,34 @@ SolveSet& solve_set() {
   return *S;
 }
 
+// as the cycle runs it: on the host backends in SIMD packs of consecutive states (the lanes of a
+// pack iterate in lock step, so a pack costs as much as its slowest lane), else one per thread
 void mk_solve(const SolveSet& S) {
   const auto rho = S.rho, e = S.e, chi_old = S.chi_old, p = S.p, chi = S.chi;
   const auto iters = S.iters;
   const crush::Material mat = S.mat;
-  Kokkos::parallel_for("bench::mk_solve", crush::RangePolicy(0, static_cast<int>(rho.extent(0))),
-                       KOKKOS_LAMBDA(const int i) {
-                         const crush::MaterialResult r = crush::material_update(mat, rho(i), e(i), chi_old(i));
-                         p(i) = r.p;
-                         chi(i) = r.chi;
-                         iters(i) = r.iters;
+  const int n = static_cast<int>(rho.extent(0));
+#if CRUSH_HOST_SIMD
+  using crush::VReal;
+  constexpr int W = crush::kSimdWidth;
+  Kokkos::parallel_for("bench::mk_solve", crush::ZonePolicy(0, (n + W - 1) / W, Kokkos::ChunkSize(crush::kZoneChunk)),
+                       KOKKOS_LAMBDA(const int b) {
+                         using IO = crush::ZoneIO<VReal>;
+                         const int z0 = b * W;
+                         const crush::MaterialResultT<VReal> r =
+                             crush::material_update(mat, IO::load(rho, z0, n), IO::load(e, z0, n), IO::load(chi_old, z0, n));
+                         IO::store(p, z0, n, r.p);
+                         IO::store(chi, z0, n, r.chi);
+                         IO::store_int(iters, z0, n, r.iters);
                        });
+#else
+  Kokkos::parallel_for("bench::mk_solve", crush::RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+    const crush::MaterialResult r = crush::material_update(mat, rho(i), e(i), chi_old(i));
+    p(i) = r.p;
+    chi(i) = r.chi;
+    iters(i) = r.iters;
+  });
+#endif
 }
 }  // namespace
 

@@ -37,19 +37,30 @@ StrengthSet& strength_set() {
   fill(S->dudx, -0.05, 0.05), fill(S->dudy, 0, 0.02), fill(S->dvdx, 0, 0.02), fill(S->dvdy, 0, 0.01);
   return *S;
 }
+// on the host backends in SIMD packs of consecutive zones, as the cycle runs it
+template <class T>
+KOKKOS_INLINE_FUNCTION void strength_zones(const StrengthSet& S, const crush::StrengthParams& m, double dt, int z0, int n) {
+  using IO = crush::ZoneIO<T>;
+  const crush::DevStressT<T> s{IO::load(S.sxx, z0, n), IO::load(S.syy, z0, n), IO::load(S.sxy, z0, n)};
+  const crush::VelGradT<T> g{IO::load(S.dudx, z0, n), IO::load(S.dudy, z0, n), IO::load(S.dvdx, z0, n),
+                             IO::load(S.dvdy, z0, n)};
+  const T eps = IO::load(S.eps, z0, n);
+  const crush::ReturnResultT<T> r = crush::strength_update(m, s, g, dt, IO::load(S.p, z0, n), eps);
+  IO::store(S.sxx, z0, n, r.s.xx), IO::store(S.syy, z0, n, r.s.yy), IO::store(S.sxy, z0, n, r.s.xy);
+  IO::store(S.eps, z0, n, eps + r.deps_p);
+}
 void strength_kernel(const StrengthSet& S, double dt) {
-  const auto sxx = S.sxx, syy = S.syy, sxy = S.sxy, eps = S.eps, p = S.p;
-  const auto a = S.dudx, b = S.dudy, c = S.dvdx, d = S.dvdy;
+  const StrengthSet set = S;
   const crush::StrengthParams m = S.m;
-  Kokkos::parallel_for("bench::strength", crush::RangePolicy(0, static_cast<int>(sxx.extent(0))),
-                       KOKKOS_LAMBDA(const int i) {
-                         crush::DevStress s;
-                         s.xx = sxx(i), s.yy = syy(i), s.xy = sxy(i);
-                         const crush::ReturnResult r =
-                             crush::strength_update(m, s, crush::VelGrad{a(i), b(i), c(i), d(i)}, dt, p(i), eps(i));
-                         sxx(i) = r.s.xx, syy(i) = r.s.yy, sxy(i) = r.s.xy;
-                         eps(i) += r.deps_p;
-                       });
+  const int n = static_cast<int>(S.sxx.extent(0));
+#if CRUSH_HOST_SIMD
+  constexpr int W = crush::kSimdWidth;
+  Kokkos::parallel_for("bench::strength", crush::ZonePolicy(0, (n + W - 1) / W, Kokkos::ChunkSize(crush::kZoneChunk)),
+                       KOKKOS_LAMBDA(const int b) { strength_zones<crush::VReal>(set, m, dt, b * W, n); });
+#else
+  Kokkos::parallel_for("bench::strength", crush::RangePolicy(0, n),
+                       KOKKOS_LAMBDA(const int i) { strength_zones<double>(set, m, dt, i, n); });
+#endif
 }
 }  // namespace
 
