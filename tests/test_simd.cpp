@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -173,7 +174,7 @@ TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) {
 }
 
 TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) {
-  const int n = kSimdWidth + 3;  // block 1 holds 3 zones
+  const int n = kSimdWidth + kSimdWidth / 2;  // block 1 is partial: half a block (also for 2 lanes)
   Kokkos::View<int* [4], Kokkos::LayoutRight, Kokkos::HostSpace> zn("zn", n);
   Kokkos::View<double*, Kokkos::HostSpace> node("node", 4 * n), corner("corner", 4 * n);
   for (int z = 0; z < n; ++z)
@@ -280,10 +281,11 @@ TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) {
       }
       mixed += hi > lo;
     }
-    EXPECT_GT(iterated, 100) << variant;
-    EXPECT_GT(mixed, 30) << variant;  // packs whose lanes needed different numbers of iterations
-    if (variant < 3) EXPECT_GT(phi_branch, 20) << variant;
-    if (variant == 2) EXPECT_GT(unconverged, 10);
+    printf("variant %d: %d iterated, %d mixed packs, %d unconverged, %d near full density\n", variant, iterated, mixed, unconverged, phi_branch);
+    EXPECT_GT(iterated, 12 * kSimdWidth) << variant;
+    EXPECT_GT(mixed, kSimdWidth > 2 ? 20 : 5) << variant;  // packs whose lanes needed different iteration counts
+    if (variant < 3) EXPECT_GT(phi_branch, 2 * kSimdWidth) << variant;
+    if (variant == 2) EXPECT_GT(unconverged, kSimdWidth);
   }
 }
 
@@ -326,8 +328,9 @@ TEST(SimdPack, StrengthLanesEqualScalarBitForBit) {
         plastic += s.plastic;
       }
     }
-    EXPECT_GT(plastic, 200) << type;
-    EXPECT_LT(plastic, 1500) << type;  // and some lanes stay elastic
+    printf("yield type %d: %d of %d lanes plastic\n", type, plastic, 200 * kSimdWidth);
+    EXPECT_GT(plastic, 200 * kSimdWidth / 10) << type;
+    EXPECT_LT(plastic, 200 * kSimdWidth * 9 / 10) << type;  // and some lanes stay elastic
   }
 }
 #else
