@@ -42,10 +42,22 @@ void eos_only(const crush::ZoneState& zs, const crush::View1<double>& out) {
   const auto mat = zs.zone_mat;
   const auto mats = zs.materials;
   const int nz = static_cast<int>(rho.extent(0));
+#if CRUSH_HOST_SIMD  // in packs, as the zone update runs it (the mesh is one material)
+  using crush::VReal;
+  constexpr int W = crush::kSimdWidth;
+  Kokkos::parallel_for("bench::eos", crush::zone_policy((nz + W - 1) / W), KOKKOS_LAMBDA(const int b) {
+    using IO = crush::ZoneIO<VReal>;
+    const int z0 = b * W;
+    const crush::MaterialResultT<VReal> r =
+        crush::material_update(mats(mat(z0)), IO::load(rho, z0, nz), IO::load(e, z0, nz), crush::splat(1.0));
+    IO::store(out, z0, nz, r.p + r.cs2);
+  });
+#else
   Kokkos::parallel_for("bench::eos", crush::RangePolicy(0, nz), KOKKOS_LAMBDA(const int z) {
     const crush::MaterialResult r = crush::material_update(mats(mat(z)), rho(z), e(z), 1.0);
     out(z) = r.p + r.cs2;
   });
+#endif
 }
 double dt_only(const crush::Mesh& m, const crush::ZoneState& zs, double cfl) {
   const auto zn = m.zone_nodes;

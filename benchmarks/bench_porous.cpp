@@ -73,7 +73,7 @@ void mk_solve(const SolveSet& S) {
 #if CRUSH_HOST_SIMD
   using crush::VReal;
   constexpr int W = crush::kSimdWidth;
-  Kokkos::parallel_for("bench::mk_solve", crush::ZonePolicy(0, (n + W - 1) / W, Kokkos::ChunkSize(crush::kZoneChunk)),
+  Kokkos::parallel_for("bench::mk_solve", crush::zone_policy((n + W - 1) / W),
                        KOKKOS_LAMBDA(const int b) {
                          using IO = crush::ZoneIO<VReal>;
                          const int z0 = b * W;

@@ -55,7 +55,7 @@ void strength_kernel(const StrengthSet& S, double dt) {
   const int n = static_cast<int>(S.sxx.extent(0));
 #if CRUSH_HOST_SIMD
   constexpr int W = crush::kSimdWidth;
-  Kokkos::parallel_for("bench::strength", crush::ZonePolicy(0, (n + W - 1) / W, Kokkos::ChunkSize(crush::kZoneChunk)),
+  Kokkos::parallel_for("bench::strength", crush::zone_policy((n + W - 1) / W),
                        KOKKOS_LAMBDA(const int b) { strength_zones<crush::VReal>(set, m, dt, b * W, n); });
 #else
   Kokkos::parallel_for("bench::strength", crush::RangePolicy(0, n),

@@ -32,14 +32,19 @@ using RandomView1 =
     Kokkos::View<const T*, Kokkos::LayoutRight, MemSpace, Kokkos::MemoryTraits<Kokkos::RandomAccess>>;
 
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
-// The zone loops of the cycle are scheduled dynamically, kZoneChunk iterations at a time: their
+// The zone loops of the cycle are scheduled dynamically, a chunk of iterations at a time: their
 // cost per zone varies by an order of magnitude (a compressing corner's viscosity, a compacting
 // zone's chi iterations, a yielding zone's return), and with static halves one thread waited
 // for the other at every launch (14% of the sugar-strip cycle on 2 threads). Results do not
 // depend on the schedule: every zone writes only its own data, and the dt reduction breaks ties
 // by zone. (On a GPU the schedule is ignored.)
+// Chunks of at most 64 iterations, and at least 8 chunks per thread, so a small mesh is not
+// split into a few unequal chunks.
 using ZonePolicy = Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>;
-constexpr int kZoneChunk = 64;
+inline ZonePolicy zone_policy(int n) {
+  const int per = n / (8 * ExecSpace().concurrency());
+  return ZonePolicy(0, n, Kokkos::ChunkSize(per < 1 ? 1 : (per > 64 ? 64 : per)));
+}
 
 constexpr Real kTiny = 1.0e-300;
 

@@ -77,7 +77,7 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
 #if CRUSH_HOST_SIMD
   constexpr int W = kSimdWidth;
   Kokkos::parallel_for(
-      "crush::zone_forces", ZonePolicy(0, (nz + W - 1) / W, Kokkos::ChunkSize(kZoneChunk)), KOKKOS_LAMBDA(const int b) {
+      "crush::zone_forces", zone_policy((nz + W - 1) / W), KOKKOS_LAMBDA(const int b) {
         const int z0 = b * W;
         QuadT<VReal> q;
         VReal u[4], v[4], cm[4];

@@ -252,7 +252,7 @@ DtCandidate run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParam
 #else
   const int n = mesh.num_zones;
 #endif
-  Kokkos::parallel_reduce(name, ZonePolicy(0, n, Kokkos::ChunkSize(kZoneChunk)), f, best);
+  Kokkos::parallel_reduce(name, zone_policy(n), f, best);
   DtCandidate c;
   c.dt = best.val;
   c.zone = best.loc / kLocStride;
