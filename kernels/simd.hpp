@@ -219,6 +219,17 @@ struct ZoneIO<VReal> {
   }
 };
 
+// The material of block z0 when its kSimdWidth zones share one (a full block), else -1: such a
+// block runs the material functions on a pack, any other zone by zone.
+template <class V>
+inline int block_material(const V& zmat, int z0, int n) {
+  if (z0 + kSimdWidth > n) return -1;
+  const int m = zmat(z0);
+  for (int i = 1; i < kSimdWidth; ++i)
+    if (zmat(z0 + i) != m) return -1;
+  return m;
+}
+
 // Indexed loads for the zones of one full block (z0 + kSimdWidth <= number of zones), with the
 // hardware gathers where there are some (AVX2, AVX-512).
 typedef int VInt __attribute__((vector_size(sizeof(int) * kSimdWidth)));

@@ -40,9 +40,8 @@ KOKKOS_INLINE_FUNCTION T yield_stress(const StrengthParams& m, T p, T eps_p) {
       return choose(y < m.y_max, y, m.y_max);
     }
     case kYieldPressure: {
-      const T y = m.b / (1.0 + vexp(-(p - m.c) / m.d));
-      const T ya = m.a + y;
-      return choose(ya > 0.0, ya, 0.0);
+      const T y = m.a + m.b / (1.0 + vexp(-(p - m.c) / m.d));
+      return choose(y > 0.0, y, 0.0);
     }
     default: return fill<T>(0.0);
   }

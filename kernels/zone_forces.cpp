@@ -96,10 +96,8 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
         const VReal p_h = load_lanes(zp, z0, nz) + load_lanes(zdp, z0, nz) * (rho_h - load_lanes(zrho, z0, nz));
         // the deviator: in packs when the block is one material, else zone by zone
         DevStressT<VReal> s;
-        const int mat0 = zmat(z0);
-        bool uniform = z0 + W <= nz;
-        for (int i = 1; i < W && uniform; ++i) uniform = zmat(z0 + i) == mat0;
-        if (uniform) {
+        const int mat0 = block_material(zmat, z0, nz);
+        if (mat0 >= 0) {
           const StrengthParams& sp = mats(mat0).strength;
           if (sp.type != kYieldNone) {
             const DevStressT<VReal> s0{load_lanes(sxx, z0, nz), load_lanes(syy, z0, nz), load_lanes(sxy, z0, nz)};

@@ -155,10 +155,10 @@ struct ZoneEnd {
   }
 
 #if CRUSH_HOST_SIMD
-  // block b: zones [b W, b W + W) in packs, except the material, which is zone by zone
+  // block b: zones [b W, b W + W) in packs (the material too when the block is one material)
   KOKKOS_INLINE_FUNCTION void operator()(const int b, MinLocV& best) const {
     constexpr int W = kSimdWidth;
-    const int nz = static_cast<int>(zmass.extent(0));
+    const int nz = mesh_zones();
     const int z0 = b * W;
     Geometry<VReal> g;
     VReal fx[4], fy[4];
@@ -175,10 +175,8 @@ struct ZoneEnd {
     geometry(g, load_lanes(ze, z0, nz), load_lanes(zmass, z0, nz), fx, fy);
     // the material: in packs when the block is one material, else zone by zone
     ZoneEos<VReal> r;
-    const int mat0 = zmat(z0);
-    bool uniform = z0 + W <= nz;
-    for (int i = 1; i < W && uniform; ++i) uniform = zmat(z0 + i) == mat0;
-    if (uniform) {
+    const int mat0 = block_material(zmat, z0, nz);
+    if (mat0 >= 0) {
       r = material(mats(mat0), z0, nz, g);
     } else {
       for (int i = 0; i < W; ++i) {

@@ -289,14 +289,6 @@ TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) {
   }
 }
 
-// Not inlined into the test loop: there GCC 12's SLP vectoriser fuses the rotation's alternating
-// a*b - c / a*b + c into vfmaddsub despite -ffp-contract=off (the kernels are checked free of
-// FMA instructions by the FmaFreeBinaries test).
-__attribute__((noinline)) ReturnResult scalar_strength_update(const StrengthParams& m, const DevStress& s0,
-                                                              const VelGrad& g, double dt, double p, double eps) {
-  return strength_update(m, s0, g, dt, p, eps);
-}
-
 TEST(SimdPack, StrengthLanesEqualScalarBitForBit) {
   std::mt19937 g(13);
   std::uniform_real_distribution<double> d(-1.0, 1.0);
@@ -318,7 +310,7 @@ TEST(SimdPack, StrengthLanesEqualScalarBitForBit) {
       const ReturnResultT<VReal> r = strength_update(m, s0, vg, 0.1, p, eps);
       for (int i = 0; i < kSimdWidth; ++i) {
         const VelGrad gi{vg.dudx[i], vg.dudy[i], vg.dvdx[i], vg.dvdy[i]};
-        const ReturnResult s = scalar_strength_update(m, DevStress{s0.xx[i], s0.yy[i], s0.xy[i]}, gi, 0.1, p[i], eps[i]);
+        const ReturnResult s = strength_update(m, DevStress{s0.xx[i], s0.yy[i], s0.xy[i]}, gi, 0.1, p[i], eps[i]);
         ASSERT_EQ(bits(r.s.xx[i]), bits(s.s.xx)) << "type " << type << " trial " << trial << " lane " << i;
         ASSERT_EQ(bits(r.s.yy[i]), bits(s.s.yy));
         ASSERT_EQ(bits(r.s.xy[i]), bits(s.s.xy));
@@ -336,14 +328,6 @@ TEST(SimdPack, StrengthLanesEqualScalarBitForBit) {
 #else
 TEST(SimdPack, MieGruneisenLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
-// Not inlined into the test loop: there GCC 12's SLP vectoriser fuses the rotation's alternating
-// a*b - c / a*b + c into vfmaddsub despite -ffp-contract=off (the kernels are checked free of
-// FMA instructions by the FmaFreeBinaries test).
-__attribute__((noinline)) ReturnResult scalar_strength_update(const StrengthParams& m, const DevStress& s0,
-                                                              const VelGrad& g, double dt, double p, double eps) {
-  return strength_update(m, s0, g, dt, p, eps);
-}
-
 TEST(SimdPack, StrengthLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) { GTEST_SKIP() << "no host SIMD packs in this build"; }
