@@ -9,6 +9,13 @@ Tolerances (per gauge, on the x velocity):
   arrival and onset times   |delta| <= 0.5% of the record length  (0.06 us for the 12 us sugar record)
   plateau and peak velocity |delta| <= 1% of the reference plateau (or of max|u| if the plateau is ~0)
   L2 norm of the difference, normalised by that same velocity scale, <= 0.02
+or, where larger, twice what round-off alone does to that metric: when a reference is stored,
+the deck also runs four times with hydro.cfl moved by 1 and 2 ulp up and down (every time step
+then differs in its last bits), and the largest change of each metric goes into the reference as its
+round-off spread. The well-posed decks spread by ~1e-12; the sugar decks' late transients move by
+up to a few per cent (the classical P-alpha case most), and a guard tighter than that would flag
+every round-off-level change. Metrics that round-off decides outright are listed in UNGUARDED
+(reported, not failed on).
 usage:
   ci/nightly                                   run everything, compare, report
   ci/nightly --quick                           the short version (the test suite runs it)
@@ -19,7 +26,9 @@ import argparse
 import csv
 import datetime
 import json
+import math
 import os
+import re
 import subprocess
 import sys
 
@@ -35,6 +44,12 @@ DECKS = ["inputs/sugar_continuum.yaml", "inputs/sugar_continuum_classic.yaml"] +
 QUICK = ["inputs/sugar_continuum.yaml", "inputs/verification/sod.yaml", "inputs/verification/ep_piston.yaml"]
 REF = os.path.join(ROOT, "tests", "reference")
 NSAMPLES = 600
+# Metrics that round-off decides, so the nightly reports them but does not fail on them. The
+# classical P-alpha sugar case's transmitted wave either has a dip just after its arrival or not,
+# depending on the last bits (one ulp of the flyer velocity moves its onset 6.45 -> 5.96 us and its
+# plateau 157.4 -> 140.8 m/s, L2/scale 5.9e-2); the cfl twins do not always find the other branch.
+# Its arrival and peak stay guarded, and so does the input gauge.
+UNGUARDED = {"sugar_continuum_classic": {"transmitted": ("onset_us", "plateau_m_per_s", "L2/scale")}}
 
 
 def name_of(deck):
@@ -72,6 +87,8 @@ def compare(name, t, g, summ, ref_t, ref_g, ref_m):
             ok = False
             continue
         rm = ref_m.get(gauge, {})
+        free = UNGUARDED.get(name, {}).get(gauge, ())
+        ro = rm.get("roundoff", {})  # what one ulp of round-off does to each metric
         cm = summ.get("gauge_metrics", {}).get(gauge, {})
         scale = abs(rm.get("plateau_m_per_s", 0.0)) / 1e4
         if scale < 0.05 * np.max(np.abs(ru)):
@@ -80,24 +97,51 @@ def compare(name, t, g, summ, ref_t, ref_g, ref_m):
             a, b = rm.get(key), cm.get(key)
             if a is None or b is None:
                 continue
-            tol = 0.005 * span
-            good = abs(a - b) <= tol
-            rows.append((gauge, key, f"{a:.4f}", f"{b:.4f}", f"{tol:.4f}", good))
+            tol = max(0.005 * span, 2.0 * ro.get(key, 0.0))
+            good = abs(a - b) <= tol or key in free
+            rows.append((gauge, key, f"{a:.4f}", f"{b:.4f}", "not guarded" if key in free else f"{tol:.4f}", good))
             ok &= good
         for key in ("plateau_m_per_s", "peak_m_per_s"):
             a, b = rm.get(key), cm.get(key)
             if a is None or b is None:
                 continue
-            tol = 0.01 * scale * 1e4
-            good = abs(a - b) <= tol
-            rows.append((gauge, key, f"{a:.4g}", f"{b:.4g}", f"{tol:.3g}", good))
+            tol = max(0.01 * scale * 1e4, 2.0 * ro.get(key, 0.0))
+            good = abs(a - b) <= tol or key in free
+            rows.append((gauge, key, f"{a:.4g}", f"{b:.4g}", "not guarded" if key in free else f"{tol:.3g}", good))
             ok &= good
         cur = np.interp(ref_t, t, g[gauge])
         l2 = float(np.sqrt(np.mean((cur - ru) ** 2)) / scale)
-        good = l2 <= 0.02
-        rows.append((gauge, "L2/scale", "0", f"{l2:.2e}", "2.00e-02", good))
+        tol = max(0.02, 2.0 * ro.get("L2/scale", 0.0))
+        good = l2 <= tol or "L2/scale" in free
+        rows.append((gauge, "L2/scale", "0", f"{l2:.2e}", "not guarded" if "L2/scale" in free else f"{tol:.2e}", good))
         ok &= good
     return rows, ok
+
+
+def roundoff_spread(exe, deck, run, sets, summ, t, g):
+    """Per gauge and metric: the largest change that 1 or 2 ulp of hydro.cfl make (four twin runs)."""
+    text = open(os.path.join(run, "deck_effective.yaml")).read()
+    m = re.search(r"\bcfl:\s*([0-9.eE+-]+)", text)
+    cfl = float(m.group(1)) if m else 0.6  # the schema's default
+    rt, rg = resample(t, g)
+    spread = {k: {} for k in g}
+    up, down = math.nextafter(cfl, math.inf), math.nextafter(cfl, 0.0)
+    for twin in (up, down, math.nextafter(up, math.inf), math.nextafter(down, 0.0)):
+        out = run + ".roundoff"
+        ts = run_deck(exe, deck, out, list(sets) + [f"hydro.cfl={twin!r}"])
+        tt, tg = read_gauges(out)
+        for k, ref in rg.items():
+            rm, cm = summ.get("gauge_metrics", {}).get(k, {}), ts.get("gauge_metrics", {}).get(k, {})
+            scale = abs(rm.get("plateau_m_per_s", 0.0)) / 1e4
+            if scale < 0.05 * np.max(np.abs(ref)):
+                scale = max(np.max(np.abs(ref)), 1e-300)
+            d = {"L2/scale": float(np.sqrt(np.mean((np.interp(rt, tt, tg[k]) - ref) ** 2)) / scale)}
+            for key in ("arrival_us", "onset_us", "plateau_m_per_s", "peak_m_per_s"):
+                if rm.get(key) is not None and cm.get(key) is not None:
+                    d[key] = abs(rm[key] - cm[key])
+            for key, v in d.items():
+                spread[k][key] = max(spread[k].get(key, 0.0), v)
+    return spread
 
 
 def overlay(png, name, t, g, ref_t, ref_g):
@@ -136,11 +180,17 @@ def main():
     ap.add_argument("--reason", default="")
     ap.add_argument("--plots", action=argparse.BooleanOptionalAction, default=True)
     ap.add_argument("--set", action="append", default=[], help="deck override for every run (to check the check)")
+    ap.add_argument("--deck", action="append", default=[], help="only this deck (its name; repeatable)")
     a = ap.parse_args()
     if a.update_reference and not a.reason.strip():
         print("nightly: --update-reference needs --reason \"why the gauges changed\"", file=sys.stderr)
         return 2
     decks = QUICK if a.quick else DECKS
+    if a.deck:
+        decks = [d for d in DECKS if name_of(d) in a.deck]
+        if len(decks) != len(set(a.deck)):
+            print(f"nightly: unknown deck in {a.deck}; known: {[name_of(d) for d in DECKS]}", file=sys.stderr)
+            return 2
     os.makedirs(a.out, exist_ok=True)
     report = [f"# crush nightly gauge regression\n", f"{datetime.datetime.now():%Y-%m-%d %H:%M}, commit "
               f"{git_hash()}, {len(decks)} decks{' (quick)' if a.quick else ''}\n"]
@@ -163,8 +213,13 @@ def main():
                 w.writerow(["time"] + list(rg))
                 for i in range(len(rt)):
                     w.writerow([f"{rt[i]:.10g}"] + [f"{rg[k][i]:.10g}" for k in rg])
-            json.dump(summ.get("gauge_metrics", {}), open(os.path.join(REF, f"{name}.metrics.json"), "w"), indent=1)
-            print(f"nightly: {name}: reference updated")
+            metrics = summ.get("gauge_metrics", {})
+            spread = roundoff_spread(a.crush, deck, run, a.set, summ, t, g)
+            for k, v in spread.items():
+                metrics.setdefault(k, {})["roundoff"] = v
+            json.dump(metrics, open(os.path.join(REF, f"{name}.metrics.json"), "w"), indent=1)
+            worst = max((v.get("L2/scale", 0.0) for v in spread.values()), default=0.0)
+            print(f"nightly: {name}: reference updated (round-off spread: L2/scale up to {worst:.1e})")
             continue
         ref_csv = os.path.join(REF, f"{name}.gauges.csv")
         if not os.path.exists(ref_csv):

@@ -15,6 +15,7 @@
 //   increases; no stored energy: all compaction work heats the material.
 #pragma once
 #include "dilog.hpp"
+#include "elementary.hpp"
 #include "eos.hpp"
 
 namespace crush {
@@ -157,7 +158,7 @@ KOKKOS_INLINE_FUNCTION T mk_B_var(const PorousParams& m, const MkVarT<T>& x, Mas
 // explicit equilibrium fraction for a given solid P_s V_s (>= chi_ref)
 KOKKOS_INLINE_FUNCTION Real mk_chi_eq(const PorousParams& m, Real psvs) {
   if (psvs <= m.p_ref * m.v_ref) return m.chi_ref;
-  return 1.0 - (1.0 - m.chi_ref) * kmath::exp(-(psvs - m.p_ref * m.v_ref) / (m.p_c * m.v_ref));
+  return 1.0 - (1.0 - m.chi_ref) * exp_arith(-(psvs - m.p_ref * m.v_ref) / (m.p_c * m.v_ref));
 }
 
 template <class T>

@@ -58,10 +58,9 @@ KOKKOS_INLINE_FUNCTION MaskT<T> fill_mask(bool b) {
   return b;
 }
 
-// Transcendentals on the lanes that need them (the others are returned unchanged): one libm call
-// per active lane on the host, so a pack gives the scalar bits; on one zone, a plain call.
-KOKKOS_INLINE_FUNCTION Real vexp(bool m, Real x) { return m ? kmath::exp(x) : x; }
-KOKKOS_INLINE_FUNCTION Real vexp(Real x) { return kmath::exp(x); }
+// libm on the lanes that need them (the others are returned unchanged): one libm call per active
+// lane on the host, so a pack gives the scalar bits; on one zone, a plain call. (exp is
+// arithmetic, in every lane at once: elementary.hpp.)
 // m ? log1p(a) : log(b), on active lanes
 KOKKOS_INLINE_FUNCTION Real vlog1p_or_log(bool m, Real a, Real b, bool active) {
   return active ? (m ? kmath::log1p(a) : kmath::log(b)) : a;
@@ -155,15 +154,6 @@ inline VReal vabs(VReal x) {  // clears the sign bit, exactly like fabs
   return x;
 }
 inline VMask visfinite(VReal x) { return vabs(x) <= 1.7976931348623157e308; }  // false for inf, NaN
-inline VReal vexp(VMask m, VReal x) {
-  for (int i = 0; i < kSimdWidth; ++i)
-    if (m[i]) x[i] = kmath::exp(x[i]);
-  return x;
-}
-inline VReal vexp(VReal x) {
-  for (int i = 0; i < kSimdWidth; ++i) x[i] = kmath::exp(x[i]);
-  return x;
-}
 inline VReal vlog1p_or_log(VMask m, VReal a, VReal b, VMask active) {
   for (int i = 0; i < kSimdWidth; ++i)
     if (active[i]) a[i] = m[i] ? kmath::log1p(a[i]) : kmath::log(b[i]);

@@ -8,6 +8,7 @@
 // The yield models sit behind yield_stress(): constant (EPP), linear hardening, and the paper's
 // sigmoidal Y(P) = a + b/(1 + exp(-(P - c)/d)) with P the zone's bulk (porous) pressure.
 #pragma once
+#include "elementary.hpp"
 #include "geometry.hpp"
 
 namespace crush {

@@ -9,6 +9,7 @@ add_executable(crush_tests
   helpers.cpp
   test_geometry.cpp
   test_eos.cpp
+  test_elementary.cpp
   test_viscosity.cpp
   test_simd.cpp
   test_deck.cpp
@@ -47,7 +48,14 @@ add_test(NAME Nightly.DetectsAChangedGaugeHistory
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --quick --no-plots --crush $<TARGET_FILE:crush>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_perturbed --set hydro.q1=0.9)
 set_tests_properties(Nightly.DetectsAChangedGaugeHistory PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(Nightly.QuickGaugeRegression Nightly.DetectsAChangedGaugeHistory PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+# ... and that a round-off-level change is not a regression: one ulp of the flyer velocity (not the
+# hydro.cfl ulps the references' round-off spread was measured with) in both sugar decks.
+add_test(NAME Nightly.RoundOffIsNotARegression
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --deck sugar_continuum --deck sugar_continuum_classic
+                 --no-plots --crush $<TARGET_FILE:crush> --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_roundoff
+                 --set "regions.flyer.velocity=[0.029500000000000002, 0.0]")
+set_tests_properties(Nightly.QuickGaugeRegression Nightly.DetectsAChangedGaugeHistory Nightly.RoundOffIsNotARegression
+                     PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 add_test(NAME Sweep.FailedRunIsReportedOthersContinue
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/sweep)
