@@ -3,15 +3,19 @@
 # Benchmark JSON, and print one table with zone-cycles/s and ns per zone-cycle.
 # Then compares with the results stored under benchmarks/results/ (same machine class): prints the
 # speed-up over the previous one and fails when a rate drops more than 10% below the best stored.
-# usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S] [--store]
+# The machine is a shared VM whose speed moves in phases of minutes: every benchmark runs in
+# --rounds rounds (default 2), each round 1 thread then 2 threads, and the best rate of each
+# benchmark and thread count is kept (benchmarks/best_of.py), so both columns see the same phases.
+# usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S] [--rounds N] [--store]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-filter="BM_" out="build/bench" mt=0.5 store=""
+filter="BM_" out="build/bench" mt=0.3 rounds=2 store=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --filter) filter=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --min-time) mt=$2; shift 2 ;;
+    --rounds) rounds=$2; shift 2 ;;
     --store) store=--store; shift ;;
     *) echo "unknown option $1"; exit 2 ;;
   esac
@@ -20,10 +24,16 @@ bash ci/setup.sh openmp
 cmake --preset openmp >/dev/null
 cmake --build --preset openmp --target crush_bench
 mkdir -p "$out"
+for r in $(seq "$rounds"); do
+  for t in 1 2; do
+    echo "[crush bench] round $r of $rounds, $t thread(s)"
+    OMP_NUM_THREADS=$t OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
+      --benchmark_filter="$filter" --benchmark_min_time="$mt" \
+      --benchmark_out="$out/bench_t${t}_r$r.json" --benchmark_out_format=json >/dev/null
+  done
+done
 for t in 1 2; do
-  OMP_NUM_THREADS=$t OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
-    --benchmark_filter="$filter" --benchmark_min_time="$mt" \
-    --benchmark_out="$out/bench_t$t.json" --benchmark_out_format=json >/dev/null
+  /usr/bin/python3 benchmarks/best_of.py "$out/bench_t$t.json" $(seq -f "$out/bench_t${t}_r%g.json" "$rounds")
 done
 /usr/bin/python3 benchmarks/report.py "$out/bench_t1.json" "$out/bench_t2.json"
 /usr/bin/python3 benchmarks/track.py "$out/bench_t1.json" "$out/bench_t2.json" $store
