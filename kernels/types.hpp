@@ -56,4 +56,15 @@ constexpr Real kTiny = 1.0e-300;
 #define CRUSH_SIMD
 #endif
 
+// Unroll the 4-corner loop that follows (GCC keeps a large loop body rolled; nvcc's own pragma).
+#if defined(__CUDACC__)
+#define CRUSH_UNROLL4 _Pragma("unroll 4")
+#elif defined(__GNUC__) && !defined(__clang__)
+#define CRUSH_UNROLL4 _Pragma("GCC unroll 4")
+#elif defined(__clang__)
+#define CRUSH_UNROLL4 _Pragma("clang loop unroll_count(4)")
+#else
+#define CRUSH_UNROLL4
+#endif
+
 }  // namespace crush

@@ -42,6 +42,9 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> tensor_viscosity(const QuadT<T>& q, cons
   const Real cf = 0.25 * (q_gamma + 1.0);
   T w[4], ccos[4], qex0[4], qey0[4], qex1[4], qey1[4];
   T qsum = fill<T>(0.0), ncomp = fill<T>(0.0);
+  // unrolled: GCC 12 keeps this loop rolled (its body is large), so every corner reloads the
+  // zone's arrays from the stack; unrolled, the corner forces kernel is ~8% faster (same bits)
+CRUSH_UNROLL4
   for (int k = 0; k < 4; ++k) {
     const int kp = (k + 1) & 3, km = (k + 3) & 3;
     const T de1 = elen[km], de2 = elen[k];

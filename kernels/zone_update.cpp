@@ -203,7 +203,9 @@ struct ZoneEnd {
     store_lanes(zchi, z0, nz, chi);
     VReal vol;
     const VReal cand = dt_candidate(g.dl, cs, load_lanes(zdu, z0, nz), g.area, area_old, vol);
-    for (int i = 0; i < W && z0 + i < nz; ++i) keep_min(best, z0 + i, static_cast<int>(r.fail[i]), cand[i], vol[i]);
+    // only a failed lane or one at or below the best so far can change the minimum
+    if (any_of(mor(r.fail != 0, cand <= best.val)))
+      for (int i = 0; i < W && z0 + i < nz; ++i) keep_min(best, z0 + i, static_cast<int>(r.fail[i]), cand[i], vol[i]);
   }
 #else
   KOKKOS_INLINE_FUNCTION void operator()(const int z, MinLocV& best) const {
