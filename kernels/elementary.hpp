@@ -1,9 +1,9 @@
-// crush: exp as arithmetic only (no libm), a template on the value type like every per-zone
+// crush: exp, log and log1p as arithmetic only (no libm), a template on the value type like every per-zone
 // function (simd.hpp): one zone (T = Real, on the GPU and in the unit tests) or a host pack of
 // zones. One body means every backend and every pack width gets the same bits -- libm's exp
 // differs between glibc and CUDA, and a pack would otherwise make one scalar call per lane.
-// Within 1 ulp of the correctly rounded result over the whole double range (tests/test_elementary.cpp),
-// subnormal results included; exp(+-inf) = inf, 0; NaN stays NaN.
+// exp and log within 1 ulp, log1p within 2 ulp of the correctly rounded result over the whole
+// double range (tests/test_elementary.cpp), subnormals included; the IEEE special values.
 //
 // Method (Cody & Waite's reduction, as in fdlibm): x = n ln2 + r with n = round(x / ln2) and
 // |r| <= ln2/2, ln2 split in a 32-bit head (n * head exact) and a tail; e^r - 1 by its Taylor
@@ -79,6 +79,82 @@ KOKKOS_INLINE_FUNCTION T exp_arith(T x) {
   const auto n1 = n >> 1, n2 = n - n1;  // each within [-538, 512]: normal powers of two
   return p * bits_real((n1 + 1023) << 52) * bits_real((n2 + 1023) << 52);
 }
+
+KOKKOS_INLINE_FUNCTION long long choose(bool m, long long a, long long b) { return m ? a : b; }
+// a 64-bit integer (or a pack of them) as a double
+KOKKOS_INLINE_FUNCTION Real int_real(long long k) { return static_cast<Real>(k); }
+#if CRUSH_HOST_SIMD
+inline VReal int_real(VMask k) { return __builtin_convertvector(k, VReal); }
+#endif
+
+// ln x, within 1 ulp (fdlibm's method, own series): x = 2^k m with m in [sqrt(1/2), sqrt(2)),
+// f = m - 1 exact, s = f / (2 + f), ln(1 + f) = f - f^2/2 + s (f^2/2 + R(s^2)) with R the atanh
+// series 2 z/3 + 2 z^2/5 + ... to z^11 (z <= 0.0295: truncation < 1e-17 relative).
+// ln 0 = -inf, ln of a negative number or NaN = NaN, ln inf = inf; subnormal x is scaled first.
+template <class T>
+KOKKOS_INLINE_FUNCTION T log_arith(T x) {
+  constexpr Real kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  constexpr Real kTwo54 = 18014398509481984.0;
+  const auto sub = x < 2.2250738585072014e-308;  // subnormal (or zero, negative: fixed below)
+  const T xs = choose(sub, x * kTwo54, x);
+  const auto bits = real_bits(xs);
+  auto k = (bits >> 52) - 1023 - choose(sub, 54LL, 0LL);
+  T m = bits_real((bits & 0x000fffffffffffffLL) | 0x3ff0000000000000LL);  // in [1, 2)
+  const auto big = m > 1.4142135623730951;
+  m = choose(big, 0.5 * m, m);
+  k = k + choose(big, 1LL, 0LL);
+  const T f = m - 1.0;
+  const T s = f / (2.0 + f), z = s * s;
+  T r = fill<T>(2.0 / 23.0);
+  constexpr Real c[10] = {2.0 / 3.0,  2.0 / 5.0,  2.0 / 7.0,  2.0 / 9.0,  2.0 / 11.0,
+                          2.0 / 13.0, 2.0 / 15.0, 2.0 / 17.0, 2.0 / 19.0, 2.0 / 21.0};
+  for (int i = 9; i >= 0; --i) r = c[i] + z * r;
+  r = z * r;
+  const T hfsq = 0.5 * f * f;
+  const T kd = int_real(k);
+  T y = kd * kLn2Hi + (f - (hfsq - (s * (hfsq + r) + kd * kLn2Lo)));
+  y = choose(x == 0.0, bits_real(static_cast<long long>(0xfff0000000000000ULL)), y);  // -inf
+  y = choose(x < 0.0, bits_real(0x7ff8000000000000LL), y);                            // NaN
+  y = choose(x > 1.7976931348623157e308, x, y);  // inf
+  return choose(x != x, x, y);                    // NaN
+}
+
+// ln(1 + a), within 2 ulp: u = 1 + a rounded, ln u corrected by the rounding error
+// (a - (u - 1)) / u; a itself where 1 + a rounds to 1.
+template <class T>
+KOKKOS_INLINE_FUNCTION T log1p_arith(T a) {
+  const T u = 1.0 + a;
+  const T y = log_arith(u) + (a - (u - 1.0)) / u;
+  const T r = choose(u == 1.0, a, y);
+  return choose(mor(u == 0.0, u > 1.7976931348623157e308), log_arith(u), r);  // -inf at a = -1, inf
+}
+
+// m ? ln(1 + a) : ln b, on every lane (one ln for both: ln(1 + a) = ln u + (a - (u - 1))/u, u = 1 + a)
+template <class M, class T>
+KOKKOS_INLINE_FUNCTION T log1p_or_log_all(M m, T a, T b) {
+  const T u = 1.0 + a;
+  const T l = log_arith(choose(m, u, b));
+  const T l1p = choose(u == 1.0, a, l + (a - (u - 1.0)) / u);
+  return choose(m, choose(mor(u == 0.0, u > 1.7976931348623157e308), l, l1p), l);
+}
+// ... on the lanes in active (the others keep a). A pack with few active lanes (the last
+// iterations of a lock-step MK solve) evaluates them one by one: the same bits either way.
+KOKKOS_INLINE_FUNCTION Real vlog1p_or_log(bool m, Real a, Real b, bool active) {
+  return active ? log1p_or_log_all(m, a, b) : a;
+}
+#if CRUSH_HOST_SIMD
+inline VReal vlog1p_or_log(VMask m, VReal a, VReal b, VMask active) {
+  int n = 0;
+  for (int i = 0; i < kSimdWidth; ++i) n += active[i] != 0;
+  if (n == 0) return a;
+  if (4 * n <= kSimdWidth) {
+    for (int i = 0; i < kSimdWidth; ++i)
+      if (active[i]) a[i] = log1p_or_log_all(m[i] != 0, a[i], b[i]);
+    return a;
+  }
+  return choose(active, log1p_or_log_all(m, a, b), a);
+}
+#endif
 
 // e^x on the lanes in m (the others keep x), and on every lane
 template <class M, class T>

@@ -58,13 +58,8 @@ KOKKOS_INLINE_FUNCTION MaskT<T> fill_mask(bool b) {
   return b;
 }
 
-// libm on the lanes that need them (the others are returned unchanged): one libm call per active
-// lane on the host, so a pack gives the scalar bits; on one zone, a plain call. (exp is
-// arithmetic, in every lane at once: elementary.hpp.)
-// m ? log1p(a) : log(b), on active lanes
-KOKKOS_INLINE_FUNCTION Real vlog1p_or_log(bool m, Real a, Real b, bool active) {
-  return active ? (m ? kmath::log1p(a) : kmath::log(b)) : a;
-}
+// A scalar device function on the lanes that need it (the others are returned unchanged), so a
+// pack gives the scalar bits. (exp, log, log1p are arithmetic, a whole pack at once: elementary.hpp.)
 // lanes in m: f(x) for a scalar device function f; else x
 template <class F>
 KOKKOS_INLINE_FUNCTION Real lane_map(bool m, Real x, F f) {
@@ -154,11 +149,6 @@ inline VReal vabs(VReal x) {  // clears the sign bit, exactly like fabs
   return x;
 }
 inline VMask visfinite(VReal x) { return vabs(x) <= 1.7976931348623157e308; }  // false for inf, NaN
-inline VReal vlog1p_or_log(VMask m, VReal a, VReal b, VMask active) {
-  for (int i = 0; i < kSimdWidth; ++i)
-    if (active[i]) a[i] = m[i] ? kmath::log1p(a[i]) : kmath::log(b[i]);
-  return a;
-}
 template <class F>
 inline VReal lane_map(VMask m, VReal x, F f) {
   for (int i = 0; i < kSimdWidth; ++i)
