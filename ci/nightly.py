@@ -78,6 +78,14 @@ def run_deck(exe, deck, out, sets=()):
     return json.load(open(os.path.join(out, "summary.json")))
 
 
+def velocity_scale(metrics, u):
+    """The scale of a gauge's tolerances: its plateau (cm/us), or max|u| where the plateau is ~0."""
+    scale = abs(metrics.get("plateau_m_per_s", 0.0)) / 1e4
+    if scale < 0.05 * np.max(np.abs(u)):
+        scale = max(np.max(np.abs(u)), 1e-300)
+    return scale
+
+
 def compare(name, t, g, summ, ref_t, ref_g, ref_m):
     rows, ok = [], True
     span = ref_t[-1] - ref_t[0]
@@ -90,9 +98,7 @@ def compare(name, t, g, summ, ref_t, ref_g, ref_m):
         free = UNGUARDED.get(name, {}).get(gauge, ())
         ro = rm.get("roundoff", {})  # what one ulp of round-off does to each metric
         cm = summ.get("gauge_metrics", {}).get(gauge, {})
-        scale = abs(rm.get("plateau_m_per_s", 0.0)) / 1e4
-        if scale < 0.05 * np.max(np.abs(ru)):
-            scale = max(np.max(np.abs(ru)), 1e-300)
+        scale = velocity_scale(rm, ru)
         for key in ("arrival_us", "onset_us"):
             a, b = rm.get(key), cm.get(key)
             if a is None or b is None:
@@ -132,9 +138,7 @@ def roundoff_spread(exe, deck, run, sets, summ, t, g):
         tt, tg = read_gauges(out)
         for k, ref in rg.items():
             rm, cm = summ.get("gauge_metrics", {}).get(k, {}), ts.get("gauge_metrics", {}).get(k, {})
-            scale = abs(rm.get("plateau_m_per_s", 0.0)) / 1e4
-            if scale < 0.05 * np.max(np.abs(ref)):
-                scale = max(np.max(np.abs(ref)), 1e-300)
+            scale = velocity_scale(rm, ref)
             d = {"L2/scale": float(np.sqrt(np.mean((np.interp(rt, tt, tg[k]) - ref) ** 2)) / scale)}
             for key in ("arrival_us", "onset_us", "plateau_m_per_s", "peak_m_per_s"):
                 if rm.get(key) is not None and cm.get(key) is not None:

@@ -80,7 +80,6 @@ KOKKOS_INLINE_FUNCTION T exp_arith(T x) {
   return p * bits_real((n1 + 1023) << 52) * bits_real((n2 + 1023) << 52);
 }
 
-KOKKOS_INLINE_FUNCTION long long choose(bool m, long long a, long long b) { return m ? a : b; }
 // a 64-bit integer (or a pack of them) as a double
 KOKKOS_INLINE_FUNCTION Real int_real(long long k) { return static_cast<Real>(k); }
 #if CRUSH_HOST_SIMD
@@ -115,18 +114,7 @@ KOKKOS_INLINE_FUNCTION T log_arith(T x) {
   T y = kd * kLn2Hi + (f - (hfsq - (s * (hfsq + r) + kd * kLn2Lo)));
   y = choose(x == 0.0, bits_real(static_cast<long long>(0xfff0000000000000ULL)), y);  // -inf
   y = choose(x < 0.0, bits_real(0x7ff8000000000000LL), y);                            // NaN
-  y = choose(x > 1.7976931348623157e308, x, y);  // inf
-  return choose(x != x, x, y);                    // NaN
-}
-
-// ln(1 + a), within 2 ulp: u = 1 + a rounded, ln u corrected by the rounding error
-// (a - (u - 1)) / u; a itself where 1 + a rounds to 1.
-template <class T>
-KOKKOS_INLINE_FUNCTION T log1p_arith(T a) {
-  const T u = 1.0 + a;
-  const T y = log_arith(u) + (a - (u - 1.0)) / u;
-  const T r = choose(u == 1.0, a, y);
-  return choose(mor(u == 0.0, u > 1.7976931348623157e308), log_arith(u), r);  // -inf at a = -1, inf
+  return choose(mor(x != x, x > 1.7976931348623157e308), x, y);  // NaN, inf
 }
 
 // m ? ln(1 + a) : ln b, on every lane (one ln for both: ln(1 + a) = ln u + (a - (u - 1))/u, u = 1 + a)
@@ -136,6 +124,12 @@ KOKKOS_INLINE_FUNCTION T log1p_or_log_all(M m, T a, T b) {
   const T l = log_arith(choose(m, u, b));
   const T l1p = choose(u == 1.0, a, l + (a - (u - 1.0)) / u);
   return choose(m, choose(mor(u == 0.0, u > 1.7976931348623157e308), l, l1p), l);
+}
+// ln(1 + a), within 2 ulp: u = 1 + a rounded, ln u corrected by the rounding error
+// (a - (u - 1)) / u; a itself where 1 + a rounds to 1.
+template <class T>
+KOKKOS_INLINE_FUNCTION T log1p_arith(T a) {
+  return log1p_or_log_all(fill_mask<T>(true), a, a);
 }
 // ... on the lanes in active (the others keep a). A pack with few active lanes (the last
 // iterations of a lock-step MK solve) evaluates them one by one: the same bits either way.

@@ -36,6 +36,7 @@ KOKKOS_INLINE_FUNCTION Real vsqrt(Real x) { return kmath::sqrt(x); }
 KOKKOS_INLINE_FUNCTION Real vabs(Real x) { return kmath::fabs(x); }
 KOKKOS_INLINE_FUNCTION int choose(bool m, int a, int b) { return m ? a : b; }
 KOKKOS_INLINE_FUNCTION bool choose(bool m, bool a, bool b) { return m ? a : b; }
+KOKKOS_INLINE_FUNCTION long long choose(bool m, long long a, long long b) { return m ? a : b; }
 KOKKOS_INLINE_FUNCTION bool visfinite(Real x) { return kmath::isfinite(x); }
 template <class T>  // a T with every lane x
 KOKKOS_INLINE_FUNCTION T fill(Real x) {
