@@ -219,16 +219,20 @@ inline VInt lane_offsets(int stride) {  // {0, stride, 2 stride, ...}
   for (int i = 0; i < kSimdWidth; ++i) r[i] = i * stride;
   return r;
 }
-// p[stride * i]
-inline VInt gather_int(const int* p, int stride) {
+// The node ids of the 4 corners of a full block's zones: id[k][i] = p[4 i + k] for p = &zn(z0, 0).
+// On AVX-512 two 16-int loads and four two-source permutes (a strided gather is microcoded and
+// slow on Zen 4; a 512-bit store reloaded as 256-bit halves would stall store forwarding).
+inline void load_corner_ids(const int* p, VInt id[4]) {
 #if defined(__AVX512F__)
-  return (VInt)_mm256_i32gather_epi32(p, (__m256i)lane_offsets(stride), 4);
-#elif defined(__AVX2__)
-  return (VInt)_mm_i32gather_epi32(p, (__m128i)lane_offsets(stride), 4);
+  const __m512i a = _mm512_loadu_si512(p), b = _mm512_loadu_si512(p + 16);
+  for (int k = 0; k < 4; ++k) {
+    const __m512i sel = _mm512_setr_epi32(k, k + 4, k + 8, k + 12, k + 16, k + 20, k + 24, k + 28, 0, 0, 0, 0, 0,
+                                          0, 0, 0);
+    id[k] = (VInt)_mm512_castsi512_si256(_mm512_permutex2var_epi32(a, sel, b));
+  }
 #else
-  VInt r;
-  for (int i = 0; i < kSimdWidth; ++i) r[i] = p[stride * i];
-  return r;
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < kSimdWidth; ++i) id[k][i] = p[4 * i + k];
 #endif
 }
 // p[idx[i]]
@@ -246,10 +250,15 @@ inline VReal gather(const Real* p, VInt idx) {
 // p[idx[i]], as one vector load when the ids are consecutive (most blocks of a mesh numbered
 // row by row): `consecutive(idx)` is tested once per index vector.
 inline bool consecutive(VInt idx) {
-  const VInt d = idx - (lane_offsets(1) + idx[0]);
+  const VInt expect = lane_offsets(1) + idx[0];
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  return _mm256_cmpneq_epi32_mask((__m256i)idx, (__m256i)expect) == 0;  // one compare into a mask
+#else
+  const VInt d = idx - expect;
   int r = 0;
   for (int i = 0; i < kSimdWidth; ++i) r |= d[i];
   return r == 0;
+#endif
 }
 inline VReal gather(const Real* p, VInt idx, bool consec) {
   if (consec) {
@@ -334,11 +343,11 @@ struct BlockNodes {
 template <class ZN>
 inline BlockNodes block_nodes(const ZN& zn, int z0, int n) {
   BlockNodes b;
-  for (int k = 0; k < 4; ++k) {
-    if (z0 + kSimdWidth <= n) {
-      b.id[k] = gather_int(&zn(z0, k), 4);
-      b.consec[k] = consecutive(b.id[k]);
-    } else {
+  if (z0 + kSimdWidth <= n) {
+    load_corner_ids(&zn(z0, 0), b.id);
+    for (int k = 0; k < 4; ++k) b.consec[k] = consecutive(b.id[k]);
+  } else {
+    for (int k = 0; k < 4; ++k) {
       for (int i = 0; i < kSimdWidth; ++i) b.id[k][i] = zn(z0 + i < n ? z0 + i : n - 1, k);
       b.consec[k] = false;
     }

@@ -146,10 +146,10 @@ TEST(SimdPack, GathersAndCornerTransposes) {
   }
   std::vector<int> zn(4 * kSimdWidth);
   for (std::size_t j = 0; j < zn.size(); ++j) zn[j] = static_cast<int>(100 + j);
-  for (int k = 0; k < 4; ++k) {
-    const VInt n = gather_int(zn.data() + k, 4);
-    for (int i = 0; i < kSimdWidth; ++i) EXPECT_EQ(n[i], zn[4 * i + k]);
-  }
+  VInt corner_ids[4];
+  load_corner_ids(zn.data(), corner_ids);  // the corner node ids of a block
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < kSimdWidth; ++i) EXPECT_EQ(corner_ids[k][i], zn[4 * i + k]) << "corner " << k << " lane " << i;
   VReal c[4];
   load_corners(corners.data(), c);
   for (int k = 0; k < 4; ++k)
