@@ -133,11 +133,13 @@ KOKKOS_INLINE_FUNCTION T log1p_arith(T a) {
 }
 // ... on the lanes in active (the others keep a). A pack with few active lanes (the last
 // iterations of a lock-step MK solve) evaluates them one by one: the same bits either way.
+// A log1p lane with 1 + a == 1 is a itself (zones at rest at chi_ref: a = -0), so it needs no ln.
 KOKKOS_INLINE_FUNCTION Real vlog1p_or_log(bool m, Real a, Real b, bool active) {
-  return active ? log1p_or_log_all(m, a, b) : a;
+  return active && !(m && 1.0 + a == 1.0) ? log1p_or_log_all(m, a, b) : a;
 }
 #if CRUSH_HOST_SIMD
 inline VReal vlog1p_or_log(VMask m, VReal a, VReal b, VMask active) {
+  active = mand(active, mnot(mand(m, 1.0 + a == 1.0)));
   int n = 0;
   for (int i = 0; i < kSimdWidth; ++i) n += active[i] != 0;
   if (n == 0) return a;

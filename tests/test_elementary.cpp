@@ -135,6 +135,8 @@ TEST(Elementary, LogPackLanesEqualScalarBitForBit) {
     VMask m, act;
     for (int i = 0; i < kSimdWidth; ++i) {
       x[i] = std::exp2(e(gen)), a[i] = u(gen), b[i] = std::fabs(u(gen));
+      // 1 + a == 1 (a zone at rest at chi_ref has a = -0): a whole pack, or some lanes
+      if (rep % 7 == 0 || (rep % 11 == 0 && i % 2)) a[i] = i % 3 == 0 ? -0.0 : 1.0e-17 * (i - 3.5);
       m[i] = (rep + i) % 2 ? -1 : 0;
       act[i] = rep % 3 == 0 ? (i == rep % kSimdWidth ? -1 : 0) : ((rep + i) % 5 ? -1 : 0);  // 1 lane, or most
     }
