@@ -47,6 +47,18 @@ inline VReal bits_real(VMask b) {
 }
 #endif
 
+// k << 52 without signed overflow (exp of a NaN makes a garbage k; its lanes are NaN anyway):
+// the same bits as the two's-complement shift
+KOKKOS_INLINE_FUNCTION long long shl52(long long k) {
+  return static_cast<long long>(static_cast<unsigned long long>(k) << 52);
+}
+#if CRUSH_HOST_SIMD
+inline VMask shl52(VMask k) {
+  typedef unsigned long long VU64 __attribute__((vector_size(sizeof(VMask))));
+  return (VMask)((VU64)k << 52);
+}
+#endif
+
 template <class T>
 KOKKOS_INLINE_FUNCTION T exp_arith(T x) {
   constexpr Real kLog2e = 1.4426950408889634;        // 1/ln 2
@@ -77,7 +89,7 @@ KOKKOS_INLINE_FUNCTION T exp_arith(T x) {
   for (int i = 10; i >= 0; --i) q = c[i] + r * q;
   const T p = 1.0 + (r + (r * r) * q);
   const auto n1 = n >> 1, n2 = n - n1;  // each within [-538, 512]: normal powers of two
-  return p * bits_real((n1 + 1023) << 52) * bits_real((n2 + 1023) << 52);
+  return p * bits_real(shl52(n1 + 1023)) * bits_real(shl52(n2 + 1023));
 }
 
 // a 64-bit integer (or a pack of them) as a double
