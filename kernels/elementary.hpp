@@ -7,9 +7,9 @@
 //
 // Method (Cody & Waite's reduction, as in fdlibm): x = n ln2 + r with n = round(x / ln2) and
 // |r| <= ln2/2, ln2 split in a 32-bit head (n * head exact) and a tail; e^r - 1 by its Taylor
-// series to r^13 (truncation < 1e-18 relative), so that 1 + (e^r - 1) rounds once; the scale 2^n
-// as two exact powers of two, 2^(n/2) 2^(n - n/2), so that neither overflows before the product
-// does and a subnormal result is rounded once.
+// series to r^13 (truncation < 1e-18 relative; evaluated by Estrin's scheme), so that
+// 1 + (e^r - 1) rounds once; the scale 2^n as two exact powers of two, 2^(n/2) 2^(n - n/2), so
+// that neither overflows before the product does and a subnormal result is rounded once.
 #pragma once
 #include "simd.hpp"
 
@@ -85,8 +85,11 @@ KOKKOS_INLINE_FUNCTION T exp_arith(T x) {
                           1.0 / 39916800.0,
                           1.0 / 479001600.0,
                           1.0 / 6227020800.0};
-  T q = fill<T>(c[11]);
-  for (int i = 10; i >= 0; --i) q = c[i] + r * q;
+  // Estrin's scheme (pairs, then pairs of pairs): a dependency chain of 7 operations, not 24
+  const T r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const T e0 = c[0] + c[1] * r, e1 = c[2] + c[3] * r, e2 = c[4] + c[5] * r;
+  const T e3 = c[6] + c[7] * r, e4 = c[8] + c[9] * r, e5 = c[10] + c[11] * r;
+  const T q = ((e0 + e1 * r2) + (e2 + e3 * r2) * r4) + (e4 + e5 * r2) * r8;
   const T p = 1.0 + (r + (r * r) * q);
   const auto n1 = n >> 1, n2 = n - n1;  // each within [-538, 512]: normal powers of two
   return p * bits_real(shl52(n1 + 1023)) * bits_real(shl52(n2 + 1023));
@@ -116,10 +119,13 @@ KOKKOS_INLINE_FUNCTION T log_arith(T x) {
   k = k + choose(big, 1LL, 0LL);
   const T f = m - 1.0;
   const T s = f / (2.0 + f), z = s * s;
-  T r = fill<T>(2.0 / 23.0);
-  constexpr Real c[10] = {2.0 / 3.0,  2.0 / 5.0,  2.0 / 7.0,  2.0 / 9.0,  2.0 / 11.0,
-                          2.0 / 13.0, 2.0 / 15.0, 2.0 / 17.0, 2.0 / 19.0, 2.0 / 21.0};
-  for (int i = 9; i >= 0; --i) r = c[i] + z * r;
+  constexpr Real c[11] = {2.0 / 3.0,  2.0 / 5.0,  2.0 / 7.0,  2.0 / 9.0,  2.0 / 11.0, 2.0 / 13.0,
+                          2.0 / 15.0, 2.0 / 17.0, 2.0 / 19.0, 2.0 / 21.0, 2.0 / 23.0};
+  // Estrin's scheme in z (short dependency chains, as exp)
+  const T z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const T e0 = c[0] + c[1] * z, e1 = c[2] + c[3] * z, e2 = c[4] + c[5] * z;
+  const T e3 = c[6] + c[7] * z, e4 = c[8] + c[9] * z;
+  T r = ((e0 + e1 * z2) + (e2 + e3 * z2) * z4) + (e4 + c[10] * z2) * z8;
   r = z * r;
   const T hfsq = 0.5 * f * f;
   const T kd = int_real(k);

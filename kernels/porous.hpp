@@ -110,8 +110,8 @@ KOKKOS_INLINE_FUNCTION MkVarT<T> mk_step(const PorousParams& m, const MkVarT<T>&
 
 template <class T>
 KOKKOS_INLINE_FUNCTION T mk_g_var(const PorousParams& m, const MkVarT<T>& x, MaskT<T> active) {
-  const Real c = 1.0 - m.chi_ref;
-  const T l = vlog1p_or_log(x.d <= x.f, -x.d / c, x.f / c, active);
+  const Real ic = 1.0 / (1.0 - m.chi_ref);  // (products, not vector divides)
+  const T l = vlog1p_or_log(x.d <= x.f, -x.d * ic, x.f * ic, active);
   return m.p_ref * m.v_ref - m.p_c * m.v_ref * l;
 }
 KOKKOS_INLINE_FUNCTION Real mk_g(const PorousParams& m, Real chi) {
@@ -216,12 +216,12 @@ KOKKOS_INLINE_FUNCTION MkEvalT<T> mk_residual(const EosParams& solid, const Poro
 
 // Equilibrium sound speed^2 (EOSlib EqPorous::c2): c_s^2 - (c_s^2 - P_s V_s)^2 / (c_s^2 + chi^2 B''),
 // chi^2 B'' = chi g'(chi) - g(chi).
+// With phi > 0: d^2 / (c_s^2 + chi^2 B'') = d^2 phi / (phi (c_s^2 - g) + chi P_c v_ref), one divide.
 template <class T>
 KOKKOS_INLINE_FUNCTION T mk_cs2_eq_g(const PorousParams& m, T cs2_solid, T psvs, T chi, T phi, T g) {
-  const T chi2B2 = chi * m.p_c * m.v_ref / phi - g;
   const T d = cs2_solid - psvs;
-  const T den = cs2_solid + chi2B2;
-  const T c2 = choose(den > 0.0, cs2_solid - d * d / den, cs2_solid);
+  const T den = phi * (cs2_solid - g) + chi * (m.p_c * m.v_ref);  // phi (c_s^2 + chi^2 B'')
+  const T c2 = choose(den > 0.0, cs2_solid - d * d * phi / den, cs2_solid);
   return choose(c2 > 0.0, c2, 0.0);
 }
 KOKKOS_INLINE_FUNCTION Real mk_cs2_eq(const PorousParams& m, Real cs2_solid, Real psvs, Real chi) {

@@ -221,7 +221,7 @@ inline VInt lane_offsets(int stride) {  // {0, stride, 2 stride, ...}
 }
 // The node ids of the 4 corners of a full block's zones: id[k][i] = p[4 i + k] for p = &zn(z0, 0).
 // On AVX-512 two 16-int loads and four two-source permutes (a strided gather is microcoded and
-// slow on Zen 4; a 512-bit store reloaded as 256-bit halves would stall store forwarding).
+// slow on AMD Zen 4 and 5; a 512-bit store reloaded as 256-bit halves would stall store forwarding).
 inline void load_corner_ids(const int* p, VInt id[4]) {
 #if defined(__AVX512F__)
   const __m512i a = _mm512_loadu_si512(p), b = _mm512_loadu_si512(p + 16);

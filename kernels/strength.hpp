@@ -41,7 +41,8 @@ KOKKOS_INLINE_FUNCTION T yield_stress(const StrengthParams& m, T p, T eps_p) {
       return choose(y < m.y_max, y, m.y_max);
     }
     case kYieldPressure: {
-      const T y = m.a + m.b / (1.0 + vexp(-(p - m.c) / m.d));
+      const Real inv_d = 1.0 / m.d;  // (a product, not a vector divide)
+      const T y = m.a + m.b / (1.0 + vexp((m.c - p) * inv_d));
       return choose(y > 0.0, y, 0.0);
     }
     default: return fill<T>(0.0);
@@ -143,7 +144,7 @@ KOKKOS_INLINE_FUNCTION ReturnResultT<T> strength_update(const StrengthParams& m,
                                                         const VelGradT<T>& g, Real dt, T p, T eps_p) {
   const T omega = 0.5 * (g.dvdx - g.dudy);
   DevStressT<T> t = jaumann_rotate(s0, omega, dt);
-  const T third = (g.dudx + g.dvdy) / 3.0;
+  const T third = (g.dudx + g.dvdy) * (1.0 / 3.0);
   const Real twoG = 2.0 * m.G * dt;
   t.xx += twoG * (g.dudx - third);
   t.yy += twoG * (g.dvdy - third);

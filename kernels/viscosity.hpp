@@ -62,20 +62,19 @@ CRUSH_UNROLL4
     ok = mand(ok, mand(cvol > 0.0, div2 < 0.0));
     w[k] = ccos[k] = qex0[k] = qey0[k] = qex1[k] = qey1[k] = fill<T>(0.0);
     if (!any_of(ok)) continue;
-    const T div = div2 / (2.0 * cvol);
     const T ide1 = ielen[km], ide2 = ielen[k];
     const T c = 4.0 * ((x3 - x0) * (x1 - x0) + (y3 - y0) * (y1 - y0)) * (ide1 * ide2);
     // evolution length and velocity jump across the corner
     const T dxx1 = 0.5 * (x1 + zx - x0 - x3), dyy1 = 0.5 * (y1 + zy - y0 - y3);
     const T dxx2 = 0.5 * (zx + x3 - x0 - x1), dyy2 = 0.5 * (zy + y3 - y0 - y1);
-    const T dl1 = vsqrt(dxx1 * dxx1 + dyy1 * dyy1);
-    const T dl2 = vsqrt(dxx2 * dxx2 + dyy2 * dyy2);
+    // r = dl1/dl2 where |dx1.uav| dl2 > |dx2.uav| dl1, else dl2/dl1: compared and divided in
+    // squares, evol = sqrt(4 cvol r) = sqrt(4 cvol sqrt(r^2)) (two roots and a divide, not four)
+    const T l1 = dxx1 * dxx1 + dyy1 * dyy1, l2 = dxx2 * dxx2 + dyy2 * dyy2;  // dl1^2, dl2^2
     const T uav = 0.25 * (u0 + u1 + zu + u3), vav = 0.25 * (v0 + v1 + zv + v3);
-    const T t1 = vabs((dxx1 * uav + dyy1 * vav) * dl2);
-    const T t2 = vabs((dxx2 * uav + dyy2 * vav) * dl1);
-    const auto big1 = t1 > t2;  // r = dl1/dl2 or dl2/dl1, with one division
-    const T r = choose(big1, dl1, dl2) / choose(big1, dl2, dl1);
-    T evol = vsqrt(4.0 * cvol * r);
+    const T a1 = dxx1 * uav + dyy1 * vav, a2 = dxx2 * uav + dyy2 * vav;
+    const auto big1 = (a1 * a1) * l2 > (a2 * a2) * l1;
+    const T rr = choose(big1, l1, l2) / choose(big1, l2, l1);
+    T evol = vsqrt(4.0 * cvol * vsqrt(rr));
     const T minelen = choose(de1 < de2, de1, de2);
     evol = choose(evol < 2.0 * minelen, evol, 2.0 * minelen);
     const T ax = u1 + zu - u0 - u3, ay = v1 + zv - v0 - v3;
@@ -85,6 +84,12 @@ CRUSH_UNROLL4
     const T t = q2 * cf * du, l = q1 * cs;
     const T kur = t + vsqrt(t * t + l * l);
     const T rmu = kur * rho * evol;
+    const T sin2 = 1.0 - c * c;
+    const auto good = mand(ok, mnot(sin2 < 1.0e-4));
+    // div2 / (2 cvol) and cvol / sin2 with one division
+    const T s2 = choose(good, sin2, 1.0);
+    const T inv = 1.0 / ((2.0 * cvol) * s2);
+    const T div = div2 * s2 * inv;
     qsum = choose(ok, qsum + -rmu * div, qsum);
     ncomp = choose(ok, ncomp + 1.0, ncomp);
     const T r1 = rmu * ide1, r2 = rmu * ide2;
@@ -92,9 +97,7 @@ CRUSH_UNROLL4
     qey0[k] = choose(ok, r1 * (v[k] - v[km]), 0.0);
     qex1[k] = choose(ok, r2 * (u[kp] - u[k]), 0.0);
     qey1[k] = choose(ok, r2 * (v[kp] - v[k]), 0.0);
-    const T sin2 = 1.0 - c * c;
-    const auto good = mand(ok, mnot(sin2 < 1.0e-4));
-    w[k] = choose(good, cvol / sin2, 0.0);
+    w[k] = choose(good, 2.0 * (cvol * cvol) * inv, 0.0);
     ccos[k] = choose(good, c, 0.0);
   }
   const auto some = ncomp > 0.0;

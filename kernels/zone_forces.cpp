@@ -21,7 +21,7 @@ KOKKOS_INLINE_FUNCTION DevStressT<T> half_step_deviator(const StrengthParams& sp
   DevStressT<T> s;
   if (sp.type == kYieldNone) return s;
   const VelGradT<T> g = quad_velocity_gradient(q, u, v);
-  const T third = (g.dudx + g.dvdy) / 3.0;
+  const T third = (g.dudx + g.dvdy) * (1.0 / 3.0);
   const Real gdt = sp.G * dt;  // 2 G (dt/2)
   DevStressT<T> sh;
   sh.xx = s0.xx + gdt * (g.dudx - third);

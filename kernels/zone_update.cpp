@@ -124,9 +124,10 @@ struct ZoneEnd {
     T cand = cfl * dl / sig;
     vol = fill<T>(0.0);
     if (do_work) {
-      const T dvov = vabs(area - area_old) / area_old;
-      const T dtv = cflv * dt / dvov;
-      const auto lim = mand(mand(area_old > 0.0, dvov > 0.0), dtv < cand);
+      // cflv dt / (|dA| / A_old), one divide
+      const T da = vabs(area - area_old);
+      const T dtv = cflv * dt * area_old / da;
+      const auto lim = mand(mand(area_old > 0.0, da > 0.0), dtv < cand);
       cand = choose(lim, dtv, cand);
       vol = choose(lim, fill<T>(1.0), 0.0);
     }
