@@ -59,6 +59,11 @@ def main(p1, p2):
         if name.startswith("BM_StreamTriad"):
             print(f"STREAM triad: {r1[name]['bytes_per_s']/1e9:.1f} GB/s (1 thread), "
                   f"{r2[name]['bytes_per_s']/1e9:.1f} GB/s (2 threads)")
+    pack = {n.split("/")[0][len("BM_Machine_Pack"):]: b["pack_ops_per_s"] for n, b in r1.items()
+            if n.startswith("BM_Machine_Pack") and "pack_ops_per_s" in b}
+    if pack:  # one core's arithmetic: the compute floor (benchmarks/README.md)
+        print("one core, packs of %d doubles: " % int(next(b["lanes"] for n, b in r1.items() if n.startswith("BM_Machine")))
+              + ", ".join(f"{k} {v/1e9:.2f} G/s" for k, v in pack.items()))
 
 
 if __name__ == "__main__":
