@@ -1,6 +1,8 @@
 // Geometry kernels: areas, gradients (against finite differences), corner areas, lengths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "geometry.hpp"
@@ -112,4 +114,28 @@ TEST(Geometry, CharacteristicLength) {
   Quad tri{{0, 1, 0, 0}, {0, 0, 1, 0}};
   EXPECT_GT(quad_char_length(tri), 0.0);
   EXPECT_LT(quad_char_length(tri), 1.0);
+  // the definition side by side, min_k 4 A_k / |e_k|, against the kernel (which takes the minimum
+  // over squares and one root where no side area is negative)
+  auto by_sides = [](const Quad& q) {
+    const double zx = 0.25 * (q.x[0] + q.x[1] + q.x[2] + q.x[3]), zy = 0.25 * (q.y[0] + q.y[1] + q.y[2] + q.y[3]);
+    double dl = 1e300;
+    for (int k = 0; k < 4; ++k) {
+      const int kp = (k + 1) & 3;
+      const double ex = q.x[kp] - q.x[k], ey = q.y[kp] - q.y[k], len = std::sqrt(ex * ex + ey * ey);
+      const double a = 0.5 * (ex * (zy - q.y[k]) - ey * (zx - q.x[k]));
+      if (len > 0.0) dl = std::min(dl, 4.0 * a / len);
+    }
+    return dl;
+  };
+  std::mt19937 g(5);
+  for (int t = 0; t < 200; ++t) {
+    const Quad q = random_quad(g);
+    EXPECT_NEAR(quad_char_length(q), by_sides(q), 4e-16 * by_sides(q));
+  }
+  EXPECT_NEAR(quad_char_length(tri), by_sides(tri), 4e-16);
+  // a dart (node 2 pulled inside): its side triangle (centre, x1, x2) has negative area, and so
+  // has the length, as the definition gives it
+  Quad dart{{0, 1, 0.3, 0}, {0, 0, 0.3, 1}};
+  EXPECT_LT(by_sides(dart), 0.0);
+  EXPECT_DOUBLE_EQ(quad_char_length(dart), by_sides(dart));
 }
