@@ -79,41 +79,24 @@ KOKKOS_INLINE_FUNCTION void add_corner_pressure_forces(const QuadT<T>& q, const 
 
 // Characteristic length: min over the 4 sides (triangles zone-centre, x_k, x_{k+1}) of
 // 4 * side area / edge length (= the edge spacing for a square). Zero-length edges are skipped.
-// Where every side area is >= 0 (any zone that is not tangled) the minimum is taken over the
-// squares 16 a^2 / len^2 and one root is drawn, instead of one per side.
+// The minimum is taken over the signed squares l |l| = 4 a |4 a| / len^2 (monotone in l, so a
+// tangled zone's negative side still gives its negative length) and one root is drawn, not four.
 template <class T>
 KOKKOS_INLINE_FUNCTION T quad_char_length(const QuadT<T>& q) {
   const T zx = 0.25 * (q.x[0] + q.x[1] + q.x[2] + q.x[3]);
   const T zy = 0.25 * (q.y[0] + q.y[1] + q.y[2] + q.y[3]);
-  T len2[4], area[4];
-  auto tangled = fill_mask<T>(false);
+  constexpr Real kNone = 1.0e300;  // no edge of non-zero length
+  T m = fill<T>(kNone);
   for (int k = 0; k < 4; ++k) {
     const int kp = (k + 1) & 3;
     const T ex = q.x[kp] - q.x[k], ey = q.y[kp] - q.y[k];
-    len2[k] = ex * ex + ey * ey;
-    area[k] = 0.5 * cross2<T>(ex, ey, zx - q.x[k], zy - q.y[k]);
-    tangled = mor(tangled, mand(len2[k] > 0.0, area[k] < 0.0));
+    const T len2 = ex * ex + ey * ey;
+    const T a4 = 2.0 * cross2<T>(ex, ey, zx - q.x[k], zy - q.y[k]);  // 4 * side area
+    const T l2 = a4 * vabs(a4) / len2;
+    m = choose(mand(len2 > 0.0, l2 < m), l2, m);
   }
-  T dl2 = fill<T>(1.0e300);
-  auto any = fill_mask<T>(false);
-  for (int k = 0; k < 4; ++k) {
-    const T a4 = 4.0 * area[k];
-    const T l2 = a4 * a4 / len2[k];
-    const auto use = mand(len2[k] > 0.0, mor(mnot(any), l2 < dl2));
-    dl2 = choose(use, l2, dl2);
-    any = mor(any, len2[k] > 0.0);
-  }
-  T dl = choose(any, vsqrt(dl2), 1.0e300);
-  if (any_of(tangled)) {  // a negative side area gives a negative length: side by side (per lane)
-    T dt = fill<T>(1.0e300);
-    for (int k = 0; k < 4; ++k) {
-      const T len = vsqrt(len2[k]);
-      const T l = 4.0 * area[k] / len;
-      dt = choose(mand(mnot(len <= 0.0), l < dt), l, dt);  // a zero-length edge is skipped
-    }
-    dl = choose(tangled, dt, dl);
-  }
-  return dl;
+  const T r = vsqrt(vabs(m));
+  return choose(m < kNone, choose(m < 0.0, -r, r), kNone);
 }
 
 }  // namespace crush

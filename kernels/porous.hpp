@@ -117,7 +117,6 @@ KOKKOS_INLINE_FUNCTION T mk_g_var(const PorousParams& m, const MkVarT<T>& x, Mas
 KOKKOS_INLINE_FUNCTION Real mk_g(const PorousParams& m, Real chi) {
   return m.p_ref * m.v_ref - m.p_c * m.v_ref * kmath::log((1.0 - chi) / (1.0 - m.chi_ref));
 }
-KOKKOS_INLINE_FUNCTION Real mk_dg(const PorousParams& m, Real chi) { return m.p_c * m.v_ref / (1.0 - chi); }
 KOKKOS_INLINE_FUNCTION Real mk_B(const PorousParams& m, Real chi) {
   const Real a = m.p_ref * m.v_ref + m.p_c * m.v_ref * kmath::log1p(-m.chi_ref);
   return a * kmath::log(chi / m.chi_ref) + m.p_c * m.v_ref * (dilog(chi) - dilog(m.chi_ref));
@@ -225,11 +224,7 @@ KOKKOS_INLINE_FUNCTION T mk_cs2_eq_g(const PorousParams& m, T cs2_solid, T psvs,
   return choose(c2 > 0.0, c2, 0.0);
 }
 KOKKOS_INLINE_FUNCTION Real mk_cs2_eq(const PorousParams& m, Real cs2_solid, Real psvs, Real chi) {
-  const Real chi2B2 = chi * mk_dg(m, chi) - mk_g(m, chi);
-  const Real d = cs2_solid - psvs;
-  const Real den = cs2_solid + chi2B2;
-  Real c2 = den > 0.0 ? cs2_solid - d * d / den : cs2_solid;
-  return c2 > 0.0 ? c2 : 0.0;
+  return mk_cs2_eq_g(m, cs2_solid, psvs, chi, 1.0 - chi, mk_g(m, chi));
 }
 
 // The solve of one zone, or of a pack of zones in lock step: each lane iterates exactly as it

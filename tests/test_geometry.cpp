@@ -115,7 +115,7 @@ TEST(Geometry, CharacteristicLength) {
   EXPECT_GT(quad_char_length(tri), 0.0);
   EXPECT_LT(quad_char_length(tri), 1.0);
   // the definition side by side, min_k 4 A_k / |e_k|, against the kernel (which takes the minimum
-  // over squares and one root where no side area is negative)
+  // over signed squares and one root)
   auto by_sides = [](const Quad& q) {
     const double zx = 0.25 * (q.x[0] + q.x[1] + q.x[2] + q.x[3]), zy = 0.25 * (q.y[0] + q.y[1] + q.y[2] + q.y[3]);
     double dl = 1e300;
@@ -137,5 +137,5 @@ TEST(Geometry, CharacteristicLength) {
   // has the length, as the definition gives it
   Quad dart{{0, 1, 0.3, 0}, {0, 0, 0.3, 1}};
   EXPECT_LT(by_sides(dart), 0.0);
-  EXPECT_DOUBLE_EQ(quad_char_length(dart), by_sides(dart));
+  EXPECT_NEAR(quad_char_length(dart), by_sides(dart), 4e-16 * std::fabs(by_sides(dart)));
 }

@@ -67,8 +67,8 @@ TEST(SimdPack, GeometryLanesEqualScalarBitForBit) {
   std::mt19937 g(11);
   for (int trial = 0; trial < 300; ++trial) {
     Lanes L = make_lanes(g, trial);
-    // every third pack has a tangled lane (a dart: one side triangle of negative area), which
-    // quad_char_length measures side by side while the other lanes take the squares
+    // every third pack has a tangled lane (a dart: one side triangle of negative area, so a
+    // negative characteristic length)
     if (trial % 3 == 0) L.q[trial % kSimdWidth].x[2] = 0.3, L.q[trial % kSimdWidth].y[2] = 0.3;
     QuadT<VReal> q;
     VReal u[4], v[4];
