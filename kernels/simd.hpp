@@ -184,17 +184,39 @@ struct ZoneIO<VReal> {
   static VReal load(const V& v, int z0, int n) { return load_lanes(v, z0, n); }
   template <class V>
   static void store(const V& v, int z0, int n, const VReal& x) { store_lanes(v, z0, n, x); }
+  // (on AVX-512 a full block is one masked store, one narrowing store, one load-max-store: no
+  // lane-by-lane extraction and branches on the hot path)
   template <class V>
   static void store_if(const V& v, int z0, int n, VMask m, const VReal& x) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+    if (z0 + kSimdWidth <= n) {
+      _mm512_mask_storeu_pd(v.data() + z0, _mm512_movepi64_mask((__m512i)m), (__m512d)x);
+      return;
+    }
+#endif
     for (int i = 0; i < kSimdWidth && z0 + i < n; ++i)
       if (m[i]) v(z0 + i) = x[i];
   }
   template <class V>
   static void store_int(const V& v, int z0, int n, VMask x) {
+#if defined(__AVX512F__)
+    if (z0 + kSimdWidth <= n) {
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(v.data() + z0), _mm512_cvtepi64_epi32((__m512i)x));
+      return;
+    }
+#endif
     for (int i = 0; i < kSimdWidth && z0 + i < n; ++i) v(z0 + i) = static_cast<int>(x[i]);
   }
   template <class V>
   static void max_int(const V& v, int z0, int n, VMask x) {
+#if defined(__AVX512F__)
+    if (z0 + kSimdWidth <= n) {
+      __m256i* p = reinterpret_cast<__m256i*>(v.data() + z0);
+      const __m256i old = _mm256_loadu_si256(p), now = _mm512_cvtepi64_epi32((__m512i)x);
+      if (_mm256_cmpgt_epi32_mask(now, old)) _mm256_storeu_si256(p, _mm256_max_epi32(old, now));  // (a rare store)
+      return;
+    }
+#endif
     for (int i = 0; i < kSimdWidth && z0 + i < n; ++i)
       if (x[i] > v(z0 + i)) v(z0 + i) = static_cast<int>(x[i]);
   }
@@ -206,9 +228,14 @@ template <class V>
 inline int block_material(const V& zmat, int z0, int n) {
   if (z0 + kSimdWidth > n) return -1;
   const int m = zmat(z0);
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  const __m256i ids = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&zmat(z0)));
+  return _mm256_cmpneq_epi32_mask(ids, _mm256_set1_epi32(m)) == 0 ? m : -1;
+#else
   for (int i = 1; i < kSimdWidth; ++i)
     if (zmat(z0 + i) != m) return -1;
   return m;
+#endif
 }
 
 // Indexed loads for the zones of one full block (z0 + kSimdWidth <= number of zones), with the

@@ -40,7 +40,8 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> tensor_viscosity(const QuadT<T>& q, cons
   out.du = q1 * cs + 2.0 * q2 * dumax;
 
   const Real cf = 0.25 * (q_gamma + 1.0);
-  T w[4], ccos[4], qex0[4], qey0[4], qex1[4], qey1[4];
+  // each corner's share of the force on its two edges: a (edge k) and b (edge k-1), x and y
+  T ax_[4], ay_[4], bx_[4], by_[4];
   T qsum = fill<T>(0.0), ncomp = fill<T>(0.0);
   // unrolled: GCC 12 keeps this loop rolled (its body is large), so every corner reloads the
   // zone's arrays from the stack; unrolled, the corner forces kernel is ~8% faster (same bits)
@@ -60,7 +61,7 @@ CRUSH_UNROLL4
     // corner divergence (x 2 cvol); only compressing corners of positive area get a viscosity
     const T div2 = cross2<T>(zu - u0, zv - v0, x3 - x1, y3 - y1) - cross2<T>(u3 - u1, v3 - v1, zx - x0, zy - y0);
     ok = mand(ok, mand(cvol > 0.0, div2 < 0.0));
-    w[k] = ccos[k] = qex0[k] = qey0[k] = qex1[k] = qey1[k] = fill<T>(0.0);
+    ax_[k] = ay_[k] = bx_[k] = by_[k] = fill<T>(0.0);
     if (!any_of(ok)) continue;
     const T ide1 = ielen[km], ide2 = ielen[k];
     const T c = 4.0 * ((x3 - x0) * (x1 - x0) + (y3 - y0) * (y1 - y0)) * (ide1 * ide2);
@@ -93,12 +94,14 @@ CRUSH_UNROLL4
     qsum = choose(ok, qsum + -rmu * div, qsum);
     ncomp = choose(ok, ncomp + 1.0, ncomp);
     const T r1 = rmu * ide1, r2 = rmu * ide2;
-    qex0[k] = choose(ok, r1 * (u[k] - u[km]), 0.0);
-    qey0[k] = choose(ok, r1 * (v[k] - v[km]), 0.0);
-    qex1[k] = choose(ok, r2 * (u[kp] - u[k]), 0.0);
-    qey1[k] = choose(ok, r2 * (v[kp] - v[k]), 0.0);
-    w[k] = choose(good, 2.0 * (cvol * cvol) * inv, 0.0);
-    ccos[k] = choose(good, c, 0.0);
+    const T qex0 = choose(ok, r1 * (u[k] - u[km]), 0.0);
+    const T qey0 = choose(ok, r1 * (v[k] - v[km]), 0.0);
+    const T qex1 = choose(ok, r2 * (u[kp] - u[k]), 0.0);
+    const T qey1 = choose(ok, r2 * (v[kp] - v[k]), 0.0);
+    const T w = choose(good, 2.0 * (cvol * cvol) * inv, 0.0);
+    const T ccos = choose(good, c, 0.0);
+    ax_[k] = w * (qex1 + ccos * qex0), ay_[k] = w * (qey1 + ccos * qey0);
+    bx_[k] = w * (qex0 + ccos * qex1), by_[k] = w * (qey0 + ccos * qey1);
   }
   const auto some = ncomp > 0.0;
   if (!any_of(some)) return out;  // no compressing corner: no viscous force
@@ -106,8 +109,8 @@ CRUSH_UNROLL4
   for (int k = 0; k < 4; ++k) {  // edge k: corners k (c1) and k+1 (c2)
     const int kp = (k + 1) & 3;
     const auto act = mand(some, mnot(elen[k] < 1.0e-12));
-    const T sx = (w[k] * (qex1[k] + ccos[k] * qex0[k]) + w[kp] * (qex0[kp] + ccos[kp] * qex1[kp])) * ielen[k];
-    const T sy = (w[k] * (qey1[k] + ccos[k] * qey0[k]) + w[kp] * (qey0[kp] + ccos[kp] * qey1[kp])) * ielen[k];
+    const T sx = (ax_[k] + bx_[kp]) * ielen[k];
+    const T sy = (ay_[k] + by_[kp]) * ielen[k];
     fx[k] = choose(act, fx[k] + sx, fx[k]);
     fy[k] = choose(act, fy[k] + sy, fy[k]);
     fx[kp] = choose(act, fx[kp] - sx, fx[kp]);

@@ -156,6 +156,22 @@ struct ZoneEnd {
   }
 
 #if CRUSH_HOST_SIMD
+  // A block of several materials (or the last, partial block), zone by zone. Out of line: the
+  // pack body's register allocation then does not carry this rarely taken path.
+  __attribute__((noinline)) void mixed_block_material(const int z0, const int nz, const Geometry<VReal>& g,
+                                                      ZoneEos<VReal>& r) const {
+    for (int i = 0; i < kSimdWidth; ++i) {
+      const int z = z0 + i < nz ? z0 + i : nz - 1;  // surplus lanes of the last block: never stored
+      Geometry<Real> s;
+      for (int k = 0; k < 4; ++k) {
+        s.q.x[k] = g.q.x[k][i], s.q.y[k] = g.q.y[k][i];
+        s.ub[k] = g.ub[k][i], s.vb[k] = g.vb[k][i], s.ac[k] = g.ac[k][i];
+      }
+      s.e = g.e[i], s.area = g.area[i], s.dl = g.dl[i], s.rho = g.rho[i];
+      const ZoneEos<Real> ri = z0 + i < nz ? material(mats(zmat(z)), z, nz, s) : ZoneEos<Real>{};
+      r.p[i] = ri.p, r.cs2[i] = ri.cs2, r.dpdrho[i] = ri.dpdrho, r.chi[i] = ri.chi, r.fail[i] = ri.fail;
+    }
+  }
   // block b: zones [b W, b W + W) in packs (the material too when the block is one material)
   KOKKOS_INLINE_FUNCTION void operator()(const int b, MinLocV& best) const {
     constexpr int W = kSimdWidth;
@@ -177,21 +193,10 @@ struct ZoneEnd {
     // the material: in packs when the block is one material, else zone by zone
     ZoneEos<VReal> r;
     const int mat0 = block_material(zmat, z0, nz);
-    if (mat0 >= 0) {
+    if (mat0 >= 0)
       r = material(mats(mat0), z0, nz, g);
-    } else {
-      for (int i = 0; i < W; ++i) {
-        const int z = z0 + i < nz ? z0 + i : nz - 1;  // surplus lanes of the last block: never stored
-        Geometry<Real> s;
-        for (int k = 0; k < 4; ++k) {
-          s.q.x[k] = g.q.x[k][i], s.q.y[k] = g.q.y[k][i];
-          s.ub[k] = g.ub[k][i], s.vb[k] = g.vb[k][i], s.ac[k] = g.ac[k][i];
-        }
-        s.e = g.e[i], s.area = g.area[i], s.dl = g.dl[i], s.rho = g.rho[i];
-        const ZoneEos<Real> ri = z0 + i < nz ? material(mats(zmat(z)), z, nz, s) : ZoneEos<Real>{};
-        r.p[i] = ri.p, r.cs2[i] = ri.cs2, r.dpdrho[i] = ri.dpdrho, r.chi[i] = ri.chi, r.fail[i] = ri.fail;
-      }
-    }
+    else
+      mixed_block_material(z0, nz, g, r);
     const VReal p = r.p, cs2 = r.cs2, dpdrho = r.dpdrho, chi = r.chi;
     const VReal cs = vsqrt(cs2);
     const VReal area_old = load_lanes(zarea, z0, nz);
