@@ -128,9 +128,13 @@ inline VMask mand(VMask a, VMask b) { return a & b; }
 inline VMask mor(VMask a, VMask b) { return a | b; }
 inline VMask mnot(VMask a) { return ~a; }
 inline bool any_of(VMask m) {
+#if defined(__AVX512F__)
+  return _mm512_test_epi64_mask((__m512i)m, (__m512i)m) != 0;  // one test into a mask (no lane reduction)
+#else
   long long r = 0;
   for (int i = 0; i < kSimdWidth; ++i) r |= m[i];
   return r != 0;
+#endif
 }
 inline VReal vsqrt(VReal x) {
 #if defined(__AVX512F__)

@@ -59,6 +59,28 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> corner_forces(const QuadT<T>& q, const T
                           : tensor_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy);
 }
 
+#if CRUSH_HOST_SIMD
+// The deviator of a block of several materials (or the last, partial block), zone by zone. Out of
+// line: the pack body's register allocation then does not carry this rarely taken path.
+__attribute__((noinline)) void mixed_block_deviator(const ZoneState& zs, int z0, int nz, const QuadT<VReal>& q,
+                                                    const VReal u[4], const VReal v[4], Real dt, VReal p_h,
+                                                    DevStressT<VReal>& s) {
+  const auto sxx = zs.zone_sxx, syy = zs.zone_syy, sxy = zs.zone_sxy, zeps = zs.zone_eps_p;
+  const auto zmat = zs.zone_mat;
+  const auto mats = zs.materials;
+  for (int i = 0; i < kSimdWidth && z0 + i < nz; ++i) {
+    const int z = z0 + i;
+    const StrengthParams& sp = mats(zmat(z)).strength;
+    if (sp.type == kYieldNone) continue;
+    Quad qi;
+    Real ui[4], vi[4];
+    for (int k = 0; k < 4; ++k) qi.x[k] = q.x[k][i], qi.y[k] = q.y[k][i], ui[k] = u[k][i], vi[k] = v[k][i];
+    const DevStress si = half_step_deviator(sp, qi, ui, vi, dt, p_h[i], DevStress{sxx(z), syy(z), sxy(z)}, zeps(z));
+    s.xx[i] = si.xx, s.yy[i] = si.yy, s.xy[i] = si.xy;
+  }
+}
+#endif
+
 }  // namespace
 
 void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
@@ -104,16 +126,7 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
             s = half_step_deviator(sp, q, u, v, dt, p_h, s0, load_lanes(zeps, z0, nz));
           }
         } else {
-          for (int i = 0; i < W && z0 + i < nz; ++i) {
-            const int z = z0 + i;
-            const StrengthParams& sp = mats(zmat(z)).strength;
-            if (sp.type == kYieldNone) continue;
-            Quad qi;
-            Real ui[4], vi[4];
-            for (int k = 0; k < 4; ++k) qi.x[k] = q.x[k][i], qi.y[k] = q.y[k][i], ui[k] = u[k][i], vi[k] = v[k][i];
-            const DevStress si = half_step_deviator(sp, qi, ui, vi, dt, p_h[i], DevStress{sxx(z), syy(z), sxy(z)}, zeps(z));
-            s.xx[i] = si.xx, s.yy[i] = si.yy, s.xy[i] = si.xy;
-          }
+          mixed_block_deviator(zs, z0, nz, q, u, v, dt, p_h, s);
         }
         VReal fx[4], fy[4];
         const ViscosityOutT<VReal> vo =
