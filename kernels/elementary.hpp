@@ -158,8 +158,7 @@ KOKKOS_INLINE_FUNCTION Real vlog1p_or_log(bool m, Real a, Real b, bool active) {
 #if CRUSH_HOST_SIMD
 inline VReal vlog1p_or_log(VMask m, VReal a, VReal b, VMask active) {
   active = mand(active, mnot(mand(m, 1.0 + a == 1.0)));
-  int n = 0;
-  for (int i = 0; i < kSimdWidth; ++i) n += active[i] != 0;
+  const int n = count_of(active);
   if (n == 0) return a;
   if (4 * n <= kSimdWidth) {
     for (int i = 0; i < kSimdWidth; ++i)

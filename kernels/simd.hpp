@@ -136,6 +136,15 @@ inline bool any_of(VMask m) {
   return r != 0;
 #endif
 }
+inline int count_of(VMask m) {  // the number of lanes set
+#if defined(__AVX512F__)
+  return __builtin_popcount(_mm512_test_epi64_mask((__m512i)m, (__m512i)m));
+#else
+  int n = 0;
+  for (int i = 0; i < kSimdWidth; ++i) n += m[i] != 0;
+  return n;
+#endif
+}
 inline VReal vsqrt(VReal x) {
 #if defined(__AVX512F__)
   return (VReal)_mm512_sqrt_pd((__m512d)x);
@@ -156,6 +165,7 @@ inline VReal vabs(VReal x) {  // clears the sign bit, exactly like fabs
 inline VMask visfinite(VReal x) { return vabs(x) <= 1.7976931348623157e308; }  // false for inf, NaN
 template <class F>
 inline VReal lane_map(VMask m, VReal x, F f) {
+  if (!any_of(m)) return x;  // (the common case: no lane needs it)
   for (int i = 0; i < kSimdWidth; ++i)
     if (m[i]) x[i] = f(x[i]);
   return x;
