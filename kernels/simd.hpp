@@ -127,24 +127,18 @@ inline VMask fill_mask<VReal>(bool b) {
 inline VMask mand(VMask a, VMask b) { return a & b; }
 inline VMask mor(VMask a, VMask b) { return a | b; }
 inline VMask mnot(VMask a) { return ~a; }
-inline bool any_of(VMask m) {
+// bit i set where lane i is: one vptestmq on AVX-512 (no lane-by-lane reduction), else a loop
+inline unsigned lane_bits(VMask m) {
 #if defined(__AVX512F__)
-  return _mm512_test_epi64_mask((__m512i)m, (__m512i)m) != 0;  // one test into a mask (no lane reduction)
+  return _mm512_test_epi64_mask((__m512i)m, (__m512i)m);
 #else
-  long long r = 0;
-  for (int i = 0; i < kSimdWidth; ++i) r |= m[i];
-  return r != 0;
+  unsigned r = 0;
+  for (int i = 0; i < kSimdWidth; ++i) r |= (m[i] != 0 ? 1u : 0u) << i;
+  return r;
 #endif
 }
-inline int count_of(VMask m) {  // the number of lanes set
-#if defined(__AVX512F__)
-  return __builtin_popcount(_mm512_test_epi64_mask((__m512i)m, (__m512i)m));
-#else
-  int n = 0;
-  for (int i = 0; i < kSimdWidth; ++i) n += m[i] != 0;
-  return n;
-#endif
-}
+inline bool any_of(VMask m) { return lane_bits(m) != 0; }
+inline int count_of(VMask m) { return __builtin_popcount(lane_bits(m)); }  // the number of lanes set
 inline VReal vsqrt(VReal x) {
 #if defined(__AVX512F__)
   return (VReal)_mm512_sqrt_pd((__m512d)x);
@@ -202,9 +196,9 @@ struct ZoneIO<VReal> {
   // lane-by-lane extraction and branches on the hot path)
   template <class V>
   static void store_if(const V& v, int z0, int n, VMask m, const VReal& x) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#if defined(__AVX512F__)
     if (z0 + kSimdWidth <= n) {
-      _mm512_mask_storeu_pd(v.data() + z0, _mm512_movepi64_mask((__m512i)m), (__m512d)x);
+      _mm512_mask_storeu_pd(v.data() + z0, static_cast<__mmask8>(lane_bits(m)), (__m512d)x);
       return;
     }
 #endif

@@ -201,6 +201,45 @@ TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) {
     for (int k = 0; k < 4; ++k) EXPECT_EQ(corner(4 * z + k), 10.0 * z + k + (z >= z0 ? 1000.0 : 0.0));
 }
 
+// The mask tests and the block I/O the zone update writes its state with (AVX-512: one mask test,
+// one masked / narrowing store): every mask of the lanes, full blocks and a partial last block.
+TEST(SimdPack, MaskTestsAndBlockStores) {
+  const int n = 2 * kSimdWidth + kSimdWidth / 2;  // two full blocks and a partial one
+  Kokkos::View<double*, Kokkos::HostSpace> f("f", n);
+  Kokkos::View<int*, Kokkos::HostSpace> it("it", n), mx("mx", n), mat("mat", n);
+  for (unsigned bitsm = 0; bitsm < (1u << kSimdWidth); ++bitsm) {
+    VMask m;
+    int count = 0;
+    for (int i = 0; i < kSimdWidth; ++i) m[i] = (bitsm >> i) & 1u ? -1 : 0, count += (bitsm >> i) & 1u;
+    ASSERT_EQ(lane_bits(m), bitsm);
+    ASSERT_EQ(any_of(m), bitsm != 0);
+    ASSERT_EQ(count_of(m), count);
+    for (const int z0 : {0, kSimdWidth, 2 * kSimdWidth}) {
+      VReal x;
+      VMask k;
+      for (int z = 0; z < n; ++z) f(z) = -1.0, it(z) = -7, mx(z) = 3, mat(z) = 2;
+      for (int i = 0; i < kSimdWidth; ++i) x[i] = 10.0 + i, k[i] = (i * 5 + bitsm) % 7;  // counts 0..6
+      ZoneIO<VReal>::store_if(f, z0, n, m, x);
+      ZoneIO<VReal>::store_int(it, z0, n, k);
+      ZoneIO<VReal>::max_int(mx, z0, n, k);
+      for (int z = 0; z < n; ++z) {
+        const int i = z - z0;
+        const bool in = i >= 0 && i < kSimdWidth;
+        ASSERT_EQ(f(z), in && ((bitsm >> i) & 1u) ? 10.0 + i : -1.0) << "store_if z0 " << z0 << " z " << z;
+        ASSERT_EQ(it(z), in ? static_cast<int>(k[i]) : -7) << "store_int z0 " << z0 << " z " << z;
+        ASSERT_EQ(mx(z), in && k[i] > 3 ? static_cast<int>(k[i]) : 3) << "max_int z0 " << z0 << " z " << z;
+      }
+      // one material, unless lane i of the block differs (a partial block is never "one material")
+      const bool full = z0 + kSimdWidth <= n;
+      ASSERT_EQ(block_material(mat, z0, n), full ? 2 : -1);
+      if (full && bitsm < static_cast<unsigned>(kSimdWidth)) {
+        mat(z0 + static_cast<int>(bitsm)) = 5;
+        ASSERT_EQ(block_material(mat, z0, n), -1) << "lane " << bitsm;
+      }
+    }
+  }
+}
+
 namespace {
 VReal lanes_of(const std::vector<double>& a, int i0) {  // a[i0 + i], wrapping around
   VReal r;
@@ -334,6 +373,7 @@ TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host 
 TEST(SimdPack, StrengthLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) { GTEST_SKIP() << "no host SIMD packs in this build"; }
+TEST(SimdPack, MaskTestsAndBlockStores) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, GathersAndCornerTransposes) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, GeometryLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, ViscosityLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
