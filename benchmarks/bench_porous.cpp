@@ -119,14 +119,28 @@ static void BM_Cycle_PorousStrip(benchmark::State& st) {
 }
 BENCHMARK(BM_Cycle_PorousStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-static void BM_Cycle_SugarStrip(benchmark::State& st) {
-  // ~3e5 zones of the paper's continuum sugar: Mie-Grueneisen + MK chi solve + J2 with Y(P)
-  crush::Problem P = crush::build_problem(crush::Deck::from_string(
+// the paper's continuum sugar on an nx x ny strip: Mie-Grueneisen + MK chi solve + J2 with Y(P)
+crush::Problem sugar_strip(int nx, int ny) {
+  return crush::build_problem(crush::Deck::from_string(
       read_deck(), "sugar_strip",
-      {"mesh.blocks.stack.sugar.nx=3000", "mesh.blocks.ny=100", "mesh.blocks.height=0.1",
-       "materials.sugar.strength.shear_modulus=0.1", "materials.sugar.strength.yield.pressure_sigmoid.b=0.132",
+      {"mesh.blocks.stack.sugar.nx=" + std::to_string(nx), "mesh.blocks.ny=" + std::to_string(ny),
+       "mesh.blocks.height=0.1", "materials.sugar.strength.shear_modulus=0.1",
+       "materials.sugar.strength.yield.pressure_sigmoid.b=0.132",
        "materials.sugar.strength.yield.pressure_sigmoid.c=1.9e-3",
        "materials.sugar.strength.yield.pressure_sigmoid.d=1e-4"}));
+}
+
+static void BM_Cycle_SugarStrip(benchmark::State& st) {
+  // ~3e5 zones (~120 MB of fields: from DRAM)
+  crush::Problem P = sugar_strip(3000, 100);
   crush_bench::time_cycles(st, P, 400);
 }
 BENCHMARK(BM_Cycle_SugarStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_Cycle_CachedSugarStrip(benchmark::State& st) {
+  // the same strip in 300 x 100 zones (3e4, ~12 MB: within one L3 slice of this VM's EPYC): if it
+  // runs at the 3e5 strip's rate per zone, memory bandwidth is not what limits the full cycle
+  crush::Problem P = sugar_strip(300, 100);
+  crush_bench::time_cycles(st, P, 400);
+}
+BENCHMARK(BM_Cycle_CachedSugarStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
