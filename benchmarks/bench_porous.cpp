@@ -120,7 +120,7 @@ static void BM_Cycle_PorousStrip(benchmark::State& st) {
 BENCHMARK(BM_Cycle_PorousStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // the paper's continuum sugar on an nx x ny strip: Mie-Grueneisen + MK chi solve + J2 with Y(P)
-crush::Problem sugar_strip(int nx, int ny) {
+static crush::Problem sugar_strip(int nx, int ny) {
   return crush::build_problem(crush::Deck::from_string(
       read_deck(), "sugar_strip",
       {"mesh.blocks.stack.sugar.nx=" + std::to_string(nx), "mesh.blocks.ny=" + std::to_string(ny),
