@@ -217,7 +217,7 @@ struct ZoneIO<VReal> {
   }
   template <class V>
   static void max_int(const V& v, int z0, int n, VMask x) {
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && defined(__AVX512VL__)  // (the 256-bit compare into a mask is AVX-512VL)
     if (z0 + kSimdWidth <= n) {
       __m256i* p = reinterpret_cast<__m256i*>(v.data() + z0);
       const __m256i old = _mm256_loadu_si256(p), now = _mm512_cvtepi64_epi32((__m512i)x);
