@@ -140,9 +140,24 @@ void Deck::apply_override(const std::string& a) {
   const std::string path = a.substr(0, eq), value = a.substr(eq + 1);
   std::vector<std::string> comps;
   std::stringstream ps(path);
+  // a list element by index is `list.0` or, as the deck's messages write it, `list[0]`
   for (std::string c; std::getline(ps, c, '.');) {
     if (c.empty()) throw DeckError("--set " + a + ": empty component in key path");
-    comps.push_back(c);
+    const auto open = c.find('[');
+    if (open == std::string::npos) {
+      if (c.find(']') != std::string::npos) throw DeckError("--set " + a + ": ']' without '[' in '" + c + "'");
+      comps.push_back(c);
+      continue;
+    }
+    if (open == 0) throw DeckError("--set " + a + ": '" + c + "' has no key before '['");
+    comps.push_back(c.substr(0, open));
+    for (size_t i = open; i < c.size();) {
+      const auto close = c.find(']', i);
+      if (c[i] != '[' || close == std::string::npos || close == i + 1)
+        throw DeckError("--set " + a + ": '" + c + "': expected key[index]");
+      comps.push_back(c.substr(i + 1, close - i - 1));
+      i = close + 1;
+    }
   }
   YAML::Node val;
   try {

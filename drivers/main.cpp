@@ -217,9 +217,9 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "crush: %s; outputs so far in %s\ncrush: continue with: crush run --restart %s\n",
                        R.message.c_str(), dir.c_str(), dir.c_str());
         }
-        std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e\n",
+        std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e (%.2e of %.2e Mbar cm^3/cm)\n",
                     P.title.empty() ? deck_file.c_str() : P.title.c_str(), R.status.c_str(), R.cycles, R.t, R.wall,
-                    R.zone_cycles_per_s, R.energy_rel_change);
+                    R.zone_cycles_per_s, R.energy_rel_change, R.energy_change, R.energy_scale);
         std::printf("crush: output in %s\n", dir.c_str());
         rc = R.exit_code;
       }

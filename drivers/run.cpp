@@ -356,7 +356,9 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   R.zone_cycles_per_s = R.wall > 0 ? static_cast<double>(cycle - cycle_start) * mesh.num_zones / R.wall : 0.0;
   const double e_end = total_kinetic_energy(mesh) + total_internal_energy(zs);
   const double e_scale = std::max({std::fabs(rs.e_start), std::fabs(e_end), 1e-300});
-  R.energy_rel_change = (e_end - rs.e_start - rs.w_boundary) / e_scale;
+  R.energy_change = e_end - rs.e_start - rs.w_boundary;
+  R.energy_scale = std::max(std::fabs(rs.e_start), std::fabs(e_end));
+  R.energy_rel_change = R.energy_change / e_scale;
 
   // failure report
   Json fj;
@@ -407,6 +409,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   s.num("zone_cycles_per_second", R.zone_cycles_per_s);
   s.num("energy_initial", rs.e_start).num("energy_final", e_end).num("boundary_work", rs.w_boundary);
   s.num("relative_energy_change", R.energy_rel_change);
+  s.num("energy_change", R.energy_change);
   s.raw("dt_limiter_counts", limits).integer("dt_most_limiting_zone", top_zone);
   s.str("git_hash", CRUSH_GIT_HASH).str("crush_version", CRUSH_VERSION);
   s.str("kokkos_backend", backend_name()).integer("threads", ExecSpace().concurrency());

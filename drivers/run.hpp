@@ -24,6 +24,9 @@ struct RunResult {
   std::string message;
   long long cycles = 0;
   double t = 0.0, wall = 0.0, zone_cycles_per_s = 0.0, energy_rel_change = 0.0;
+  // absolute (Mbar cm^3 per cm of depth) and the total it is relative to: for a problem at rest
+  // the relative change is round-off over round-off
+  double energy_change = 0.0, energy_scale = 0.0;
 };
 
 // A fresh run, or (restart != nullptr) the continuation of the state read from a checkpoint

@@ -92,6 +92,23 @@ TEST(Deck, OverridesApplyAndAreNamedInErrors) {
   EXPECT_NE(error_of(kGood, {"hydro.cfll=0.5"}).find("unknown key"), std::string::npos);
 }
 
+// a list element by index: `gauges.0.x` and `gauges[0].x` (as the error messages write paths)
+// set the same key; a malformed bracket is an error that names the argument
+TEST(Deck, OverridesTakeListIndexInBrackets) {
+  for (const char* set : {"gauges.0.x=0.25", "gauges[0].x=0.25", "mesh.blocks.stack[0].nx=20"}) {
+    const Deck d = Deck::from_string(kGood, "good.yaml", {set});
+    const auto g = d.root().child("gauges").list()[0];
+    const auto b = d.root().child("mesh").child("blocks").child("stack").list()[0];
+    EXPECT_EQ(std::string(set).find("gauges") == 0 ? 0.25 : 0.5, g.real("x")) << set;
+    EXPECT_EQ(std::string(set).find("stack") != std::string::npos ? 20 : 10, b.integer("nx")) << set;
+  }
+  EXPECT_NE(error_of(kGood, {"gauges[3].x=0.2"}).find("'gauges' has no element '3'"), std::string::npos)
+      << error_of(kGood, {"gauges[3].x=0.2"});
+  for (const char* bad : {"gauges[0.x=0.2", "gauges[].x=0.2", "[0].x=0.2", "gauges]0[.x=0.2", "gauges[0]x.y=1"})
+    EXPECT_NE(error_of(kGood, {bad}).find(std::string("--set ") + bad), std::string::npos) << bad << ": "
+                                                                                           << error_of(kGood, {bad});
+}
+
 TEST(Deck, SchemaDocumentsEveryKey) {
   for (const auto& s : deck_schema()) EXPECT_FALSE(s.doc.empty()) << s.path;
   const std::string md = schema_text(true);
