@@ -7,6 +7,7 @@
 // 128+signal interrupted by SIGINT/SIGTERM (a checkpoint and the outputs so far were written).
 #include <Kokkos_Core.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <unistd.h>
@@ -116,6 +117,11 @@ int main(int argc, char** argv) {
     return usage("--restart takes the deck from the checkpoint: give no DECK (change time.end etc. with --set)");
   if (deck_file.empty() && restart_arg.empty()) return usage("no deck given");
 
+  // With neither OMP_PROC_BIND nor OMP_PLACES set, libgomp (which read the environment before
+  // main) binds no thread: saying so changes nothing but keeps Kokkos from printing its four lines
+  // of binding advice on every run. Binding stays the user's choice (ci/main.sh and ci/bench.sh
+  // set spread/threads; two single-thread sweep jobs must not both be pinned to core 0).
+  if (!std::getenv("OMP_PROC_BIND") && !std::getenv("OMP_PLACES")) setenv("OMP_PROC_BIND", "false", 0);
   int kargc = static_cast<int>(kargv.size());
   Kokkos::initialize(kargc, kargv.data());
   int rc = 0;
