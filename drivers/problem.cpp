@@ -190,9 +190,13 @@ Problem build_problem(const Deck& deck) {
   P.mesh = make_device_mesh(hm);
   P.zs = make_zone_state(nz);
   P.zs.materials = Kokkos::View<Material*, MemSpace>("materials", P.materials.size());
+  bool strength_fields = false;
   {
     auto h = Kokkos::create_mirror_view(P.zs.materials);
-    for (size_t i = 0; i < P.materials.size(); ++i) h(i) = P.materials[i];
+    for (size_t i = 0; i < P.materials.size(); ++i) {
+      h(i) = P.materials[i];
+      if (P.materials[i].strength.type != kYieldNone) strength_fields = true;
+    }
     Kokkos::deep_copy(P.zs.materials, h);
   }
   // zone state
@@ -338,6 +342,7 @@ Problem build_problem(const Deck& deck) {
 
   // numerics
   const DeckNode h = root.child("hydro");
+  P.hp.strength_fields = strength_fields;
   P.hp.cfl = h.real("cfl");
   P.hp.cflv = h.real("cflv");
   P.hp.q1 = h.real("q1");

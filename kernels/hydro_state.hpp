@@ -35,6 +35,9 @@ struct HydroParams {
   int viscosity = 0;     // 0 tensor (Campbell-Shashkov), 1 edge
   Real hg_alpha = 0.5;   // sub-zonal pressure (hourglass) coefficient
   Real hg_cs_min = 0.0;  // sound-speed floor in the hourglass pressure
+  // set at setup, not a deck key: some material has strength, so the host kernels prefetch the
+  // stress fields (a hint only: no value depends on it)
+  bool strength_fields = false;
 };
 
 // Why a step had the dt it had. Values < 0 report a failure found while computing dt.

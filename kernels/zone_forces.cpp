@@ -98,11 +98,19 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
   const int nz = mesh.num_zones;
 #if CRUSH_HOST_SIMD
   constexpr int W = kSimdWidth;
+  const bool pf_strength = hp.strength_fields;
   Kokkos::parallel_for(
       "crush::zone_forces", zone_policy((nz + W - 1) / W), KOKKOS_LAMBDA(const int b) {
         const int z0 = b * W;
         QuadT<VReal> q;
         VReal u[4], v[4], cm[4];
+        // the fields this block reads, kPrefetchBlocks blocks ahead (simd.hpp)
+        prefetch_zone_nodes(zn, z0);
+        prefetch_corner_lanes(cmass, z0);
+        prefetch_lanes(zmass, z0), prefetch_lanes(zp, z0), prefetch_lanes(zdp, z0), prefetch_lanes(zrho, z0);
+        prefetch_lanes(zcs, z0);
+        if (pf_strength)
+          prefetch_lanes(sxx, z0), prefetch_lanes(syy, z0), prefetch_lanes(sxy, z0), prefetch_lanes(zeps, z0);
         const BlockNodes nodes = block_nodes(zn, z0, nz);
         gather_nodes(nu, nodes, u);
         gather_nodes(nv, nodes, v);

@@ -29,7 +29,7 @@ struct ZoneEnd {
   View1<Real> sxx, syy, sxy, zeps, zwp;
   Kokkos::View<Material*, MemSpace> mats;
   Real dt, cfl, cflv;
-  bool do_work;
+  bool do_work, strength_fields;
   KOKKOS_INLINE_FUNCTION int mesh_zones() const { return static_cast<int>(zmass.extent(0)); }
 
   // The end-of-step geometry of a zone, or of a pack of kSimdWidth zones (simd.hpp): positions,
@@ -179,6 +179,13 @@ struct ZoneEnd {
     const int z0 = b * W;
     Geometry<VReal> g;
     VReal fx[4], fy[4];
+    // the fields this block reads, kPrefetchBlocks blocks ahead (simd.hpp)
+    prefetch_zone_nodes(zn, z0);
+    prefetch_corner_lanes(cfx, z0), prefetch_corner_lanes(cfy, z0);
+    prefetch_lanes(ze, z0), prefetch_lanes(zmass, z0), prefetch_lanes(zarea, z0), prefetch_lanes(zchi, z0);
+    prefetch_lanes(zdu, z0);
+    if (strength_fields)
+      prefetch_lanes(sxx, z0), prefetch_lanes(syy, z0), prefetch_lanes(sxy, z0), prefetch_lanes(zeps, z0);
     const BlockNodes nodes = block_nodes(zn, z0, nz);
     gather_nodes(nx, nodes, g.q.x);
     gather_nodes(ny, nodes, g.q.y);
@@ -251,7 +258,7 @@ DtCandidate run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParam
             zs.zone_rho,     zs.zone_e,    zs.zone_p,    zs.zone_cs,     zs.zone_dpdrho,
             zs.zone_du,      zs.zone_chi,  zs.zone_iters, zs.zone_iters_max, zs.zone_sxx,
             zs.zone_syy,     zs.zone_sxy,  zs.zone_eps_p, zs.zone_wp,      zs.materials,
-            dt,              hp.cfl,       hp.cflv,       do_work};
+            dt,              hp.cfl,       hp.cflv,       do_work,       hp.strength_fields};
   MinLocV best;
 #if CRUSH_HOST_SIMD
   const int n = (mesh.num_zones + kSimdWidth - 1) / kSimdWidth;
