@@ -355,10 +355,9 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   R.t = t;
   R.zone_cycles_per_s = R.wall > 0 ? static_cast<double>(cycle - cycle_start) * mesh.num_zones / R.wall : 0.0;
   const double e_end = total_kinetic_energy(mesh) + total_internal_energy(zs);
-  const double e_scale = std::max({std::fabs(rs.e_start), std::fabs(e_end), 1e-300});
   R.energy_change = e_end - rs.e_start - rs.w_boundary;
   R.energy_scale = std::max(std::fabs(rs.e_start), std::fabs(e_end));
-  R.energy_rel_change = R.energy_change / e_scale;
+  R.energy_rel_change = R.energy_change / std::max(R.energy_scale, 1e-300);
 
   // failure report
   Json fj;

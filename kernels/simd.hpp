@@ -394,29 +394,20 @@ template <class V>
 inline void gather_nodes(const V& field, const BlockNodes& b, VReal out[4]) {
   for (int k = 0; k < 4; ++k) out[k] = gather(field.data(), b.id[k], b.consec[k]);
 }
-// Software prefetch, kPrefetchBlocks blocks ahead, of a zone field (one cache line of doubles per
-// block) and of a corner field (four). A zone kernel reads ~20 streams, more than the hardware
-// stream prefetcher follows. A prefetch changes no value; past the end of a field it is skipped.
+// Software prefetch of the block kPrefetchBlocks blocks ahead of block z0 in a field of PerZone
+// values per zone (1: a zone field, one line of doubles; 4: a corner field or the zone-node table).
+// A zone kernel reads ~20 streams, more than the hardware stream prefetcher follows. A prefetch
+// changes no value; a block past the end of the field is skipped.
 #ifndef CRUSH_PREFETCH_BLOCKS
 #define CRUSH_PREFETCH_BLOCKS 4
 #endif
 constexpr int kPrefetchBlocks = CRUSH_PREFETCH_BLOCKS;
-template <class V>
-inline void prefetch_lanes(const V& field, int z0) {
+template <int PerZone, class V>
+inline void prefetch_block(const V& field, int z0) {
   const int z = z0 + kPrefetchBlocks * kSimdWidth;
-  if (kPrefetchBlocks > 0 && z < static_cast<int>(field.extent(0))) __builtin_prefetch(field.data() + z);
-}
-template <class V>
-inline void prefetch_corner_lanes(const V& field, int z0) {
-  const int c = 4 * (z0 + kPrefetchBlocks * kSimdWidth);
-  if (kPrefetchBlocks > 0 && c + 4 * kSimdWidth <= static_cast<int>(field.extent(0)))
-    for (int l = 0; l < 4 * kSimdWidth; l += 64 / static_cast<int>(sizeof(Real))) __builtin_prefetch(field.data() + c + l);
-}
-template <class ZN>  // the 4 node ids of each zone: two lines per block
-inline void prefetch_zone_nodes(const ZN& zn, int z0) {
-  const int z = z0 + kPrefetchBlocks * kSimdWidth;
-  if (kPrefetchBlocks > 0 && z + kSimdWidth <= static_cast<int>(zn.extent(0)))
-    for (int l = 0; l < 4 * kSimdWidth; l += 64 / static_cast<int>(sizeof(int))) __builtin_prefetch(&zn(z, 0) + l);
+  if (kPrefetchBlocks <= 0 || (z + kSimdWidth) * PerZone > static_cast<int>(field.size())) return;
+  const char* p = reinterpret_cast<const char*>(field.data() + PerZone * z);
+  for (int b = 0; b < PerZone * kSimdWidth * static_cast<int>(sizeof(*field.data())); b += 64) __builtin_prefetch(p + b);
 }
 // out[k][i] = field(4 (z0 + i) + k), a corner field
 template <class V>

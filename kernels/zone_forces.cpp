@@ -105,12 +105,12 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
         QuadT<VReal> q;
         VReal u[4], v[4], cm[4];
         // the fields this block reads, kPrefetchBlocks blocks ahead (simd.hpp)
-        prefetch_zone_nodes(zn, z0);
-        prefetch_corner_lanes(cmass, z0);
-        prefetch_lanes(zmass, z0), prefetch_lanes(zp, z0), prefetch_lanes(zdp, z0), prefetch_lanes(zrho, z0);
-        prefetch_lanes(zcs, z0);
+        prefetch_block<4>(zn, z0);
+        prefetch_block<4>(cmass, z0);
+        prefetch_block<1>(zmass, z0), prefetch_block<1>(zp, z0), prefetch_block<1>(zdp, z0), prefetch_block<1>(zrho, z0);
+        prefetch_block<1>(zcs, z0);
         if (pf_strength)
-          prefetch_lanes(sxx, z0), prefetch_lanes(syy, z0), prefetch_lanes(sxy, z0), prefetch_lanes(zeps, z0);
+          prefetch_block<1>(sxx, z0), prefetch_block<1>(syy, z0), prefetch_block<1>(sxy, z0), prefetch_block<1>(zeps, z0);
         const BlockNodes nodes = block_nodes(zn, z0, nz);
         gather_nodes(nu, nodes, u);
         gather_nodes(nv, nodes, v);

@@ -180,12 +180,12 @@ struct ZoneEnd {
     Geometry<VReal> g;
     VReal fx[4], fy[4];
     // the fields this block reads, kPrefetchBlocks blocks ahead (simd.hpp)
-    prefetch_zone_nodes(zn, z0);
-    prefetch_corner_lanes(cfx, z0), prefetch_corner_lanes(cfy, z0);
-    prefetch_lanes(ze, z0), prefetch_lanes(zmass, z0), prefetch_lanes(zarea, z0), prefetch_lanes(zchi, z0);
-    prefetch_lanes(zdu, z0);
+    prefetch_block<4>(zn, z0);
+    prefetch_block<4>(cfx, z0), prefetch_block<4>(cfy, z0);
+    prefetch_block<1>(ze, z0), prefetch_block<1>(zmass, z0), prefetch_block<1>(zarea, z0), prefetch_block<1>(zchi, z0);
+    prefetch_block<1>(zdu, z0);
     if (strength_fields)
-      prefetch_lanes(sxx, z0), prefetch_lanes(syy, z0), prefetch_lanes(sxy, z0), prefetch_lanes(zeps, z0);
+      prefetch_block<1>(sxx, z0), prefetch_block<1>(syy, z0), prefetch_block<1>(sxy, z0), prefetch_block<1>(zeps, z0);
     const BlockNodes nodes = block_nodes(zn, z0, nz);
     gather_nodes(nx, nodes, g.q.x);
     gather_nodes(ny, nodes, g.q.y);
