@@ -144,3 +144,11 @@ static void BM_Cycle_CachedSugarStrip(benchmark::State& st) {
   crush_bench::time_cycles(st, P, 400);
 }
 BENCHMARK(BM_Cycle_CachedSugarStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_Cycle_L2SugarStrip(benchmark::State& st) {
+  // the same strip in 300 x 10 zones (3e3, ~1.2 MB: within one core's L2): the arithmetic alone,
+  // without the shared L3 and DRAM of a busy VM -- the steadiest A/B of a kernel change
+  crush::Problem P = sugar_strip(300, 10);
+  crush_bench::time_cycles(st, P, 400);
+}
+BENCHMARK(BM_Cycle_L2SugarStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
