@@ -99,6 +99,29 @@ constexpr int kSimdWidth = 2;
 typedef Real VReal __attribute__((vector_size(sizeof(Real) * kSimdWidth)));
 using VMask = decltype(VReal{} < VReal{});  // lanes all-ones (true) or zero
 
+// A whole pack from / to kSimdWidth consecutive doubles (unaligned), as one vector move. Not
+// memcpy: GCC expands a 64-byte memcpy as two 32-byte moves where its tuning prefers 256-bit
+// vectors (-march=native on Intel server cores), and the pack then reads back through the stack
+// with a store-forwarding stall (27% of the zone update's samples on a Xeon with AMX).
+inline VReal load_pack(const Real* p) {
+#if defined(__AVX512F__)
+  return (VReal)_mm512_loadu_pd(p);
+#elif defined(__AVX__)
+  return (VReal)_mm256_loadu_pd(p);
+#else
+  return (VReal)_mm_loadu_pd(p);
+#endif
+}
+inline void store_pack(Real* p, VReal x) {
+#if defined(__AVX512F__)
+  _mm512_storeu_pd(p, (__m512d)x);
+#elif defined(__AVX__)
+  _mm256_storeu_pd(p, (__m256d)x);
+#else
+  _mm_storeu_pd(p, (__m128d)x);
+#endif
+}
+
 inline VReal splat(Real x) {  // (not 0 + x: that would turn -0 into +0)
   VReal r;
   for (int i = 0; i < kSimdWidth; ++i) r[i] = x;
@@ -171,7 +194,7 @@ template <class V>
 inline VReal load_lanes(const V& view, int z0, int n) {
   VReal r;
   if (z0 + kSimdWidth <= n) {
-    std::memcpy(&r, view.data() + z0, sizeof r);
+    r = load_pack(view.data() + z0);
   } else {
     for (int i = 0; i < kSimdWidth; ++i) r[i] = view(z0 + i < n ? z0 + i : n - 1);
   }
@@ -180,7 +203,7 @@ inline VReal load_lanes(const V& view, int z0, int n) {
 template <class V>
 inline void store_lanes(const V& view, int z0, int n, const VReal& r) {
   if (z0 + kSimdWidth <= n) {
-    std::memcpy(view.data() + z0, &r, sizeof r);
+    store_pack(view.data() + z0, r);
   } else {
     for (int i = 0; z0 + i < n; ++i) view(z0 + i) = r[i];
   }
@@ -297,9 +320,7 @@ inline bool consecutive(VInt idx) {
 }
 inline VReal gather(const Real* p, VInt idx, bool consec) {
   if (consec) {
-    VReal r;
-    std::memcpy(&r, p + idx[0], sizeof r);
-    return r;
+    return load_pack(p + idx[0]);
   }
   return gather(p, idx);
 }
@@ -309,8 +330,8 @@ inline VReal gather(const Real* p, VInt idx, bool consec) {
 typedef long long VI64 __attribute__((vector_size(sizeof(Real) * kSimdWidth)));
 inline void load_corners(const Real* p, VReal c[4]) {
 #if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
-  VReal a[4];
-  std::memcpy(a, p, sizeof a);
+  const VReal a[4] = {load_pack(p), load_pack(p + kSimdWidth), load_pack(p + 2 * kSimdWidth),
+                      load_pack(p + 3 * kSimdWidth)};
   {  // kSimdWidth 8: a[j] = corners 0-3 of zones 2j, 2j+1
     const VI64 lo = {0, 4, 8, 12, 1, 5, 9, 13}, hi = {2, 6, 10, 14, 3, 7, 11, 15};
     const VReal b0 = __builtin_shuffle(a[0], a[1], lo), b1 = __builtin_shuffle(a[0], a[1], hi);
@@ -323,8 +344,8 @@ inline void load_corners(const Real* p, VReal c[4]) {
     return;
   }
 #elif defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
-  VReal a[4];
-  std::memcpy(a, p, sizeof a);
+  const VReal a[4] = {load_pack(p), load_pack(p + kSimdWidth), load_pack(p + 2 * kSimdWidth),
+                      load_pack(p + 3 * kSimdWidth)};
   {  // kSimdWidth 4: a[j] = corners 0-3 of zone j
     const VI64 lo = {0, 4, 1, 5}, hi = {2, 6, 3, 7};
     const VReal b0 = __builtin_shuffle(a[0], a[1], lo), b1 = __builtin_shuffle(a[0], a[1], hi);
@@ -350,7 +371,7 @@ inline void store_corners(Real* p, const VReal c[4]) {
     const VI64 p0 = {0, 1, 8, 9, 2, 3, 10, 11}, p1 = {4, 5, 12, 13, 6, 7, 14, 15};
     VReal a[4] = {__builtin_shuffle(b0, b2, p0), __builtin_shuffle(b0, b2, p1), __builtin_shuffle(b1, b3, p0),
                   __builtin_shuffle(b1, b3, p1)};
-    std::memcpy(p, a, sizeof a);
+    for (int j = 0; j < 4; ++j) store_pack(p + j * kSimdWidth, a[j]);
     return;
   }
 #elif defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
@@ -361,7 +382,7 @@ inline void store_corners(Real* p, const VReal c[4]) {
     const VI64 first = {0, 1, 4, 5}, second = {2, 3, 6, 7};
     VReal a[4] = {__builtin_shuffle(b0, b2, first), __builtin_shuffle(b0, b2, second),
                   __builtin_shuffle(b1, b3, first), __builtin_shuffle(b1, b3, second)};
-    std::memcpy(p, a, sizeof a);
+    for (int j = 0; j < 4; ++j) store_pack(p + j * kSimdWidth, a[j]);
     return;
   }
 #endif
