@@ -55,7 +55,7 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-fno-math-errno -ffp-contract=off)
   if(CRUSH_NATIVE)
-    # 512-bit moves too where the CPU has them: GCC's Intel-server tuning prefers 256-bit, and then
+    # 512-bit moves too where the CPU has them: GCC's Intel tunings prefer 256-bit, and then
     # copies whole AVX-512 packs (structs of them, spills) in 32-byte halves that read back through
     # a store-forwarding stall (benchmarks/README "Session 11"). No effect on the arithmetic's bits.
     add_compile_options(-march=native -mprefer-vector-width=512)

@@ -101,8 +101,8 @@ using VMask = decltype(VReal{} < VReal{});  // lanes all-ones (true) or zero
 
 // A whole pack from / to kSimdWidth consecutive doubles (unaligned), as one vector move. Not
 // memcpy: GCC expands a 64-byte memcpy as two 32-byte moves where its tuning prefers 256-bit
-// vectors (-march=native on Intel server cores), and the pack then reads back through the stack
-// with a store-forwarding stall (27% of the zone update's samples on a Xeon with AMX).
+// vectors (its Intel tunings; GCC 12 tunes this project's Xeon VM as rocketlake), and the pack
+// reads back through the stack with a store-forwarding stall (27% of the zone update's samples).
 inline VReal load_pack(const Real* p) {
 #if defined(__AVX512F__)
   return (VReal)_mm512_loadu_pd(p);

@@ -176,6 +176,20 @@ TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) {
   }
 }
 
+// load_pack / store_pack (one vector move each, unaligned): every lane, at every offset within a
+// cache line, and a store touches exactly its kSimdWidth doubles.
+TEST(SimdPack, WholePackMovesAtAnyOffset) {
+  std::vector<double> field(4 * kSimdWidth);
+  for (std::size_t j = 0; j < field.size(); ++j) field[j] = 0.75 * j - 2.0;
+  for (int off = 0; off < kSimdWidth; ++off) {
+    const VReal a = load_pack(field.data() + off);
+    for (int i = 0; i < kSimdWidth; ++i) EXPECT_EQ(a[i], field[off + i]) << "offset " << off << " lane " << i;
+    std::vector<double> out(field.size(), -7.0);
+    store_pack(out.data() + off, a + 1.0);
+    for (int j = 0; j < static_cast<int>(out.size()); ++j)
+      EXPECT_EQ(out[j], j >= off && j < off + kSimdWidth ? field[j] + 1.0 : -7.0) << "offset " << off << " index " << j;
+  }
+}
 TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) {
   const int n = kSimdWidth + kSimdWidth / 2;  // block 1 is partial: half a block (also for 2 lanes)
   Kokkos::View<int* [4], Kokkos::LayoutRight, Kokkos::HostSpace> zn("zn", n);
@@ -372,6 +386,7 @@ TEST(SimdPack, MieGruneisenLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host
 TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, StrengthLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, IdealGasLanesEqualScalarBitForBit) { GTEST_SKIP() << "no host SIMD packs in this build"; }
+TEST(SimdPack, WholePackMovesAtAnyOffset) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, PartialLastBlockRepeatsTheLastZone) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, MaskTestsAndBlockStores) { GTEST_SKIP() << "no host SIMD packs in this build"; }
 TEST(SimdPack, GathersAndCornerTransposes) { GTEST_SKIP() << "no host SIMD packs in this build"; }
