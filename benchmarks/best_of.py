@@ -21,7 +21,7 @@ def main(out, paths):
                 best[b["name"]] = b
     merged = dict(docs[0])
     merged["benchmarks"] = [best[b["name"]] for b in docs[0]["benchmarks"]]
-    merged["context"] = dict(docs[0]["context"], crush_rounds=len(docs))
+    merged["context"] = dict(docs[0]["context"], crush_rounds=sum(d["context"].get("crush_rounds", 1) for d in docs))
     json.dump(merged, open(out, "w"), indent=1)
 
 

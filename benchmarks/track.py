@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Store a benchmark result under benchmarks/results/ and compare it with the stored ones.
 
-usage: track.py BENCH_T1.json BENCH_T2.json [--store] [--tolerance 0.10]
+usage: track.py BENCH_T1.json BENCH_T2.json [--store] [--tolerance 0.10] [--flagged FILE] [--results DIR]
 Each stored result is one JSON file named <date>_<commit>.json holding, per benchmark and thread
 count, the rate (zone-cycles/s or zone-solves/s) and the machine class (cpu count, MHz, backend).
 Prints, per benchmark, the speed-up over the previous stored result of the same machine class, and
 exits 1 when a rate is more than `tolerance` below the best stored on that machine class.
+--flagged FILE writes those benchmarks, one `name@threads` per line (empty file: none), so that
+ci/bench.sh can run them again before it calls a drop a regression.
 """
 import argparse
 import datetime
@@ -38,6 +40,8 @@ def main():
     ap.add_argument("t2")
     ap.add_argument("--store", action="store_true")
     ap.add_argument("--tolerance", type=float, default=0.10)
+    ap.add_argument("--flagged", help="write the benchmarks below the tolerance here")
+    ap.add_argument("--results", default=RESULTS, help="the stored results (default benchmarks/results)")
     a = ap.parse_args()
     machine, r1 = rates(a.t1)
     _, r2 = rates(a.t2)
@@ -46,11 +50,12 @@ def main():
                                     text=True).stdout.strip(),
            "rates": {f"{k}@1": v for k, v in r1.items()} | {f"{k}@2": v for k, v in r2.items()}}
     stored = []
-    for f in sorted(glob.glob(os.path.join(RESULTS, "*.json"))):
+    for f in sorted(glob.glob(os.path.join(a.results, "*.json"))):
         s = json.load(open(f))
         if s.get("machine") == machine:
             stored.append(s)
     worst = 0.0
+    flagged = []
     print(f"machine class {machine}: {len(stored)} stored result(s)")
     for key, v in now["rates"].items():
         prev = stored[-1]["rates"].get(key) if stored else None
@@ -59,12 +64,17 @@ def main():
         drop = 1 - v / best if best > 0 else 0.0
         worst = max(worst, drop)
         flag = "  REGRESSION" if drop > a.tolerance else ""
+        if flag:
+            flagged.append(key)
         print(f"  {key:45s} {v / 1e6:9.2f} M/s {speed}{flag}")
+    if a.flagged:
+        with open(a.flagged, "w") as f:
+            f.writelines(k + "\n" for k in flagged)
     if a.store:
-        os.makedirs(RESULTS, exist_ok=True)
+        os.makedirs(a.results, exist_ok=True)
         name = f"{datetime.datetime.now():%Y%m%d-%H%M}_{now['commit']}.json"
-        json.dump(now, open(os.path.join(RESULTS, name), "w"), indent=1)
-        print(f"stored benchmarks/results/{name}")
+        json.dump(now, open(os.path.join(a.results, name), "w"), indent=1)
+        print(f"stored {os.path.relpath(os.path.join(a.results, name))}")
     if worst > a.tolerance:
         print(f"a rate is {100 * worst:.0f}% below the best stored on this machine class (> {100 * a.tolerance:.0f}%)")
         return 1

@@ -6,16 +6,20 @@
 # The machine is a shared VM whose speed moves in phases of minutes: every benchmark runs in
 # --rounds rounds (default 2), each round 1 thread then 2 threads, and the best rate of each
 # benchmark and thread count is kept (benchmarks/best_of.py), so both columns see the same phases.
-# usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S] [--rounds N] [--store]
+# A benchmark that falls more than 10% below the best stored runs --confirm more rounds (default 2;
+# only the flagged ones) before the comparison is final: a phase of the VM that hit one benchmark
+# passes, a real regression stays below. Only the final comparison stores (--store) or fails.
+# usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S] [--rounds N] [--confirm N] [--store]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-filter="BM_" out="build/bench" mt=0.3 rounds=2 store=""
+filter="BM_" out="build/bench" mt=0.3 rounds=2 confirm=2 store=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --filter) filter=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --min-time) mt=$2; shift 2 ;;
     --rounds) rounds=$2; shift 2 ;;
+    --confirm) confirm=$2; shift 2 ;;
     --store) store=--store; shift ;;
     *) echo "unknown option $1"; exit 2 ;;
   esac
@@ -35,5 +39,26 @@ done
 for t in 1 2; do
   /usr/bin/python3 benchmarks/best_of.py "$out/bench_t$t.json" $(seq -f "$out/bench_t${t}_r%g.json" "$rounds")
 done
+# drops below the stored best: run those again (--confirm rounds) and keep the best of all rounds
+rm -f "$out"/bench_t*_c*.json
+if [ "$confirm" -gt 0 ] &&
+  ! /usr/bin/python3 benchmarks/track.py "$out/bench_t1.json" "$out/bench_t2.json" --flagged "$out/flagged.txt" \
+    >"$out/track_first.txt"; then
+  echo "[crush bench] below the stored best: $(tr '\n' ' ' <"$out/flagged.txt")-- $confirm more round(s) of those"
+  for r in $(seq "$confirm"); do
+    for t in 1 2; do
+      names=$(sed -n "s/@$t\$//p" "$out/flagged.txt")
+      [ -n "$names" ] || continue
+      regex=$(/usr/bin/python3 -c 'import re,sys; print("^(" + "|".join(re.escape(n) for n in sys.argv[1:]) + ")(/real_time)?$")' $names)
+      OMP_NUM_THREADS=$t OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
+        --benchmark_filter="$regex" --benchmark_min_time="$mt" \
+        --benchmark_out="$out/bench_t${t}_c$r.json" --benchmark_out_format=json >/dev/null
+    done
+  done
+  for t in 1 2; do
+    extra=$(ls "$out"/bench_t${t}_c*.json 2>/dev/null || true)
+    [ -z "$extra" ] || /usr/bin/python3 benchmarks/best_of.py "$out/bench_t$t.json" "$out/bench_t$t.json" $extra
+  done
+fi
 /usr/bin/python3 benchmarks/report.py "$out/bench_t1.json" "$out/bench_t2.json"
 /usr/bin/python3 benchmarks/track.py "$out/bench_t1.json" "$out/bench_t2.json" $store

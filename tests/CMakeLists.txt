@@ -84,3 +84,7 @@ set_tests_properties(Fuzz.DeckLoader PROPERTIES SKIP_RETURN_CODE 77 WORKING_DIRE
 add_test(NAME Build.FmaFreeBinaries
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fma_free.sh $<TARGET_FILE:crush> $<TARGET_FILE:crush_tests>)
 set_tests_properties(Build.FmaFreeBinaries PROPERTIES SKIP_RETURN_CODE 77)
+# benchmarks/track.py and best_of.py (what ci/bench.sh stores, compares and confirms) on synthetic results
+add_test(NAME Bench.TrackFlagsDropsBelowTheStoredBest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_track.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/bench_track)
