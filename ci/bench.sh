@@ -28,12 +28,14 @@ bash ci/setup.sh openmp
 cmake --preset openmp >/dev/null
 cmake --build --preset openmp --target crush_bench
 mkdir -p "$out"
+bench_run() {  # THREADS FILTER OUT.json
+  OMP_NUM_THREADS=$1 OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
+    --benchmark_filter="$2" --benchmark_min_time="$mt" --benchmark_out="$3" --benchmark_out_format=json >/dev/null
+}
 for r in $(seq "$rounds"); do
   for t in 1 2; do
     echo "[crush bench] round $r of $rounds, $t thread(s)"
-    OMP_NUM_THREADS=$t OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
-      --benchmark_filter="$filter" --benchmark_min_time="$mt" \
-      --benchmark_out="$out/bench_t${t}_r$r.json" --benchmark_out_format=json >/dev/null
+    bench_run "$t" "$filter" "$out/bench_t${t}_r$r.json"
   done
 done
 for t in 1 2; do
@@ -50,9 +52,7 @@ if [ "$confirm" -gt 0 ] &&
       names=$(sed -n "s/@$t\$//p" "$out/flagged.txt")
       [ -n "$names" ] || continue
       regex=$(/usr/bin/python3 -c 'import re,sys; print("^(" + "|".join(re.escape(n) for n in sys.argv[1:]) + ")(/real_time)?$")' $names)
-      OMP_NUM_THREADS=$t OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
-        --benchmark_filter="$regex" --benchmark_min_time="$mt" \
-        --benchmark_out="$out/bench_t${t}_c$r.json" --benchmark_out_format=json >/dev/null
+      bench_run "$t" "$regex" "$out/bench_t${t}_c$r.json"
     done
   done
   for t in 1 2; do
