@@ -34,6 +34,7 @@ crush_require(Kokkos)
 message(STATUS "crush: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, devices: ${Kokkos_DEVICES}")
 crush_require(Eigen3 3.3 NO_MODULE)
 crush_require(yaml-cpp)
+crush_require(nlohmann_json 3)
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 COMPONENTS C QUIET)
 if(NOT HDF5_FOUND)
@@ -71,7 +72,10 @@ endif()
 # ---- kernels: device code, no I/O ----
 add_library(crush_kernels STATIC
   kernels/mesh.cpp
+  kernels/surface.cpp
   kernels/setup.cpp
+  kernels/dt_vote.cpp
+  kernels/boundary_work.cpp
   kernels/zone_forces.cpp
   kernels/node_update.cpp
   kernels/zone_update.cpp
@@ -85,6 +89,7 @@ add_library(crush_drivers STATIC
   drivers/deck.cpp
   drivers/schema.cpp
   drivers/mesh_gen.cpp
+  drivers/assembler.cpp
   drivers/problem.cpp
   drivers/output.cpp
   drivers/metrics.cpp
@@ -92,7 +97,7 @@ add_library(crush_drivers STATIC
   drivers/h5io.cpp
   drivers/checkpoint.cpp)
 target_include_directories(crush_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
-target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen ${HDF5_C_LIBRARIES})
+target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
 target_include_directories(crush_drivers PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(crush_drivers PUBLIC CRUSH_GIT_HASH="${CRUSH_GIT_HASH}"
                            CRUSH_VERSION="${PROJECT_VERSION}")

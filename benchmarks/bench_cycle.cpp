@@ -10,3 +10,12 @@ static void BM_Cycle_Sedov(benchmark::State& st) {
   crush_bench::time_cycles(st, P, 20);
 }
 BENCHMARK(BM_Cycle_Sedov)->Arg(100)->Arg(316)->Arg(540)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same cycle with the node phase split (gather into node_fx/fy, then advance), as it runs when
+// a contributor adds node forces (contact): the price of the seam, against BM_Cycle_Sedov/540.
+static void BM_Cycle_SedovSplitNodes(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  crush::Problem P = crush_bench::sedov_problem(n);
+  crush_bench::time_cycles(st, P, 20, true);
+}
+BENCHMARK(BM_Cycle_SedovSplitNodes)->Arg(540)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -86,7 +86,25 @@ static void BM_Kernel_ZoneForces(benchmark::State& st) {
 static void BM_Kernel_NodeUpdate(benchmark::State& st) {
   auto& f = fixture();
   for (auto _ : st) {
-    crush::node_update(f.P.mesh, 0.0);  // dt = 0: same work, the mesh does not move
+    crush::gather_and_advance_nodes(f.P.mesh, 0.0);  // dt = 0: same work, the mesh does not move
+    Kokkos::fence();
+  }
+  rate(st, f.P.mesh.num_zones);
+}
+// the node phase split in two (when a contributor adds node forces): the gather, then the advance
+static void BM_Kernel_GatherNodeForces(benchmark::State& st) {
+  auto& f = fixture();
+  for (auto _ : st) {
+    crush::gather_node_forces(f.P.mesh);
+    Kokkos::fence();
+  }
+  rate(st, f.P.mesh.num_zones);
+}
+static void BM_Kernel_AdvanceNodes(benchmark::State& st) {
+  auto& f = fixture();
+  crush::gather_node_forces(f.P.mesh);
+  for (auto _ : st) {
+    crush::advance_nodes(f.P.mesh, 0.0);
     Kokkos::fence();
   }
   rate(st, f.P.mesh.num_zones);
@@ -124,6 +142,8 @@ static void BM_Kernel_Dt(benchmark::State& st) {
 }
 BENCHMARK(BM_Kernel_ZoneForces)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_Kernel_NodeUpdate)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_Kernel_GatherNodeForces)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_Kernel_AdvanceNodes)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_Kernel_ZoneUpdate)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_Kernel_Geometry)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_Kernel_Eos)->Unit(benchmark::kMicrosecond)->UseRealTime();

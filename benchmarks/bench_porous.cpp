@@ -35,7 +35,7 @@ SolveSet& solve_set() {
   S = new SolveSet;
   crush::Problem P = crush::build_problem(crush::Deck::from_string(read_deck(), "mk_piston"));
   S->mat = P.materials[0];
-  crush::DtCandidate c = crush::zone_init(P.mesh, P.zs, P.hp);
+  crush::DtVote c = crush::zone_init(P.mesh, P.zs, P.hp);
   double dt = 0.1 * c.dt;
   std::vector<double> r, e, x;
   for (int cyc = 0; cyc < 3000 && r.size() < 200000; ++cyc) {

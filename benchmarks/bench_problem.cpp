@@ -33,7 +33,7 @@ time: {end: 1.0}
 }
 
 void warm_up(crush::Problem& P, int cycles, double& dt) {
-  crush::DtCandidate c = crush::zone_init(P.mesh, P.zs, P.hp);
+  crush::DtVote c = crush::zone_init(P.mesh, P.zs, P.hp);
   dt = 0.1 * c.dt;
   for (int i = 0; i < cycles; ++i) {
     c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt);
@@ -41,12 +41,14 @@ void warm_up(crush::Problem& P, int cycles, double& dt) {
   }
 }
 
-void time_cycles(benchmark::State& st, crush::Problem& P, int warm_cycles) {
+void time_cycles(benchmark::State& st, crush::Problem& P, int warm_cycles, bool split_node_phase) {
   double dt;
   warm_up(P, warm_cycles, dt);
   const double dt_fixed = 0.5 * dt;  // a fixed, stable dt: every iteration does the same work
+  crush::HydroCycle cycle;
+  cycle.set_always_split(split_node_phase);
   for (auto _ : st) {
-    const crush::DtCandidate c = crush::hydro_cycle(P.mesh, P.zs, P.hp, dt_fixed);
+    const crush::DtVote c = cycle.step(P.mesh, P.zs, P.hp, dt_fixed);
     benchmark::DoNotOptimize(c.dt);
     Kokkos::fence();
   }

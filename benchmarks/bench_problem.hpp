@@ -9,6 +9,7 @@ namespace crush_bench {
 crush::Problem sedov_problem(int n);
 // advance a few cycles so the blast is developed (viscosity and hourglass forces are active)
 void warm_up(crush::Problem& P, int cycles, double& dt);
-// the timed loop of every whole-cycle benchmark: warm up, then cycles at half the stable dt, fenced
-void time_cycles(benchmark::State& st, crush::Problem& P, int warm_cycles);
+// the timed loop of every whole-cycle benchmark: warm up, then cycles at half the stable dt, fenced;
+// split_node_phase: the node phase as gather + advance (what a force contributor costs the cycle)
+void time_cycles(benchmark::State& st, crush::Problem& P, int warm_cycles, bool split_node_phase = false);
 }  // namespace crush_bench

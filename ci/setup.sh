@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # crush: install everything crush needs on a fresh Debian 12 machine. Idempotent: a second run costs seconds.
 # usage: bash ci/setup.sh [openmp] [debug] [serial]   (default: openmp)
-#  - Debian packages (compilers, Eigen, HDF5, yaml-cpp, GoogleTest, Google Benchmark, python plotting)
+#  - Debian packages (compilers, clang for the fuzzer, Eigen, HDF5, yaml-cpp, GoogleTest, Google Benchmark, python plotting)
 #  - Kokkos 3.4.01 with OpenMP+Serial backends, built from Debian's trilinos source package
 #    into a cached prefix (default: <repo>/.deps/kokkos-openmp, ignored by git).
 set -euo pipefail
@@ -13,8 +13,9 @@ log() { printf '[crush setup] %s\n' "$*" >&2; }
 
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 pkgs=(build-essential cmake ninja-build pkg-config git
-      libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-      python3 python3-numpy python3-matplotlib python3-h5py python3-yaml)
+      libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
+      python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
+      clang libclang-rt-14-dev)   # clang + its runtimes: the deck fuzzer (libFuzzer, ASan, UBSan) runs in every test run
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

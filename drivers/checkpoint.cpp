@@ -16,55 +16,22 @@ namespace {
 constexpr long long kFormatVersion = 1;
 constexpr const char* kFormatName = "crush-checkpoint";
 
-// Adding a field to ZoneState without adding it to the checkpoint would break bit-identical
-// restarts of the models that use it: this fails to compile until the list below is updated.
-static_assert(sizeof(ZoneState) == 19 * sizeof(View1<Real>),
-              "ZoneState changed: add the new field to visit_zone_fields() in drivers/checkpoint.cpp");
-
-// Every zone field that evolves (or is fixed at setup from the state, like the masses).
+// Every registry field (fields.hpp) with a checkpoint name, with its flags: f(info, view).
 template <class F>
-void visit_zone_fields(ZoneState& zs, F&& f) {
-  f("zones/mass", zs.zone_mass);
-  f("zones/area", zs.zone_area);
-  f("zones/rho", zs.zone_rho);
-  f("zones/e", zs.zone_e);
-  f("zones/p", zs.zone_p);
-  f("zones/cs", zs.zone_cs);
-  f("zones/dpdrho", zs.zone_dpdrho);
-  f("zones/q", zs.zone_q);
-  f("zones/du", zs.zone_du);
-  f("zones/chi", zs.zone_chi);
-  f("zones/iters", zs.zone_iters);
-  f("zones/iters_max", zs.zone_iters_max);
-  f("zones/s_xx", zs.zone_sxx);
-  f("zones/s_yy", zs.zone_syy);
-  f("zones/s_xy", zs.zone_sxy);
-  f("zones/eps_p", zs.zone_eps_p);
-  f("zones/w_p", zs.zone_wp);
-}
-template <class F>
-void visit_node_fields(Mesh& m, F&& f) {
-  f("nodes/x", m.node_x);
-  f("nodes/y", m.node_y);
-  f("nodes/u", m.node_u);
-  f("nodes/v", m.node_v);
-  f("nodes/ubar", m.node_ubar);
-  f("nodes/vbar", m.node_vbar);
-  f("nodes/mass", m.node_mass);
-  f("nodes/bc_ax", m.node_bc_ax);
-  f("nodes/bc_ay", m.node_bc_ay);
-  f("corners/mass", m.corner_mass);
-  f("corners/fx", m.corner_fx);
-  f("corners/fy", m.corner_fy);
+void visit_state(Problem& P, F&& f) {
+  auto each = [&](const FieldInfo& fi, auto& v) {
+    if (fi.flags & (kCkpt | kCompare)) f(fi, v);
+  };
+  for_each_field(static_cast<NodeState&>(P.mesh), each);
+  for_each_field(static_cast<CornerState&>(P.mesh), each);
+  for_each_field(P.zs, each);
 }
 // Connectivity and ids: written, and on restart compared with the mesh built from the deck.
 template <class F>
-void visit_topology(Mesh& m, ZoneState& zs, F&& f) {
+void visit_topology(Topology& m, F&& f) {
   f("mesh/zone_region", m.zone_region);
   f("mesh/zone_body", m.zone_body);
-  f("mesh/zone_material", zs.zone_mat);
   f("mesh/node_body", m.node_body);
-  f("mesh/node_bc", m.node_bc);
   f("mesh/node_corner_offset", m.node_corner_offset);
   f("mesh/node_corner_list", m.node_corner_list);
 }
@@ -163,20 +130,24 @@ void write_checkpoint(const std::string& path, const Problem& Pc, const RunState
   h.group("corners");
   const auto zn = host_zone_nodes(P.mesh);
   h.ints("mesh/zone_nodes", zn.data(), P.mesh.num_zones, 4);
-  auto w = [&](const std::string& name, const auto& v) { put(h, name, v); };
-  visit_topology(P.mesh, P.zs, w);
-  visit_node_fields(P.mesh, w);
-  visit_zone_fields(P.zs, w);
+  visit_topology(P.mesh, [&](const std::string& name, const auto& v) { put(h, name, v); });
+  visit_state(P, [&](const FieldInfo& fi, const auto& v) { put(h, fi.ckpt, v); });
 
   h.group("run");
   h.real("run/t", rs.t);
   h.integer("run/cycle", rs.cycle);
   h.real("run/cand_dt", rs.cand.dt);
-  h.integer("run/cand_zone", rs.cand.zone);
-  h.integer("run/cand_code", rs.cand.code);
+  h.integer("run/cand_id", rs.cand.id);
+  h.integer("run/cand_cause", rs.cand.cause);
   h.real("run/dt_last", rs.dt_last);
   h.real("run/e_start", rs.e_start);
-  h.real("run/w_boundary", rs.w_boundary);
+  {
+    std::string names;
+    std::vector<double> values;
+    for (const auto& [name, w] : rs.work) names += name + "\n", values.push_back(w);
+    h.text("run/work_names", names);
+    h.reals("run/work", values);
+  }
   h.longs("run/limit_count", rs.limit_count.data(), rs.limit_count.size());
   std::vector<long long> lz_zone, lz_count;
   for (const auto& [z, c] : rs.limit_zone) lz_zone.push_back(z), lz_count.push_back(c);
@@ -256,29 +227,33 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
       const auto d = take<T>(h, name, m.extent(0));
       if (!std::equal(d.begin(), d.end(), m.data())) refuse(path, "'" + name + "' differs from the mesh the deck builds");
     };
-    visit_topology(P.mesh, P.zs, check);
-    auto load = [&](const std::string& name, const auto& v) {
+    visit_topology(P.mesh, check);
+    visit_state(P, [&](const FieldInfo& fi, const auto& v) {
+      if (fi.flags & kCompare) return check(fi.ckpt, v);
       using T = typename std::decay_t<decltype(v)>::non_const_value_type;
       auto m = Kokkos::create_mirror_view(v);
-      const auto d = take<T>(h, name, m.extent(0));
+      const auto d = take<T>(h, fi.ckpt, m.extent(0));
       std::copy(d.begin(), d.end(), m.data());
       Kokkos::deep_copy(v, m);
-    };
-    visit_node_fields(P.mesh, load);
-    visit_zone_fields(P.zs, load);
+    });
 
     rs.t = h.real("run/t");
     rs.cycle = h.integer("run/cycle");
     rs.cand.dt = h.real("run/cand_dt");
-    rs.cand.zone = static_cast<int>(h.integer("run/cand_zone"));
-    rs.cand.code = static_cast<int>(h.integer("run/cand_code"));
+    rs.cand.id = h.integer("run/cand_id");
+    rs.cand.cause = static_cast<int>(h.integer("run/cand_cause"));
     rs.dt_last = h.real("run/dt_last");
     rs.e_start = h.real("run/e_start");
-    rs.w_boundary = h.real("run/w_boundary");
-    rs.limit_count = h.longs("run/limit_count", kNumDtLimits);
+    {
+      const auto names = split_lines(h.text("run/work_names"));
+      const auto values = h.reals("run/work", names.size());
+      rs.work.clear();
+      for (size_t i = 0; i < names.size(); ++i) rs.work[names[i]] = values[i];
+    }
+    rs.limit_count = h.longs("run/limit_count", num_dt_causes());
     const auto lz = h.longs("run/limit_zone_ids"), lc = h.longs("run/limit_zone_counts", lz.size());
     rs.limit_zone.clear();
-    for (size_t i = 0; i < lz.size(); ++i) rs.limit_zone[static_cast<int>(lz[i])] = lc[i];
+    for (size_t i = 0; i < lz.size(); ++i) rs.limit_zone[lz[i]] = lc[i];
     rs.dt_log = h.text("run/dt_log");
     rs.wall_before = h.real("run/wall_before");
     rs.segment = static_cast<int>(h.integer("run/segment"));

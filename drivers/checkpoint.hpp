@@ -18,11 +18,12 @@ namespace crush {
 struct RunState {
   double t = 0.0;
   long long cycle = 0;
-  DtCandidate cand;      // the dt candidate from the last zone update
+  DtVote cand;           // the dt vote of the last step
   double dt_last = 0.0;  // the dt of the last step (growth limit)
-  double e_start = 0.0, w_boundary = 0.0;
-  std::vector<long long> limit_count = std::vector<long long>(kNumDtLimits, 0);
-  std::map<int, long long> limit_zone;
+  double e_start = 0.0;
+  std::map<std::string, double> work;  // energy each node-force contributor put in, by name
+  std::vector<long long> limit_count = std::vector<long long>(num_dt_causes(), 0);
+  std::map<Gid, long long> limit_zone;
   std::string dt_log;
   GaugeHistory gauges;
   std::vector<SnapshotWriter::Snap> snaps;

@@ -247,7 +247,9 @@ void Deck::validate_node(const YAML::Node& n, const std::string& spath, const st
           const size_t dd = edit_distance(k, last_of(c->path));
           if (dd < bd) bd = dd, best = last_of(c->path);
         }
-        std::string msg = "unknown key";
+        // in a one-of section (eos, porous, yield, the mesh generator) the key names a model
+        std::string msg = spec && spec->oneof ? "unknown model '" + k + "' for '" + (dpath.empty() ? spath : dpath) + "'"
+                                              : std::string("unknown key");
         if (!best.empty() && bd <= std::max<size_t>(2, k.size() / 3)) msg += " (did you mean '" + best + "'?)";
         else {
           msg += "; allowed here:";

@@ -80,15 +80,6 @@ HostMesh generate_blocks(const std::vector<BlockSpec>& blocks, double height, in
     m.node_sets[blocks[b].name + ".xmax"] = column(first_col[b] + blocks[b].nx);
     m.node_set_normal[blocks[b].name + ".xmax"] = {1.0, 0.0};
   }
-  // boundary edges per body side (oriented counter-clockwise around the body)
-  std::vector<std::pair<int, int>> eb, et;
-  for (int c = 0; c + 1 < ncol; ++c) {
-    if (cols[c].body != cols[c + 1].body) continue;
-    eb.emplace_back(nid(c, 0), nid(c + 1, 0));
-    et.emplace_back(nid(c + 1, ny), nid(c, ny));
-  }
-  m.edge_sets["ymin"] = eb;
-  m.edge_sets["ymax"] = et;
   return m;
 }
 
@@ -124,9 +115,6 @@ HostMesh generate_polar(double radius, int nr, int ntheta, double angle_deg, int
   m.node_set_normal["theta_max"] = {-std::sin(th), std::cos(th)};
   m.node_sets["outer"] = outer;
   m.node_sets["origin"] = {0};
-  std::vector<std::pair<int, int>> eo;
-  for (int j = 0; j < ntheta; ++j) eo.emplace_back(nid(nr, j), nid(nr, j + 1));
-  m.edge_sets["outer"] = eo;
   return m;
 }
 

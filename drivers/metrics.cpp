@@ -40,22 +40,24 @@ GaugeMetrics gauge_metrics(const std::vector<double>& t, const std::vector<doubl
   return m;
 }
 
-std::string gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisParams& a) {
-  std::string s = "{";
+Json gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisParams& a) {
+  Json s = Json::object();
   for (size_t k = 0; k < P.gauges.size(); ++k) {
     const GaugeMetrics m = gauge_metrics(g.t, g.u[k], a);
-    Json j;
-    j.num("arrival_us", m.arrival).num("onset_us", m.onset).num("plateau_cm_per_us", m.plateau);
-    j.num("plateau_m_per_s", m.plateau * 1e4).num("peak_m_per_s", m.peak * 1e4);
-    j.num("peak_excess_m_per_s", m.peak_excess * 1e4).str("valid", m.valid ? "yes" : "no");
-    s += std::string(k ? ", " : "") + json_escape(P.gauges[k].name) + ": " + j.render(4);
+    Json& j = s[P.gauges[k].name];
+    j["arrival_us"] = json_num(m.arrival);
+    j["onset_us"] = json_num(m.onset);
+    j["plateau_cm_per_us"] = json_num(m.plateau);
+    j["plateau_m_per_s"] = json_num(m.plateau * 1e4);
+    j["peak_m_per_s"] = json_num(m.peak * 1e4);
+    j["peak_excess_m_per_s"] = json_num(m.peak_excess * 1e4);
+    j["valid"] = m.valid ? "yes" : "no";
   }
-  return s + "}";
+  return s;
 }
 
-std::string porosity_profile_json(const Problem& P, const ZoneFields& f) {
-  std::string s = "{";
-  bool first = true;
+Json porosity_profile_json(const Problem& P, const ZoneFields& f) {
+  Json s = Json::object();
   for (size_t r = 0; r < P.region_names.size(); ++r) {
     if (P.materials[P.region_material[r]].porous.type == kPorousNone) continue;
     std::map<long long, std::pair<double, double>> col;  // x bin -> (sum porosity, count)
@@ -67,24 +69,26 @@ std::string porosity_profile_json(const Problem& P, const ZoneFields& f) {
       col[key].second += 1.0;
       colx[key] = f.cx[z];
     }
-    std::string xs = "[", ps = "[";
+    Json xs = Json::array(), ps = Json::array();
     double mean = 0;
     int n = 0;
-    char b[64];
+    auto six = [](double v) {  // 6 significant digits, as the profile has always been written
+      char b[32];
+      std::snprintf(b, sizeof b, "%.6g", v);
+      return std::strtod(b, nullptr);
+    };
     for (const auto& [k, v] : col) {
-      std::snprintf(b, sizeof b, "%s%.6g", n ? ", " : "", colx[k]);
-      xs += b;
-      std::snprintf(b, sizeof b, "%s%.6g", n ? ", " : "", v.first / v.second);
-      ps += b;
+      xs.push_back(six(colx[k]));
+      ps.push_back(six(v.first / v.second));
       mean += v.first / v.second;
       ++n;
     }
-    Json j;
-    j.raw("x_cm", xs + "]").raw("porosity", ps + "]").num("mean", n ? mean / n : 0.0);
-    s += std::string(first ? "" : ", ") + json_escape(P.region_names[r]) + ": " + j.render(4);
-    first = false;
+    Json& j = s[P.region_names[r]];
+    j["x_cm"] = xs;
+    j["porosity"] = ps;
+    j["mean"] = json_num(n ? mean / n : 0.0);
   }
-  return s + "}";
+  return s;
 }
 
 }  // namespace crush

@@ -24,10 +24,10 @@ GaugeMetrics gauge_metrics(const std::vector<double>& t, const std::vector<doubl
 
 // {"<gauge>": {"arrival_us": .., "onset_us": .., "plateau_cm_per_us": .., "plateau_m_per_s": ..,
 //  "peak_excess_m_per_s": ..}, ...} as JSON text
-std::string gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisParams& a);
+Json gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisParams& a);
 
 // {"<region>": {"x": [...], "porosity": [...], "mean": ..}} for every porous region (1D along x:
 // zones averaged over y in columns)
-std::string porosity_profile_json(const Problem& P, const ZoneFields& f);
+Json porosity_profile_json(const Problem& P, const ZoneFields& f);
 
 }  // namespace crush

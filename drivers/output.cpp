@@ -21,54 +21,6 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
 }
 
-std::string json_escape(const std::string& s) {
-  std::string r = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': r += "\\\""; break;
-      case '\\': r += "\\\\"; break;
-      case '\n': r += "\\n"; break;
-      case '\t': r += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", c);
-          r += b;
-        } else {
-          r += c;
-        }
-    }
-  }
-  return r + "\"";
-}
-
-Json& Json::num(const std::string& k, double v) {
-  char b[64];
-  if (std::isfinite(v)) std::snprintf(b, sizeof b, "%.17g", v);
-  else std::snprintf(b, sizeof b, "null");
-  items_.emplace_back(k, b);
-  return *this;
-}
-Json& Json::integer(const std::string& k, long long v) {
-  items_.emplace_back(k, std::to_string(v));
-  return *this;
-}
-Json& Json::str(const std::string& k, const std::string& v) {
-  items_.emplace_back(k, json_escape(v));
-  return *this;
-}
-Json& Json::raw(const std::string& k, const std::string& j) {
-  items_.emplace_back(k, j);
-  return *this;
-}
-std::string Json::render(int indent) const {
-  const std::string pad(indent + 2, ' '), end(indent, ' ');
-  std::string s = "{\n";
-  for (size_t i = 0; i < items_.size(); ++i)
-    s += pad + json_escape(items_[i].first) + ": " + items_[i].second + (i + 1 < items_.size() ? ",\n" : "\n");
-  return s + end + "}";
-}
-
 ZoneFields gather_zone_fields(const Problem& P) {
   const Mesh& m = P.mesh;
   const ZoneState& zs = P.zs;
@@ -147,15 +99,38 @@ void write_gauges_csv(const std::string& path, const Problem& P, const GaugeHist
   write_file_atomic(path, s);
 }
 
-void SnapshotWriter::write(const Problem& P, double t, int cycle) {
+namespace {
+// What a snapshot holds besides coordinates and connectivity: every registry field with a snapshot
+// name (fields.hpp), then the derived zone fields below. The XDMF index lists the same.
+struct SnapField {
+  std::string name;
+  Entity entity;
+};
+const char* const kDerivedZoneFields[] = {"region", "sigma_xx"};
+
+std::vector<SnapField> snapshot_fields() {
+  std::vector<SnapField> v;
+  for (const FieldInfo& fi : field_table())
+    if (fi.snap[0] != '\0') v.push_back({fi.snap, fi.entity});
+  for (const char* d : kDerivedZoneFields) v.push_back({d, Entity::Zone});
+  return v;
+}
+
+template <class V>
+std::vector<double> host_doubles(const V& view) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), view);
+  return std::vector<double>(h.data(), h.data() + h.extent(0));
+}
+}  // namespace
+
+void SnapshotWriter::write(const Problem& Pc, double t, int cycle) {
+  Problem& P = const_cast<Problem&>(Pc);  // the field visitors take non-const views; nothing is modified
   char name[64];
   std::snprintf(name, sizeof name, "snap_%05d.h5", count());
   const std::string path = dir_ + "/" + name;
   const Mesh& m = P.mesh;
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
   auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
-  auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_u);
-  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_v);
   auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
   const int nn = m.num_nodes, nz = m.num_zones;
   std::vector<double> xy(2 * static_cast<size_t>(nn));
@@ -163,23 +138,18 @@ void SnapshotWriter::write(const Problem& P, double t, int cycle) {
   std::vector<int> conn(4 * static_cast<size_t>(nz));
   for (int z = 0; z < nz; ++z)
     for (int k = 0; k < 4; ++k) conn[4 * z + k] = zn(z, k);
-  const ZoneFields f = gather_zone_fields(P);
-  std::vector<double> reg(f.region.begin(), f.region.end());
-  std::vector<double> nu(hu.data(), hu.data() + nn), nv(hv.data(), hv.data() + nn);
 
   H5Out h(path);
   h.reals("coordinates", xy.data(), nn, 2);
   h.ints("connectivity", conn.data(), nz, 4);
-  h.reals("node_u", nu);
-  h.reals("node_v", nv);
-  h.reals("rho", f.rho);
-  h.reals("p", f.p);
-  h.reals("e", f.e);
-  h.reals("cs", f.cs);
-  h.reals("q", f.q);
-  h.reals("region", reg);
-  h.reals("chi", f.chi);
-  h.reals("eps_p", f.eps_p);
+  auto put = [&](const FieldInfo& fi, const auto& v) {
+    if (fi.snap[0] != '\0') h.reals(fi.snap, host_doubles(v));
+  };
+  for_each_field(static_cast<NodeState&>(P.mesh), put);
+  for_each_field(static_cast<CornerState&>(P.mesh), put);
+  for_each_field(P.zs, put);
+  const ZoneFields f = gather_zone_fields(P);  // the derived fields
+  h.reals("region", std::vector<double>(f.region.begin(), f.region.end()));
   h.reals("sigma_xx", f.sigma_xx);
   h.real("time", t);
   const int cc = cycle;
@@ -191,6 +161,7 @@ void SnapshotWriter::write(const Problem& P, double t, int cycle) {
 
 void SnapshotWriter::write_xdmf(const Problem& P) const {
   (void)P;
+  const std::vector<SnapField> fields = snapshot_fields();
   std::ostringstream o;
   o.precision(17);
   o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
@@ -204,14 +175,13 @@ void SnapshotWriter::write_xdmf(const Problem& P) const {
       << "    <Geometry GeometryType=\"XY\">\n"
       << "     <DataItem Dimensions=\"" << s.nn << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
       << s.file << ":/coordinates</DataItem>\n    </Geometry>\n";
-    for (const char* a : {"rho", "p", "e", "cs", "q", "region", "chi", "eps_p", "sigma_xx"})
-      o << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-        << "     <DataItem Dimensions=\"" << s.nz << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-        << s.file << ":/" << a << "</DataItem>\n    </Attribute>\n";
-    for (const char* a : {"node_u", "node_v"})
-      o << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-        << "     <DataItem Dimensions=\"" << s.nn << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-        << s.file << ":/" << a << "</DataItem>\n    </Attribute>\n";
+    for (const SnapField& a : fields) {
+      const bool node = a.entity == Entity::Node;
+      o << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"Scalar\" Center=\"" << (node ? "Node" : "Cell")
+        << "\">\n     <DataItem Dimensions=\"" << (node ? s.nn : s.nz)
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << a.name
+        << "</DataItem>\n    </Attribute>\n";
+    }
     o << "   </Grid>\n";
   }
   o << "  </Grid>\n </Domain>\n</Xdmf>\n";

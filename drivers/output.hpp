@@ -3,7 +3,9 @@
 // Every file is written to a temporary name and renamed, so a crash never leaves a half file
 // where a good one stood.
 #pragma once
+#include <cmath>
 #include <string>
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
 
@@ -14,19 +16,10 @@ namespace crush {
 // Write `text` to `path` atomically (write `path`.tmp, then rename).
 void write_file_atomic(const std::string& path, const std::string& text);
 
-// A minimal JSON object builder (flat keys, nested objects by pre-rendered values).
-class Json {
- public:
-  Json& num(const std::string& k, double v);
-  Json& integer(const std::string& k, long long v);
-  Json& str(const std::string& k, const std::string& v);
-  Json& raw(const std::string& k, const std::string& json);
-  std::string render(int indent = 0) const;
-
- private:
-  std::vector<std::pair<std::string, std::string>> items_;
-};
-std::string json_escape(const std::string& s);
+// JSON documents (summary.json, metrics) through nlohmann-json, keys in insertion order.
+using Json = nlohmann::ordered_json;
+// A double for JSON: a non-finite value becomes null (JSON has no NaN or Inf).
+inline Json json_num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 // Host copies of the zone-centred output fields.
 struct ZoneFields {

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
+#include "assembler.hpp"
 #include "mesh_gen.hpp"
 #include "setup.hpp"
 
@@ -24,6 +28,8 @@ std::string list_names(const std::vector<std::string>& v) {
   return s;
 }
 
+}  // namespace
+
 Material make_material(const DeckNode& m) {
   Material mat;
   const DeckNode eos = m.child("eos");
@@ -32,6 +38,8 @@ Material make_material(const DeckNode& m) {
   if (kind == "ideal_gas") {
     mat.eos.type = kEosIdealGas;
     mat.eos.gamma = e.real("gamma");
+  } else if (kind != "mie_gruneisen") {
+    eos.fail(kind, "unknown EOS model '" + kind + "' (this crush has ideal_gas, mie_gruneisen)");
   } else {
     mat.eos.type = kEosMieGruneisen;
     mat.eos.rho0 = e.real("rho0");
@@ -55,6 +63,8 @@ Material make_material(const DeckNode& m) {
       s.h = yp.real("H");
       s.y_max = yp.real("Y_max");
       if (s.y_max < s.y0) yp.fail("Y_max", "must not be below Y0");
+    } else if (yk != "pressure_sigmoid") {
+      y.fail(yk, "unknown yield model '" + yk + "' (this crush has constant, linear_hardening, pressure_sigmoid)");
     } else {
       s.type = kYieldPressure;
       s.a = yp.real("a");
@@ -80,6 +90,8 @@ Material make_material(const DeckNode& m) {
       mat.porous.tol = p.real("tolerance");
       mat.porous.max_iter = p.integer("max_iterations");
       mk_prepare(mat.porous);
+    } else if (pk != "p_alpha") {
+      por.fail(pk, "unknown porous model '" + pk + "' (this crush has menikoff_kober, p_alpha)");
     } else {
       mat.porous.type = kPorousPAlpha;
       mat.porous.alpha0 = p.real("alpha0");
@@ -94,6 +106,8 @@ Material make_material(const DeckNode& m) {
   return mat;
 }
 
+namespace {
+
 bool point_in_quad(const HostMesh& hm, int z, double px, double py, double tol) {
   for (int k = 0; k < 4; ++k) {
     const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
@@ -106,22 +120,27 @@ bool point_in_quad(const HostMesh& hm, int z, double px, double py, double tol) 
   return true;
 }
 
-}  // namespace
+// ---- the setup steps of build_problem, in order ----
 
-Problem build_problem(const Deck& deck) {
-  Problem P;
-  const DeckNode root = deck.root();
-  P.title = root.str("title");
-
-  // materials
+void read_materials(const DeckNode& root, Problem& P) {
   for (const auto& [name, node] : root.child("materials").named()) {
     P.material_names.push_back(name);
     P.materials.push_back(make_material(node));
   }
-  // regions
-  struct RegionInit { double rho, e; bool has_e; double p, u, v, vr, chi; };
-  std::vector<RegionInit> rinit;
-  std::vector<DeckNode> rnode;
+}
+
+struct RegionInit {
+  double rho, e;
+  bool has_e;
+  double p, u, v, vr, chi;
+};
+struct Regions {
+  std::vector<RegionInit> init;
+  std::vector<DeckNode> node;
+};
+
+Regions read_regions(const DeckNode& root, Problem& P) {
+  Regions R;
   for (const auto& [name, node] : root.child("regions").named()) {
     const std::string mat = node.str("material");
     const int mi = index_of(P.material_names, mat);
@@ -141,18 +160,97 @@ Problem build_problem(const Deck& deck) {
     if (node.has("rho")) rho0 = node.real("rho");
     else if (M.porous.type != kPorousNone && M.eos.type == kEosMieGruneisen) rho0 = chi * M.eos.rho0;
     else node.fail("rho", "missing required key (initial density)");
-    RegionInit r{rho0, node.has("e") ? node.real("e") : 0.0, node.has("e"),
-                 node.has("p") ? node.real("p") : 0.0, vel[0], vel[1], node.real("radial_velocity"), chi};
+    const double rhos = rho0 / chi;
+    if (M.eos.type == kEosMieGruneisen && M.eos.s > 0.0 && 1.0 - M.eos.s * (1.0 - M.eos.rho0 / rhos) <= 1.0e-3)
+      node.fail("rho", "initial density is beyond the Mie-Grueneisen Hugoniot limit rho0 s/(s-1)");
+    R.init.push_back({rho0, node.has("e") ? node.real("e") : 0.0, node.has("e"), node.has("p") ? node.real("p") : 0.0,
+                      vel[0], vel[1], node.real("radial_velocity"), chi});
+    R.node.push_back(node);
     P.region_names.push_back(name);
     P.region_material.push_back(mi);
-    rinit.push_back(r);
-    rnode.push_back(node);
   }
+  return R;
+}
 
-  // mesh
+int region_index(const Problem& P, const DeckNode& n, const std::string& key) {
+  const std::string reg = n.str(key);
+  const int ri = index_of(P.region_names, reg);
+  if (ri < 0) n.fail(key, "unknown region '" + reg + "' (regions: " + list_names(P.region_names) + ")");
+  return ri;
+}
+
+// A placements file: one copy per line, "x, y[, angle]" (cm, cm, degrees); '#' starts a comment and
+// a first line that is not numeric is a header. Relative paths are relative to the deck's folder.
+std::vector<Placement> read_placements_file(const DeckNode& piece, const std::string& deck_file) {
+  std::string path = piece.str("placements_file");
+  const std::filesystem::path dp(deck_file);
+  if (std::filesystem::path(path).is_relative() && dp.has_parent_path() && std::filesystem::exists(dp))
+    path = (dp.parent_path() / path).string();
+  std::ifstream in(path);
+  if (!in) piece.fail("placements_file", "cannot open '" + path + "'");
+  std::vector<Placement> v;
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    for (char& c : line)
+      if (c == ',' || c == ';' || c == '\t') c = ' ';
+    std::istringstream ls(line);
+    std::vector<double> vals;
+    std::string tok;
+    bool bad = false;
+    while (ls >> tok) {
+      char* end = nullptr;
+      const double x = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0' || !std::isfinite(x)) bad = true;
+      vals.push_back(x);
+    }
+    if (vals.empty()) continue;
+    if (bad && v.empty() && line_no == 1) continue;  // a header line
+    if (bad || vals.size() < 2 || vals.size() > 3)
+      throw DeckError(path + ":" + std::to_string(line_no) + ": placement must be 'x, y' or 'x, y, angle' (numbers), "
+                      "named by " + piece.where("placements_file"));
+    v.push_back({vals[0], vals[1], vals.size() == 3 ? vals[2] : 0.0});
+  }
+  if (v.empty()) piece.fail("placements_file", "'" + path + "' holds no placements");
+  return v;
+}
+
+// mesh.assembly: pieces (a shape, a region) placed any number of times.
+std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const std::string& deck_file) {
+  std::vector<Piece> pieces;
+  std::set<std::string> names;
+  for (const auto& pn : a.child("pieces").list()) {
+    Piece pc;
+    pc.name = pn.str("name");
+    if (!names.insert(pc.name).second) pn.fail("name", "duplicate piece name '" + pc.name + "'");
+    const int region = region_index(P, pn, "region");
+    const DeckNode r = pn.child("rectangle");
+    const double L = r.real("length"), H = r.real("height");
+    BlockSpec bs;
+    bs.name = "block", bs.region = region, bs.length = L, bs.nx = r.integer("nx"), bs.body = 0;
+    // centred on the piece's origin, so a placement's angle turns it about its centre
+    pc.mesh = generate_blocks({bs}, H, r.integer("ny"), -0.5 * L, -0.5 * H, 0.0);
+    for (const char* drop : {"block.xmin", "block.xmax"}) pc.mesh.node_sets.erase(drop), pc.mesh.node_set_normal.erase(drop);
+    for (const auto& pl : pn.child("placements").list())
+      pc.at.push_back({pl.real("x"), pl.real("y"), pl.real("angle")});
+    if (pn.has("placements_file")) {
+      const auto f = read_placements_file(pn, deck_file);
+      pc.at.insert(pc.at.end(), f.begin(), f.end());
+    }
+    if (pc.at.empty()) pn.fail("placements", "the piece has no placements (placements or placements_file)");
+    pieces.push_back(std::move(pc));
+  }
+  if (pieces.empty()) a.fail("pieces", "needs at least one piece");
+  return pieces;
+}
+
+// The host mesh from whichever generator the deck names, through the assembler.
+HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::string& deck_file) {
   const DeckNode mesh = root.child("mesh");
-  HostMesh hm;
   const std::string gen = mesh.only_key();
+  std::vector<Piece> pieces;
   if (gen == "blocks") {
     const DeckNode b = mesh.child("blocks");
     std::vector<BlockSpec> blocks;
@@ -161,62 +259,63 @@ Problem build_problem(const Deck& deck) {
       BlockSpec bs;
       bs.name = s.str("name");
       if (!names.insert(bs.name).second) s.fail("name", "duplicate block name '" + bs.name + "'");
-      const std::string reg = s.str("region");
-      bs.region = index_of(P.region_names, reg);
-      if (bs.region < 0) s.fail("region", "unknown region '" + reg + "' (regions: " + list_names(P.region_names) + ")");
+      bs.region = region_index(P, s, "region");
       bs.length = s.real("length");
       bs.nx = s.integer("nx");
       bs.body = s.integer("body");
       blocks.push_back(bs);
     }
     if (blocks.empty()) b.fail("stack", "needs at least one block");
-    hm = generate_blocks(blocks, b.real("height"), b.integer("ny"), b.real("x0"), b.real("y0"),
-                         b.real("saltzman_skew"));
-  } else {
+    pieces.push_back({"blocks",
+                      generate_blocks(blocks, b.real("height"), b.integer("ny"), b.real("x0"), b.real("y0"),
+                                      b.real("saltzman_skew")),
+                      {Placement{}}, true});
+  } else if (gen == "polar") {
     const DeckNode p = mesh.child("polar");
-    const std::string reg = p.str("region");
-    const int ri = index_of(P.region_names, reg);
-    if (ri < 0) p.fail("region", "unknown region '" + reg + "' (regions: " + list_names(P.region_names) + ")");
-    hm = generate_polar(p.real("radius"), p.integer("nr"), p.integer("ntheta"), p.real("angle"), ri);
+    pieces.push_back({"polar",
+                      generate_polar(p.real("radius"), p.integer("nr"), p.integer("ntheta"), p.real("angle"),
+                                     region_index(P, p, "region")),
+                      {Placement{}}, true});
+  } else if (gen == "assembly") {
+    pieces = assembly_pieces(mesh.child("assembly"), P, deck_file);
+  } else {
+    mesh.fail(gen, "unknown mesh generator '" + gen + "' (this crush has blocks, polar, assembly)");
   }
-  {  // every region must be used by some zone
-    std::vector<int> used(P.region_names.size(), 0);
-    for (int r : hm.zone_region) used[r] = 1;
-    for (size_t r = 0; r < used.size(); ++r)
-      if (!used[r]) rnode[r].fail("", "region '" + P.region_names[r] + "' is not used by any zone of the mesh");
-  }
-  const int nz = hm.num_zones(), nn = hm.num_nodes();
+  return assemble(pieces);
+}
 
+void check_regions_used(const HostMesh& hm, const Problem& P, const Regions& R) {
+  std::vector<int> used(P.region_names.size(), 0);
+  for (int r : hm.zone_region) used[r] = 1;
+  for (size_t r = 0; r < used.size(); ++r)
+    if (!used[r]) R.node[r].fail("", "region '" + P.region_names[r] + "' is not used by any zone of the mesh");
+}
+
+// Device mesh, zone state at the regions' initial state, masses, energy deposits.
+void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Regions& R) {
+  const int nz = hm.num_zones();
   P.mesh = make_device_mesh(hm);
   P.zs = make_zone_state(nz);
   P.zs.materials = Kokkos::View<Material*, MemSpace>("materials", P.materials.size());
-  bool strength_fields = false;
   {
     auto h = Kokkos::create_mirror_view(P.zs.materials);
     for (size_t i = 0; i < P.materials.size(); ++i) {
       h(i) = P.materials[i];
-      if (P.materials[i].strength.type != kYieldNone) strength_fields = true;
+      if (P.materials[i].strength.type != kYieldNone) P.hp.strength_fields = true;
     }
     Kokkos::deep_copy(P.zs.materials, h);
   }
-  // zone state
   auto hmat = Kokkos::create_mirror_view(P.zs.zone_mat);
   auto hrho = Kokkos::create_mirror_view(P.zs.zone_rho);
   auto he = Kokkos::create_mirror_view(P.zs.zone_e);
   auto hchi = Kokkos::create_mirror_view(P.zs.zone_chi);
   for (int z = 0; z < nz; ++z) {
     const int r = hm.zone_region[z];
-    const RegionInit& ri = rinit[r];
+    const RegionInit& ri = R.init[r];
     hmat(z) = P.region_material[r];
     hrho(z) = ri.rho;
     he(z) = ri.has_e ? ri.e : material_energy_from_pressure(P.materials[hmat(z)], ri.rho, ri.p, ri.chi);
     hchi(z) = ri.chi;
-  }
-  for (size_t r = 0; r < rinit.size(); ++r) {
-    const auto& eos = P.materials[P.region_material[r]].eos;
-    const double rhos = rinit[r].rho / rinit[r].chi;
-    if (eos.type == kEosMieGruneisen && eos.s > 0.0 && 1.0 - eos.s * (1.0 - eos.rho0 / rhos) <= 1.0e-3)
-      rnode[r].fail("rho", "initial density is beyond the Mie-Grueneisen Hugoniot limit rho0 s/(s-1)");
   }
   Kokkos::deep_copy(P.zs.zone_mat, hmat);
   Kokkos::deep_copy(P.zs.zone_rho, hrho);
@@ -224,8 +323,7 @@ Problem build_problem(const Deck& deck) {
   initialize_masses(P.mesh, P.zs);
 
   // energy deposits: into the zone whose centre is nearest the point
-  auto hmass = Kokkos::create_mirror_view(P.zs.zone_mass);
-  Kokkos::deep_copy(hmass, P.zs.zone_mass);
+  auto hmass = Kokkos::create_mirror_view_and_copy(HostSpace(), P.zs.zone_mass);
   for (const auto& d : root.child("initial").child("energy_deposits").list()) {
     const double px = d.real("x"), py = d.real("y");
     int best = -1;
@@ -239,82 +337,108 @@ Problem build_problem(const Deck& deck) {
     he(best) += d.real("energy") / hmass(best);
   }
   Kokkos::deep_copy(P.zs.zone_e, he);
+}
 
-  // node velocities: corner-mass weighted over the regions that meet at a node (momentum-conserving
-  // where a moving region is joined to one at rest)
-  {
-    auto hcm = Kokkos::create_mirror_view(P.mesh.corner_mass);
-    Kokkos::deep_copy(hcm, P.mesh.corner_mass);
-    std::vector<double> mu(nn, 0.0), mv(nn, 0.0), mm(nn, 0.0);
-    for (int z = 0; z < nz; ++z) {
-      const RegionInit& ri = rinit[hm.zone_region[z]];
-      for (int k = 0; k < 4; ++k) {
-        const int n = hm.zone_nodes[4 * z + k];
-        const double r = std::hypot(hm.x[n], hm.y[n]);
-        double u = ri.u, v = ri.v;
-        if (ri.vr != 0.0 && r > 0.0) u += ri.vr * hm.x[n] / r, v += ri.vr * hm.y[n] / r;
-        const double c = std::max(hcm(4 * z + k), 1e-300);
-        mu[n] += c * u, mv[n] += c * v, mm[n] += c;
-      }
+// Node velocities: corner-mass weighted over the regions that meet at a node (momentum-conserving
+// where a moving region is joined to one at rest).
+void initial_velocities(Problem& P, const HostMesh& hm, const Regions& R, std::vector<double>& u,
+                        std::vector<double>& v) {
+  const int nz = hm.num_zones(), nn = hm.num_nodes();
+  auto hcm = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.corner_mass);
+  std::vector<double> mu(nn, 0.0), mv(nn, 0.0), mm(nn, 0.0);
+  for (int z = 0; z < nz; ++z) {
+    const RegionInit& ri = R.init[hm.zone_region[z]];
+    for (int k = 0; k < 4; ++k) {
+      const int n = hm.zone_nodes[4 * z + k];
+      const double r = std::hypot(hm.x[n], hm.y[n]);
+      double uu = ri.u, vv = ri.v;
+      if (ri.vr != 0.0 && r > 0.0) uu += ri.vr * hm.x[n] / r, vv += ri.vr * hm.y[n] / r;
+      const double c = std::max(hcm(4 * z + k), 1e-300);
+      mu[n] += c * uu, mv[n] += c * vv, mm[n] += c;
     }
-    auto hu = Kokkos::create_mirror_view(P.mesh.node_u);
-    auto hv = Kokkos::create_mirror_view(P.mesh.node_v);
-    for (int n = 0; n < nn; ++n) hu(n) = mm[n] > 0 ? mu[n] / mm[n] : 0.0, hv(n) = mm[n] > 0 ? mv[n] / mm[n] : 0.0;
+  }
+  u.assign(nn, 0.0);
+  v.assign(nn, 0.0);
+  for (int n = 0; n < nn; ++n) u[n] = mm[n] > 0 ? mu[n] / mm[n] : 0.0, v[n] = mm[n] > 0 ? mv[n] / mm[n] : 0.0;
+}
 
-    // boundary conditions
-    std::vector<int> bc(nn, kBcFree);
-    std::vector<double> ax(nn, 0.0), ay(nn, 0.0);
-    for (const auto& b : root.child("boundaries").list()) {
-      const std::string set = b.str("nodes");
-      auto it = hm.node_sets.find(set);
-      if (it == hm.node_sets.end()) {
-        std::vector<std::string> names;
-        for (const auto& kv : hm.node_sets) names.push_back(kv.first);
-        b.fail("nodes", "unknown node set '" + set + "' (this mesh has: " + list_names(names) + ")");
-      }
-      const std::string type = b.str("type");
-      if (type == "free") continue;
-      std::pair<double, double> nrm{0.0, 0.0};
-      if (type == "symmetry") {
-        auto jt = hm.node_set_normal.find(set);
-        if (jt == hm.node_set_normal.end()) b.fail("nodes", "node set '" + set + "' is not planar: no symmetry plane");
-        nrm = jt->second;
-      }
-      for (int n : it->second) {
-        if (type == "velocity") {
-          bc[n] = kBcVelocity, ax[n] = b.real("u"), ay[n] = b.real("v");
-        } else if (type == "fixed") {
-          if (bc[n] != kBcVelocity) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
-        } else {  // symmetry
-          if (bc[n] == kBcFree) {
-            bc[n] = kBcSlide, ax[n] = nrm.first, ay[n] = nrm.second;
-          } else if (bc[n] == kBcSlide) {
-            const double cr = ax[n] * nrm.second - ay[n] * nrm.first;
-            if (std::fabs(cr) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
-          }
+// Boundary conditions on named node sets, and the initial velocity made consistent with them.
+void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& hu, std::vector<double>& hv) {
+  const int nn = P.mesh.num_nodes;
+  std::vector<int> bc(nn, kBcFree);
+  std::vector<double> ax(nn, 0.0), ay(nn, 0.0);
+  for (const auto& b : root.child("boundaries").list()) {
+    const std::string set = b.str("nodes");
+    auto it = P.node_sets.find(set);
+    if (it == P.node_sets.end()) {
+      std::vector<std::string> names;
+      for (const auto& kv : P.node_sets) names.push_back(kv.first);
+      if (names.size() > 24) names.resize(24), names.push_back("...");
+      b.fail("nodes", "unknown node set '" + set + "' (this mesh has: " + list_names(names) + ")");
+    }
+    const std::string type = b.str("type");
+    if (type == "free") continue;
+    std::pair<double, double> nrm{0.0, 0.0};
+    if (type == "symmetry") {
+      auto jt = P.node_set_normal.find(set);
+      if (jt == P.node_set_normal.end()) b.fail("nodes", "node set '" + set + "' is not planar: no symmetry plane");
+      nrm = jt->second;
+    }
+    for (int n : it->second) {
+      if (type == "velocity") {
+        bc[n] = kBcVelocity, ax[n] = b.real("u"), ay[n] = b.real("v");
+      } else if (type == "fixed") {
+        if (bc[n] != kBcVelocity) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
+      } else {  // symmetry
+        if (bc[n] == kBcFree) {
+          bc[n] = kBcSlide, ax[n] = nrm.first, ay[n] = nrm.second;
+        } else if (bc[n] == kBcSlide) {
+          const double cr = ax[n] * nrm.second - ay[n] * nrm.first;
+          if (std::fabs(cr) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
         }
       }
     }
-    for (int n = 0; n < nn; ++n) {  // initial velocity consistent with the constraint
-      if (bc[n] == kBcVelocity) hu(n) = ax[n], hv(n) = ay[n];
-      else if (bc[n] == kBcFixed) hu(n) = hv(n) = 0.0;
-      else if (bc[n] == kBcSlide) {
-        const double un = hu(n) * ax[n] + hv(n) * ay[n];
-        hu(n) -= un * ax[n], hv(n) -= un * ay[n];
-      }
-    }
-    Kokkos::deep_copy(P.mesh.node_u, hu);
-    Kokkos::deep_copy(P.mesh.node_v, hv);
-    auto hbc = Kokkos::create_mirror_view(P.mesh.node_bc);
-    auto hax = Kokkos::create_mirror_view(P.mesh.node_bc_ax);
-    auto hay = Kokkos::create_mirror_view(P.mesh.node_bc_ay);
-    for (int n = 0; n < nn; ++n) hbc(n) = bc[n], hax(n) = ax[n], hay(n) = ay[n];
-    Kokkos::deep_copy(P.mesh.node_bc, hbc);
-    Kokkos::deep_copy(P.mesh.node_bc_ax, hax);
-    Kokkos::deep_copy(P.mesh.node_bc_ay, hay);
   }
+  for (int n = 0; n < nn; ++n) {  // initial velocity consistent with the constraint
+    if (bc[n] == kBcVelocity) hu[n] = ax[n], hv[n] = ay[n];
+    else if (bc[n] == kBcFixed) hu[n] = hv[n] = 0.0;
+    else if (bc[n] == kBcSlide) {
+      const double un = hu[n] * ax[n] + hv[n] * ay[n];
+      hu[n] -= un * ax[n], hv[n] -= un * ay[n];
+    }
+  }
+  auto put = [](auto& view, const auto& vec) {
+    auto h = Kokkos::create_mirror_view(view);
+    for (size_t i = 0; i < vec.size(); ++i) h(i) = vec[i];
+    Kokkos::deep_copy(view, h);
+  };
+  put(P.mesh.node_u, hu);
+  put(P.mesh.node_v, hv);
+  put(P.mesh.node_bc, bc);
+  put(P.mesh.node_bc_ax, ax);
+  put(P.mesh.node_bc_ay, ay);
+}
 
-  // gauges: the nearest node of the zone that contains the point
+// Every body's surface, its closure checked, and the parts the node sets name.
+void build_surfaces(const DeckNode& root, Problem& P) {
+  P.surface = build_surface(P.mesh);
+  const std::string defect = surface_defects(P.surface);
+  if (!defect.empty()) root.child("mesh").fail("", "the mesh's surface is not closed: " + defect);
+  auto n0 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node0);
+  auto n1 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node1);
+  std::vector<char> in(P.mesh.num_nodes, 0);
+  for (const auto& [name, nodes] : P.node_sets) {
+    for (int n : nodes) in[n] = 1;
+    std::vector<int>& part = P.surface_parts[name];
+    for (int g = 0; g < P.surface.num_segments; ++g)
+      if (in[n0(g)] && in[n1(g)]) part.push_back(g);
+    for (int n : nodes) in[n] = 0;
+  }
+}
+
+// Gauges: the nearest node of the zone that contains the point.
+void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
+  const int nz = hm.num_zones();
   std::set<std::string> gnames;
   for (const auto& g : root.child("gauges").list()) {
     Gauge G;
@@ -339,10 +463,11 @@ Problem build_problem(const Deck& deck) {
     }
     P.gauges.push_back(G);
   }
+}
 
-  // numerics
+// Numerics, time control, output, analysis, checkpoints and fault injection.
+void read_controls(const DeckNode& root, Problem& P) {
   const DeckNode h = root.child("hydro");
-  P.hp.strength_fields = strength_fields;
   P.hp.cfl = h.real("cfl");
   P.hp.cflv = h.real("cflv");
   P.hp.q1 = h.real("q1");
@@ -364,13 +489,13 @@ Problem build_problem(const Deck& deck) {
   // times after time.end are dropped (so a --set time.end=... shortens a run without editing them)
   while (!P.snapshot_times.empty() && P.snapshot_times.back() > P.t_end) P.snapshot_times.pop_back();
   P.gauge_every = o.integer("gauge_every");
+  P.progress_interval = o.real("progress_interval");
   const DeckNode an = root.child("analysis");
   P.analysis.time_zero = an.real("time_zero");
   P.analysis.arrival_fraction = an.real("arrival_fraction");
   P.analysis.onset_fraction = an.real("onset_fraction");
   P.analysis.plateau_delay = an.real("plateau_delay");
   P.analysis.plateau_window = an.real("plateau_window");
-  P.progress_interval = o.real("progress_interval");
   const DeckNode ck = root.child("checkpoint");
   P.ckpt.every_cycles = ck.integer("every_cycles");
   P.ckpt.every_seconds = ck.real("every_seconds");
@@ -385,6 +510,27 @@ Problem build_problem(const Deck& deck) {
   if (P.fault.nan_cycle > 0 && P.fault.nan_index >= limit)
     dbg.fail("inject_nan_index", "index " + std::to_string(P.fault.nan_index) + " is outside the mesh (" +
                                      std::to_string(limit) + (limit == P.mesh.num_nodes ? " nodes)" : " zones)"));
+}
+
+}  // namespace
+
+Problem build_problem(const Deck& deck) {
+  Problem P;
+  const DeckNode root = deck.root();
+  P.title = root.str("title");
+  read_materials(root, P);
+  const Regions R = read_regions(root, P);
+  const HostMesh hm = build_host_mesh(root, P, deck.file());
+  check_regions_used(hm, P, R);
+  P.node_sets = hm.node_sets;
+  P.node_set_normal = hm.node_set_normal;
+  build_state(root, P, hm, R);
+  std::vector<double> u, v;
+  initial_velocities(P, hm, R, u, v);
+  boundary_conditions(root, P, u, v);
+  build_surfaces(root, P);
+  place_gauges(root, P, hm);
+  read_controls(root, P);
   return P;
 }
 

@@ -1,11 +1,13 @@
 // crush: turning a validated deck into a ready-to-run problem (mesh, state, BCs, gauges).
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
+#include "analysis.hpp"
 #include "deck.hpp"
 #include "integrator.hpp"
-#include "analysis.hpp"
+#include "surface.hpp"
 
 namespace crush {
 
@@ -34,6 +36,12 @@ struct Problem {
   std::string title;
   Mesh mesh;
   ZoneState zs;
+  Surface surface;  // every body's boundary segments (surface.hpp)
+  // named node sets (for boundary conditions and gauges), their exact plane normals where they lie
+  // on a plane, and the parts of the surface they name (the segments with both nodes in the set)
+  std::map<std::string, std::vector<int>> node_sets;
+  std::map<std::string, std::pair<double, double>> node_set_normal;
+  std::map<std::string, std::vector<int>> surface_parts;
   HydroParams hp;
   StepControl sc;
   double t_end = 0.0, dt_init = 0.0, dt_min = 0.0;
@@ -52,5 +60,9 @@ struct Problem {
 
 // Throws DeckError for semantic problems (unknown material or region, gauge outside the mesh...)
 Problem build_problem(const Deck& deck);
+
+// The material of a deck's `materials.<name>` section; an unknown model type is a DeckError
+// naming its key (never a silent default).
+Material make_material(const DeckNode& m);
 
 }  // namespace crush

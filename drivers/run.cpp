@@ -10,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <sstream>
 
+#include "boundary_work.hpp"
 #include "metrics.hpp"
 #include "output.hpp"
 
@@ -19,10 +21,7 @@ namespace crush {
 
 namespace {
 
-const char* limiter_name(int l) {
-  static const char* names[] = {"cfl", "volume", "growth", "dt_max", "stop_time", "initial"};
-  return (l >= 0 && l < kNumDtLimits) ? names[l] : "?";
-}
+const char* limiter_name(int l) { return dt_cause_name(l); }
 const char* failure_name(int f) {
   static const char* names[] = {"none", "zone with non-positive volume (inverted zone)",
                                 "zone with a non-positive corner volume (tangled corner)",
@@ -85,43 +84,6 @@ class GaugeRecorder {
   Kokkos::View<Real**, Kokkos::LayoutRight, MemSpace> buf_;
   std::vector<double> times_;
   GaugeHistory hist_;
-};
-
-// Work done on the system by prescribed-velocity nodes over one step.
-class BoundaryWork {
- public:
-  explicit BoundaryWork(const Mesh& m) {
-    auto bc = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_bc);
-    std::vector<int> ids;
-    for (int n = 0; n < m.num_nodes; ++n)
-      if (bc(n) == kBcVelocity) ids.push_back(n);
-    n_ = static_cast<int>(ids.size());
-    nodes_ = View1<int>("piston_nodes", n_);
-    auto h = Kokkos::create_mirror_view(nodes_);
-    for (int i = 0; i < n_; ++i) h(i) = ids[i];
-    Kokkos::deep_copy(nodes_, h);
-  }
-  double step(const Mesh& m, double dt) const {
-    if (n_ == 0) return 0.0;
-    const auto nodes = nodes_;
-    const auto off = m.node_corner_offset, list = m.node_corner_list;
-    const auto cfx = m.corner_fx, cfy = m.corner_fy, ub = m.node_ubar, vb = m.node_vbar;
-    double w = 0.0;
-    Kokkos::parallel_reduce(
-        "crush::boundary_work", RangePolicy(0, n_),
-        KOKKOS_LAMBDA(const int i, double& s) {
-          const int n = nodes(i);
-          double fx = 0, fy = 0;
-          for (int j = off(n); j < off(n + 1); ++j) fx += cfx(list(j)), fy += cfy(list(j));
-          s -= dt * (fx * ub(n) + fy * vb(n));
-        },
-        w);
-    return w;
-  }
-
- private:
-  int n_ = 0;
-  View1<int> nodes_;
 };
 
 std::string backend_name() { return ExecSpace::name(); }
@@ -211,7 +173,8 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
 
   SnapshotWriter snaps(opt.dir);
   GaugeRecorder gauges(P);
-  BoundaryWork bwork(mesh);
+  HydroCycle hydro;  // the cycle and its node-force contributors, in order (integrator.hpp)
+  hydro.add(std::make_unique<BoundaryWork>(mesh));
   SignalGuard signals(P.ckpt.on_signal);
 
   RunState rs;
@@ -222,7 +185,8 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     snaps.restore(rs.snaps, P);
   }
   const long long cycle_start = rs.cycle;
-  int fail_code = 0, fail_zone = -1;
+  int fail_code = 0;
+  Gid fail_zone = -1;  // global id
   std::string fail_msg;
   R.status = "completed";
   // snapshot times already written (all of them up to rs.t on a restart)
@@ -235,7 +199,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     rs.e_start = total_kinetic_energy(mesh) + total_internal_energy(zs);
     rs.dt_log = "cycle,time,dt,limiter,zone\n";  // which limit and which zone set each dt
     if (rs.cand.dt < 0.0) {
-      fail_code = rs.cand.code, fail_zone = rs.cand.zone;
+      fail_code = rs.cand.cause, fail_zone = rs.cand.id;
     } else {
       choice.dt = P.dt_init > 0.0 ? std::min(P.dt_init, rs.cand.dt) : 0.1 * rs.cand.dt;
       choice.limiter = kDtInit;
@@ -307,7 +271,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
       if (choice.dt < P.dt_min && choice.limiter != kDtEnd) {
         fail_msg = std::string("time step collapsed: dt ") + std::to_string(choice.dt) + " < time.dt_min " +
                    std::to_string(P.dt_min) + " (limited by " + limiter_name(choice.limiter) + ")";
-        fail_zone = choice.zone;
+        fail_zone = choice.id;
         break;
       }
       if (!opt.quiet && P.progress_interval > 0.0 && wall() - last_progress >= P.progress_interval) {
@@ -317,23 +281,23 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
         std::fprintf(stderr,
                      "[crush] cycle %lld  t %.6g / %.6g (%.1f%%)  dt %.3g (%s%s)  elapsed %.1f s  left ~%.1f s\n",
                      rs.cycle, rs.t, P.t_end, 100.0 * rs.t / P.t_end, choice.dt, limiter_name(choice.limiter),
-                     choice.zone >= 0 ? (" zone " + std::to_string(choice.zone)).c_str() : "",
+                     choice.id >= 0 ? (" zone " + std::to_string(choice.id)).c_str() : "",
                      rs.wall_before + last_progress, eta);
       }
     }
     const double dt = choice.dt;
-    std::snprintf(dt_line, sizeof dt_line, "%lld,%.17g,%.17g,%s,%d\n", rs.cycle + 1, rs.t, dt,
-                  limiter_name(choice.limiter), choice.zone);
+    std::snprintf(dt_line, sizeof dt_line, "%lld,%.17g,%.17g,%s,%lld\n", rs.cycle + 1, rs.t, dt,
+                  limiter_name(choice.limiter), static_cast<long long>(choice.id));
     rs.dt_log += dt_line;
     ++rs.limit_count[choice.limiter];
-    if (choice.zone >= 0) ++rs.limit_zone[choice.zone];
-    rs.cand = hydro_cycle(mesh, zs, P.hp, dt);
-    rs.w_boundary += bwork.step(mesh, dt);
+    if (choice.id >= 0) ++rs.limit_zone[choice.id];
+    rs.cand = hydro.step(mesh, zs, P.hp, dt);
+    for (const auto& c : hydro.contributors()) rs.work[c->name()] += c->energy_in();
     rs.t += dt;
     rs.dt_last = dt;
     ++rs.cycle;
     if (rs.cand.dt < 0.0) {
-      fail_code = rs.cand.code, fail_zone = rs.cand.zone;
+      fail_code = rs.cand.cause, fail_zone = rs.cand.id;
       break;
     }
     if (P.fault.nan_cycle > 0 && rs.cycle == P.fault.nan_cycle) inject_nan(P);
@@ -355,7 +319,9 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   R.t = t;
   R.zone_cycles_per_s = R.wall > 0 ? static_cast<double>(cycle - cycle_start) * mesh.num_zones / R.wall : 0.0;
   const double e_end = total_kinetic_energy(mesh) + total_internal_energy(zs);
-  R.energy_change = e_end - rs.e_start - rs.w_boundary;
+  double w_in = 0.0;  // energy the contributors put in (boundary work, ...)
+  for (const auto& [name, w] : rs.work) w_in += w;
+  R.energy_change = e_end - rs.e_start - w_in;
   R.energy_scale = std::max(std::fabs(rs.e_start), std::fabs(e_end));
   R.energy_rel_change = R.energy_change / std::max(R.energy_scale, 1e-300);
 
@@ -368,19 +334,25 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     const ZoneFields f = gather_zone_fields(P);
     std::ostringstream m;
     m << fail_msg << " at cycle " << cycle << ", t = " << t;
-    if (fail_zone >= 0 && fail_zone < mesh.num_zones) {
-      const int r = f.region[fail_zone];
-      const auto [zx, zy] = finite_centroid(mesh, fail_zone);
+    const Gid zl = fail_zone - mesh.zone_gid_offset;  // the local zone
+    if (fail_zone >= 0 && zl >= 0 && zl < mesh.num_zones) {
+      const int z = static_cast<int>(zl);
+      const int r = f.region[z];
+      const auto [zx, zy] = finite_centroid(mesh, z);
       m << ", zone " << fail_zone << " at (" << zx << ", " << zy << "), region '"
         << P.region_names[r] << "', material '" << P.material_names[P.region_material[r]] << "' (rho "
-        << f.rho[fail_zone] << ", e " << f.e[fail_zone] << ", p " << f.p[fail_zone] << ", chi " << f.chi[fail_zone]
-        << ")";
-      fj.integer("zone", fail_zone).num("x", zx).num("y", zy);
-      fj.str("region", P.region_names[r]).str("material", P.material_names[P.region_material[r]]);
+        << f.rho[z] << ", e " << f.e[z] << ", p " << f.p[z] << ", chi " << f.chi[z] << ")";
+      fj["zone"] = fail_zone;
+      fj["x"] = json_num(zx);
+      fj["y"] = json_num(zy);
+      fj["region"] = P.region_names[r];
+      fj["material"] = P.material_names[P.region_material[r]];
     }
     if (fail_code == kFailNaN) m << first_bad_node(mesh);
     R.message = m.str();
-    fj.str("cause", fail_msg).integer("cycle", cycle).num("time", t);
+    fj["cause"] = fail_msg;
+    fj["cycle"] = cycle;
+    fj["time"] = json_num(t);
   }
   // files
   snaps.write(P, t, static_cast<int>(cycle));  // the final (or failure) state, for ParaView
@@ -388,40 +360,49 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   write_gauges_csv(opt.dir + "/gauges.csv", P, gauges.history());
   write_file_atomic(opt.dir + "/dt_history.csv", rs.dt_log);
 
-  std::string limits = "{";
-  for (int l = 0; l < kNumDtLimits; ++l)
-    limits += std::string(l ? ", " : "") + "\"" + limiter_name(l) + "\": " + std::to_string(rs.limit_count[l]);
-  limits += "}";
-  int top_zone = -1;
+  Json limits = Json::object();
+  for (int l = 0; l < static_cast<int>(rs.limit_count.size()); ++l) limits[limiter_name(l)] = rs.limit_count[l];
+  Gid top_zone = -1;
   long long top_count = 0;
   for (const auto& [z, c] : rs.limit_zone)
     if (c > top_count) top_zone = z, top_count = c;
   Json s;
-  s.str("status", R.status).str("title", P.title).str("deck", opt.deck_file);
-  if (!R.message.empty()) s.str("message", R.message);
-  if (R.status == "failed") s.raw("failure", fj.render(2));
-  s.integer("cycles", cycle).num("final_time", t).num("wall_seconds", R.wall);
-  s.num("wall_seconds_total", rs.wall_before + R.wall).integer("restarts", rs.segment);
-  if (restart) s.integer("restarted_at_cycle", cycle_start);
-  if (!R.last_checkpoint.empty()) s.str("last_checkpoint", R.last_checkpoint.substr(opt.dir.size() + 1));
-  s.integer("zones", mesh.num_zones).integer("nodes", mesh.num_nodes);
-  s.num("zone_cycles_per_second", R.zone_cycles_per_s);
-  s.num("energy_initial", rs.e_start).num("energy_final", e_end).num("boundary_work", rs.w_boundary);
-  s.num("relative_energy_change", R.energy_rel_change);
-  s.num("energy_change", R.energy_change);
-  s.raw("dt_limiter_counts", limits).integer("dt_most_limiting_zone", top_zone);
-  s.str("git_hash", CRUSH_GIT_HASH).str("crush_version", CRUSH_VERSION);
-  s.str("kokkos_backend", backend_name()).integer("threads", ExecSpace().concurrency());
-  s.integer("snapshots", snaps.count());
-  s.raw("gauge_metrics", gauge_metrics_json(P, gauges.history(), P.analysis));
-  s.raw("porosity_profile", porosity_profile_json(P, gather_zone_fields(P)));
+  s["status"] = R.status;
+  s["title"] = P.title;
+  s["deck"] = opt.deck_file;
+  if (!R.message.empty()) s["message"] = R.message;
+  if (R.status == "failed") s["failure"] = fj;
+  s["cycles"] = cycle;
+  s["final_time"] = json_num(t);
+  s["wall_seconds"] = R.wall;
+  s["wall_seconds_total"] = rs.wall_before + R.wall;
+  s["restarts"] = rs.segment;
+  if (restart) s["restarted_at_cycle"] = cycle_start;
+  if (!R.last_checkpoint.empty()) s["last_checkpoint"] = R.last_checkpoint.substr(opt.dir.size() + 1);
+  s["zones"] = mesh.num_zones;
+  s["nodes"] = mesh.num_nodes;
+  s["zone_cycles_per_second"] = R.zone_cycles_per_s;
+  s["energy_initial"] = json_num(rs.e_start);
+  s["energy_final"] = json_num(e_end);
+  for (const auto& c : hydro.contributors()) s[c->name()] = json_num(rs.work[c->name()]);  // boundary_work, ...
+  s["relative_energy_change"] = json_num(R.energy_rel_change);
+  s["energy_change"] = json_num(R.energy_change);
+  s["dt_limiter_counts"] = limits;
+  s["dt_most_limiting_zone"] = top_zone;
+  s["git_hash"] = CRUSH_GIT_HASH;
+  s["crush_version"] = CRUSH_VERSION;
+  s["kokkos_backend"] = backend_name();
+  s["threads"] = ExecSpace().concurrency();
+  s["snapshots"] = snaps.count();
+  s["gauge_metrics"] = gauge_metrics_json(P, gauges.history(), P.analysis);
+  s["porosity_profile"] = porosity_profile_json(P, gather_zone_fields(P));
   {
     auto im = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_iters_max);
     int mx = 0;
     for (size_t z = 0; z < im.extent(0); ++z) mx = std::max(mx, im(z));
-    s.integer("porous_max_iterations", mx);
+    s["porous_max_iterations"] = mx;
   }
-  write_file_atomic(opt.dir + "/summary.json", s.render() + "\n");
+  write_file_atomic(opt.dir + "/summary.json", s.dump(2) + "\n");
   return R;
 }
 

@@ -84,6 +84,27 @@ std::vector<KeySpec> build() {
   k.push_back(integer("mesh.polar.ntheta", "", 1, 1e6, "zones along the angle"));
   k.push_back(real("mesh.polar.angle", "deg", "90", 0, 360, "opening angle of the pie, from the +x axis", true));
   k.push_back(text("mesh.polar.region", "", "region of every zone", true));
+  k.push_back(sec("mesh.assembly",
+                  "many bodies: pieces (a shape and a region) placed any number of times, translated and rotated; "
+                  "each copy is a body of its own (bodies share no nodes), its zones and nodes contiguous"));
+  k.push_back(list("mesh.assembly.pieces", "the pieces, in the order they are numbered", true));
+  k.push_back(text("mesh.assembly.pieces[].name", "",
+                   "piece name: node sets <name>.xmin/.xmax/.ymin/.ymax (one copy) or <name>[i].xmin ... (copy i)", true));
+  k.push_back(text("mesh.assembly.pieces[].region", "", "region (initial state, material) of every copy's zones", true));
+  k.push_back(sec("mesh.assembly.pieces[].rectangle", "a rectangle of nx x ny zones centred on the piece's origin", true));
+  k.push_back(real("mesh.assembly.pieces[].rectangle.length", "cm", "", 0, inf, "x extent", true));
+  k.push_back(real("mesh.assembly.pieces[].rectangle.height", "cm", "", 0, inf, "y extent", true));
+  k.push_back(integer("mesh.assembly.pieces[].rectangle.nx", "1", 1, 1e7, "zones along x"));
+  k.push_back(integer("mesh.assembly.pieces[].rectangle.ny", "1", 1, 1e7, "zones along y"));
+  k.push_back(list("mesh.assembly.pieces[].placements", "copies of the piece, each where its origin goes"));
+  k.push_back(real("mesh.assembly.pieces[].placements[].x", "cm", "0", -inf, inf, "x of the copy's origin"));
+  k.push_back(real("mesh.assembly.pieces[].placements[].y", "cm", "0", -inf, inf, "y of the copy's origin"));
+  k.push_back(real("mesh.assembly.pieces[].placements[].angle", "deg", "0", -360, 360,
+                   "rotation of the copy about its origin, counter-clockwise"));
+  k.push_back(text("mesh.assembly.pieces[].placements_file", "",
+                   "more copies from a file: one 'x, y[, angle]' per line (cm, cm, deg; '#' comments, an optional "
+                   "header line), relative to the deck's folder",
+                   false));
 
   // ---- materials ----
   k.push_back(named("materials", "materials by name", true));
@@ -170,8 +191,8 @@ std::vector<KeySpec> build() {
 
   // ---- boundaries ----
   k.push_back(list("boundaries", "boundary conditions on named node sets (unlisted nodes are free surfaces)"));
-  k.push_back(text("boundaries[].nodes", "", "node set: xmin xmax ymin ymax, <block>.xmin/.xmax, or polar "
-                   "theta_min theta_max outer origin", true));
+  k.push_back(text("boundaries[].nodes", "", "node set: xmin xmax ymin ymax, <block>.xmin/.xmax, polar "
+                   "theta_min theta_max outer origin, or an assembly piece's <piece>.xmin ... / <piece>[i].xmin ...", true));
   k.push_back(choice("boundaries[].type", "symmetry|free|velocity|fixed", "",
                      "symmetry: no normal velocity (reflecting plane); velocity: prescribed (piston); fixed: u = v = 0"));
   k.push_back(real("boundaries[].u", "cm/us", "0", -inf, inf, "prescribed x velocity (type velocity)"));

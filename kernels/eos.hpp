@@ -128,16 +128,33 @@ template <class T>
 KOKKOS_INLINE_FUNCTION EosResultT<T> eos_eval(const EosParams& m, T rho, T e) {
   switch (m.type) {
     case kEosMieGruneisen: return mie_gruneisen_eval(m, rho, e);
-    case kEosIdealGas:
-    default: return ideal_gas_eval(m, rho, e);
+    case kEosIdealGas: return ideal_gas_eval(m, rho, e);
+    default: {  // a type no model handles: out of range, never another model's answer
+      EosResultT<T> r;
+      r.dpde = fill<T>(1.0);  // finite: a caller dividing by it gets a value, the status says it is wrong
+      r.status = choose(fill_mask<T>(true), kEosOutOfRange, kEosOk);
+      return r;
+    }
   }
 }
 
-// Specific internal energy that gives pressure p at density rho (used to set initial states).
-// Both models are linear in e, so this is exact.
+// Is p linear in e at fixed rho? (Both models here are: p = f(rho) + g(rho) e.)
+KOKKOS_INLINE_FUNCTION bool eos_linear_in_e(const EosParams& m) {
+  return m.type == kEosIdealGas || m.type == kEosMieGruneisen;
+}
+
+// Specific internal energy that gives pressure p at density rho (used to set initial states):
+// Newton on e from e = 0. For an EOS linear in e the first step is exact and the only one (the
+// bits of (p - p(rho, 0)) / dp/de); any other EOS iterates to a relative 1e-14 (at most 50 steps).
 KOKKOS_INLINE_FUNCTION Real eos_energy_from_pressure(const EosParams& m, Real rho, Real p) {
-  const EosResult r0 = eos_eval(m, rho, 0.0);
-  return (p - r0.p) / r0.dpde;
+  Real e = 0.0;
+  for (int it = 0; it < 50; ++it) {
+    const EosResult r = eos_eval(m, rho, e);
+    const Real de = (p - r.p) / r.dpde;
+    e = it == 0 ? de : e + de;
+    if (eos_linear_in_e(m) || !(kmath::fabs(de) > 1.0e-14 * kmath::fabs(e))) break;
+  }
+  return e;
 }
 
 }  // namespace crush

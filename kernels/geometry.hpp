@@ -99,4 +99,31 @@ KOKKOS_INLINE_FUNCTION T quad_char_length(const QuadT<T>& q) {
   return choose(m < kNone, choose(m < 0.0, -r, r), kNone);
 }
 
+// ---- the geometry policy ----
+// What the cycle's kernels call for a zone's volume, its corner volumes and the volume gradient
+// that pressure pushes nodes along. Planar: per unit depth, so the volumes are the areas above.
+// RZ (axisymmetric, later) is a second specialisation (r-weighted volumes, the axis as a boundary);
+// the kernels reach geometry only through Geometry<G>, and HydroParams::geometry picks G.
+enum GeometryKind : int { kPlanar = 0, kRz = 1 };
+template <int G>
+struct Geometry;
+template <>
+struct Geometry<kPlanar> {
+  static constexpr int kind = kPlanar;
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static T zone_volume(const QuadT<T>& q) {
+    return quad_area(q);
+  }
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static void corner_volumes(const QuadT<T>& q, T c[4]) {
+    corner_areas(q, c);
+  }
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static void volume_gradient(const QuadT<T>& q, T gx[4], T gy[4]) {
+    quad_area_gradient(q, gx, gy);
+  }
+};
+// The geometry the kernels are built for (the RZ issue makes them templates on it).
+using Geo = Geometry<kPlanar>;
+
 }  // namespace crush

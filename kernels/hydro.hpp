@@ -1,28 +1,38 @@
 // crush: the phases of one compatible-hydro cycle (Caramana, Burton, Shashkov & Whalen 1998),
-// each a named Kokkos launch over contiguous zones or nodes:
-//   zone_forces  (zones) half-step geometry and pressure, corner forces: pressure,
-//                sub-zonal pressure (hourglass) and artificial viscosity
-//   node_update  (nodes) gather corner forces through the node->corner CSR, boundary
-//                conditions, full-step velocity, step-averaged velocity, new positions
-//   zone_update  (zones) compatible energy update from the same forces, new geometry, EOS,
-//                time-step candidate and failure checks in one reduction
+// each a named Kokkos launch over contiguous zones or nodes (integrator.hpp runs them in order):
+//   zone_forces         (zones) half-step geometry and pressure, corner forces: pressure,
+//                       sub-zonal pressure (hourglass) and artificial viscosity
+//   gather_node_forces  (nodes) node_fx/fy = the node's corner forces, through the node->corner CSR
+//     ... the node-force contributors (boundary work, contact, later the MPI shared-node sum)
+//   advance_nodes       (nodes) boundary conditions, full-step velocity, step-averaged velocity,
+//                       new positions
+//   zone_update         (zones) compatible energy update from the same forces, new geometry, EOS,
+//                       time-step vote and failure checks in one reduction
+// gather_and_advance_nodes is the gather and the advance fused, for a step no contributor adds to.
 #pragma once
+#include <stdexcept>
+
+#include "dt_vote.hpp"
+#include "geometry.hpp"
 #include "hydro_state.hpp"
 
 namespace crush {
 
-struct DtCandidate {
-  Real dt = 0.0;   // < 0: a failure, see `code`
-  int zone = -1;
-  int code = 0;    // DtLimit (dt >= 0) or ZoneFailure (dt < 0)
-};
+// The kernels are built for the planar geometry policy (Geo, geometry.hpp); any other is refused.
+inline void require_geometry(const HydroParams& hp) {
+  if (hp.geometry != Geo::kind) throw std::invalid_argument("crush: the hydro kernels are built for planar geometry only");
+}
 
 void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt);
-void node_update(const Mesh& mesh, Real dt);
-DtCandidate zone_update(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt);
+void gather_node_forces(const Mesh& mesh);
+void advance_nodes(const Mesh& mesh, Real dt);
+void gather_and_advance_nodes(const Mesh& mesh, Real dt);
+// The zones' dt vote (cause kDtCfl or kDtVolume, id the zone's global id), or a failure (dt < 0,
+// cause a ZoneFailure, id the failed zone's global id).
+DtVote zone_update(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt);
 
 // Initial geometry and EOS (no work); returns the first CFL estimate like zone_update.
-DtCandidate zone_init(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp);
+DtVote zone_init(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp);
 
 // Diagnostics (reductions; not deterministic in the last bit across thread counts).
 Real total_kinetic_energy(const Mesh& mesh);

@@ -6,22 +6,13 @@
 namespace crush {
 
 struct ZoneState {
-  View1<int> zone_mat;     // material index into `materials`
-  View1<Real> zone_mass;   // fixed
-  View1<Real> zone_area;   // volume per unit depth, end of step
-  View1<Real> zone_rho, zone_e, zone_p;
-  View1<Real> zone_cs;      // sound speed used for dt and viscosity
-  View1<Real> zone_dpdrho;  // dp/drho along the zone's path, for the half-step pressure
-  View1<Real> zone_q;       // artificial viscosity (scalar measure, for output and predictor)
-  View1<Real> zone_du;      // velocity scale for the time step (from the viscosity kernel)
-  View1<Real> zone_chi;     // solid fraction (1 for non-porous materials)
-  View1<int> zone_iters;    // iterations of the last porous solve
-  View1<int> zone_iters_max;  // most iterations any porous solve of this zone has taken
-  View1<Real> zone_sxx, zone_syy, zone_sxy;  // deviatoric stress (s_zz = -(s_xx + s_yy))
-  View1<Real> zone_eps_p;   // equivalent plastic strain
-  View1<Real> zone_wp;      // plastic work per unit mass (diagnostic)
-  Kokkos::View<Material*, MemSpace> materials;
+  CRUSH_ZONE_FIELDS(CRUSH_FIELD_MEMBER)
+  Kokkos::View<Material*, MemSpace> materials;  // indexed by zone_mat
 };
+template <class F>
+void for_each_field(ZoneState& s, F&& f) {
+  CRUSH_ZONE_FIELDS(CRUSH_FIELD_VISIT_ONE)
+}
 
 ZoneState make_zone_state(int num_zones);
 
@@ -33,6 +24,7 @@ struct HydroParams {
   Real q2 = 1.0;         // quadratic viscosity coefficient
   Real q_gamma = 5.0 / 3.0;  // gamma in the (gamma+1)/4 factor of the quadratic term
   int viscosity = 0;     // 0 tensor (Campbell-Shashkov), 1 edge
+  int geometry = 0;      // GeometryKind (geometry.hpp): planar only, RZ is room for now
   Real hg_alpha = 0.5;   // sub-zonal pressure (hourglass) coefficient
   Real hg_cs_min = 0.0;  // sound-speed floor in the hourglass pressure
   // set at setup, not a deck key: some material has strength, so the host kernels prefetch the
@@ -40,7 +32,8 @@ struct HydroParams {
   bool strength_fields = false;
 };
 
-// Why a step had the dt it had. Values < 0 report a failure found while computing dt.
+// Why a step had the dt it had: the built-in causes; a phase adds its own through
+// register_dt_cause() (dt_vote.hpp). Values < 0 report a failure found while computing dt.
 enum DtLimit : int {
   kDtCfl = 0,
   kDtVolume = 1,
@@ -48,7 +41,7 @@ enum DtLimit : int {
   kDtMax = 3,
   kDtEnd = 4,
   kDtInit = 5,
-  kNumDtLimits = 6
+  kNumBuiltinDtLimits = 6
 };
 enum ZoneFailure : int {
   kFailNone = 0,
@@ -59,7 +52,7 @@ enum ZoneFailure : int {
   kFailPorousSolve = 5,
   kNumFailures = 6
 };
-// Encoding of the dt reduction location: loc = zone * kLocStride + code.
-constexpr int kLocStride = 8;
+// Encoding of the zone reduction's location: loc = zone * kLocStride + code, in 64 bits.
+constexpr std::int64_t kLocStride = 8;
 
 }  // namespace crush

@@ -2,45 +2,69 @@
 
 namespace crush {
 
-DtCandidate hydro_cycle(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
-  Kokkos::Profiling::pushRegion("crush::cycle");
-  Kokkos::Profiling::pushRegion("crush::forces");
-  zone_forces(mesh, zs, hp, dt);
-  Kokkos::Profiling::popRegion();
-  Kokkos::Profiling::pushRegion("crush::nodes");
-  node_update(mesh, dt);
-  Kokkos::Profiling::popRegion();
-  Kokkos::Profiling::pushRegion("crush::zones");
-  const DtCandidate c = zone_update(mesh, zs, hp, dt);
-  Kokkos::Profiling::popRegion();
-  Kokkos::Profiling::popRegion();
-  return c;
+namespace {
+struct Region {  // a Kokkos profiling region for the scope
+  explicit Region(const char* name) { Kokkos::Profiling::pushRegion(name); }
+  ~Region() { Kokkos::Profiling::popRegion(); }
+};
+}  // namespace
+
+DtVote HydroCycle::step(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
+  Region cycle("crush::cycle");
+  {
+    Region r("crush::forces");
+    zone_forces(mesh, zs, hp, dt);
+  }
+  bool split = always_split_;
+  for (const auto& c : contributors_) split = split || c->adds_forces();
+  {
+    Region r("crush::nodes");
+    if (split) gather_node_forces(mesh);
+    for (const auto& c : contributors_) {
+      Region rc(c->name());
+      c->apply(mesh, zs, dt);
+    }
+    if (split) advance_nodes(mesh, dt);
+    else gather_and_advance_nodes(mesh, dt);
+  }
+  DtVote vote;
+  {
+    Region r("crush::zones");
+    vote = zone_update(mesh, zs, hp, dt);
+  }
+  for (const auto& c : contributors_) vote = dt_vote_min(vote, c->dt_vote());
+  return vote;
 }
 
-DtChoice choose_dt(const DtCandidate& cand, Real dt_prev, Real t, Real t_stop, const StepControl& sc) {
+DtVote hydro_cycle(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
+  static HydroCycle bare;  // no contributors: the fused fast path
+  return bare.step(mesh, zs, hp, dt);
+}
+
+DtChoice choose_dt(const DtVote& vote, Real dt_prev, Real t, Real t_stop, const StepControl& sc) {
   DtChoice d;
-  d.dt = cand.dt;
-  d.limiter = cand.code;
-  d.zone = cand.zone;
+  d.dt = vote.dt;
+  d.limiter = vote.cause;
+  d.id = vote.id;
   if (dt_prev > 0.0 && sc.growth * dt_prev < d.dt) {
     d.dt = sc.growth * dt_prev;
     d.limiter = kDtGrowth;
-    d.zone = -1;
+    d.id = -1;
   }
   if (sc.dt_max < d.dt) {
     d.dt = sc.dt_max;
     d.limiter = kDtMax;
-    d.zone = -1;
+    d.id = -1;
   }
   const Real left = t_stop - t;
   if (left < d.dt * (1.0 + 1.0e-9)) {  // land exactly on the stop time
     d.dt = left;
     d.limiter = kDtEnd;
-    d.zone = -1;
+    d.id = -1;
   } else if (left < 2.0 * d.dt) {  // avoid a sliver step before the stop time
     d.dt = 0.5 * left;
     d.limiter = kDtEnd;
-    d.zone = -1;
+    d.id = -1;
   }
   return d;
 }

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -39,13 +40,6 @@ View1<T> field_uninit(const std::string& name, size_t n) {
 }
 
 template <class T>
-View1<T> field(const std::string& name, size_t n) {
-  View1<T> v = field_uninit<T>(name, n);
-  Kokkos::deep_copy(v, T(0));  // the first touch, in parallel
-  return v;
-}
-
-template <class T>
 View1<T> to_device(const std::string& name, const std::vector<T>& h) {
   View1<T> d = field_uninit<T>(name, h.size());
   auto m = Kokkos::create_mirror_view(d);
@@ -55,25 +49,57 @@ View1<T> to_device(const std::string& name, const std::vector<T>& h) {
 }
 }  // namespace
 
+template <class T>
+View1<T> make_field(const std::string& name, size_t n, T init) {
+  View1<T> v = field_uninit<T>(name, n);
+  Kokkos::deep_copy(v, init);  // the first touch, in parallel
+  return v;
+}
+template View1<Real> make_field<Real>(const std::string&, size_t, Real);
+template View1<int> make_field<int>(const std::string&, size_t, int);
+
+namespace {
+// Every registry field of a state struct, at its initial value.
+template <class S>
+void allocate_fields(S& s, int num_nodes, int num_zones) {
+  for_each_field(s, [&](const FieldInfo& fi, auto& v) {
+    using T = typename std::decay_t<decltype(v)>::non_const_value_type;
+    v = make_field<T>(fi.member, entity_extent(fi.entity, num_nodes, num_zones), static_cast<T>(fi.init));
+  });
+}
+}  // namespace
+
+std::vector<FieldInfo> field_table() {
+  std::vector<FieldInfo> t;
+  auto add = [&](const FieldInfo& fi, auto&) { t.push_back(fi); };
+  NodeState n;
+  CornerState c;
+  ZoneState z;
+  for_each_field(n, add);
+  for_each_field(c, add);
+  for_each_field(z, add);
+  return t;
+}
+
 Mesh make_device_mesh(const HostMesh& hm) {
   Mesh m;
-  m.num_nodes = hm.num_nodes();
-  m.num_zones = hm.num_zones();
+  m.num_nodes = m.num_owned_nodes = hm.num_nodes();
+  m.num_zones = m.num_owned_zones = hm.num_zones();
   m.num_bodies = hm.num_bodies;
   if (static_cast<int>(hm.zone_nodes.size()) != 4 * m.num_zones)
     throw std::runtime_error("mesh: zone connectivity must have 4 nodes per zone");
   const int nn = m.num_nodes, nz = m.num_zones;
-  m.node_x = to_device("node_x", hm.x);
-  m.node_y = to_device("node_y", hm.y);
-  m.node_u = field<Real>("node_u", nn);
-  m.node_v = field<Real>("node_v", nn);
-  m.node_ubar = field<Real>("node_ubar", nn);
-  m.node_vbar = field<Real>("node_vbar", nn);
-  m.node_mass = field<Real>("node_mass", nn);
+  if (static_cast<int>(hm.y.size()) != nn) throw std::runtime_error("mesh: x and y differ in length");
+  allocate_fields(static_cast<NodeState&>(m), nn, nz);
+  allocate_fields(static_cast<CornerState&>(m), nn, nz);
+  {
+    auto hx = Kokkos::create_mirror_view(m.node_x);
+    auto hy = Kokkos::create_mirror_view(m.node_y);
+    for (int n = 0; n < nn; ++n) hx(n) = hm.x[n], hy(n) = hm.y[n];
+    Kokkos::deep_copy(m.node_x, hx);
+    Kokkos::deep_copy(m.node_y, hy);
+  }
   m.node_body = to_device("node_body", hm.node_body.empty() ? std::vector<int>(nn, 0) : hm.node_body);
-  m.node_bc = field<int>("node_bc", nn);
-  m.node_bc_ax = field<Real>("node_bc_ax", nn);
-  m.node_bc_ay = field<Real>("node_bc_ay", nn);
 
   m.zone_nodes = ZoneNodes(Kokkos::view_alloc("zone_nodes", Kokkos::WithoutInitializing), nz);
   auto hzn = Kokkos::create_mirror_view(m.zone_nodes);
@@ -95,37 +121,12 @@ Mesh make_device_mesh(const HostMesh& hm) {
   for (int c = 0; c < 4 * nz; ++c) list[fill[hm.zone_nodes[c]]++] = c;
   m.node_corner_offset = to_device("node_corner_offset", count);
   m.node_corner_list = to_device("node_corner_list", list);
-
-  m.corner_mass = field<Real>("corner_mass", 4 * nz);
-  m.corner_fx = field<Real>("corner_fx", 4 * nz);
-  m.corner_fy = field<Real>("corner_fy", 4 * nz);
-  m.node_sets = hm.node_sets;
-  m.node_set_normal = hm.node_set_normal;
-  m.edge_sets = hm.edge_sets;
   return m;
 }
 
 ZoneState make_zone_state(int nz) {
   ZoneState s;
-  s.zone_mat = field<int>("zone_mat", nz);
-  s.zone_mass = field<Real>("zone_mass", nz);
-  s.zone_area = field<Real>("zone_area", nz);
-  s.zone_rho = field<Real>("zone_rho", nz);
-  s.zone_e = field<Real>("zone_e", nz);
-  s.zone_p = field<Real>("zone_p", nz);
-  s.zone_cs = field<Real>("zone_cs", nz);
-  s.zone_dpdrho = field<Real>("zone_dpdrho", nz);
-  s.zone_q = field<Real>("zone_q", nz);
-  s.zone_du = field<Real>("zone_du", nz);
-  s.zone_chi = field<Real>("zone_chi", nz);
-  Kokkos::deep_copy(s.zone_chi, 1.0);
-  s.zone_iters = field<int>("zone_iters", nz);
-  s.zone_iters_max = field<int>("zone_iters_max", nz);
-  s.zone_sxx = field<Real>("zone_sxx", nz);
-  s.zone_syy = field<Real>("zone_syy", nz);
-  s.zone_sxy = field<Real>("zone_sxy", nz);
-  s.zone_eps_p = field<Real>("zone_eps_p", nz);
-  s.zone_wp = field<Real>("zone_wp", nz);
+  allocate_fields(s, 0, nz);
   return s;
 }
 

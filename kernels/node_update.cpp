@@ -1,46 +1,84 @@
-// crush: phase 2 of the cycle -- nodes gather their corner forces (CSR, no atomics), apply
-// boundary conditions and advance velocity and position.
+// crush: the node phase of the cycle. Nodes gather their corner forces (CSR, no atomics) into the
+// node force fields; the node-force contributors (integrator.hpp) act on those; then the nodes
+// apply their boundary conditions and advance velocity and position. When no contributor adds a
+// force, the gather and the advance run as one launch (gather_and_advance_nodes): the node forces
+// then never go through memory (benchmarks/README, session 12: the split costs the gas cycle ~x%).
 #include "hydro.hpp"
 
 namespace crush {
 
-void node_update(const Mesh& mesh, Real dt) {
+namespace {
+
+// The node force: the sum of its corners' forces, in the CSR's (ascending) order.
+KOKKOS_INLINE_FUNCTION void corner_sum(const View1<int>& off, const View1<int>& list, const View1<Real>& cfx,
+                                       const View1<Real>& cfy, int n, Real& fx, Real& fy) {
+  fx = 0.0, fy = 0.0;
+  for (int j = off(n); j < off(n + 1); ++j) {
+    const int c = list(j);
+    fx += cfx(c);
+    fy += cfy(c);
+  }
+}
+
+// One node's advance over dt under force (fx, fy): boundary condition, full-step velocity,
+// step-averaged velocity, position.
+KOKKOS_INLINE_FUNCTION void advance_node(const NodeState& s, int n, Real fx, Real fy, Real dt) {
+  const Real u0 = s.node_u(n), v0 = s.node_v(n);
+  const Real minv = 1.0 / s.node_mass(n);
+  Real u1 = u0 + dt * fx * minv, v1 = v0 + dt * fy * minv;
+  switch (s.node_bc(n)) {
+    case kBcSlide: {
+      const Real ax = s.node_bc_ax(n), ay = s.node_bc_ay(n);
+      const Real un = u1 * ax + v1 * ay;
+      u1 -= un * ax;
+      v1 -= un * ay;
+    } break;
+    case kBcFixed: u1 = v1 = 0.0; break;
+    case kBcVelocity: u1 = s.node_bc_ax(n); v1 = s.node_bc_ay(n); break;
+    default: break;
+  }
+  const Real ub = 0.5 * (u0 + u1), vb = 0.5 * (v0 + v1);
+  s.node_ubar(n) = ub;
+  s.node_vbar(n) = vb;
+  if (kmath::isfinite(ub) && kmath::isfinite(vb)) {  // a NaN velocity leaves the node in place, so
+    s.node_x(n) += dt * ub;                           // the failure report has a position to name
+    s.node_y(n) += dt * vb;
+  }
+  s.node_u(n) = u1;
+  s.node_v(n) = v1;
+}
+
+}  // namespace
+
+void gather_node_forces(const Mesh& mesh) {
   const auto off = mesh.node_corner_offset, list = mesh.node_corner_list;
   const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy;
-  const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
-  const auto nub = mesh.node_ubar, nvb = mesh.node_vbar, nm = mesh.node_mass;
-  const auto bc = mesh.node_bc;
-  const auto bax = mesh.node_bc_ax, bay = mesh.node_bc_ay;
+  const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
+  Kokkos::parallel_for(
+      "crush::gather_node_forces", RangePolicy(0, mesh.num_nodes), KOKKOS_LAMBDA(const int n) {
+        Real fx, fy;
+        corner_sum(off, list, cfx, cfy, n, fx, fy);
+        nfx(n) = fx;
+        nfy(n) = fy;
+      });
+}
+
+void advance_nodes(const Mesh& mesh, Real dt) {
+  const NodeState s = mesh;
+  Kokkos::parallel_for(
+      "crush::advance_nodes", RangePolicy(0, mesh.num_nodes),
+      KOKKOS_LAMBDA(const int n) { advance_node(s, n, s.node_fx(n), s.node_fy(n), dt); });
+}
+
+void gather_and_advance_nodes(const Mesh& mesh, Real dt) {
+  const auto off = mesh.node_corner_offset, list = mesh.node_corner_list;
+  const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy;
+  const NodeState s = mesh;
   Kokkos::parallel_for(
       "crush::node_update", RangePolicy(0, mesh.num_nodes), KOKKOS_LAMBDA(const int n) {
-        Real fx = 0.0, fy = 0.0;
-        for (int j = off(n); j < off(n + 1); ++j) {
-          const int c = list(j);
-          fx += cfx(c);
-          fy += cfy(c);
-        }
-        const Real u0 = nu(n), v0 = nv(n);
-        const Real minv = 1.0 / nm(n);
-        Real u1 = u0 + dt * fx * minv, v1 = v0 + dt * fy * minv;
-        switch (bc(n)) {
-          case kBcSlide: {
-            const Real un = u1 * bax(n) + v1 * bay(n);
-            u1 -= un * bax(n);
-            v1 -= un * bay(n);
-          } break;
-          case kBcFixed: u1 = v1 = 0.0; break;
-          case kBcVelocity: u1 = bax(n); v1 = bay(n); break;
-          default: break;
-        }
-        const Real ub = 0.5 * (u0 + u1), vb = 0.5 * (v0 + v1);
-        nub(n) = ub;
-        nvb(n) = vb;
-        if (kmath::isfinite(ub) && kmath::isfinite(vb)) {  // a NaN velocity leaves the node in place, so
-          nx(n) += dt * ub;                                 // the failure report has a position to name
-          ny(n) += dt * vb;
-        }
-        nu(n) = u1;
-        nv(n) = v1;
+        Real fx, fy;
+        corner_sum(off, list, cfx, cfy, n, fx, fy);
+        advance_node(s, n, fx, fy, dt);
       });
 }
 

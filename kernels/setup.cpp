@@ -17,8 +17,8 @@ void initialize_masses(const Mesh& mesh, const ZoneState& zs) {
           q.y[k] = ny(zn(z, k));
         }
         Real ac[4];
-        corner_areas(q, ac);
-        const Real a = quad_area(q);
+        Geo::corner_volumes(q, ac);
+        const Real a = Geo::zone_volume(q);
         za(z) = a;
         zm(z) = zr(z) * a;
         for (int k = 0; k < 4; ++k) cm(4 * z + k) = zr(z) * ac[k];

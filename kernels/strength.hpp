@@ -1,6 +1,8 @@
 // crush: deviatoric strength -- hypoelastic stress with an objective (Jaumann) rate and radial
 // return onto the von Mises surface, as pure device functions over one zone.
-//  plane strain: s_xx, s_yy, s_xy are stored, s_zz = -(s_xx + s_yy);
+//  the deviator has an explicit out-of-plane component zz; in planar (plane strain) geometry it is
+//  the trace-free closure zz = -(xx + yy) (plane_strain_zz), set wherever a deviator is formed;
+//  RZ (later) will evolve it as the hoop component from u_r / r instead;
 //  rotation: the Jaumann spin is applied as an exactly orthogonal Cayley (Hughes-Winget) rotation,
 //            so a rigid rotation leaves the stress invariants unchanged to round-off;
 //  return:   s = s* Y/sigma_eq when sigma_eq = sqrt(3/2 s*:s*) > Y, with
@@ -28,9 +30,16 @@ struct StrengthParams {
 // zones of one material (simd.hpp), each lane with the bits of the one-zone call.
 template <class T>
 struct DevStressT {
-  T xx{}, yy{}, xy{};
+  T xx{}, yy{}, xy{}, zz{};
 };
 using DevStress = DevStressT<Real>;
+
+// Plane strain: the out-of-plane deviator closes the trace, zz = -(xx + yy).
+template <class T>
+KOKKOS_INLINE_FUNCTION DevStressT<T> plane_strain_zz(DevStressT<T> s) {
+  s.zz = -(s.xx + s.yy);
+  return s;
+}
 
 template <class T>
 KOKKOS_INLINE_FUNCTION T yield_stress(const StrengthParams& m, T p, T eps_p) {
@@ -54,11 +63,10 @@ KOKKOS_INLINE_FUNCTION T hardening_modulus(const StrengthParams& m, T eps_p) {
   return choose(m.y0 + m.h * eps_p < m.y_max, fill<T>(m.h), 0.0);
 }
 
-// von Mises equivalent stress sqrt(3/2 s:s), plane strain
+// von Mises equivalent stress sqrt(3/2 s:s) of the four components
 template <class T>
 KOKKOS_INLINE_FUNCTION T von_mises(const DevStressT<T>& s) {
-  const T zz = -(s.xx + s.yy);
-  return vsqrt(1.5 * (s.xx * s.xx + s.yy * s.yy + zz * zz + 2.0 * s.xy * s.xy));
+  return vsqrt(1.5 * (s.xx * s.xx + s.yy * s.yy + s.zz * s.zz + 2.0 * s.xy * s.xy));
 }
 
 // Velocity gradient of a quad from its node velocities (area-weighted, consistent with dA/dt).
@@ -96,6 +104,7 @@ KOKKOS_INLINE_FUNCTION DevStressT<T> jaumann_rotate(const DevStressT<T>& s, T om
   r.xx = c2 * s.xx - 2.0 * cs * s.xy + s2 * s.yy;
   r.yy = s2 * s.xx + 2.0 * cs * s.xy + c2 * s.yy;
   r.xy = cs * (s.xx - s.yy) + (c2 - s2) * s.xy;
+  r.zz = s.zz;  // the in-plane spin leaves the out-of-plane component alone
   return r;
 }
 
@@ -132,6 +141,7 @@ KOKKOS_INLINE_FUNCTION ReturnResultT<T> radial_return(const StrengthParams& m, c
   r.s.xx = choose(yields, trial.xx * f, trial.xx);
   r.s.yy = choose(yields, trial.yy * f, trial.yy);
   r.s.xy = choose(yields, trial.xy * f, trial.xy);
+  r.s.zz = choose(yields, trial.zz * f, trial.zz);
   r.y = choose(yields, ynew, y);
   r.deps_p = choose(yields, deps, 0.0);
   r.plastic = choose(yields, 1, 0);
@@ -139,6 +149,7 @@ KOKKOS_INLINE_FUNCTION ReturnResultT<T> radial_return(const StrengthParams& m, c
 }
 
 // One zone's stress update over dt: rotate, elastic trial with the deviatoric strain rate, return.
+// Planar: the trial's zz is the plane-strain closure (the rate form 2G(0 - tr/3) dt, closed exactly).
 template <class T>
 KOKKOS_INLINE_FUNCTION ReturnResultT<T> strength_update(const StrengthParams& m, const DevStressT<T>& s0,
                                                         const VelGradT<T>& g, Real dt, T p, T eps_p) {
@@ -149,7 +160,7 @@ KOKKOS_INLINE_FUNCTION ReturnResultT<T> strength_update(const StrengthParams& m,
   t.xx += twoG * (g.dudx - third);
   t.yy += twoG * (g.dvdy - third);
   t.xy += twoG * 0.5 * (g.dudy + g.dvdx);
-  return radial_return(m, t, p, eps_p);
+  return radial_return(m, plane_strain_zz(t), p, eps_p);
 }
 
 }  // namespace crush

@@ -27,9 +27,10 @@ KOKKOS_INLINE_FUNCTION DevStressT<T> half_step_deviator(const StrengthParams& sp
   sh.xx = s0.xx + gdt * (g.dudx - third);
   sh.yy = s0.yy + gdt * (g.dvdy - third);
   sh.xy = s0.xy + gdt * 0.5 * (g.dudy + g.dvdx);
+  sh = plane_strain_zz(sh);
   const T seq = von_mises(sh), y = yield_stress(sp, p_h, eps_p);
   const T f = choose(seq > y, y / seq, 1.0);
-  s.xx = f * sh.xx, s.yy = f * sh.yy, s.xy = f * sh.xy;
+  s.xx = f * sh.xx, s.yy = f * sh.yy, s.xy = f * sh.xy, s.zz = f * sh.zz;
   return s;
 }
 
@@ -41,14 +42,14 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> corner_forces(const QuadT<T>& q, const T
                                                       T p_h, T s_xx, T s_yy, T s_xy, T cs, const T cmass[4],
                                                       const HydroParams& h, T fx[4], T fy[4]) {
   T gx[4], gy[4];
-  quad_area_gradient(q, gx, gy);
+  Geo::volume_gradient(q, gx, gy);
   for (int k = 0; k < 4; ++k) {
     fx[k] = (p_h - s_xx) * gx[k] - s_xy * gy[k];
     fy[k] = (p_h - s_yy) * gy[k] - s_xy * gx[k];
   }
   if (h.hg_alpha > 0.0) {
     T ac[4], dp[4];
-    corner_areas(q, ac);
+    Geo::corner_volumes(q, ac);
     const T csh = choose(cs > h.hg_cs_min, cs, h.hg_cs_min);
     const T coef = h.hg_alpha * csh * csh;
     for (int k = 0; k < 4; ++k)
@@ -84,6 +85,7 @@ __attribute__((noinline)) void mixed_block_deviator(const ZoneState& zs, int z0,
 }  // namespace
 
 void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
+  require_geometry(hp);
   const auto zn = mesh.zone_nodes;
   const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
   const auto cmass = mesh.corner_mass;
@@ -121,7 +123,7 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
           q.x[k] = q.x[k] + dth * u[k];
           q.y[k] = q.y[k] + dth * v[k];
         }
-        const VReal rho_h = load_lanes(zmass, z0, nz) / quad_area(q);
+        const VReal rho_h = load_lanes(zmass, z0, nz) / Geo::zone_volume(q);
         // half-step pressure, linearised along the zone's path (PENNANT's predictor form)
         const VReal p_h = load_lanes(zp, z0, nz) + load_lanes(zdp, z0, nz) * (rho_h - load_lanes(zrho, z0, nz));
         // the deviator: in packs when the block is one material, else zone by zone
@@ -157,7 +159,7 @@ void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, R
           q.y[k] = ny(n) + dth * v[k];
           cm[k] = cmass(4 * z + k);
         }
-        const Real rho_h = zmass(z) / quad_area(q);
+        const Real rho_h = zmass(z) / Geo::zone_volume(q);
         const Real p_h = zp(z) + zdp(z) * (rho_h - zrho(z));
         const DevStress s =
             half_step_deviator(mats(zmat(z)).strength, q, u, v, dt, p_h, DevStress{sxx(z), syy(z), sxy(z)}, zeps(z));

@@ -1,6 +1,7 @@
 // crush: phase 3 of the cycle -- compatible energy update, end-of-step geometry and EOS, and in
 // the same pass the time-step candidate and the failure checks (one reduction, one launch).
 #include <cmath>
+#include <cstdint>
 
 #include "geometry.hpp"
 #include "hydro.hpp"
@@ -14,23 +15,18 @@ namespace {
 // launch names the same zone on any number of threads.
 struct MinLocV {
   Real val;
-  int loc;
+  std::int64_t loc;
 };
-KOKKOS_INLINE_FUNCTION bool min_loc_better(Real v, int loc, Real best_v, int best_loc) {
+KOKKOS_INLINE_FUNCTION bool min_loc_better(Real v, std::int64_t loc, Real best_v, std::int64_t best_loc) {
   return v < best_v || (v == best_v && loc < best_loc);
 }
 
 struct ZoneEnd {
-  ZoneNodes zn;
-  View1<Real> nx, ny, nub, nvb, cfx, cfy;
-  View1<int> zmat;
-  View1<Real> zmass, zarea, zrho, ze, zp, zcs, zdp, zdu, zchi;
-  View1<int> zit, zitmax;
-  View1<Real> sxx, syy, sxy, zeps, zwp;
-  Kokkos::View<Material*, MemSpace> mats;
-  Real dt, cfl, cflv;
-  bool do_work, strength_fields;
-  KOKKOS_INLINE_FUNCTION int mesh_zones() const { return static_cast<int>(zmass.extent(0)); }
+  Mesh mesh;
+  ZoneState zs;
+  Real dt = 0.0, cfl = 0.0, cflv = 0.0;
+  bool do_work = false, strength_fields = false;
+  KOKKOS_INLINE_FUNCTION int mesh_zones() const { return mesh.num_zones; }
 
   // The end-of-step geometry of a zone, or of a pack of kSimdWidth zones (simd.hpp): positions,
   // step-averaged velocities, energy after the compatible work, area, corner areas, length
@@ -47,8 +43,8 @@ struct ZoneEnd {
       for (int k = 0; k < 4; ++k) work -= fx[k] * g.ub[k] + fy[k] * g.vb[k];
     g.e = e0;
     g.e += dt * work / m;
-    g.area = quad_area(g.q);
-    corner_areas(g.q, g.ac);
+    g.area = Geo::zone_volume(g.q);
+    Geo::corner_volumes(g.q, g.ac);
     g.dl = quad_char_length(g.q);
     g.rho = m / g.area;
   }
@@ -83,7 +79,7 @@ struct ZoneEnd {
                                              const Geometry<T>& g) const {
     using IO = ZoneIO<T>;
     const T rho = g.rho;
-    const MaterialResultT<T> r = material_update(mat, rho, g.e, IO::load(zchi, z0, nz));
+    const MaterialResultT<T> r = material_update(mat, rho, g.e, IO::load(zs.zone_chi, z0, nz));
     IntT<T> fail = fail_code(g.area, g.e, g.ac, r);
     T cs2 = choose(r.cs2 > 0.0, r.cs2, 0.0);
     if (mat.strength.type != kYieldNone) {
@@ -94,23 +90,25 @@ struct ZoneEnd {
         for (int k = 0; k < 4; ++k)
           qh.x[k] = g.q.x[k] - 0.5 * dt * g.ub[k], qh.y[k] = g.q.y[k] - 0.5 * dt * g.vb[k];
         const VelGradT<T> vg = quad_velocity_gradient(qh, g.ub, g.vb);
-        const DevStressT<T> s0{IO::load(sxx, z0, nz), IO::load(syy, z0, nz), IO::load(sxy, z0, nz)};
-        const T eps = IO::load(zeps, z0, nz);
+        // planar: s_zz is the plane-strain closure (strength_update forms it), stored for output
+        const DevStressT<T> s0{IO::load(zs.zone_sxx, z0, nz), IO::load(zs.zone_syy, z0, nz), IO::load(zs.zone_sxy, z0, nz)};
+        const T eps = IO::load(zs.zone_eps_p, z0, nz);
         const ReturnResultT<T> rr = strength_update(mat.strength, s0, vg, dt, r.p, eps);
-        IO::store_if(sxx, z0, nz, ok, rr.s.xx);
-        IO::store_if(syy, z0, nz, ok, rr.s.yy);
-        IO::store_if(sxy, z0, nz, ok, rr.s.xy);
+        IO::store_if(zs.zone_sxx, z0, nz, ok, rr.s.xx);
+        IO::store_if(zs.zone_syy, z0, nz, ok, rr.s.yy);
+        IO::store_if(zs.zone_sxy, z0, nz, ok, rr.s.xy);
+        IO::store_if(zs.zone_szz, z0, nz, ok, rr.s.zz);
         fail = choose(mand(ok, mnot(visfinite(rr.s.xx + rr.s.yy + rr.s.xy))), kFailNaN, fail);
         const auto plastic = mand(ok, rr.plastic != 0);
         if (any_of(plastic)) {
-          IO::store_if(zeps, z0, nz, plastic, eps + rr.deps_p);
-          IO::store_if(zwp, z0, nz, plastic, IO::load(zwp, z0, nz) + rr.y * rr.deps_p / rho);
+          IO::store_if(zs.zone_eps_p, z0, nz, plastic, eps + rr.deps_p);
+          IO::store_if(zs.zone_wp, z0, nz, plastic, IO::load(zs.zone_wp, z0, nz) + rr.y * rr.deps_p / rho);
         }
       }
       cs2 += 4.0 * mat.strength.G / (3.0 * rho);  // longitudinal sound speed
     }
-    IO::store_int(zit, z0, nz, r.iters);
-    IO::max_int(zitmax, z0, nz, r.iters);
+    IO::store_int(zs.zone_iters, z0, nz, r.iters);
+    IO::max_int(zs.zone_iters_max, z0, nz, r.iters);
     return ZoneEos<T>{r.p, cs2, r.cs2_path, r.chi, fail};
   }
 
@@ -136,7 +134,7 @@ struct ZoneEnd {
   KOKKOS_INLINE_FUNCTION static void keep_min(MinLocV& best, int z, int fail, Real cand, Real vol) {
     const int code = fail != kFailNone ? fail : (vol > 0.0 ? kDtVolume : kDtCfl);
     if (fail != kFailNone) cand = -static_cast<Real>(fail);
-    const int loc = z * kLocStride + code;
+    const std::int64_t loc = static_cast<std::int64_t>(z) * kLocStride + code;
     if (min_loc_better(cand, loc, best.val, best.loc)) {
       best.val = cand;
       best.loc = loc;
@@ -146,7 +144,7 @@ struct ZoneEnd {
   using value_type = MinLocV;
   KOKKOS_INLINE_FUNCTION void init(MinLocV& v) const {
     v.val = 1.7976931348623157e308;
-    v.loc = 2147483647;
+    v.loc = 9223372036854775807LL;
   }
   KOKKOS_INLINE_FUNCTION void join(MinLocV& d, const MinLocV& s) const {
     if (min_loc_better(s.val, s.loc, d.val, d.loc)) d.val = s.val, d.loc = s.loc;
@@ -168,7 +166,7 @@ struct ZoneEnd {
         s.ub[k] = g.ub[k][i], s.vb[k] = g.vb[k][i], s.ac[k] = g.ac[k][i];
       }
       s.e = g.e[i], s.area = g.area[i], s.dl = g.dl[i], s.rho = g.rho[i];
-      const ZoneEos<Real> ri = z0 + i < nz ? material(mats(zmat(z)), z, nz, s) : ZoneEos<Real>{};
+      const ZoneEos<Real> ri = z0 + i < nz ? material(zs.materials(zs.zone_mat(z)), z, nz, s) : ZoneEos<Real>{};
       r.p[i] = ri.p, r.cs2[i] = ri.cs2, r.dpdrho[i] = ri.dpdrho, r.chi[i] = ri.chi, r.fail[i] = ri.fail;
     }
   }
@@ -180,42 +178,42 @@ struct ZoneEnd {
     Geometry<VReal> g;
     VReal fx[4], fy[4];
     // the fields this block reads, kPrefetchBlocks blocks ahead (simd.hpp)
-    prefetch_block<4>(zn, z0);
-    prefetch_block<4>(cfx, z0), prefetch_block<4>(cfy, z0);
-    prefetch_block<1>(ze, z0), prefetch_block<1>(zmass, z0), prefetch_block<1>(zarea, z0), prefetch_block<1>(zchi, z0);
-    prefetch_block<1>(zdu, z0);
+    prefetch_block<4>(mesh.zone_nodes, z0);
+    prefetch_block<4>(mesh.corner_fx, z0), prefetch_block<4>(mesh.corner_fy, z0);
+    prefetch_block<1>(zs.zone_e, z0), prefetch_block<1>(zs.zone_mass, z0), prefetch_block<1>(zs.zone_area, z0), prefetch_block<1>(zs.zone_chi, z0);
+    prefetch_block<1>(zs.zone_du, z0);
     if (strength_fields)
-      prefetch_block<1>(sxx, z0), prefetch_block<1>(syy, z0), prefetch_block<1>(sxy, z0), prefetch_block<1>(zeps, z0);
-    const BlockNodes nodes = block_nodes(zn, z0, nz);
-    gather_nodes(nx, nodes, g.q.x);
-    gather_nodes(ny, nodes, g.q.y);
-    gather_nodes(nub, nodes, g.ub);
-    gather_nodes(nvb, nodes, g.vb);
+      prefetch_block<1>(zs.zone_sxx, z0), prefetch_block<1>(zs.zone_syy, z0), prefetch_block<1>(zs.zone_sxy, z0), prefetch_block<1>(zs.zone_eps_p, z0);
+    const BlockNodes nodes = block_nodes(mesh.zone_nodes, z0, nz);
+    gather_nodes(mesh.node_x, nodes, g.q.x);
+    gather_nodes(mesh.node_y, nodes, g.q.y);
+    gather_nodes(mesh.node_ubar, nodes, g.ub);
+    gather_nodes(mesh.node_vbar, nodes, g.vb);
     for (int k = 0; k < 4; ++k) fx[k] = fy[k] = splat(0.0);
     if (do_work) {
-      load_corner_lanes(cfx, z0, nz, fx);
-      load_corner_lanes(cfy, z0, nz, fy);
+      load_corner_lanes(mesh.corner_fx, z0, nz, fx);
+      load_corner_lanes(mesh.corner_fy, z0, nz, fy);
     }
-    geometry(g, load_lanes(ze, z0, nz), load_lanes(zmass, z0, nz), fx, fy);
+    geometry(g, load_lanes(zs.zone_e, z0, nz), load_lanes(zs.zone_mass, z0, nz), fx, fy);
     // the material: in packs when the block is one material, else zone by zone
     ZoneEos<VReal> r;
-    const int mat0 = block_material(zmat, z0, nz);
+    const int mat0 = block_material(zs.zone_mat, z0, nz);
     if (mat0 >= 0)
-      r = material(mats(mat0), z0, nz, g);
+      r = material(zs.materials(mat0), z0, nz, g);
     else
       mixed_block_material(z0, nz, g, r);
     const VReal p = r.p, cs2 = r.cs2, dpdrho = r.dpdrho, chi = r.chi;
     const VReal cs = vsqrt(cs2);
-    const VReal area_old = load_lanes(zarea, z0, nz);
-    store_lanes(zarea, z0, nz, g.area);
-    store_lanes(zrho, z0, nz, g.rho);
-    store_lanes(ze, z0, nz, g.e);
-    store_lanes(zp, z0, nz, p);
-    store_lanes(zcs, z0, nz, cs);
-    store_lanes(zdp, z0, nz, dpdrho);  // slope along the zone's path, for the next half-step pressure
-    store_lanes(zchi, z0, nz, chi);
+    const VReal area_old = load_lanes(zs.zone_area, z0, nz);
+    store_lanes(zs.zone_area, z0, nz, g.area);
+    store_lanes(zs.zone_rho, z0, nz, g.rho);
+    store_lanes(zs.zone_e, z0, nz, g.e);
+    store_lanes(zs.zone_p, z0, nz, p);
+    store_lanes(zs.zone_cs, z0, nz, cs);
+    store_lanes(zs.zone_dpdrho, z0, nz, dpdrho);  // slope along the zone's path, for the next half-step pressure
+    store_lanes(zs.zone_chi, z0, nz, chi);
     VReal vol;
-    const VReal cand = dt_candidate(g.dl, cs, load_lanes(zdu, z0, nz), g.area, area_old, vol);
+    const VReal cand = dt_candidate(g.dl, cs, load_lanes(zs.zone_du, z0, nz), g.area, area_old, vol);
     // only a failed lane or one at or below the best so far can change the minimum
     if (any_of(mor(r.fail != 0, cand <= best.val)))
       for (int i = 0; i < W && z0 + i < nz; ++i) keep_min(best, z0 + i, static_cast<int>(r.fail[i]), cand[i], vol[i]);
@@ -225,40 +223,43 @@ struct ZoneEnd {
     Geometry<Real> g;
     Real fx[4], fy[4];
     for (int k = 0; k < 4; ++k) {
-      const int n = zn(z, k);
-      g.q.x[k] = nx(n);
-      g.q.y[k] = ny(n);
-      g.ub[k] = nub(n);
-      g.vb[k] = nvb(n);
-      fx[k] = do_work ? cfx(4 * z + k) : 0.0;
-      fy[k] = do_work ? cfy(4 * z + k) : 0.0;
+      const int n = mesh.zone_nodes(z, k);
+      g.q.x[k] = mesh.node_x(n);
+      g.q.y[k] = mesh.node_y(n);
+      g.ub[k] = mesh.node_ubar(n);
+      g.vb[k] = mesh.node_vbar(n);
+      fx[k] = do_work ? mesh.corner_fx(4 * z + k) : 0.0;
+      fy[k] = do_work ? mesh.corner_fy(4 * z + k) : 0.0;
     }
-    geometry(g, ze(z), zmass(z), fx, fy);
-    const ZoneEos<Real> r = material(mats(zmat(z)), z, mesh_zones(), g);
+    geometry(g, zs.zone_e(z), zs.zone_mass(z), fx, fy);
+    const ZoneEos<Real> r = material(zs.materials(zs.zone_mat(z)), z, mesh_zones(), g);
     const Real cs = kmath::sqrt(r.cs2);
-    const Real area_old = zarea(z);
-    zarea(z) = g.area;
-    zrho(z) = g.rho;
-    ze(z) = g.e;
-    zp(z) = r.p;
-    zcs(z) = cs;
-    zdp(z) = r.dpdrho;  // slope along the zone's path, for the next half-step pressure
-    zchi(z) = r.chi;
+    const Real area_old = zs.zone_area(z);
+    zs.zone_area(z) = g.area;
+    zs.zone_rho(z) = g.rho;
+    zs.zone_e(z) = g.e;
+    zs.zone_p(z) = r.p;
+    zs.zone_cs(z) = cs;
+    zs.zone_dpdrho(z) = r.dpdrho;  // slope along the zone's path, for the next half-step pressure
+    zs.zone_chi(z) = r.chi;
     Real vol;
-    const Real cand = dt_candidate(g.dl, cs, zdu(z), g.area, area_old, vol);
+    const Real cand = dt_candidate(g.dl, cs, zs.zone_du(z), g.area, area_old, vol);
     keep_min(best, z, r.fail, cand, vol);
   }
 #endif
 };
 
-DtCandidate run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt,
+DtVote run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt,
                          bool do_work, const char* name) {
-  ZoneEnd f{mesh.zone_nodes, mesh.node_x,  mesh.node_y,  mesh.node_ubar, mesh.node_vbar,
-            mesh.corner_fx,  mesh.corner_fy, zs.zone_mat, zs.zone_mass,  zs.zone_area,
-            zs.zone_rho,     zs.zone_e,    zs.zone_p,    zs.zone_cs,     zs.zone_dpdrho,
-            zs.zone_du,      zs.zone_chi,  zs.zone_iters, zs.zone_iters_max, zs.zone_sxx,
-            zs.zone_syy,     zs.zone_sxy,  zs.zone_eps_p, zs.zone_wp,      zs.materials,
-            dt,              hp.cfl,       hp.cflv,       do_work,       hp.strength_fields};
+  require_geometry(hp);
+  ZoneEnd f;
+  f.mesh = mesh;
+  f.zs = zs;
+  f.dt = dt;
+  f.cfl = hp.cfl;
+  f.cflv = hp.cflv;
+  f.do_work = do_work;
+  f.strength_fields = hp.strength_fields;
   MinLocV best;
 #if CRUSH_HOST_SIMD
   const int n = (mesh.num_zones + kSimdWidth - 1) / kSimdWidth;
@@ -266,20 +267,20 @@ DtCandidate run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParam
   const int n = mesh.num_zones;
 #endif
   Kokkos::parallel_reduce(name, zone_policy(n), f, best);
-  DtCandidate c;
+  DtVote c;
   c.dt = best.val;
-  c.zone = best.loc / kLocStride;
-  c.code = best.loc % kLocStride;
+  c.id = mesh.zone_gid(static_cast<int>(best.loc / kLocStride));
+  c.cause = static_cast<int>(best.loc % kLocStride);
   return c;
 }
 
 }  // namespace
 
-DtCandidate zone_update(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
+DtVote zone_update(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt) {
   return run_zone_end(mesh, zs, hp, dt, true, "crush::zone_update");
 }
 
-DtCandidate zone_init(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp) {
+DtVote zone_init(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp) {
   return run_zone_end(mesh, zs, hp, 0.0, false, "crush::zone_init");
 }
 

@@ -7,6 +7,7 @@ include(GoogleTest)
 add_executable(crush_tests
   main.cpp
   helpers.cpp
+  kernel_probes.cpp
   test_geometry.cpp
   test_eos.cpp
   test_elementary.cpp
@@ -17,7 +18,8 @@ add_executable(crush_tests
   test_porous_hydro.cpp
   test_strength.cpp
   test_hydro.cpp
-  test_verification.cpp)
+  test_verification.cpp
+  test_assembly.cpp)
 target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crush_tests PRIVATE crush_drivers GTest::gtest)
 target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -45,9 +47,8 @@ add_test(NAME Nightly.QuickGaugeRegression
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --quick --no-plots --crush $<TARGET_FILE:crush>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly)
 add_test(NAME Nightly.DetectsAChangedGaugeHistory
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --quick --no-plots --crush $<TARGET_FILE:crush>
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_perturbed --set hydro.q1=0.9)
-set_tests_properties(Nightly.DetectsAChangedGaugeHistory PROPERTIES WILL_FAIL TRUE)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_nightly_detects.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_perturbed)
 # ... and that a round-off-level change is not a regression: one ulp of the flyer velocity (not the
 # hydro.cfl ulps the references' round-off spread was measured with) in both sugar decks.
 add_test(NAME Nightly.RoundOffIsNotARegression
@@ -76,10 +77,11 @@ add_test(NAME Restart.BitIdenticalContinuation
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart)
 # The deck loader under libFuzzer + ASan + UBSan: regressions replayed, then 20 s of fuzzing
-# (skipped, exit 77, when clang is not installed; `bash ci/fuzz.sh 600` for a long run).
+# (ci/setup.sh installs clang; without it the test fails, it is never skipped; `bash ci/fuzz.sh 600`
+# for a long run).
 add_test(NAME Fuzz.DeckLoader
-         COMMAND bash -c "command -v clang++ >/dev/null || exit 77; bash ${PROJECT_SOURCE_DIR}/ci/fuzz.sh 20")
-set_tests_properties(Fuzz.DeckLoader PROPERTIES SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+         COMMAND bash -c "command -v clang++ >/dev/null || { echo 'clang++ missing: run bash ci/setup.sh'; exit 1; }; bash ${PROJECT_SOURCE_DIR}/ci/fuzz.sh 20")
+set_tests_properties(Fuzz.DeckLoader PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # No fused multiply-add in the host binaries (host SIMD packs, scalar code and GPU round alike).
 add_test(NAME Build.FmaFreeBinaries
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fma_free.sh $<TARGET_FILE:crush> $<TARGET_FILE:crush_tests>)

@@ -1,6 +1,6 @@
 // crush tests: run a deck through the library and hand back the final state on the host.
 // No KOKKOS_LAMBDA here or in test bodies: device work goes through crush's own kernels or the
-// free functions in kernel_probes.hpp, so the suite also compiles for CUDA.
+// free functions and classes in kernel_probes.hpp, so the suite also compiles for CUDA.
 #pragma once
 #include <string>
 #include <vector>

@@ -46,7 +46,7 @@ void set_host(const View1<double>& v, const std::vector<double>& h) {
 }
 double run_cycles(Problem& P, int n, double dt) {
   for (int i = 0; i < n; ++i) {
-    const DtCandidate c = hydro_cycle(P.mesh, P.zs, P.hp, dt);
+    const DtVote c = hydro_cycle(P.mesh, P.zs, P.hp, dt);
     if (c.dt < 0) return -1;
   }
   return 0;
@@ -72,8 +72,8 @@ TEST(Mesh, SeparateBodiesShareNoNodes) {
   for (int z = 0; z < P.mesh.num_zones; ++z)
     for (int k = 0; k < 4; ++k) EXPECT_EQ(nb[zn[4 * z + k]], zb[z]);
   // the two bodies' interface node sets are distinct nodes at the same place
-  const auto& a = P.mesh.node_sets.at("a.xmax");
-  const auto& b = P.mesh.node_sets.at("b.xmin");
+  const auto& a = P.node_sets.at("a.xmax");
+  const auto& b = P.node_sets.at("b.xmin");
   ASSERT_EQ(a.size(), b.size());
   const auto x = host(P.mesh.node_x);
   for (size_t i = 0; i < a.size(); ++i) {
@@ -148,14 +148,14 @@ TEST(Hydro, BoundaryConditionsHold) {
   zone_init(P.mesh, P.zs, P.hp);
   ASSERT_EQ(run_cycles(P, 50, 1e-3), 0);
   const auto u = host(P.mesh.node_u), v = host(P.mesh.node_v), y = host(P.mesh.node_y);
-  for (int n : P.mesh.node_sets.at("xmin")) EXPECT_DOUBLE_EQ(u[n], 0.05);
-  for (int n : P.mesh.node_sets.at("ymin")) {
+  for (int n : P.node_sets.at("xmin")) EXPECT_DOUBLE_EQ(u[n], 0.05);
+  for (int n : P.node_sets.at("ymin")) {
     EXPECT_DOUBLE_EQ(v[n], 0.0);
     EXPECT_DOUBLE_EQ(y[n], 0.0);
   }
   // the free top surface expands upward
   const auto bc = host(P.mesh.node_bc);
-  for (int n : P.mesh.node_sets.at("ymax"))
+  for (int n : P.node_sets.at("ymax"))
     if (bc[n] == kBcFree) EXPECT_GT(v[n], 0.0);
 }
 

@@ -25,7 +25,7 @@ DevStress random_dev(std::mt19937& g, double scale) {
   std::uniform_real_distribution<double> d(-scale, scale);
   DevStress s;
   s.xx = d(g), s.yy = d(g), s.xy = d(g);
-  return s;
+  return plane_strain_zz(s);
 }
 }  // namespace
 
@@ -68,6 +68,7 @@ TEST(Objectivity, RigidRotationKeepsInvariants) {
   const StrengthParams m = epp(0.1, 1.0);
   DevStress s;
   s.xx = 2e-3, s.yy = -0.5e-3, s.xy = 0.7e-3;
+  s = plane_strain_zz(s);
   const double tr0 = s.xx + s.yy, det0 = s.xx * s.yy - s.xy * s.xy, vm0 = von_mises(s);
   const double omega = 0.3, dt = 0.01;
   const VelGrad rot{0.0, -omega, omega, 0.0};  // u = -omega y, v = omega x

@@ -108,8 +108,20 @@ TEST(Saltzman, SkewedMeshPistonRunsAndMatchesJumps) {
   EXPECT_NEAR(mean_where(r.zones.cx, r.zones.rho, 0.62, 0.75), 4.0, 0.08 * 4.0);
   // the piston's work is all accounted for
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
-  // the mesh stays straight in y: every node's y within its row
-  for (size_t n = 0; n < r.node_y.size(); ++n) EXPECT_GE(r.node_y[n], -1e-12);
+  // the mesh stays in its rows: the deck's 101 x 11 nodes are numbered row by row (y = j h / ny
+  // initially); the walls' rows stay exactly on their walls and no interior node leaves its row's
+  // band (a tangled or hourglassing Saltzman mesh is what this problem exists to catch)
+  const int ncol = 101, ny = 10;
+  const double h = 0.1, dy = h / ny;
+  ASSERT_EQ(r.node_y.size(), static_cast<size_t>(ncol * (ny + 1)));
+  double worst = 0.0;
+  for (size_t n = 0; n < r.node_y.size(); ++n) {
+    const int j = static_cast<int>(n) / ncol;
+    if (j == 0) EXPECT_EQ(r.node_y[n], 0.0) << "node " << n;
+    else if (j == ny) EXPECT_NEAR(r.node_y[n], h, 1e-15) << "node " << n;
+    worst = std::max(worst, std::fabs(r.node_y[n] - j * dy) / dy);
+  }
+  EXPECT_LT(worst, 0.5) << "a node left its row band by " << worst << " row spacings";
 }
 
 class MieGruneisenPiston : public ::testing::TestWithParam<std::tuple<std::string, double, double, double>> {};
