@@ -32,6 +32,7 @@ int usage(const char* msg = nullptr) {
                "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--quiet]\n"
                "       crush check DECK [--set key.path=value ...]\n"
                "       crush keys [--markdown]\n"
+               "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
                "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped),\n"
                "             130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
@@ -81,6 +82,14 @@ int main(int argc, char** argv) {
   if (cmd == "keys") {
     const bool md = own.size() > 1 && own[1] == "--markdown";
     std::fputs(schema_text(md).c_str(), stdout);
+    return 0;
+  }
+  if (cmd == "fields") {  // the field registry (kernels/fields.hpp) as a markdown table
+    const char* ent[] = {"node", "zone", "corner"};
+    std::printf("| field | entity | units | checkpoint | snapshot | meaning |\n|---|---|---|---|---|---|\n");
+    for (const FieldInfo& f : field_table())
+      std::printf("| `%s` | %s | %s | %s | %s | %s |\n", f.member, ent[static_cast<int>(f.entity)], f.units,
+                  (f.flags & kCompare) ? "compared" : ((f.flags & kCkpt) ? f.ckpt : "no"), f.snap[0] ? f.snap : "no", f.doc);
     return 0;
   }
   if (cmd == "sweep") {  // the sweep driver is a Python script next to this source (drivers/sweep.py)
