@@ -76,6 +76,8 @@ add_library(crush_kernels STATIC
   kernels/setup.cpp
   kernels/dt_vote.cpp
   kernels/boundary_work.cpp
+  kernels/contact_search.cpp
+  kernels/contact.cpp
   kernels/zone_forces.cpp
   kernels/node_update.cpp
   kernels/zone_update.cpp

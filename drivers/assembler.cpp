@@ -37,6 +37,15 @@ HostMesh assemble(const std::vector<Piece>& pieces) {
         if (!dst.empty()) throw std::runtime_error("assembler: node set '" + prefix + name + "' named twice");
         for (int n : nodes) dst.push_back(node0 + n);
       }
+      if (p.keep_names) {
+        for (const auto& [name, bodies] : m.body_names)
+          for (int b : bodies) out.body_names[name].push_back(body0 + b);
+      } else {
+        for (int b = 0; b < m.num_bodies; ++b) {
+          out.body_names[p.name].push_back(body0 + b);
+          if (p.at.size() > 1) out.body_names[p.name + "[" + std::to_string(i) + "]"].push_back(body0 + b);
+        }
+      }
       for (const auto& [name, nrm] : m.node_set_normal)
         out.node_set_normal[prefix + name] =
             identity ? nrm : std::make_pair(c * nrm.first - s * nrm.second, s * nrm.first + c * nrm.second);

@@ -250,7 +250,8 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
       rs.work.clear();
       for (size_t i = 0; i < names.size(); ++i) rs.work[names[i]] = values[i];
     }
-    rs.limit_count = h.longs("run/limit_count", num_dt_causes());
+    rs.limit_count = h.longs("run/limit_count");  // its causes: the built-in ones and the deck's contributors'
+    if (rs.limit_count.size() < static_cast<size_t>(kNumBuiltinDtLimits)) refuse(path, "too few dt cause counts");
     const auto lz = h.longs("run/limit_zone_ids"), lc = h.longs("run/limit_zone_counts", lz.size());
     rs.limit_zone.clear();
     for (size_t i = 0; i < lz.size(); ++i) rs.limit_zone[lz[i]] = lc[i];

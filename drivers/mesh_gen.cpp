@@ -74,6 +74,7 @@ HostMesh generate_blocks(const std::vector<BlockSpec>& blocks, double height, in
   m.node_set_normal["ymin"] = {0.0, -1.0};
   m.node_sets["ymax"] = top;
   m.node_set_normal["ymax"] = {0.0, 1.0};
+  for (const auto& B : blocks) m.body_names[B.name] = {B.body};
   for (size_t b = 0; b < blocks.size(); ++b) {
     m.node_sets[blocks[b].name + ".xmin"] = column(first_col[b]);
     m.node_set_normal[blocks[b].name + ".xmin"] = {-1.0, 0.0};
@@ -115,6 +116,7 @@ HostMesh generate_polar(double radius, int nr, int ntheta, double angle_deg, int
   m.node_set_normal["theta_max"] = {-std::sin(th), std::cos(th)};
   m.node_sets["outer"] = outer;
   m.node_sets["origin"] = {0};
+  m.body_names["polar"] = {0};
   return m;
 }
 

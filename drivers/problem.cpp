@@ -190,6 +190,7 @@ std::vector<Placement> read_placements_file(const DeckNode& piece, const std::st
   if (!in) piece.fail("placements_file", "cannot open '" + path + "'");
   std::vector<Placement> v;
   int line_no = 0;
+  bool first_content = true;  // the first line with content may be a header
   for (std::string line; std::getline(in, line);) {
     ++line_no;
     const auto hash = line.find('#');
@@ -207,7 +208,9 @@ std::vector<Placement> read_placements_file(const DeckNode& piece, const std::st
       vals.push_back(x);
     }
     if (vals.empty()) continue;
-    if (bad && v.empty() && line_no == 1) continue;  // a header line
+    const bool header_allowed = first_content;
+    first_content = false;
+    if (bad && header_allowed) continue;  // a header line
     if (bad || vals.size() < 2 || vals.size() > 3)
       throw DeckError(path + ":" + std::to_string(line_no) + ": placement must be 'x, y' or 'x, y, angle' (numbers), "
                       "named by " + piece.where("placements_file"));
@@ -266,6 +269,8 @@ HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::stri
       blocks.push_back(bs);
     }
     if (blocks.empty()) b.fail("stack", "needs at least one block");
+    if (b.str("interfaces") == "glued")
+      for (auto& bs : blocks) bs.body = 0;  // one body: every block shares its interface nodes
     pieces.push_back({"blocks",
                       generate_blocks(blocks, b.real("height"), b.integer("ny"), b.real("x0"), b.real("y0"),
                                       b.real("saltzman_skew")),
@@ -465,6 +470,57 @@ void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
   }
 }
 
+// The contact section: its numerics and which bodies touch (named pairs -> body groups and a mask).
+void read_contact(const DeckNode& root, Problem& P) {
+  if (!root.has("contact")) return;
+  const DeckNode c = root.child("contact");
+  P.contact_on = true;
+  ContactParams& cp = P.contact;
+  cp.capture = c.real("capture");
+  cp.search_every = c.integer("search_every");
+  cp.iterations = c.integer("iterations");
+  cp.relaxation = c.real("relaxation");
+  cp.max_candidates = c.integer("max_candidates");
+  cp.dt_fraction = c.real("dt_fraction");
+  if (P.mesh.num_bodies < 2) c.fail("", "contact needs at least two bodies; this mesh has one");
+  const auto pairs = c.child("pairs").list();
+  if (pairs.empty()) return;  // every body against every other
+  std::vector<std::vector<int>> sets;  // distinct body sets named by the pairs: the groups
+  auto group_of = [&](const DeckNode& pn, const std::string& key) {
+    const std::string name = pn.str(key);
+    auto it = P.body_names.find(name);
+    if (it == P.body_names.end()) {
+      std::vector<std::string> names;
+      for (const auto& kv : P.body_names) names.push_back(kv.first);
+      if (names.size() > 24) names.resize(24), names.push_back("...");
+      pn.fail(key, "unknown body '" + name + "' (this mesh has: " + list_names(names) + ")");
+    }
+    std::vector<int> set = it->second;
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+    const int g = index_of(sets, set);
+    if (g >= 0) return g;
+    for (const auto& o : sets)
+      for (int b : set)
+        if (std::binary_search(o.begin(), o.end(), b))
+          pn.fail(key, "body '" + name + "' overlaps another name used in contact.pairs (each body in one group)");
+    sets.push_back(set);
+    return static_cast<int>(sets.size()) - 1;
+  };
+  std::vector<std::pair<int, int>> gp;
+  for (const auto& pn : pairs) {
+    const int a = group_of(pn, "a"), b = group_of(pn, "b");
+    gp.emplace_back(a, b);
+  }
+  const int ng = static_cast<int>(sets.size()) + 1;  // the last group: bodies no pair names
+  cp.num_groups = ng;
+  cp.body_group.assign(P.mesh.num_bodies, ng - 1);
+  for (int g = 0; g + 1 < ng; ++g)
+    for (int b : sets[g]) cp.body_group[b] = g;
+  cp.group_mask.assign(static_cast<size_t>(ng) * ng, 0);
+  for (const auto& [a, b] : gp) cp.group_mask[a * ng + b] = cp.group_mask[b * ng + a] = 1;
+}
+
 // Numerics, time control, output, analysis, checkpoints and fault injection.
 void read_controls(const DeckNode& root, Problem& P) {
   const DeckNode h = root.child("hydro");
@@ -524,12 +580,14 @@ Problem build_problem(const Deck& deck) {
   check_regions_used(hm, P, R);
   P.node_sets = hm.node_sets;
   P.node_set_normal = hm.node_set_normal;
+  P.body_names = hm.body_names;
   build_state(root, P, hm, R);
   std::vector<double> u, v;
   initial_velocities(P, hm, R, u, v);
   boundary_conditions(root, P, u, v);
   build_surfaces(root, P);
   place_gauges(root, P, hm);
+  read_contact(root, P);
   read_controls(root, P);
   return P;
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analysis.hpp"
+#include "contact.hpp"
 #include "deck.hpp"
 #include "integrator.hpp"
 #include "surface.hpp"
@@ -42,6 +43,9 @@ struct Problem {
   std::map<std::string, std::vector<int>> node_sets;
   std::map<std::string, std::pair<double, double>> node_set_normal;
   std::map<std::string, std::vector<int>> surface_parts;
+  std::map<std::string, std::vector<int>> body_names;  // bodies by name (contact pairs name them)
+  bool contact_on = false;                             // the deck has a `contact` section
+  ContactParams contact;
   HydroParams hp;
   StepControl sc;
   double t_end = 0.0, dt_init = 0.0, dt_min = 0.0;

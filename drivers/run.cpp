@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "boundary_work.hpp"
+#include "contact.hpp"
 #include "metrics.hpp"
 #include "output.hpp"
 
@@ -175,6 +176,12 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   GaugeRecorder gauges(P);
   HydroCycle hydro;  // the cycle and its node-force contributors, in order (integrator.hpp)
   hydro.add(std::make_unique<BoundaryWork>(mesh));
+  Contact* contact = nullptr;
+  if (P.contact_on) {
+    auto c = std::make_unique<Contact>(mesh, P.surface, P.contact);
+    contact = c.get();
+    hydro.add(std::move(c));
+  }
   SignalGuard signals(P.ckpt.on_signal);
 
   RunState rs;
@@ -185,6 +192,9 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     snaps.restore(rs.snaps, P);
   }
   const long long cycle_start = rs.cycle;
+  if (contact) contact->set_cycle(rs.cycle);
+  // a count per dt cause, the contributors' registered ones included
+  if (rs.limit_count.size() < static_cast<size_t>(num_dt_causes())) rs.limit_count.resize(num_dt_causes(), 0);
   int fail_code = 0;
   Gid fail_zone = -1;  // global id
   std::string fail_msg;
@@ -292,7 +302,14 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     ++rs.limit_count[choice.limiter];
     if (choice.id >= 0) ++rs.limit_zone[choice.id];
     rs.cand = hydro.step(mesh, zs, P.hp, dt);
-    for (const auto& c : hydro.contributors()) rs.work[c->name()] += c->energy_in();
+    for (const auto& c : hydro.contributors()) {
+      rs.work[c->name()] += c->energy_in();
+      if (fail_msg.empty()) fail_msg = c->failure();
+    }
+    if (!fail_msg.empty()) {
+      rs.t += dt, rs.dt_last = dt, ++rs.cycle;
+      break;
+    }
     rs.t += dt;
     rs.dt_last = dt;
     ++rs.cycle;
@@ -396,6 +413,20 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   s["snapshots"] = snaps.count();
   s["gauge_metrics"] = gauge_metrics_json(P, gauges.history(), P.analysis);
   s["porosity_profile"] = porosity_profile_json(P, gather_zone_fields(P));
+  if (contact) {
+    const ContactStats& cs = contact->stats();
+    Json cj;
+    cj["capture_cm"] = contact->capture();
+    cj["searches"] = cs.searches;
+    cj["candidate_pairs_last_search"] = cs.candidates;
+    cj["active_pairs_last_step"] = cs.active;
+    cj["max_active_pairs"] = cs.max_active;
+    cj["max_penetration_cm"] = cs.max_penetration;
+    cj["search_seconds"] = cs.search_seconds;
+    cj["enforce_seconds"] = cs.enforce_seconds;
+    cj["work"] = json_num(rs.work["contact_work"]);
+    s["contact"] = cj;
+  }
   {
     auto im = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_iters_max);
     int mx = 0;

@@ -77,7 +77,11 @@ std::vector<KeySpec> build() {
   k.push_back(integer("mesh.blocks.stack[].nx", "", 1, 1e7, "zones along x"));
   k.push_back(integer("mesh.blocks.stack[].body", "0", 0, 1e6,
                       "body id: neighbouring blocks of the same body share their interface nodes; "
-                      "different bodies get separate nodes (joined only by contact, later)"));
+                      "different bodies get separate nodes (joined by the deck's `contact`, if any)"));
+  k.push_back(choice("mesh.blocks.interfaces", "contact|glued", "contact",
+                     "contact: blocks of different `body` are separate bodies (meeting through the deck's "
+                     "`contact` section); glued: every block shares its interface nodes, body ids ignored "
+                     "(the strip is one body; the earlier model of an impact)"));
   k.push_back(sec("mesh.polar", "polar (\"pie\") mesh about the origin for cylindrical problems in planar geometry"));
   k.push_back(real("mesh.polar.radius", "cm", "", 0, inf, "outer radius", true));
   k.push_back(integer("mesh.polar.nr", "", 1, 1e6, "zones along the radius"));
@@ -197,6 +201,29 @@ std::vector<KeySpec> build() {
                      "symmetry: no normal velocity (reflecting plane); velocity: prescribed (piston); fixed: u = v = 0"));
   k.push_back(real("boundaries[].u", "cm/us", "0", -inf, inf, "prescribed x velocity (type velocity)"));
   k.push_back(real("boundaries[].v", "cm/us", "0", -inf, inf, "prescribed y velocity (type velocity)"));
+
+  // ---- contact ----
+  k.push_back(sec("contact",
+                  "frictionless node-to-segment contact between bodies (the section's presence turns it on; "
+                  "kernels/contact.hpp): every boundary node against every other body's segments, both ways"));
+  k.push_back(choice("contact.type", "frictionless", "frictionless", "contact model (friction: later)"));
+  k.push_back(list("contact.pairs", "the body pairs that touch; none listed = every body against every other"));
+  k.push_back(text("contact.pairs[].a", "", "a body name: a block's name (its body), an assembly piece's name "
+                                            "(all its copies) or <piece>[i] (one copy)", true));
+  k.push_back(text("contact.pairs[].b", "", "the other body name (may equal a: the copies of one piece among themselves)", true));
+  k.push_back(real("contact.capture", "cm", "0", 0, inf,
+                   "capture distance: node-segment pairs closer than this are enforced; 0 = half the shortest "
+                   "segment at setup"));
+  k.push_back(integer("contact.search_every", "4", 1, 1000,
+                      "cycles between candidate searches; the search margin grows with it (2 v_max k dt 1.2^k). "
+                      "Default 4: bit-identical results to every cycle on the grain compaction, 3.3x less search time"));
+  k.push_back(integer("contact.iterations", "12", 1, 1000, "relaxed Jacobi sweeps over the pairs per cycle"));
+  k.push_back(real("contact.relaxation", "", "0.5", 0, 1,
+                   "Jacobi relaxation (0.5 splits a contact seen from both bodies exactly in one sweep)", true));
+  k.push_back(integer("contact.max_candidates", "8", 1, 64,
+                      "candidate segments per node; more within reach stops the run (never a dropped contact)"));
+  k.push_back(real("contact.dt_fraction", "", "0.25", 0, 1,
+                   "contact dt vote: no pair closes more than this fraction of its segment in one step", true));
 
   // ---- gauges ----
   k.push_back(list("gauges", "Lagrangian velocity gauges: the node nearest each point, followed in time"));

@@ -26,6 +26,7 @@ DtVote HydroCycle::step(const Mesh& mesh, const ZoneState& zs, const HydroParams
     }
     if (split) advance_nodes(mesh, dt);
     else gather_and_advance_nodes(mesh, dt);
+    for (const auto& c : contributors_) c->after_advance(mesh, dt);
   }
   DtVote vote;
   {

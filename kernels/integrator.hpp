@@ -7,12 +7,14 @@
 //   2. gather_node_forces   node_fx/fy = sum of the node's corner forces (CSR, no atomics)
 //   3. contributors, in the order added: boundary work, contact (next), the MPI shared-node sum
 //      (later); each may read and add to node_fx/fy, vote on dt and report energy it put in
-//   4. advance_nodes        boundary conditions, velocity, position
+//   4. advance_nodes        boundary conditions, velocity, position (then each contributor's
+//                           after_advance, e.g. the contact work with the final ubar)
 //   5. zone_update          compatible energy, geometry, EOS and strength, the zones' dt vote
 // The step's dt vote is the minimum of the zones' and the contributors' votes (dt_vote.hpp).
 // When no contributor adds a force, 2 and 4 run fused in one launch (the fast path).
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hydro.hpp"
@@ -29,8 +31,12 @@ class NodeForceContributor {
   virtual bool adds_forces() const = 0;
   // called every step after the gather, before the advance (node_u, node_v still at the step start)
   virtual void apply(const Mesh& mesh, const ZoneState& zs, Real dt) = 0;
+  // called every step after the node advance (node_ubar is the step's final one), e.g. to tally work
+  virtual void after_advance(const Mesh& /*mesh*/, Real /*dt*/) {}
   // its vote on the next dt (none by default)
   virtual DtVote dt_vote() const { return DtVote{}; }
+  // "" or why the run must stop (a capacity exceeded, ...): the run loop stops with exit 3 and this
+  virtual std::string failure() const { return ""; }
   // energy it put into the system over the last step (Mbar cm^3 per cm of depth)
   virtual Real energy_in() const { return 0.0; }
 };

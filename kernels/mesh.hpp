@@ -83,6 +83,8 @@ struct HostMesh {
   std::map<std::string, std::vector<int>> node_sets;
   // a plane normal for node sets that lie on a plane (used by symmetry BCs), exact from the generator
   std::map<std::string, std::pair<Real, Real>> node_set_normal;
+  // bodies by name (a block's name, an assembly piece's name for all its copies, <piece>[i])
+  std::map<std::string, std::vector<int>> body_names;
   int num_nodes() const { return static_cast<int>(x.size()); }
   int num_zones() const { return static_cast<int>(zone_region.size()); }
 };

@@ -4,6 +4,7 @@
 // force, the gather and the advance run as one launch (gather_and_advance_nodes): the node forces
 // then never go through memory (benchmarks/README, session 12: the split costs the gas cycle ~x%).
 #include "hydro.hpp"
+#include "node_advance.hpp"
 
 namespace crush {
 
@@ -24,19 +25,8 @@ KOKKOS_INLINE_FUNCTION void corner_sum(const View1<int>& off, const View1<int>& 
 // step-averaged velocity, position.
 KOKKOS_INLINE_FUNCTION void advance_node(const NodeState& s, int n, Real fx, Real fy, Real dt) {
   const Real u0 = s.node_u(n), v0 = s.node_v(n);
-  const Real minv = 1.0 / s.node_mass(n);
-  Real u1 = u0 + dt * fx * minv, v1 = v0 + dt * fy * minv;
-  switch (s.node_bc(n)) {
-    case kBcSlide: {
-      const Real ax = s.node_bc_ax(n), ay = s.node_bc_ay(n);
-      const Real un = u1 * ax + v1 * ay;
-      u1 -= un * ax;
-      v1 -= un * ay;
-    } break;
-    case kBcFixed: u1 = v1 = 0.0; break;
-    case kBcVelocity: u1 = s.node_bc_ax(n); v1 = s.node_bc_ay(n); break;
-    default: break;
-  }
+  Real u1, v1;
+  node_end_velocity(s, n, fx, fy, dt, u1, v1);
   const Real ub = 0.5 * (u0 + u1), vb = 0.5 * (v0 + v1);
   s.node_ubar(n) = ub;
   s.node_vbar(n) = vb;

@@ -1,0 +1,360 @@
+// crush: contact enforcement -- projection of the predicted positions, the relaxed Jacobi sweeps of
+// the normal impulses, the node forces, the work tally and the dt vote. See contact.hpp.
+#include "contact.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "node_advance.hpp"
+
+namespace crush {
+
+namespace {
+template <class T>
+View1<T> zeros(const char* name, size_t n) {
+  return View1<T>(std::string(name), n);
+}
+
+// The dt vote's reduction: the smallest dt, ties to the smaller id (the slave node's global id),
+// whatever order threads join in.
+struct VoteMin {
+  struct value_type {
+    Real dt;
+    Gid id;
+  };
+  View1<int> bnodes, count, cand, sel, n0, n1, bidx;
+  View1<Real> xi, nx, ny;
+  View1<Real> x, y, u, v;
+  Gid gid0;
+  int K;
+  Real frac;
+  KOKKOS_INLINE_FUNCTION void init(value_type& a) const {
+    a.dt = 1.7976931348623157e308;
+    a.id = 9223372036854775807LL;
+  }
+  KOKKOS_INLINE_FUNCTION static bool better(Real d, Gid i, Real bd, Gid bi) { return d < bd || (d == bd && i < bi); }
+  KOKKOS_INLINE_FUNCTION void join(value_type& a, const value_type& b) const {
+    if (better(b.dt, b.id, a.dt, a.id)) a = b;
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type& a, const volatile value_type& b) const {
+    if (better(b.dt, b.id, a.dt, a.id)) a.dt = b.dt, a.id = b.id;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type& best) const {
+    const int s = bnodes(i);
+    for (int j = 0; j < count(i); ++j) {
+      const int slot = i * K + j;
+      if (!sel(slot)) continue;
+      const int g = cand(slot), a = n0(g), b = n1(g);
+      const Real w = xi(slot);
+      const Real vrel = (u(s) - (1.0 - w) * u(a) - w * u(b)) * nx(slot) + (v(s) - (1.0 - w) * v(a) - w * v(b)) * ny(slot);
+      if (!(vrel < 0.0)) continue;  // not closing
+      const Real lx = x(b) - x(a), ly = y(b) - y(a);
+      const Real d = frac * kmath::sqrt(lx * lx + ly * ly) / -vrel;
+      const Gid id = gid0 + s;
+      if (better(d, id, best.dt, best.id)) best.dt = d, best.id = id;
+    }
+  }
+};
+// node -> its index in the surface's boundary-node list (-1: not on a surface)
+View1<int> boundary_index(int num_nodes, const Surface& s) {
+  View1<int> bidx("contact_node_bidx", num_nodes);
+  Kokkos::deep_copy(bidx, -1);
+  const auto bnodes = s.boundary_nodes;
+  Kokkos::parallel_for(
+      "crush::contact_bidx", RangePolicy(0, s.num_boundary_nodes), KOKKOS_LAMBDA(const int i) { bidx(bnodes(i)) = i; });
+  return bidx;
+}
+
+// the shortest surface segment (the default capture distance is half of it)
+Real shortest_segment(const Mesh& mesh, const Surface& s) {
+  const auto nx = mesh.node_x, ny = mesh.node_y;
+  const auto n0 = s.seg_node0, n1 = s.seg_node1;
+  Real lmin = 1.0e300;
+  Kokkos::parallel_reduce(
+      "crush::contact_shortest_segment", RangePolicy(0, s.num_segments),
+      KOKKOS_LAMBDA(const int g, Real& m) {
+        const Real dx = nx(n1(g)) - nx(n0(g)), dy = ny(n1(g)) - ny(n0(g));
+        const Real l = kmath::sqrt(dx * dx + dy * dy);
+        m = l < m ? l : m;
+      },
+      Kokkos::Min<Real>(lmin));
+  return lmin;
+}
+}  // namespace
+
+Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& p) : p_(p), s_(surface) {
+  if (p_.search_every < 1 || p_.iterations < 1 || p_.max_candidates < 1)
+    throw std::invalid_argument("contact: search_every, iterations and max_candidates must be positive");
+  nb_ = s_.num_boundary_nodes;
+  K_ = p_.max_candidates;
+  nseg_ = s_.num_segments;
+  cause_ = register_dt_cause("contact");
+  node_bidx_ = boundary_index(mesh.num_nodes, s_);
+  min_seg_ = shortest_segment(mesh, s_);
+  const Real lmin = min_seg_;
+  capture_ = p_.capture > 0.0 ? p_.capture : 0.5 * lmin;
+  if (p_.num_groups > 0) {
+    body_group_ = View1<int>("contact_body_group", p_.body_group.size());
+    group_mask_ = View1<char>("contact_group_mask", p_.group_mask.size());
+    auto hg = Kokkos::create_mirror_view(body_group_);
+    auto hm = Kokkos::create_mirror_view(group_mask_);
+    for (size_t i = 0; i < p_.body_group.size(); ++i) hg(i) = p_.body_group[i];
+    for (size_t i = 0; i < p_.group_mask.size(); ++i) hm(i) = p_.group_mask[i];
+    Kokkos::deep_copy(body_group_, hg);
+    Kokkos::deep_copy(group_mask_, hm);
+  }
+  const size_t slots = static_cast<size_t>(nb_) * K_;
+  cand_seg_ = zeros<int>("contact_cand_seg", slots);
+  cand_count_ = zeros<int>("contact_cand_count", nb_);
+  xi_ = zeros<Real>("contact_xi", slots);
+  nx_ = zeros<Real>("contact_nx", slots);
+  ny_ = zeros<Real>("contact_ny", slots);
+  gstar_ = zeros<Real>("contact_gstar", slots);
+  gt_ = zeros<Real>("contact_gt", slots);
+  w_ = zeros<Real>("contact_w", slots);
+  imp_ = zeros<Real>("contact_impulse", slots);
+  kimp_ = zeros<Real>("contact_rebound_impulse", slots);
+  sel_ = zeros<int>("contact_selected", slots);
+  dux_ = zeros<Real>("contact_dux", nb_);
+  duy_ = zeros<Real>("contact_duy", nb_);
+  px_ = zeros<Real>("contact_px", nb_);
+  py_ = zeros<Real>("contact_py", nb_);
+  predx_ = zeros<Real>("contact_pred_x", nb_);
+  predy_ = zeros<Real>("contact_pred_y", nb_);
+  mi_off_ = zeros<int>("contact_mi_off", nb_ + 1);
+  mi_list_ = zeros<int>("contact_mi_list", 0);
+}
+
+void Contact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
+  if (!searched_ || cycle_ % p_.search_every == 0) search(mesh, dt);
+  searched_ = true;
+  ++cycle_;
+  if (!failure_.empty()) return;
+  enforce(mesh, dt);
+}
+
+void Contact::enforce(const Mesh& mesh, Real dt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const NodeState st = mesh;
+  const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
+  const auto bnodes = s_.boundary_nodes;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
+  const auto cand = cand_seg_, count = cand_count_, bidx = node_bidx_;
+  const auto xi = xi_, nx = nx_, ny = ny_, gstar = gstar_, gt = gt_, w = w_, imp = imp_;
+  const auto sel = sel_;
+  const auto dux = dux_, duy = duy_, px = px_, py = py_, predx = predx_, predy = predy_;
+  const auto moff = mi_off_, mlist = mi_list_;
+  const int nb = nb_, K = K_;
+  const Real capture = capture_, omega = p_.relaxation;
+
+  // 1. where each boundary node would be at the end of the step without contact
+  Kokkos::parallel_for(
+      "crush::contact_predict", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        const int n = bnodes(i);
+        Real u1, v1;
+        node_end_velocity(st, n, nfx(n), nfy(n), dt, u1, v1);
+        predx(i) = st.node_x(n) + dt * (0.5 * (st.node_u(n) + u1));
+        predy(i) = st.node_y(n) + dt * (0.5 * (st.node_v(n) + v1));
+        dux(i) = duy(i) = px(i) = py(i) = 0.0;
+      });
+  // 2. project each candidate; per master body keep the nearest (ties: the lower segment id)
+  Kokkos::parallel_for(
+      "crush::contact_project", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        const int s = bnodes(i);
+        for (int j = 0; j < count(i); ++j) {
+          const int slot = i * K + j, g = cand(slot);
+          const int ia = bidx(n0(g)), ib = bidx(n1(g));
+          const SegmentProjection pr =
+              project_on_segment(predx(i), predy(i), predx(ia), predy(ia), predx(ib), predy(ib));
+          xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
+          // the gap at the start of the step, at the same point and along the same normal
+          const int a = n0(g), b = n1(g);
+          const Real cx = st.node_x(a) + pr.xi * (st.node_x(b) - st.node_x(a));
+          const Real cy = st.node_y(a) + pr.xi * (st.node_y(b) - st.node_y(a));
+          const Real g0 = (st.node_x(s) - cx) * pr.nx + (st.node_y(s) - cy) * pr.ny;
+          gt(slot) = g0 < 0.0 ? g0 : 0.0;
+          // effective inverse mass along the normal, each node under its boundary condition
+          Real rx, ry, ws, wa, wb;
+          node_impulse_response(st, s, pr.nx, pr.ny, rx, ry);
+          ws = rx * pr.nx + ry * pr.ny;
+          node_impulse_response(st, a, pr.nx, pr.ny, rx, ry);
+          wa = rx * pr.nx + ry * pr.ny;
+          node_impulse_response(st, b, pr.nx, pr.ny, rx, ry);
+          wb = rx * pr.nx + ry * pr.ny;
+          w(slot) = ws + (1.0 - pr.xi) * (1.0 - pr.xi) * wa + pr.xi * pr.xi * wb;
+          imp(slot) = 0.0;
+        }
+        for (int j = 0; j < count(i); ++j) {
+          const int slot = i * K + j, g = cand(slot);
+          bool best = w(slot) > 0.0 && gstar(slot) < capture;
+          for (int q = 0; q < count(i) && best; ++q) {
+            const int o = i * K + q, h = cand(o);
+            if (q == j || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;
+            const Real a = kmath::fabs(gstar(o)), b = kmath::fabs(gstar(slot));
+            if (a < b || (a == b && h < g)) best = false;
+          }
+          sel(slot) = best ? 1 : 0;
+        }
+      });
+  // 3. relaxed Jacobi sweeps: every pair from the same iterate, then every node's sum, in order
+  for (int it = 0; it < p_.iterations; ++it) {
+    Kokkos::parallel_for(
+        "crush::contact_impulses", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+          for (int j = 0; j < count(i); ++j) {
+            const int slot = i * K + j;
+            if (!sel(slot)) continue;
+            const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
+            const Real e = xi(slot);
+            const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * nx(slot) +
+                              (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * ny(slot);
+            const Real gap = gstar(slot) + dt * drel;
+            const Real p = imp(slot) + omega * (gt(slot) - gap) / (dt * w(slot));
+            imp(slot) = p > 0.0 ? p : 0.0;
+          }
+        });
+    Kokkos::parallel_for(
+        "crush::contact_node_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+          Real sx = 0.0, sy = 0.0;
+          for (int j = 0; j < count(i); ++j) {  // as the slave
+            const int slot = i * K + j;
+            if (sel(slot)) sx += imp(slot) * nx(slot), sy += imp(slot) * ny(slot);
+          }
+          for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node
+            const int slot = mlist(q) >> 1, role = mlist(q) & 1;
+            if (!sel(slot)) continue;
+            const Real wt = role ? xi(slot) : 1.0 - xi(slot);
+            sx -= wt * imp(slot) * nx(slot), sy -= wt * imp(slot) * ny(slot);
+          }
+          px(i) = sx, py(i) = sy;
+          Real rx, ry;
+          node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
+          dux(i) = rx, duy(i) = ry;
+        });
+  }
+  // 4. the impulses as node forces: u changes by 2P/m over the step, the positions' ubar by P/m
+  const Real two_over_dt = 2.0 / dt;
+  Kokkos::parallel_for(
+      "crush::contact_forces", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        const int n = bnodes(i);
+        nfx(n) += two_over_dt * px(i);
+        nfy(n) += two_over_dt * py(i);
+      });
+  // 5. statistics: pairs that pushed, the deepest overlap left
+  int active = 0;
+  Real pen = 0.0;
+  Kokkos::parallel_reduce(
+      "crush::contact_stats", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, int& a, Real& m) {
+        for (int j = 0; j < count(i); ++j) {
+          const int slot = i * K + j;
+          if (!sel(slot)) continue;
+          if (imp(slot) > 0.0) ++a;
+          const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
+          const Real e = xi(slot);
+          const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * nx(slot) +
+                            (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * ny(slot);
+          const Real over = -(gstar(slot) + dt * drel);
+          m = over > m ? over : m;
+        }
+      },
+      Kokkos::Sum<int>(active), Kokkos::Max<Real>(pen));
+  stats_.active = active;
+  stats_.max_active = active > stats_.max_active ? active : stats_.max_active;
+  stats_.max_penetration = pen > stats_.max_penetration ? pen : stats_.max_penetration;
+  // 6. the dt vote for the next step: no pair may close more than dt_fraction of its segment
+  VoteMin f{bnodes, count, cand, sel, n0, n1, bidx, xi, nx, ny, mesh.node_x, mesh.node_y, mesh.node_u, mesh.node_v,
+            mesh.node_gid_offset, K, p_.dt_fraction};
+  VoteMin::value_type best;
+  Kokkos::parallel_reduce("crush::contact_dt", RangePolicy(0, nb), f, best);
+  vote_ = DtVote{};
+  if (best.dt < 1.0e300) vote_ = DtVote{best.dt, cause_, best.id};
+  stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Contact::after_advance(const Mesh& mesh, Real) {
+  const NodeState st = mesh;
+  const auto bnodes = s_.boundary_nodes;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
+  const auto cand = cand_seg_, count = cand_count_, bidx = node_bidx_;
+  const auto xi = xi_, nx = nx_, ny = ny_, w = w_, imp = imp_, kimp = kimp_;
+  const auto sel = sel_;
+  const auto dux = dux_, duy = duy_, px = px_, py = py_;
+  const auto moff = mi_off_, mlist = mi_list_;
+  const int nb = nb_, K = K_;
+  const Real omega = p_.relaxation;
+  // 1. the work of the contact forces with the step's final ubar: dt sum (2P/dt) . ubar (exact: the
+  //    compatible update charges it to the kinetic energy)
+  Real work = 0.0;
+  Kokkos::parallel_reduce(
+      "crush::contact_work", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, Real& sum) {
+        const int n = bnodes(i);
+        sum += 2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n));
+        dux(i) = duy(i) = 0.0;
+      },
+      work);
+  // 2. A pair that pushed this step closed its gap in ubar; the end velocity u = 2 ubar - u_0 then
+  //    carries the approach reversed (u_rel -> -u_rel: a node-level bounce that would ring undamped).
+  //    A velocity-only impulse K per pair, 0 <= K <= 2P (the pair stays net compressive), takes out
+  //    the separating normal velocity: an inelastic contact, as two merged nodes would be. Positions
+  //    and ubar are untouched (the zones' work is unchanged); the kinetic energy it removes,
+  //    1/2 mu s^2 per pair, is contact dissipation.
+  Kokkos::parallel_for(
+      "crush::contact_k_init", RangePolicy(0, nb * K), KOKKOS_LAMBDA(const int slot) { kimp(slot) = 0.0; });
+  for (int it = 0; it < p_.iterations; ++it) {
+    Kokkos::parallel_for(
+        "crush::contact_rebound_impulses", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+          const int s = bnodes(i);
+          for (int j = 0; j < count(i); ++j) {
+            const int slot = i * K + j;
+            if (!sel(slot) || !(imp(slot) > 0.0)) continue;
+            const int g = cand(slot), a = n0(g), b = n1(g), ia = bidx(a), ib = bidx(b);
+            const Real e = xi(slot);
+            // only a pair that was closing at the step start bounces (u_0 = 2 ubar - u); one that
+            // was at rest or opening is released by its own stress (the release wave), never held
+            const Real ox = 2.0 * (st.node_ubar(s) - (1.0 - e) * st.node_ubar(a) - e * st.node_ubar(b)) -
+                            (st.node_u(s) - (1.0 - e) * st.node_u(a) - e * st.node_u(b));
+            const Real oy = 2.0 * (st.node_vbar(s) - (1.0 - e) * st.node_vbar(a) - e * st.node_vbar(b)) -
+                            (st.node_v(s) - (1.0 - e) * st.node_v(a) - e * st.node_v(b));
+            if (!(ox * nx(slot) + oy * ny(slot) < 0.0)) continue;
+            const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
+            const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
+            const Real k = kimp(slot) + omega * (vx * nx(slot) + vy * ny(slot)) / w(slot);
+            const Real cap = 2.0 * imp(slot);
+            kimp(slot) = k < 0.0 ? 0.0 : (k > cap ? cap : k);
+          }
+        });
+    Kokkos::parallel_for(
+        "crush::contact_rebound_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+          Real sx = 0.0, sy = 0.0;
+          for (int j = 0; j < count(i); ++j) {  // as the slave: pulled back along -n
+            const int slot = i * K + j;
+            if (sel(slot)) sx -= kimp(slot) * nx(slot), sy -= kimp(slot) * ny(slot);
+          }
+          for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node
+            const int slot = mlist(q) >> 1, role = mlist(q) & 1;
+            if (!sel(slot)) continue;
+            const Real wt = role ? xi(slot) : 1.0 - xi(slot);
+            sx += wt * kimp(slot) * nx(slot), sy += wt * kimp(slot) * ny(slot);
+          }
+          Real rx, ry;
+          node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
+          dux(i) = rx, duy(i) = ry;
+        });
+  }
+  Real dke = 0.0;
+  Kokkos::parallel_reduce(
+      "crush::contact_rebound_apply", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, Real& sum) {
+        const int n = bnodes(i);
+        const Real u0 = st.node_u(n), v0 = st.node_v(n), u1 = u0 + dux(i), v1 = v0 + duy(i);
+        sum += 0.5 * st.node_mass(n) * ((u1 * u1 - u0 * u0) + (v1 * v1 - v0 * v0));
+        st.node_u(n) = u1;
+        st.node_v(n) = v1;
+      },
+      dke);
+  work_ = work + dke;
+}
+
+}  // namespace crush

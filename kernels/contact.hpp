@@ -1,0 +1,140 @@
+// crush: frictionless node-to-segment contact between bodies, a node-force contributor.
+//
+// Search (contact_search.cpp): every `search_every` cycles, the surface segments are binned on a
+// uniform grid whose cell is one longest segment plus the search margin (never a fraction of the
+// domain), by a sort of (cell, segment) keys and a scan; each boundary node (every one a slave)
+// collects the segments of other bodies within the capture distance plus the margin in its 3 x 3
+// cells, into `max_candidates` fixed slots (more is a failure that stops the run, never a dropped
+// contact). No atomics: the order of everything is the sort's.
+//
+// Enforcement (contact.cpp), every cycle after the node forces are gathered: each node's end-of-step
+// position is predicted from its force (node_advance.hpp); per slave and master body the nearest
+// candidate segment is projected (closest point on the segment, or its vertex with the normal from
+// the vertex to the node); a normal impulse P >= 0 per pair closes the predicted gap down to
+// min(gap at the step start, 0) -- a pair never pushes apart what was already apart, and never
+// pulls (tension releases). Pairs are coupled by a fixed number of relaxed Jacobi sweeps (every
+// pair from the same iterate, sums per node through a sorted CSR), so the result is the same on any
+// number of threads. The impulse enters as node forces 2P/dt n (u changes by 2P/m, the positions'
+// ubar by P/m), equal and opposite with the segment's shape weights (1 - xi, xi): linear momentum
+// exactly, and the compatible energy identity still holds, so the work the contact does,
+// dt sum F.ubar, is exact; it is -P g0 per pair, never positive.
+//
+// After the advance, a pair that pushed has its separating normal end velocity taken out by a
+// velocity-only impulse (at most 2P, so still net compressive): without it u = 2 ubar - u_0 reverses
+// the approach every step (a node-level ping-pong). The kinetic energy it removes is dissipation and
+// counted in the contact work (summary.json), which is never positive.
+//
+// Every boundary node is a slave and every segment a master (symmetric two-pass), which a patch test
+// needs; the Jacobi relaxation (default 0.5) splits a contact found from both sides between them.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "integrator.hpp"
+#include "surface.hpp"
+
+namespace crush {
+
+struct ContactParams {
+  Real capture = 0.0;       // cm: pairs within this distance are candidates; 0 = 0.5 x the shortest segment
+  int search_every = 4;     // cycles between searches (the margin covers the motion in between)
+  int iterations = 12;      // Jacobi sweeps per cycle
+  Real relaxation = 0.5;    // Jacobi relaxation factor
+  int max_candidates = 8;   // candidate segments per node
+  Real dt_fraction = 0.25;  // dt vote: closing speed * dt <= dt_fraction * segment length
+  // which bodies touch: empty = every body against every other; else body -> group and an ng x ng mask
+  std::vector<int> body_group;
+  std::vector<char> group_mask;
+  int num_groups = 0;
+};
+
+struct ContactStats {
+  long long searches = 0;
+  int candidates = 0;        // candidate pairs of the last search
+  int active = 0;            // pairs that pushed in the last step
+  int max_active = 0;        // most pairs that pushed in one step
+  Real max_penetration = 0;  // deepest remaining overlap after enforcement, over the run (cm)
+  double search_seconds = 0, enforce_seconds = 0;
+};
+
+class Contact : public NodeForceContributor {
+ public:
+  Contact(const Mesh& mesh, const Surface& surface, const ContactParams& p);
+  const char* name() const override { return "contact_work"; }
+  bool adds_forces() const override { return true; }
+  void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
+  void after_advance(const Mesh& mesh, Real dt) override;
+  DtVote dt_vote() const override { return vote_; }
+  Real energy_in() const override { return work_; }
+  std::string failure() const override { return failure_; }
+  const ContactStats& stats() const { return stats_; }
+  const ContactParams& params() const { return p_; }
+  Real capture() const { return capture_; }
+  // the run's cycle number (a restart continues it): searches fall on multiples of search_every,
+  // and the first step after construction always searches
+  void set_cycle(long long c) { cycle_ = c; }
+
+  // The phases, public for tests and benchmarks.
+  void search(const Mesh& mesh, Real dt);   // rebuild the candidate pairs
+  void enforce(const Mesh& mesh, Real dt);  // the impulses of this step, added to node_fx/fy
+
+ private:
+  ContactParams p_;
+  Surface s_;
+  int nb_ = 0, K_ = 0, nseg_ = 0;
+  Real capture_ = 0, min_seg_ = 0;
+  long long cycle_ = 0;
+  bool searched_ = false;
+  View1<int> node_bidx_;           // node -> boundary index (-1: not on a surface)
+  View1<int> body_group_;          // body -> group (empty: all against all)
+  View1<char> group_mask_;
+  // search
+  View1<int> cand_seg_, cand_count_;  // nb x K slots, count per boundary node
+  View1<int> mi_off_, mi_list_;       // boundary node -> its master incidences (2 slot + role)
+  // per slot
+  View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_, kimp_;
+  View1<int> sel_;
+  // per boundary node
+  View1<Real> dux_, duy_, px_, py_, predx_, predy_;
+  DtVote vote_;
+  Real work_ = 0;
+  std::string failure_;
+  ContactStats stats_;
+  int cause_ = 0;
+};
+
+// The closest point of a segment (a -> b, its body on the left) to a point p: xi in [0, 1], the
+// direction n that pushes p out and the signed gap along it. Inside the span: the segment's outward
+// normal and the signed distance to it; beyond an end (xi clamped): the normal from the vertex to p
+// and the distance to the vertex (the segment's normal where that is ~0).
+struct SegmentProjection {
+  Real xi, nx, ny, gap;
+};
+KOKKOS_INLINE_FUNCTION SegmentProjection project_on_segment(Real px, Real py, Real ax, Real ay, Real bx, Real by) {
+  SegmentProjection r;
+  const Real tx = bx - ax, ty = by - ay, l2 = tx * tx + ty * ty;
+  const Real l = kmath::sqrt(l2);
+  const Real snx = ty / l, sny = -tx / l;  // outward: the tangent turned by -90 degrees
+  const Real xr = ((px - ax) * tx + (py - ay) * ty) / l2;
+  // within the span, ends included (a node level with a vertex, as on matching meshes, belongs to
+  // both adjacent segments: each then sees its true signed gap)
+  const bool span = xr >= -1.0e-9 && xr <= 1.0 + 1.0e-9;
+  const Real xi = xr < 0.0 ? 0.0 : (xr > 1.0 ? 1.0 : xr);
+  r.xi = xi;
+  const Real cx = ax + xi * tx, cy = ay + xi * ty;
+  const Real dx = px - cx, dy = py - cy;
+  const Real side = dx * snx + dy * sny;
+  const Real d = kmath::sqrt(dx * dx + dy * dy);
+  if (span || !(d > 1.0e-12 * l)) {
+    r.nx = snx, r.ny = sny, r.gap = side;  // inside the span: the signed distance to the segment
+  } else {
+    // beyond an end: the distance to the vertex, along the normal from the vertex to p. Always
+    // positive: a point past a convex corner and behind this segment's line is still outside the
+    // body (in front of the adjacent segment); one truly inside lies in the adjacent segment's span
+    // with a negative gap no larger in size than this distance, so that segment is the one chosen.
+    r.nx = dx / d, r.ny = dy / d, r.gap = d;
+  }
+  return r;
+}
+
+}  // namespace crush

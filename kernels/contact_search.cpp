@@ -1,0 +1,185 @@
+// crush: the contact search -- a uniform grid over surface segments (sort + scan, no atomics) and
+// each boundary node's candidate segments of other bodies, in fixed slots. See contact.hpp.
+#include <Kokkos_Sort.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+
+#include "contact.hpp"
+
+namespace crush {
+
+namespace {
+using I64 = std::int64_t;
+
+// For a sorted key array whose values are bin * stride + item, start(c) = first index of bin >= c,
+// for c in [0, nbins]: each c is written by exactly one index, so no atomics are needed.
+void bin_starts(const View1<I64>& keys, I64 stride, int nbins, const View1<int>& start) {
+  const int n = static_cast<int>(keys.extent(0));
+  Kokkos::parallel_for(
+      "crush::contact_bin_starts", RangePolicy(0, n + 1), KOKKOS_LAMBDA(const int i) {
+        const I64 prev = i > 0 ? keys(i - 1) / stride : -1;
+        const I64 cur = i < n ? keys(i) / stride : nbins;
+        for (I64 c = prev + 1; c <= cur; ++c) start(static_cast<int>(c)) = i;
+      });
+}
+}  // namespace
+
+void Contact::search(const Mesh& mesh, Real dt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
+  const auto bnodes = s_.boundary_nodes;
+  const int nseg = nseg_, nb = nb_, K = K_;
+
+  // extent of the surfaces, the longest segment and the fastest node
+  Real xmin, xmax, ymin, ymax, lmax, vmax;
+  Kokkos::parallel_reduce(
+      "crush::contact_extent", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, Real& a, Real& b, Real& c, Real& d, Real& v) {
+        const int n = bnodes(i);
+        a = nx(n) < a ? nx(n) : a;
+        b = nx(n) > b ? nx(n) : b;
+        c = ny(n) < c ? ny(n) : c;
+        d = ny(n) > d ? ny(n) : d;
+        const Real s = kmath::sqrt(nu(n) * nu(n) + nv(n) * nv(n));
+        v = s > v ? s : v;
+      },
+      Kokkos::Min<Real>(xmin), Kokkos::Max<Real>(xmax), Kokkos::Min<Real>(ymin), Kokkos::Max<Real>(ymax),
+      Kokkos::Max<Real>(vmax));
+  Kokkos::parallel_reduce(
+      "crush::contact_longest_segment", RangePolicy(0, nseg),
+      KOKKOS_LAMBDA(const int g, Real& m) {
+        const Real dx = nx(n1(g)) - nx(n0(g)), dy = ny(n1(g)) - ny(n0(g));
+        const Real l = kmath::sqrt(dx * dx + dy * dy);
+        m = l > m ? l : m;
+      },
+      Kokkos::Max<Real>(lmax));
+  // The margin covers the relative motion of two nodes until the next search (dt growing at most
+  // 1.2 per step), so a pair that closes in between is already a candidate.
+  const int k = p_.search_every;
+  const Real reach = capture_ + 2.0 * vmax * dt * k * std::pow(1.2, k);
+  // a cell holds a segment's midpoint; a node within `reach` of a segment is within L/2 + reach of
+  // its midpoint, so its 3 x 3 cells see it when the cell is at least that
+  Real h = lmax + reach;
+  I64 gx = static_cast<I64>((xmax - xmin) / h) + 1, gy = static_cast<I64>((ymax - ymin) / h) + 1;
+  const I64 cap = 4 * static_cast<I64>(nseg) + 64;  // memory O(segments) whatever the extent
+  while (gx * gy > cap) {
+    h *= 1.5;
+    gx = static_cast<I64>((xmax - xmin) / h) + 1, gy = static_cast<I64>((ymax - ymin) / h) + 1;
+  }
+  const int ncells = static_cast<int>(gx * gy);
+  const Real inv_h = 1.0 / h;
+  const I64 GX = gx, GY = gy;
+
+  // segments sorted by (cell, id)
+  View1<I64> keys(Kokkos::view_alloc("contact_seg_keys", Kokkos::WithoutInitializing), nseg);
+  Kokkos::parallel_for(
+      "crush::contact_seg_keys", RangePolicy(0, nseg), KOKKOS_LAMBDA(const int g) {
+        const Real mx = 0.5 * (nx(n0(g)) + nx(n1(g))), my = 0.5 * (ny(n0(g)) + ny(n1(g)));
+        I64 cx = static_cast<I64>((mx - xmin) * inv_h), cy = static_cast<I64>((my - ymin) * inv_h);
+        cx = cx < 0 ? 0 : (cx >= GX ? GX - 1 : cx);
+        cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
+        keys(g) = (cy * GX + cx) * nseg + g;
+      });
+  Kokkos::sort(keys);
+  View1<int> cell_start(Kokkos::view_alloc("contact_cell_start", Kokkos::WithoutInitializing), ncells + 1);
+  bin_starts(keys, nseg, ncells, cell_start);
+
+  // candidates per boundary node: segments of other (allowed) bodies within reach, in cell order
+  const auto cand = cand_seg_, count = cand_count_;
+  const auto nbody = mesh.node_body;
+  const auto bgroup = body_group_;
+  const auto gmask = group_mask_;
+  const int ng = p_.num_groups;
+  const Real reach2 = reach * reach;
+  int overflow = 0;
+  Kokkos::parallel_reduce(
+      "crush::contact_candidates", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, int& over) {
+        const int s = bnodes(i);
+        const Real px = nx(s), py = ny(s);
+        const int body = nbody(s);
+        I64 cx = static_cast<I64>((px - xmin) * inv_h), cy = static_cast<I64>((py - ymin) * inv_h);
+        cx = cx < 0 ? 0 : (cx >= GX ? GX - 1 : cx);
+        cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
+        int c = 0;
+        for (I64 jy = cy - 1; jy <= cy + 1; ++jy) {
+          if (jy < 0 || jy >= GY) continue;
+          for (I64 jx = cx - 1; jx <= cx + 1; ++jx) {
+            if (jx < 0 || jx >= GX) continue;
+            const int cell = static_cast<int>(jy * GX + jx);
+            for (int q = cell_start(cell); q < cell_start(cell + 1); ++q) {
+              const int g = static_cast<int>(keys(q) % nseg);
+              const int b = sbody(g);
+              if (b == body) continue;  // no self-contact
+              if (ng > 0 && !gmask(bgroup(body) * ng + bgroup(b))) continue;
+              const int a0 = n0(g), a1 = n1(g);
+              const Real ax = nx(a0), ay = ny(a0), tx = nx(a1) - ax, ty = ny(a1) - ay;
+              Real xi = ((px - ax) * tx + (py - ay) * ty) / (tx * tx + ty * ty);
+              xi = xi < 0.0 ? 0.0 : (xi > 1.0 ? 1.0 : xi);
+              const Real dx = px - ax - xi * tx, dy = py - ay - xi * ty;
+              if (dx * dx + dy * dy > reach2) continue;
+              if (c < K) cand(i * K + c) = g;
+              ++c;
+            }
+          }
+        }
+        const int m = c < K ? c : K;
+        count(i) = m;
+        if (c > K) over = over > c ? over : c;
+        // in segment order: the node sums then add the same pairs in the same order whatever the
+        // search found besides (a restart's fresh search, a wider margin)
+        for (int a = 1; a < m; ++a)
+          for (int b = a; b > 0 && cand(i * K + b) < cand(i * K + b - 1); --b) {
+            const int t = cand(i * K + b);
+            cand(i * K + b) = cand(i * K + b - 1);
+            cand(i * K + b - 1) = t;
+          }
+      },
+      Kokkos::Max<int>(overflow));
+  if (overflow > K) {
+    failure_ = "contact: a boundary node has " + std::to_string(overflow) +
+               " candidate segments within the capture distance plus the search margin, more than "
+               "contact.max_candidates = " + std::to_string(K) + " (raise it, or search more often)";
+  }
+
+  // the master incidences: for every candidate slot, its segment's two nodes (role 0: the start
+  // node, weight 1 - xi; role 1: the end node, weight xi), sorted by boundary node then slot
+  View1<int> first(Kokkos::view_alloc("contact_first", Kokkos::WithoutInitializing), nb + 1);
+  Kokkos::parallel_scan(
+      "crush::contact_scan", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final) first(i) = acc;
+        acc += count(i);
+      });
+  int ncand = 0;
+  {
+    auto h_last = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(first, std::make_pair(nb - 1, nb)));
+    auto h_cnt = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(count, std::make_pair(nb - 1, nb)));
+    ncand = nb > 0 ? h_last(0) + h_cnt(0) : 0;
+  }
+  const I64 stride = 2 * static_cast<I64>(nb) * K;
+  const auto bidx = node_bidx_;
+  View1<I64> mkeys(Kokkos::view_alloc("contact_master_keys", Kokkos::WithoutInitializing), 2 * ncand);
+  Kokkos::parallel_for(
+      "crush::contact_master_keys", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        for (int j = 0; j < count(i); ++j) {
+          const int slot = i * K + j, g = cand(slot), e = 2 * (first(i) + j);
+          mkeys(e) = bidx(n0(g)) * stride + 2 * slot;
+          mkeys(e + 1) = bidx(n1(g)) * stride + 2 * slot + 1;
+        }
+      });
+  Kokkos::sort(mkeys);
+  mi_off_ = View1<int>(Kokkos::view_alloc("contact_mi_off", Kokkos::WithoutInitializing), nb + 1);
+  mi_list_ = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing), 2 * ncand);
+  bin_starts(mkeys, stride, nb, mi_off_);
+  const auto mlist = mi_list_;
+  Kokkos::parallel_for(
+      "crush::contact_master_list", RangePolicy(0, 2 * ncand),
+      KOKKOS_LAMBDA(const int e) { mlist(e) = static_cast<int>(mkeys(e) % stride); });
+  stats_.candidates = ncand;
+  ++stats_.searches;
+  stats_.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace crush

@@ -1,0 +1,158 @@
+// Frictionless node-to-segment contact (kernels/contact.hpp): the projection kernel, a symmetric
+// impact against its exact answer, a flyer plate against the impedance match of the two Hugoniots,
+// a corner-first drop, and a compaction of 10 x 10 grains between plates.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "contact.hpp"
+#include "helpers.hpp"
+
+using namespace crush;
+using crush_test::run_deck;
+using crush_test::RunOut;
+
+namespace {
+double median_between(const std::vector<double>& t, const std::vector<double>& u, double t0, double t1) {
+  std::vector<double> v;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0 && t[i] <= t1) v.push_back(u[i]);
+  std::sort(v.begin(), v.end());
+  return v.empty() ? std::nan("") : v[v.size() / 2];
+}
+double contact_number(const std::string& dir, const std::string& key) {  // summary.json's contact.<key>
+  std::ifstream in(dir + "/summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string s = ss.str();
+  const auto c = s.find("\"contact\"");
+  const auto k = s.find("\"" + key + "\"", c);
+  return std::stod(s.substr(s.find(':', k) + 1));
+}
+std::string run_dir(const std::string& deck_rel) {  // where run_deck wrote (helpers.cpp's naming)
+  std::string tag = deck_rel;
+  for (auto& c : tag)
+    if (c == '/' || c == '.') c = '_';
+  return std::string(CRUSH_TEST_SCRATCH) + "/" + tag;
+}
+}  // namespace
+
+TEST(ContactProjection, SpanVertexAndSide) {
+  // segment (0,0) -> (1,0): its body on the left (y > 0), outward normal -y
+  SegmentProjection p = project_on_segment(0.3, -0.2, 0.0, 0.0, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(p.xi, 0.3);
+  EXPECT_DOUBLE_EQ(p.ny, -1.0);
+  EXPECT_DOUBLE_EQ(p.gap, 0.2);  // outside, 0.2 away
+  p = project_on_segment(0.3, 0.1, 0.0, 0.0, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(p.gap, -0.1);  // inside: negative
+  p = project_on_segment(1.0, 0.05, 0.0, 0.0, 1.0, 0.0);  // level with the end vertex, inside: still the span
+  EXPECT_DOUBLE_EQ(p.gap, -0.05);
+  p = project_on_segment(1.3, -0.4, 0.0, 0.0, 1.0, 0.0);  // beyond the end: the vertex, normal from it
+  EXPECT_DOUBLE_EQ(p.xi, 1.0);
+  EXPECT_NEAR(p.gap, 0.5, 1e-15);
+  EXPECT_NEAR(p.nx, 0.6, 1e-15);
+  EXPECT_NEAR(p.ny, -0.8, 1e-15);
+  p = project_on_segment(1.2, 0.1, 0.0, 0.0, 1.0, 0.0);  // past the end and behind the line: outside a convex corner
+  EXPECT_GT(p.gap, 0.0);
+  EXPECT_TRUE(std::isfinite(p.nx) && std::isfinite(p.ny));
+  p = project_on_segment(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);  // on the vertex: no NaN normal
+  EXPECT_TRUE(std::isfinite(p.nx) && std::isfinite(p.ny));
+  EXPECT_DOUBLE_EQ(p.gap, 0.0);
+}
+
+TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities) {
+  // two Kel-F blocks at +-0.005 cm/us: while in contact the interface is at rest at rho0 Us up
+  const double rho0 = 2.02, c0 = 0.1772, s = 0.0, up = 0.005, us = c0 + s * up, ph = rho0 * us * up;
+  const RunOut mid = run_deck("verification/contact_symmetric.yaml", {"time.end=1.0"});
+  ASSERT_EQ(mid.result.exit_code, 0) << mid.result.message;
+  int n = 0;
+  double pm = 0, um = 0;
+  for (size_t z = 0; z < mid.zones.cx.size(); ++z) {
+    const double x = mid.zones.cx[z];
+    if (std::fabs(x) > 0.005 && std::fabs(x) < 0.1) {  // the shocked zones, bar the two at the interface
+      EXPECT_NEAR(mid.zones.p[z], ph, 0.06 * ph) << "zone at x = " << x;  // ringing: no linear Q here
+      pm += mid.zones.p[z], um += mid.zones.u[z], ++n;
+    }
+  }
+  ASSERT_GT(n, 30);
+  EXPECT_NEAR(pm / n, ph, 0.005 * ph);
+  EXPECT_NEAR(um / n, 0.0, 0.002 * up);
+  const RunOut end = run_deck("verification/contact_symmetric.yaml");
+  ASSERT_EQ(end.result.exit_code, 0) << end.result.message;
+  // separated: the left block's right face (node column 40) behind the right block's left face (41)
+  const int ncol = 82;
+  for (int j = 0; j < 2; ++j) EXPECT_GT(end.node_x[j * ncol + 41] - end.node_x[j * ncol + 40], 1e-4);
+  // velocities reversed (the back faces, after the release has crossed), momentum zero throughout
+  EXPECT_NEAR(median_between(end.gauges.t, end.gauges.u[0], 1.5, 2.8), -up, 0.005 * up);
+  EXPECT_NEAR(median_between(end.gauges.t, end.gauges.u[1], 1.5, 2.8), up, 0.005 * up);
+  double pl = 0, pr = 0, ps = 0;  // every zone has the same mass: momentum is the sum of zone velocities
+  for (size_t z = 0; z < end.zones.cx.size(); ++z) {
+    (end.zones.cx[z] < 0 ? pl : pr) += end.zones.u[z];
+    ps += std::fabs(end.zones.u[z]);
+  }
+  // each block moves back at its impact speed, less what the quadratic viscosity and the impact's
+  // node-level (inelastic) collision dissipated: 2.6% (with the linear viscosity of the sugar decks,
+  // q1 = 0.3, it would be 7%)
+  EXPECT_NEAR(pl / 40.0, -up, 0.03 * up);
+  EXPECT_NEAR(pr / 40.0, up, 0.03 * up);
+  EXPECT_LT(std::fabs(pl + pr), 1e-12 * ps);  // symmetric: no net momentum
+  // the energy budget closes with the contact's work, which only dissipates; no overlap
+  EXPECT_LT(std::fabs(end.result.energy_rel_change), 1e-12);
+  const std::string dir = run_dir("verification/contact_symmetric.yaml");
+  EXPECT_LE(contact_number(dir, "work"), 0.0);
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
+}
+
+TEST(ContactProblems, FlyerPlateGivesTheImpedanceMatchThenSeparates) {
+  // Kel-F at V onto PMMA at rest: rho_k (c_k + s_k (V - u)) (V - u) = rho_p (c_p + s_p u) u
+  const double V = 0.0295, rk = 2.02, ck = 0.1772, sk = 1.763, rp = 1.182, cp = 0.218, sp = 2.088;
+  auto f = [&](double u) { return rk * (ck + sk * (V - u)) * (V - u) - rp * (cp + sp * u) * u; };
+  double lo = 0.0, hi = V;
+  for (int i = 0; i < 200; ++i) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  const double u_m = 0.5 * (lo + hi), p_m = rp * (cp + sp * u_m) * u_m;
+  const RunOut mid = run_deck("verification/contact_impact.yaml", {"time.end=0.6"});
+  ASSERT_EQ(mid.result.exit_code, 0) << mid.result.message;
+  int n = 0;
+  for (size_t z = 0; z < mid.zones.cx.size(); ++z) {
+    const double x = mid.zones.cx[z];
+    if (x > 0.02 && x < 0.08) {  // shocked PMMA, away from the interface zones
+      EXPECT_NEAR(mid.zones.p[z], p_m, 0.01 * p_m) << "x " << x;
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 20);
+  const RunOut r = run_deck("verification/contact_impact.yaml");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);  // the PMMA face
+  // the flyer's back-face release returns at ~2 us: the interface goes into tension and the flyer
+  // separates; at the end its front face (column 100) trails the plate's face (column 101)
+  const int ncol = 302;
+  for (int j = 0; j < 3; ++j) EXPECT_GT(r.node_x[j * ncol + 101] - r.node_x[j * ncol + 100], 1e-4) << "row " << j;
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+  const std::string dir = run_dir("verification/contact_impact.yaml");
+  EXPECT_LE(contact_number(dir, "work"), 0.0);
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
+}
+
+TEST(ContactProblems, GrainsCompactedBetweenPlatesFasterThanTheSnowplowBound) {
+  const RunOut r = run_deck("verification/contact_grains.yaml");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);  // piston work + contact work close the budget
+  const std::string dir = run_dir("verification/contact_grains.yaml");
+  EXPECT_LE(contact_number(dir, "work"), 0.0);
+  // the deepest overlap left anywhere, over the run, against the 25 um zones
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 0.05 * 0.0025);
+  // compaction front: the grains that move at more than half the piston speed, at t = 3 us, reach
+  // beyond the snowplow distance u_p t / n (n = 1 - 100 * 0.01^2 / 0.125^2 = 0.36)
+  const double up = 0.01, t = 3.0, n = 1.0 - 100 * 1e-4 / (0.125 * 0.125);
+  double front = 0.0;
+  for (int g = 0; g < 100; ++g) {
+    double u = 0, x0 = 0.00625 + 0.0125 * (g % 10);  // the grain's initial column (placements file)
+    for (int z = 16 * g; z < 16 * g + 16; ++z) u += r.zones.u[z] / 16.0;
+    if (u > 0.5 * up) front = std::max(front, x0);
+  }
+  EXPECT_GT(front, up * t / n) << "front at " << front << " cm";
+}
