@@ -17,15 +17,33 @@ std::string scratch_dir(const std::string& name) {
   return d.string();
 }
 
+namespace {
+RunOut run_loaded(const crush::Deck& deck, const std::string& dir);
+}
+
+RunOut run_deck_text(const std::string& text, const std::string& name, const std::vector<std::string>& sets) {
+  const std::string d = scratch_dir(name + "_deck");
+  {
+    std::ofstream f(d + "/" + name + ".yaml");
+    f << text;
+  }
+  return run_loaded(crush::Deck::load(d + "/" + name + ".yaml", sets), scratch_dir(name));
+}
+
 RunOut run_deck(const std::string& deck_rel, const std::vector<std::string>& sets) {
   const crush::Deck deck = crush::Deck::load(deck_path(deck_rel), sets);
-  crush::Problem P = crush::build_problem(deck);
-  crush::RunOptions opt;
   std::string tag = deck_rel;
   for (auto& c : tag)
     if (c == '/' || c == '.') c = '_';
   for (const auto& s : sets) tag += "_" + std::to_string(std::hash<std::string>{}(s) % 100000);
-  opt.dir = scratch_dir(tag);
+  return run_loaded(deck, scratch_dir(tag));
+}
+
+namespace {
+RunOut run_loaded(const crush::Deck& deck, const std::string& dir) {
+  crush::Problem P = crush::build_problem(deck);
+  crush::RunOptions opt;
+  opt.dir = dir;
   opt.quiet = true;
   RunOut o;
   o.result = crush::run_problem(P, deck, opt);
@@ -52,6 +70,7 @@ RunOut run_deck(const std::string& deck_rel, const std::vector<std::string>& set
   }
   return o;
 }
+}  // namespace
 
 std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   std::ifstream in(path);

@@ -23,6 +23,9 @@ struct RunOut {
 };
 
 RunOut run_deck(const std::string& deck_rel, const std::vector<std::string>& sets = {});
+// The same for a deck given as text (written to a scratch file named `name`.yaml first); the run
+// directory is scratch_dir(name).
+RunOut run_deck_text(const std::string& text, const std::string& name, const std::vector<std::string>& sets = {});
 
 // Read a CSV written by crush (header + numeric columns except the region column).
 std::vector<std::vector<std::string>> read_csv(const std::string& path);

@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "contact.hpp"
+#include "deck.hpp"
 #include "helpers.hpp"
+#include "problem.hpp"
 
 using namespace crush;
 using crush_test::run_deck;
@@ -155,4 +157,130 @@ TEST(ContactProblems, GrainsCompactedBetweenPlatesFasterThanTheSnowplowBound) {
     if (u > 0.5 * up) front = std::max(front, x0);
   }
   EXPECT_GT(front, up * t / n) << "front at " << front << " cm";
+}
+
+namespace {
+const char* kKelfPmma = R"(materials:
+  kelf:
+    eos: {mie_gruneisen: {rho0: 2.02, c0: 0.1772, s: 1.763, gamma0: 0.4}}
+  pmma:
+    eos: {mie_gruneisen: {rho0: 1.182, c0: 0.218, s: 2.088, gamma0: 0.85}}
+)";
+// total momentum and angular momentum (about the origin) of the nodes
+void momenta(const RunOut& r, const std::vector<double>& m, double& px, double& py, double& lz) {
+  px = py = lz = 0.0;
+  for (size_t n = 0; n < m.size(); ++n) {
+    px += m[n] * r.node_u[n], py += m[n] * r.node_v[n];
+    lz += m[n] * (r.node_x[n] * r.node_v[n] - r.node_y[n] * r.node_u[n]);
+  }
+}
+std::vector<double> node_masses(const std::string& deck_text) {
+  const Problem P = build_problem(Deck::from_string(deck_text, "masses"));
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.mesh.node_mass);
+  return std::vector<double>(h.data(), h.data() + h.extent(0));
+}
+}  // namespace
+
+TEST(ContactProblems, NonMatchingMeshesTransmitAUniformStress) {
+  // the flyer plate again, but the flyer has 2 zones across the strip and the plate 3: no node of
+  // one side faces a node of the other (a patch test: a one-pass scheme leaves it non-uniform)
+  const std::string deck = std::string(R"(title: nonmatching
+mesh:
+  assembly:
+    pieces:
+      - name: flyer
+        region: flyer
+        rectangle: {length: 0.2, height: 0.004, nx: 100, ny: 2}
+        placements: [{x: -0.1, y: 0.002}]
+      - name: plate
+        region: plate
+        rectangle: {length: 0.4, height: 0.004, nx: 200, ny: 3}
+        placements: [{x: 0.2, y: 0.002}]
+)") + kKelfPmma + R"(regions:
+  flyer: {material: kelf, rho: 2.02, p: 0.0, velocity: [0.0295, 0.0]}
+  plate: {material: pmma, rho: 1.182, p: 0.0}
+boundaries:
+  - {nodes: flyer.ymin, type: symmetry}
+  - {nodes: flyer.ymax, type: symmetry}
+  - {nodes: plate.ymin, type: symmetry}
+  - {nodes: plate.ymax, type: symmetry}
+contact: {}
+hydro: {q1: 0.3, q2: 1.0}
+time: {end: 0.6}
+)";
+  const double V = 0.0295, rk = 2.02, ck = 0.1772, sk = 1.763, rp = 1.182, cp = 0.218, sp = 2.088;
+  auto f = [&](double u) { return rk * (ck + sk * (V - u)) * (V - u) - rp * (cp + sp * u) * u; };
+  double lo = 0.0, hi = V;
+  for (int i = 0; i < 200; ++i) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  const double u_m = 0.5 * (lo + hi), p_m = rp * (cp + sp * u_m) * u_m;
+  const RunOut r = crush_test::run_deck_text(deck, "contact_nonmatching");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  // plate zones: after the flyer's 200, row-major 3 rows of 200; columns 10..40 are shocked
+  const int z0 = 200;
+  double worst = 0.0;
+  for (int c = 10; c < 40; ++c) {
+    double mean = 0.0;
+    for (int j = 0; j < 3; ++j) mean += r.zones.p[z0 + j * 200 + c] / 3.0;
+    EXPECT_NEAR(mean, p_m, 0.01 * p_m) << "column " << c;
+    for (int j = 0; j < 3; ++j) worst = std::max(worst, std::fabs(r.zones.p[z0 + j * 200 + c] - mean) / p_m);
+  }
+  EXPECT_LT(worst, 0.002) << "stress across the strip not uniform";
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
+TEST(ContactProblems, CornerFirstDropAndCornerToCornerKeepMomentumAndNoOverlap) {
+  // a square turned 45 degrees falls corner first onto a free plate; two turned squares meet corner
+  // to corner. Free bodies only: momentum is conserved exactly, angular momentum to the scheme's
+  // accuracy; no NaN normal, no overlap left
+  const std::string head = R"(title: corners
+mesh:
+  assembly:
+    pieces:
+)";
+  const std::string tail = std::string(kKelfPmma) + R"(regions:
+  a: {material: kelf, rho: 2.02, p: 0.0, velocity: [0.0, -0.01]}
+  b: {material: pmma, rho: 1.182, p: 0.0}
+  c: {material: kelf, rho: 2.02, p: 0.0, velocity: [0.01, 0.002]}
+  d: {material: kelf, rho: 2.02, p: 0.0, velocity: [-0.01, 0.0]}
+contact: {}
+hydro: {q1: 0.0, q2: 0.0}
+time: {end: 1.0}
+)";
+  const std::string drop = head + R"(      - {name: square, region: a, rectangle: {length: 0.01, height: 0.01, nx: 4, ny: 4}, placements: [{x: 0.001, y: 0.0076, angle: 45}]}
+      - {name: plate, region: b, rectangle: {length: 0.06, height: 0.01, nx: 12, ny: 2}, placements: [{x: 0.0, y: -0.005}]}
+      - {name: spare, region: c, rectangle: {length: 0.002, height: 0.002, nx: 1, ny: 1}, placements: [{x: 0.5, y: 0.5}]}
+      - {name: spare2, region: d, rectangle: {length: 0.002, height: 0.002, nx: 1, ny: 1}, placements: [{x: -0.5, y: 0.5}]}
+)" + tail;
+  const std::string corners = head + R"(      - {name: left, region: c, rectangle: {length: 0.01, height: 0.01, nx: 4, ny: 4}, placements: [{x: -0.0075, y: 0.0, angle: 45}]}
+      - {name: right, region: d, rectangle: {length: 0.01, height: 0.01, nx: 4, ny: 4}, placements: [{x: 0.0075, y: 0.0002, angle: 45}]}
+      - {name: spare, region: a, rectangle: {length: 0.002, height: 0.002, nx: 1, ny: 1}, placements: [{x: 0.5, y: 0.5}]}
+      - {name: spare2, region: b, rectangle: {length: 0.002, height: 0.002, nx: 1, ny: 1}, placements: [{x: -0.5, y: 0.5}]}
+)" + tail;
+  int k = 0;
+  for (const std::string& d : {drop, corners}) {
+    const std::vector<double> m = node_masses(d);
+    double px0, py0, lz0;
+    const RunOut r0 = crush_test::run_deck_text(d, "contact_corners" + std::to_string(k), {"time.end=1e-9"});
+    momenta(r0, m, px0, py0, lz0);
+    const RunOut r = crush_test::run_deck_text(d, "contact_corners" + std::to_string(k));
+    ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+    for (double x : r.node_x) ASSERT_TRUE(std::isfinite(x));
+    double px, py, lz, ps = 0;
+    momenta(r, m, px, py, lz);
+    for (size_t n = 0; n < m.size(); ++n) ps += m[n] * std::hypot(r.node_u[n], r.node_v[n]);
+    EXPECT_NEAR(px, px0, 1e-12 * ps) << "case " << k;
+    EXPECT_NEAR(py, py0, 1e-12 * ps) << "case " << k;
+    // angular momentum: the pair forces' lever arms are exact at the predicted end positions, the
+    // scheme charges torques at the half step: a first-order error, here within 0.5% of m v L (no
+    // artificial viscosity in these decks: the tensor Q itself is not torque-free at an impact,
+    // and with it the same runs drift by 10-20% of the squares' angular momentum)
+    EXPECT_NEAR(lz, lz0, 5e-3 * ps * 0.01) << "case " << k;
+    EXPECT_LT(contact_number(std::string(CRUSH_TEST_SCRATCH) + "/contact_corners" + std::to_string(k), "max_penetration_cm"),
+              0.01 * 0.0025)
+        << "case " << k;
+    EXPECT_GT(contact_number(std::string(CRUSH_TEST_SCRATCH) + "/contact_corners" + std::to_string(k), "max_active_pairs"), 0)
+        << "case " << k << ": the bodies never touched";
+    EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+    ++k;
+  }
 }
