@@ -284,3 +284,48 @@ time: {end: 1.0}
     ++k;
   }
 }
+
+TEST(ContactProblems, FrictionlessSlidingKeepsTangentialVelocityAndEnergyOver1e4Steps) {
+  // a block pressed between a wall and a plate (its density 1% above rho0: a contact pressure of
+  // ~6 bar) slides 3.4 mm along the plate, over 34 of its nodes, in 10^4 steps
+  const std::string deck = R"(title: sliding
+mesh:
+  assembly:
+    pieces:
+      - name: plate
+        region: plate
+        rectangle: {length: 0.6, height: 0.02, nx: 60, ny: 2}
+        placements: [{x: 0.0, y: -0.01}]
+      - name: block
+        region: block
+        rectangle: {length: 0.1, height: 0.02, nx: 7, ny: 2}
+        placements: [{x: -0.2, y: 0.0100}]
+materials:
+  kelf:
+    eos: {mie_gruneisen: {rho0: 2.02, c0: 0.1772, s: 1.763, gamma0: 0.4}}
+regions:
+  plate: {material: kelf, rho: 2.02, p: 0.0}
+  block: {material: kelf, rho: 2.0202, p: 0.0, velocity: [0.001, 0.0]}
+boundaries:
+  - {nodes: plate.ymin, type: symmetry}
+  - {nodes: block.ymax, type: symmetry}
+contact: {}
+hydro: {q1: 0.3, q2: 1.0}
+time: {end: 1.0e9, max_cycles: 10000}
+)";
+  const RunOut r = crush_test::run_deck_text(deck, "contact_sliding");
+  ASSERT_EQ(r.result.status, "max_cycles") << r.result.message;
+  EXPECT_EQ(r.result.cycles, 10000);
+  double ub = 0, xb = 0;
+  int nb = 0;
+  for (size_t z = 0; z < r.zones.u.size(); ++z)
+    if (z >= 120) ub += r.zones.u[z], xb += r.zones.cx[z], ++nb;  // the block's 14 zones (after the plate's)
+  EXPECT_EQ(nb, 14);
+  EXPECT_NEAR(ub / nb, 0.001, 1e-12);  // frictionless: nothing acts along the interface
+  EXPECT_GT(xb / nb, -0.2 + 0.3);       // and it did slide
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+  const std::string dir = std::string(CRUSH_TEST_SCRATCH) + "/contact_sliding";
+  EXPECT_GT(contact_number(dir, "max_active_pairs"), 0);
+  EXPECT_LE(contact_number(dir, "work"), 1e-30);
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-6);
+}
