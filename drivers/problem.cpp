@@ -482,7 +482,11 @@ void read_contact(const DeckNode& root, Problem& P) {
   cp.relaxation = c.real("relaxation");
   cp.max_candidates = c.integer("max_candidates");
   cp.dt_fraction = c.real("dt_fraction");
-  if (P.mesh.num_bodies < 2) c.fail("", "contact needs at least two bodies; this mesh has one");
+  if (P.mesh.num_bodies < 2) {  // e.g. mesh.blocks.interfaces: glued -- nothing to contact
+    P.contact_on = false;
+    P.contact_note = "inactive: the mesh has one body (mesh.blocks.interfaces: glued?)";
+    return;
+  }
   const auto pairs = c.child("pairs").list();
   if (pairs.empty()) return;  // every body against every other
   std::vector<std::vector<int>> sets;  // distinct body sets named by the pairs: the groups

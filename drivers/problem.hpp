@@ -44,7 +44,8 @@ struct Problem {
   std::map<std::string, std::pair<double, double>> node_set_normal;
   std::map<std::string, std::vector<int>> surface_parts;
   std::map<std::string, std::vector<int>> body_names;  // bodies by name (contact pairs name them)
-  bool contact_on = false;                             // the deck has a `contact` section
+  bool contact_on = false;                             // the deck has a `contact` section (and 2+ bodies)
+  std::string contact_note;                            // why a `contact` section is inactive
   ContactParams contact;
   HydroParams hp;
   StepControl sc;

@@ -413,6 +413,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   s["snapshots"] = snaps.count();
   s["gauge_metrics"] = gauge_metrics_json(P, gauges.history(), P.analysis);
   s["porosity_profile"] = porosity_profile_json(P, gather_zone_fields(P));
+  if (!P.contact_note.empty()) s["contact"] = P.contact_note;
   if (contact) {
     const ContactStats& cs = contact->stats();
     Json cj;

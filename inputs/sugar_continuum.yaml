@@ -14,18 +14,23 @@
 #    (not published; 1.5-2.5 changes the input velocity < 0.3%);
 #  - Y(P) transition c = 1.9e-3 Mbar (the paper's text; its supplementary table says 1.9e-6, see
 #    inputs/sweeps/sugar_yield_c.yaml and the README's validation section);
-#  - flyer and cell share their interface nodes (glued; contact lands with the mesoscale case).
+#  - the flyer/face interface: mesh.blocks.interfaces glued (flyer and cell share their interface
+#    nodes) by default; `--set mesh.blocks.interfaces=contact` makes the flyer a body of its own in
+#    frictionless contact (the `contact` section below). Contact is not the default because it
+#    changes the transmitted plateau by 1.1% (170.6 vs 168.8 m/s, beyond the nightly's 1%) and costs
+#    ~5x the run time today; the input gauge is the same to 6e-5 (README "Contact").
 # Zones: 20 um everywhere (converged to < 0.05 us in arrival and onset times, see README).
 title: sugar_continuum_mk
 mesh:
   blocks:
     height: 0.002
     ny: 1
+    interfaces: glued   # or contact: the flyer (body 0) meets the cell (body 1) through `contact`
     stack:
-      - {name: flyer, region: flyer, length: 1.5, nx: 750}
-      - {name: face, region: face, length: 0.5, nx: 250}
-      - {name: sugar, region: sugar, length: 0.4, nx: 200}
-      - {name: backing, region: backing, length: 1.0, nx: 500}
+      - {name: flyer, region: flyer, length: 1.5, nx: 750, body: 0}
+      - {name: face, region: face, length: 0.5, nx: 250, body: 1}
+      - {name: sugar, region: sugar, length: 0.4, nx: 200, body: 1}
+      - {name: backing, region: backing, length: 1.0, nx: 500, body: 1}
 materials:
   kelf:
     eos: {mie_gruneisen: {rho0: 2.02, c0: 0.1772, s: 1.763, gamma0: 0.4}}
@@ -45,6 +50,7 @@ regions:
   face: {material: kelf, rho: 2.02, p: 0.0}
   sugar: {material: sugar, p: 0.0}   # rho = chi_ref * rho0 = 0.65 * 1.5805 (65% TMD)
   backing: {material: pmma, rho: 1.182, p: 0.0}
+contact: {}   # active with mesh.blocks.interfaces: contact (two bodies); inactive when glued
 boundaries:
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
