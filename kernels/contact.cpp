@@ -23,11 +23,10 @@ struct VoteMin {
     Real dt;
     Gid id;
   };
-  View1<int> bnodes, count, cand, sel, n0, n1, bidx;
+  View1<int> bnodes, first, cand, sel, n0, n1, bidx;
   View1<Real> xi, nx, ny;
   View1<Real> x, y, u, v;
   Gid gid0;
-  int K;
   Real frac;
   KOKKOS_INLINE_FUNCTION void init(value_type& a) const {
     a.dt = 1.7976931348623157e308;
@@ -42,8 +41,7 @@ struct VoteMin {
   }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type& best) const {
     const int s = bnodes(i);
-    for (int j = 0; j < count(i); ++j) {
-      const int slot = i * K + j;
+    for (int slot = first(i); slot < first(i + 1); ++slot) {
       if (!sel(slot)) continue;
       const int g = cand(slot), a = n0(g), b = n1(g);
       const Real w = xi(slot);
@@ -104,18 +102,10 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
     Kokkos::deep_copy(body_group_, hg);
     Kokkos::deep_copy(group_mask_, hm);
   }
-  const size_t slots = static_cast<size_t>(nb_) * K_;
-  cand_seg_ = zeros<int>("contact_cand_seg", slots);
-  cand_count_ = zeros<int>("contact_cand_count", nb_);
-  xi_ = zeros<Real>("contact_xi", slots);
-  nx_ = zeros<Real>("contact_nx", slots);
-  ny_ = zeros<Real>("contact_ny", slots);
-  gstar_ = zeros<Real>("contact_gstar", slots);
-  gt_ = zeros<Real>("contact_gt", slots);
-  w_ = zeros<Real>("contact_w", slots);
-  imp_ = zeros<Real>("contact_impulse", slots);
-  kimp_ = zeros<Real>("contact_rebound_impulse", slots);
-  sel_ = zeros<int>("contact_selected", slots);
+  tmp_seg_ = zeros<int>("contact_search_slots", static_cast<size_t>(nb_) * K_);
+  tmp_count_ = zeros<int>("contact_search_count", nb_);
+  cand_first_ = zeros<int>("contact_cand_first", nb_ + 1);
+  reserve_candidates(0);
   dux_ = zeros<Real>("contact_dux", nb_);
   duy_ = zeros<Real>("contact_duy", nb_);
   px_ = zeros<Real>("contact_px", nb_);
@@ -124,6 +114,22 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   predy_ = zeros<Real>("contact_pred_y", nb_);
   mi_off_ = zeros<int>("contact_mi_off", nb_ + 1);
   mi_list_ = zeros<int>("contact_mi_list", 0);
+}
+
+void Contact::reserve_candidates(int n) {
+  if (n <= cap_ && cand_seg_.extent(0) > 0) return;
+  cap_ = n + n / 2 + 64;  // grow by half at a time: a packing's candidate count drifts slowly
+  const size_t c = static_cast<size_t>(cap_);
+  cand_seg_ = zeros<int>("contact_cand_seg", c);
+  xi_ = zeros<Real>("contact_xi", c);
+  nx_ = zeros<Real>("contact_nx", c);
+  ny_ = zeros<Real>("contact_ny", c);
+  gstar_ = zeros<Real>("contact_gstar", c);
+  gt_ = zeros<Real>("contact_gt", c);
+  w_ = zeros<Real>("contact_w", c);
+  imp_ = zeros<Real>("contact_impulse", c);
+  kimp_ = zeros<Real>("contact_rebound_impulse", c);
+  sel_ = zeros<int>("contact_selected", c);
 }
 
 void Contact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
@@ -140,12 +146,12 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
   const auto bnodes = s_.boundary_nodes;
   const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
-  const auto cand = cand_seg_, count = cand_count_, bidx = node_bidx_;
+  const auto cand = cand_seg_, first = cand_first_, bidx = node_bidx_;
   const auto xi = xi_, nx = nx_, ny = ny_, gstar = gstar_, gt = gt_, w = w_, imp = imp_;
   const auto sel = sel_;
   const auto dux = dux_, duy = duy_, px = px_, py = py_, predx = predx_, predy = predy_;
   const auto moff = mi_off_, mlist = mi_list_;
-  const int nb = nb_, K = K_;
+  const int nb = nb_;
   const Real capture = capture_, omega = p_.relaxation;
 
   // 1. where each boundary node would be at the end of the step without contact
@@ -162,8 +168,8 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   Kokkos::parallel_for(
       "crush::contact_project", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
         const int s = bnodes(i);
-        for (int j = 0; j < count(i); ++j) {
-          const int slot = i * K + j, g = cand(slot);
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
+          const int g = cand(slot);
           const int ia = bidx(n0(g)), ib = bidx(n1(g));
           const SegmentProjection pr =
               project_on_segment(predx(i), predy(i), predx(ia), predy(ia), predx(ib), predy(ib));
@@ -185,12 +191,12 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           w(slot) = ws + (1.0 - pr.xi) * (1.0 - pr.xi) * wa + pr.xi * pr.xi * wb;
           imp(slot) = 0.0;
         }
-        for (int j = 0; j < count(i); ++j) {
-          const int slot = i * K + j, g = cand(slot);
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
+          const int g = cand(slot);
           bool best = w(slot) > 0.0 && gstar(slot) < capture;
-          for (int q = 0; q < count(i) && best; ++q) {
-            const int o = i * K + q, h = cand(o);
-            if (q == j || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;
+          for (int o = first(i); o < first(i + 1) && best; ++o) {
+            const int h = cand(o);
+            if (o == slot || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;
             const Real a = kmath::fabs(gstar(o)), b = kmath::fabs(gstar(slot));
             if (a < b || (a == b && h < g)) best = false;
           }
@@ -201,8 +207,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   for (int it = 0; it < p_.iterations; ++it) {
     Kokkos::parallel_for(
         "crush::contact_impulses", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-          for (int j = 0; j < count(i); ++j) {
-            const int slot = i * K + j;
+          for (int slot = first(i); slot < first(i + 1); ++slot) {
             if (!sel(slot)) continue;
             const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
             const Real e = xi(slot);
@@ -216,8 +221,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
     Kokkos::parallel_for(
         "crush::contact_node_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
           Real sx = 0.0, sy = 0.0;
-          for (int j = 0; j < count(i); ++j) {  // as the slave
-            const int slot = i * K + j;
+          for (int slot = first(i); slot < first(i + 1); ++slot) {  // as the slave
             if (sel(slot)) sx += imp(slot) * nx(slot), sy += imp(slot) * ny(slot);
           }
           for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node
@@ -246,8 +250,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   Kokkos::parallel_reduce(
       "crush::contact_stats", RangePolicy(0, nb),
       KOKKOS_LAMBDA(const int i, int& a, Real& m) {
-        for (int j = 0; j < count(i); ++j) {
-          const int slot = i * K + j;
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
           if (!sel(slot)) continue;
           if (imp(slot) > 0.0) ++a;
           const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
@@ -263,8 +266,8 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   stats_.max_active = active > stats_.max_active ? active : stats_.max_active;
   stats_.max_penetration = pen > stats_.max_penetration ? pen : stats_.max_penetration;
   // 6. the dt vote for the next step: no pair may close more than dt_fraction of its segment
-  VoteMin f{bnodes, count, cand, sel, n0, n1, bidx, xi, nx, ny, mesh.node_x, mesh.node_y, mesh.node_u, mesh.node_v,
-            mesh.node_gid_offset, K, p_.dt_fraction};
+  VoteMin f{bnodes, first, cand, sel, n0, n1, bidx, xi, nx, ny, mesh.node_x, mesh.node_y, mesh.node_u, mesh.node_v,
+            mesh.node_gid_offset, p_.dt_fraction};
   VoteMin::value_type best;
   Kokkos::parallel_reduce("crush::contact_dt", RangePolicy(0, nb), f, best);
   vote_ = DtVote{};
@@ -276,12 +279,12 @@ void Contact::after_advance(const Mesh& mesh, Real) {
   const NodeState st = mesh;
   const auto bnodes = s_.boundary_nodes;
   const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
-  const auto cand = cand_seg_, count = cand_count_, bidx = node_bidx_;
+  const auto cand = cand_seg_, first = cand_first_, bidx = node_bidx_;
   const auto xi = xi_, nx = nx_, ny = ny_, w = w_, imp = imp_, kimp = kimp_;
   const auto sel = sel_;
   const auto dux = dux_, duy = duy_, px = px_, py = py_;
   const auto moff = mi_off_, mlist = mi_list_;
-  const int nb = nb_, K = K_;
+  const int nb = nb_;
   const Real omega = p_.relaxation;
   // 1. the work of the contact forces with the step's final ubar: dt sum (2P/dt) . ubar (exact: the
   //    compatible update charges it to the kinetic energy)
@@ -301,13 +304,12 @@ void Contact::after_advance(const Mesh& mesh, Real) {
   //    and ubar are untouched (the zones' work is unchanged); the kinetic energy it removes,
   //    1/2 mu s^2 per pair, is contact dissipation.
   Kokkos::parallel_for(
-      "crush::contact_k_init", RangePolicy(0, nb * K), KOKKOS_LAMBDA(const int slot) { kimp(slot) = 0.0; });
+      "crush::contact_k_init", RangePolicy(0, ncand_), KOKKOS_LAMBDA(const int slot) { kimp(slot) = 0.0; });
   for (int it = 0; it < p_.iterations; ++it) {
     Kokkos::parallel_for(
         "crush::contact_rebound_impulses", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
           const int s = bnodes(i);
-          for (int j = 0; j < count(i); ++j) {
-            const int slot = i * K + j;
+          for (int slot = first(i); slot < first(i + 1); ++slot) {
             if (!sel(slot) || !(imp(slot) > 0.0)) continue;
             const int g = cand(slot), a = n0(g), b = n1(g), ia = bidx(a), ib = bidx(b);
             const Real e = xi(slot);
@@ -328,8 +330,7 @@ void Contact::after_advance(const Mesh& mesh, Real) {
     Kokkos::parallel_for(
         "crush::contact_rebound_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
           Real sx = 0.0, sy = 0.0;
-          for (int j = 0; j < count(i); ++j) {  // as the slave: pulled back along -n
-            const int slot = i * K + j;
+          for (int slot = first(i); slot < first(i + 1); ++slot) {  // as the slave: pulled back along -n
             if (sel(slot)) sx -= kimp(slot) * nx(slot), sy -= kimp(slot) * ny(slot);
           }
           for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node

@@ -5,7 +5,8 @@
 // domain), by a sort of (cell, segment) keys and a scan; each boundary node (every one a slave)
 // collects the segments of other bodies within the capture distance plus the margin in its 3 x 3
 // cells, into `max_candidates` fixed slots (more is a failure that stops the run, never a dropped
-// contact). No atomics: the order of everything is the sort's.
+// contact), then compacted (a scan) so that the enforcement streams only real candidates. No
+// atomics: the order of everything is the sort's.
 //
 // Enforcement (contact.cpp), every cycle after the node forces are gathered: each node's end-of-step
 // position is predicted from its force (node_advance.hpp); per slave and master body the nearest
@@ -89,7 +90,10 @@ class Contact : public NodeForceContributor {
   View1<int> body_group_;          // body -> group (empty: all against all)
   View1<char> group_mask_;
   // search
-  View1<int> cand_seg_, cand_count_;  // nb x K slots, count per boundary node
+  View1<int> tmp_seg_, tmp_count_;     // the search's nb x K slots and counts
+  View1<int> cand_first_, cand_seg_;   // the candidates, compact: those of boundary node i at [first(i), first(i+1))
+  int ncand_ = 0, cap_ = 0;
+  void reserve_candidates(int n);
   View1<int> mi_off_, mi_list_;       // boundary node -> its master incidences (2 slot + role)
   // per slot
   View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_, kimp_;

@@ -87,7 +87,7 @@ void Contact::search(const Mesh& mesh, Real dt) {
   bin_starts(keys, nseg, ncells, cell_start);
 
   // candidates per boundary node: segments of other (allowed) bodies within reach, in cell order
-  const auto cand = cand_seg_, count = cand_count_;
+  const auto cand = tmp_seg_, count = tmp_count_;
   const auto nbody = mesh.node_body;
   const auto bgroup = body_group_;
   const auto gmask = group_mask_;
@@ -146,25 +146,31 @@ void Contact::search(const Mesh& mesh, Real dt) {
 
   // the master incidences: for every candidate slot, its segment's two nodes (role 0: the start
   // node, weight 1 - xi; role 1: the end node, weight xi), sorted by boundary node then slot
-  View1<int> first(Kokkos::view_alloc("contact_first", Kokkos::WithoutInitializing), nb + 1);
+  const auto first = cand_first_;
   Kokkos::parallel_scan(
-      "crush::contact_scan", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+      "crush::contact_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
         if (final) first(i) = acc;
-        acc += count(i);
+        if (i < nb) acc += count(i);
       });
   int ncand = 0;
   {
-    auto h_last = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(first, std::make_pair(nb - 1, nb)));
-    auto h_cnt = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(count, std::make_pair(nb - 1, nb)));
-    ncand = nb > 0 ? h_last(0) + h_cnt(0) : 0;
+    auto h_last = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(first, std::make_pair(nb, nb + 1)));
+    ncand = h_last(0);
   }
-  const I64 stride = 2 * static_cast<I64>(nb) * K;
+  reserve_candidates(ncand);
+  ncand_ = ncand;
+  const auto compact = cand_seg_;
+  Kokkos::parallel_for(
+      "crush::contact_compact", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        for (int j = 0; j < count(i); ++j) compact(first(i) + j) = cand(i * K + j);
+      });
+  const I64 stride = 2 * static_cast<I64>(ncand) + 2;
   const auto bidx = node_bidx_;
   View1<I64> mkeys(Kokkos::view_alloc("contact_master_keys", Kokkos::WithoutInitializing), 2 * ncand);
   Kokkos::parallel_for(
       "crush::contact_master_keys", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
         for (int j = 0; j < count(i); ++j) {
-          const int slot = i * K + j, g = cand(slot), e = 2 * (first(i) + j);
+          const int slot = first(i) + j, g = cand(i * K + j), e = 2 * slot;
           mkeys(e) = bidx(n0(g)) * stride + 2 * slot;
           mkeys(e + 1) = bidx(n1(g)) * stride + 2 * slot + 1;
         }
