@@ -35,6 +35,7 @@ message(STATUS "crush: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, devices: ${K
 crush_require(Eigen3 3.3 NO_MODULE)
 crush_require(yaml-cpp)
 crush_require(nlohmann_json 3)
+crush_require(box2d)  # the grain packing's rigid-body engine (drivers/packing.cpp)
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 COMPONENTS C QUIET)
 if(NOT HDF5_FOUND)
@@ -92,6 +93,7 @@ add_library(crush_drivers STATIC
   drivers/schema.cpp
   drivers/mesh_gen.cpp
   drivers/assembler.cpp
+  drivers/packing.cpp
   drivers/problem.cpp
   drivers/output.cpp
   drivers/metrics.cpp
@@ -99,7 +101,7 @@ add_library(crush_drivers STATIC
   drivers/h5io.cpp
   drivers/checkpoint.cpp)
 target_include_directories(crush_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
-target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
+target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json box2d::box2d ${HDF5_C_LIBRARIES})
 target_include_directories(crush_drivers PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(crush_drivers PUBLIC CRUSH_GIT_HASH="${CRUSH_GIT_HASH}"
                            CRUSH_VERSION="${PROJECT_VERSION}")

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "deck.hpp"
+#include "packing.hpp"
 #include "problem.hpp"
 #include "checkpoint.hpp"
 #include "run.hpp"
@@ -32,6 +33,7 @@ int usage(const char* msg = nullptr) {
                "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--quiet]\n"
                "       crush check DECK [--set key.path=value ...]\n"
                "       crush keys [--markdown]\n"
+               "       crush pack SPEC --out DIR                (a grain packing: packing.csv/json/png; see inputs/packing/)\n"
                "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
                "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped),\n"
@@ -60,6 +62,49 @@ void link_or_copy(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   fs::create_hard_link(from, to, ec);
   if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+// crush pack SPEC --out DIR: a grain packing (drivers/packing.hpp). DIR must not exist, or be a
+// packing crush wrote (packing.json present) -- nothing else is ever overwritten.
+int pack_command(const std::vector<std::string>& own) {
+  std::string spec_file, out;
+  for (size_t i = 1; i < own.size(); ++i) {
+    if (own[i] == "--out" && i + 1 < own.size()) out = own[++i];
+    else if (!own[i].empty() && own[i][0] == '-') return usage(("unknown option '" + own[i] + "'").c_str());
+    else if (spec_file.empty()) spec_file = own[i];
+    else return usage("only one packing spec");
+  }
+  if (spec_file.empty()) return usage("crush pack: no SPEC given");
+  if (out.empty()) out = "runs/packing_" + fs::path(spec_file).stem().string();
+  try {
+    const PackSpec spec = read_pack_spec(spec_file);
+    if (fs::exists(out) && !fs::is_empty(out) && !fs::exists(fs::path(out) / "packing.json")) {
+      std::fprintf(stderr, "crush: error: --out %s exists and is not a packing crush wrote; nothing was written\n", out.c_str());
+      return 2;
+    }
+    std::fprintf(stderr, "[crush] packing %s: %.3g x %.3g cm, grains %.3g cm, target porosity %.4f (seed %u)\n",
+                 spec_file.c_str(), spec.length, spec.width, spec.grain, spec.porosity, spec.seed);
+    PackResult r;
+    try {
+      r = pack_grains(spec);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "crush: error: %s: key '%s\n", spec_file.c_str(), e.what());
+      return 2;
+    }
+    fs::create_directories(out);
+    write_packing(r, spec, out);
+    std::fprintf(stderr, "crush: packing: %zu grains, porosity %.4f (target %.4f; %.4f before thinning, %d removed), "
+                 "%d floating, coordination %.2f -> %.2f (removed grains %.2f), %.1f s\n",
+                 r.grains.size(), r.porosity, r.target, r.porosity_before_thinning, r.removed, r.floating,
+                 r.mean_coordination_before, r.mean_coordination_after, r.mean_coordination_removed, r.wall_seconds);
+    const std::string plot = std::string("/usr/bin/python3 ") + CRUSH_SOURCE_DIR + "/drivers/plot_packing.py '" + out + "'";
+    if (std::system(plot.c_str()) != 0) std::fprintf(stderr, "[crush] packing.png not drawn (matplotlib?)\n");
+    std::fprintf(stderr, "crush: output in %s (packing.csv, packing.json, packing.png)\n", out.c_str());
+    return 0;
+  } catch (const DeckError& e) {
+    std::fprintf(stderr, "crush: error: %s\n", e.what());
+    return 2;
+  }
 }
 
 }  // namespace
@@ -106,6 +151,7 @@ int main(int argc, char** argv) {
     std::perror("crush sweep: cannot start /usr/bin/python3");
     return 2;
   }
+  if (cmd == "pack") return pack_command(own);
   if (cmd != "run" && cmd != "check") return usage(("unknown command '" + cmd + "'").c_str());
   std::string deck_file, out, restart_arg;
   std::vector<std::string> sets;

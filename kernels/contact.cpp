@@ -165,8 +165,9 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
         dux(i) = duy(i) = px(i) = py(i) = 0.0;
       });
   // 2. project each candidate; per master body keep the nearest (ties: the lower segment id)
-  Kokkos::parallel_for(
-      "crush::contact_project", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+  int pushing = 0;  // selected pairs whose predicted gap is below their target: the only ones that push
+  Kokkos::parallel_reduce(
+      "crush::contact_project", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i, int& need) {
         const int s = bnodes(i);
         for (int slot = first(i); slot < first(i + 1); ++slot) {
           const int g = cand(slot);
@@ -201,10 +202,14 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
             if (a < b || (a == b && h < g)) best = false;
           }
           sel(slot) = best ? 1 : 0;
+          if (best && gstar(slot) < gt(slot)) ++need;
         }
-      });
-  // 3. relaxed Jacobi sweeps: every pair from the same iterate, then every node's sum, in order
-  for (int it = 0; it < p_.iterations; ++it) {
+      },
+      Kokkos::Sum<int>(pushing));
+  // 3. relaxed Jacobi sweeps: every pair from the same iterate, then every node's sum, in order.
+  //    None when no pair would push: every impulse would stay 0 (the same bits, no sweeps).
+  const int sweeps = pushing > 0 ? p_.iterations : 0;
+  for (int it = 0; it < sweeps; ++it) {
     Kokkos::parallel_for(
         "crush::contact_impulses", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
           for (int slot = first(i); slot < first(i + 1); ++slot) {
@@ -303,6 +308,10 @@ void Contact::after_advance(const Mesh& mesh, Real) {
   //    the separating normal velocity: an inelastic contact, as two merged nodes would be. Positions
   //    and ubar are untouched (the zones' work is unchanged); the kinetic energy it removes,
   //    1/2 mu s^2 per pair, is contact dissipation.
+  if (stats_.active == 0) {  // no pair pushed: no rebound to take out
+    work_ = work;
+    return;
+  }
   Kokkos::parallel_for(
       "crush::contact_k_init", RangePolicy(0, ncand_), KOKKOS_LAMBDA(const int slot) { kimp(slot) = 0.0; });
   for (int it = 0; it < p_.iterations; ++it) {

@@ -20,7 +20,8 @@ add_executable(crush_tests
   test_hydro.cpp
   test_verification.cpp
   test_assembly.cpp
-  test_contact.cpp)
+  test_contact.cpp
+  test_packing.cpp)
 target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crush_tests PRIVATE crush_drivers GTest::gtest)
 target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
