@@ -220,6 +220,44 @@ std::vector<Placement> read_placements_file(const DeckNode& piece, const std::st
   return v;
 }
 
+// A `crush pack` packing.csv: id,x,y,angle,side[,coordination] (cm, radians) -> placements (degrees)
+// and the grains' side (one for all: the file must agree with itself).
+std::vector<Placement> read_packing_file(const DeckNode& piece, const std::string& deck_file, double& side) {
+  std::string path = piece.str("packing_file");
+  const std::filesystem::path dp(deck_file);
+  if (std::filesystem::path(path).is_relative() && dp.has_parent_path() && std::filesystem::exists(dp))
+    path = (dp.parent_path() / path).string();
+  std::ifstream in(path);
+  if (!in) piece.fail("packing_file", "cannot open '" + path + "' (make it with `crush pack SPEC --out DIR`)");
+  std::vector<Placement> v;
+  std::string line;
+  int line_no = 0;
+  side = 0.0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line_no == 1 || line.empty()) continue;  // the header
+    std::stringstream ls(line);
+    std::vector<double> f;
+    for (std::string tok; std::getline(ls, tok, ',');) {
+      char* end = nullptr;
+      const double x = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || !std::isfinite(x))
+        throw DeckError(path + ":" + std::to_string(line_no) + ": not a packing.csv row (id,x,y,angle,side), named by " +
+                        piece.where("packing_file"));
+      f.push_back(x);
+    }
+    if (f.size() < 5)
+      throw DeckError(path + ":" + std::to_string(line_no) + ": not a packing.csv row (id,x,y,angle,side), named by " +
+                      piece.where("packing_file"));
+    if (side > 0.0 && std::fabs(f[4] - side) > 1e-12 * side)
+      throw DeckError(path + ":" + std::to_string(line_no) + ": grains of different sides in one packing");
+    side = f[4];
+    v.push_back({f[1], f[2], f[3] * 180.0 / M_PI});
+  }
+  if (v.empty()) piece.fail("packing_file", "'" + path + "' holds no grains");
+  return v;
+}
+
 // mesh.assembly: pieces (a shape, a region) placed any number of times.
 std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const std::string& deck_file) {
   std::vector<Piece> pieces;
@@ -230,7 +268,12 @@ std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const st
     if (!names.insert(pc.name).second) pn.fail("name", "duplicate piece name '" + pc.name + "'");
     const int region = region_index(P, pn, "region");
     const DeckNode r = pn.child("rectangle");
-    const double L = r.real("length"), H = r.real("height");
+    std::vector<Placement> packed;
+    double side = 0.0;
+    if (pn.has("packing_file")) packed = read_packing_file(pn, deck_file, side);
+    if (!r.has("length") && side <= 0.0) r.fail("length", "missing required key (x extent)");
+    if (!r.has("height") && side <= 0.0) r.fail("height", "missing required key (y extent)");
+    const double L = r.has("length") ? r.real("length") : side, H = r.has("height") ? r.real("height") : side;
     BlockSpec bs;
     bs.name = "block", bs.region = region, bs.length = L, bs.nx = r.integer("nx"), bs.body = 0;
     // centred on the piece's origin, so a placement's angle turns it about its centre
@@ -242,7 +285,8 @@ std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const st
       const auto f = read_placements_file(pn, deck_file);
       pc.at.insert(pc.at.end(), f.begin(), f.end());
     }
-    if (pc.at.empty()) pn.fail("placements", "the piece has no placements (placements or placements_file)");
+    pc.at.insert(pc.at.end(), packed.begin(), packed.end());
+    if (pc.at.empty()) pn.fail("placements", "the piece has no placements (placements, placements_file or packing_file)");
     pieces.push_back(std::move(pc));
   }
   if (pieces.empty()) a.fail("pieces", "needs at least one piece");
@@ -441,6 +485,51 @@ void build_surfaces(const DeckNode& root, Problem& P) {
   }
 }
 
+// No body may start inside another (contact cannot undo an overlap): a node of one body strictly
+// inside a zone of another is a deck error naming both bodies. Zones binned on a grid (host, O(N)).
+void check_no_overlap(const DeckNode& root, const Problem& P, const HostMesh& hm) {
+  if (hm.num_bodies < 2) return;
+  const int nz = hm.num_zones();
+  double hmax = 0.0, xmin = 1e300, ymin = 1e300;
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) {
+      const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
+      hmax = std::max(hmax, std::max(std::fabs(hm.x[b] - hm.x[a]), std::fabs(hm.y[b] - hm.y[a])));
+      xmin = std::min(xmin, hm.x[a]), ymin = std::min(ymin, hm.y[a]);
+    }
+  if (!(hmax > 0.0)) return;
+  const double h = 2.0 * hmax;  // a zone's box fits in one cell and its neighbours
+  auto cell = [&](double x, double y) {
+    return (static_cast<long long>((y - ymin) / h) << 32) + static_cast<long long>((x - xmin) / h);
+  };
+  std::map<long long, std::vector<int>> bins;
+  for (int z = 0; z < nz; ++z) {
+    double cx = 0, cy = 0;
+    for (int k = 0; k < 4; ++k) cx += 0.25 * hm.x[hm.zone_nodes[4 * z + k]], cy += 0.25 * hm.y[hm.zone_nodes[4 * z + k]];
+    bins[cell(cx, cy)].push_back(z);
+  }
+  auto name = [&](int b) {
+    for (const auto& [n, v] : P.body_names)
+      if (v.size() == 1 && v[0] == b) return "'" + n + "'";
+    return "body " + std::to_string(b);
+  };
+  for (int n = 0; n < hm.num_nodes(); ++n) {
+    const long long c0 = cell(hm.x[n], hm.y[n]);
+    for (long long dy = -1; dy <= 1; ++dy)
+      for (long long dx = -1; dx <= 1; ++dx) {
+        auto it = bins.find(c0 + (dy << 32) + dx);
+        if (it == bins.end()) continue;
+        for (int z : it->second) {
+          if (hm.zone_body[z] == hm.node_body[n]) continue;
+          if (point_in_quad(hm, z, hm.x[n], hm.y[n], -1e-9 * hmax))  // strictly inside
+            root.child("mesh").fail("", name(hm.node_body[n]) + " and " + name(hm.zone_body[z]) +
+                                            " overlap: node " + std::to_string(n) + " at (" + std::to_string(hm.x[n]) +
+                                            ", " + std::to_string(hm.y[n]) + ") is inside zone " + std::to_string(z));
+        }
+      }
+  }
+}
+
 // Gauges: the nearest node of the zone that contains the point.
 void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
   const int nz = hm.num_zones();
@@ -590,6 +679,7 @@ Problem build_problem(const Deck& deck) {
   initial_velocities(P, hm, R, u, v);
   boundary_conditions(root, P, u, v);
   build_surfaces(root, P);
+  check_no_overlap(root, P, hm);
   place_gauges(root, P, hm);
   read_contact(root, P);
   read_controls(root, P);

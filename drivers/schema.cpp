@@ -96,8 +96,10 @@ std::vector<KeySpec> build() {
                    "piece name: node sets <name>.xmin/.xmax/.ymin/.ymax (one copy) or <name>[i].xmin ... (copy i)", true));
   k.push_back(text("mesh.assembly.pieces[].region", "", "region (initial state, material) of every copy's zones", true));
   k.push_back(sec("mesh.assembly.pieces[].rectangle", "a rectangle of nx x ny zones centred on the piece's origin", true));
-  k.push_back(real("mesh.assembly.pieces[].rectangle.length", "cm", "", 0, inf, "x extent", true));
-  k.push_back(real("mesh.assembly.pieces[].rectangle.height", "cm", "", 0, inf, "y extent", true));
+  k.push_back(opt_real("mesh.assembly.pieces[].rectangle.length", "cm", 0, inf,
+                       "x extent (required, but with packing_file: the grains' side)", true));
+  k.push_back(opt_real("mesh.assembly.pieces[].rectangle.height", "cm", 0, inf,
+                       "y extent (required, but with packing_file: the grains' side)", true));
   k.push_back(integer("mesh.assembly.pieces[].rectangle.nx", "1", 1, 1e7, "zones along x"));
   k.push_back(integer("mesh.assembly.pieces[].rectangle.ny", "1", 1, 1e7, "zones along y"));
   k.push_back(list("mesh.assembly.pieces[].placements", "copies of the piece, each where its origin goes"));
@@ -108,6 +110,10 @@ std::vector<KeySpec> build() {
   k.push_back(text("mesh.assembly.pieces[].placements_file", "",
                    "more copies from a file: one 'x, y[, angle]' per line (cm, cm, deg; '#' comments, an optional "
                    "header line), relative to the deck's folder",
+                   false));
+  k.push_back(text("mesh.assembly.pieces[].packing_file", "",
+                   "copies from a `crush pack` packing.csv (id,x,y,angle,side: cm, radians), relative to the deck's "
+                   "folder; the rectangle is then the grains' square unless given",
                    false));
 
   // ---- materials ----

@@ -127,3 +127,44 @@ TEST(Packing, UnreachableTargetsAndBadSpecsAreClearErrors) {
   EXPECT_EQ(g.seed, 9u);
 }
 
+#include "problem.hpp"
+
+TEST(Packing, AMeshOfThePackingOneBodyPerGrainWithoutOverlap) {
+  const PackSpec s = small_spec(4);
+  const PackResult r = pack_grains(s);
+  const std::string d = crush_test::scratch_dir("pack_mesh");
+  write_packing(r, s, d);
+  const std::string deck = d + "/deck.yaml";
+  std::ofstream(deck) << R"(mesh:
+  assembly:
+    pieces:
+      - name: grain
+        region: sugar
+        rectangle: {nx: 3, ny: 3}
+        packing_file: packing.csv
+materials:
+  sugar: {eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}}
+regions:
+  sugar: {material: sugar, rho: 1.5805, p: 0.0}
+contact: {}
+time: {end: 1.0}
+)";
+  const Problem P = build_problem(Deck::load(deck));
+  EXPECT_EQ(P.mesh.num_bodies, static_cast<int>(r.grains.size()));
+  EXPECT_EQ(P.mesh.num_zones, 9 * static_cast<int>(r.grains.size()));
+  auto za = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.zs.zone_area);
+  double area = 0;
+  for (size_t z = 0; z < za.extent(0); ++z) area += za(z);
+  EXPECT_NEAR(1.0 - area / (s.length * s.width), r.porosity, 1e-12);  // the mesh has the packing's porosity
+  // two grains moved onto each other: the setup refuses, naming both
+  std::ofstream(d + "/packing.csv") << "id,x,y,angle,side\n0,0.1,0.1,0,0.01\n1,0.105,0.1,0.3,0.01\n";
+  try {
+    build_problem(Deck::load(deck));
+    ADD_FAILURE() << "overlapping grains accepted";
+  } catch (const DeckError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'grain[0]'"), std::string::npos) << m;
+    EXPECT_NE(m.find("'grain[1]'"), std::string::npos) << m;
+    EXPECT_NE(m.find("overlap"), std::string::npos) << m;
+  }
+}
