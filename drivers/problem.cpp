@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -10,6 +11,7 @@
 
 #include "assembler.hpp"
 #include "mesh_gen.hpp"
+#include "packing.hpp"
 #include "setup.hpp"
 
 namespace crush {
@@ -179,13 +181,19 @@ int region_index(const Problem& P, const DeckNode& n, const std::string& key) {
   return ri;
 }
 
+// A file a deck names: relative paths are relative to the deck's folder (decks read from text: the
+// working directory).
+std::string deck_relative(const std::string& path, const std::string& deck_file) {
+  const std::filesystem::path dp(deck_file);
+  if (std::filesystem::path(path).is_relative() && dp.has_parent_path() && std::filesystem::exists(dp))
+    return (dp.parent_path() / path).string();
+  return path;
+}
+
 // A placements file: one copy per line, "x, y[, angle]" (cm, cm, degrees); '#' starts a comment and
 // a first line that is not numeric is a header. Relative paths are relative to the deck's folder.
 std::vector<Placement> read_placements_file(const DeckNode& piece, const std::string& deck_file) {
-  std::string path = piece.str("placements_file");
-  const std::filesystem::path dp(deck_file);
-  if (std::filesystem::path(path).is_relative() && dp.has_parent_path() && std::filesystem::exists(dp))
-    path = (dp.parent_path() / path).string();
+  const std::string path = deck_relative(piece.str("placements_file"), deck_file);
   std::ifstream in(path);
   if (!in) piece.fail("placements_file", "cannot open '" + path + "'");
   std::vector<Placement> v;
@@ -222,13 +230,11 @@ std::vector<Placement> read_placements_file(const DeckNode& piece, const std::st
 
 // A `crush pack` packing.csv: id,x,y,angle,side[,coordination] (cm, radians) -> placements (degrees)
 // and the grains' side (one for all: the file must agree with itself).
-std::vector<Placement> read_packing_file(const DeckNode& piece, const std::string& deck_file, double& side) {
-  std::string path = piece.str("packing_file");
-  const std::filesystem::path dp(deck_file);
-  if (std::filesystem::path(path).is_relative() && dp.has_parent_path() && std::filesystem::exists(dp))
-    path = (dp.parent_path() / path).string();
+std::vector<Placement> read_packing_file(const DeckNode& piece, const std::string& key, std::string path,
+                                         const std::string& deck_file, double& side) {
+  path = deck_relative(path, deck_file);
   std::ifstream in(path);
-  if (!in) piece.fail("packing_file", "cannot open '" + path + "' (make it with `crush pack SPEC --out DIR`)");
+  if (!in) piece.fail(key, "cannot open '" + path + "' (make it with `crush pack SPEC --out DIR`)");
   std::vector<Placement> v;
   std::string line;
   int line_no = 0;
@@ -243,19 +249,59 @@ std::vector<Placement> read_packing_file(const DeckNode& piece, const std::strin
       const double x = std::strtod(tok.c_str(), &end);
       if (end == tok.c_str() || !std::isfinite(x))
         throw DeckError(path + ":" + std::to_string(line_no) + ": not a packing.csv row (id,x,y,angle,side), named by " +
-                        piece.where("packing_file"));
+                        piece.where(key));
       f.push_back(x);
     }
     if (f.size() < 5)
       throw DeckError(path + ":" + std::to_string(line_no) + ": not a packing.csv row (id,x,y,angle,side), named by " +
-                      piece.where("packing_file"));
+                      piece.where(key));
     if (side > 0.0 && std::fabs(f[4] - side) > 1e-12 * side)
       throw DeckError(path + ":" + std::to_string(line_no) + ": grains of different sides in one packing");
     side = f[4];
     v.push_back({f[1], f[2], f[3] * 180.0 / M_PI});
   }
-  if (v.empty()) piece.fail("packing_file", "'" + path + "' holds no grains");
+  if (v.empty()) piece.fail(key, "'" + path + "' holds no grains");
   return v;
+}
+
+// The packing of a piece's packing_spec: made at setup once, then reused from
+// <deck folder>/.crush_cache/packing_<hash>/ (the hash of every spec value and the engine). Returns
+// the packing.csv path. Only ever creates that folder; nothing of the user's is touched.
+std::string cached_packing(const DeckNode& piece, const std::string& deck_file) {
+  const std::string spec_path = deck_relative(piece.str("packing_spec"), deck_file);
+  const std::filesystem::path dp(deck_file);
+  const std::filesystem::path base = dp.has_parent_path() && std::filesystem::exists(dp) ? dp.parent_path() : ".";
+  PackSpec spec;
+  try {
+    spec = read_pack_spec(spec_path);
+  } catch (const DeckError& e) {
+    piece.fail("packing_spec", e.what());
+  }
+  char b[512];
+  std::snprintf(b, sizeof b, "%.17g %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g %u %d crush-pack-1", spec.length,
+                spec.width, spec.grain, spec.area_equivalent ? 1 : 0, spec.porosity, spec.friction, spec.restitution,
+                spec.press, spec.contact_gap, spec.seed, spec.max_steps);
+  unsigned long long h = 1469598103934665603ull;
+  for (const char* c = b; *c; ++c) h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
+  char hex[24];
+  std::snprintf(hex, sizeof hex, "%016llx", h);
+  const std::filesystem::path dir = base / ".crush_cache" / (std::string("packing_") + hex);
+  const std::string csv = (dir / "packing.csv").string();
+  if (std::filesystem::exists(csv)) return csv;
+  std::fprintf(stderr, "[crush] packing %s (cached in %s)\n", spec_path.c_str(), dir.string().c_str());
+  PackResult r;
+  try {
+    r = pack_grains(spec);
+  } catch (const std::invalid_argument& e) {
+    piece.fail("packing_spec", std::string(spec_path) + ": key '" + e.what());
+  }
+  const std::filesystem::path tmp = dir.string() + ".partial";
+  std::filesystem::create_directories(tmp);
+  write_packing(r, spec, tmp.string());
+  std::error_code ec;
+  std::filesystem::rename(tmp, dir, ec);  // another process may have made it meanwhile: then keep theirs
+  if (ec) std::filesystem::remove_all(tmp);
+  return csv;
 }
 
 // mesh.assembly: pieces (a shape, a region) placed any number of times.
@@ -270,7 +316,13 @@ std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const st
     const DeckNode r = pn.child("rectangle");
     std::vector<Placement> packed;
     double side = 0.0;
-    if (pn.has("packing_file")) packed = read_packing_file(pn, deck_file, side);
+    if (pn.has("packing_file") && pn.has("packing_spec"))
+      pn.fail("packing_spec", "give packing_file or packing_spec, not both");
+    if (pn.has("packing_file")) packed = read_packing_file(pn, "packing_file", pn.str("packing_file"), deck_file, side);
+    if (pn.has("packing_spec")) {
+      const std::string csv = cached_packing(pn, deck_file);
+      packed = read_packing_file(pn, "packing_spec", csv, "", side);
+    }
     if (!r.has("length") && side <= 0.0) r.fail("length", "missing required key (x extent)");
     if (!r.has("height") && side <= 0.0) r.fail("height", "missing required key (y extent)");
     const double L = r.has("length") ? r.real("length") : side, H = r.has("height") ? r.real("height") : side;

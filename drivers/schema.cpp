@@ -111,6 +111,11 @@ std::vector<KeySpec> build() {
                    "more copies from a file: one 'x, y[, angle]' per line (cm, cm, deg; '#' comments, an optional "
                    "header line), relative to the deck's folder",
                    false));
+  k.push_back(text("mesh.assembly.pieces[].packing_spec", "",
+                   "copies from a grain packing made at setup from this `crush pack` spec (relative to the deck's "
+                   "folder) and cached under <deck folder>/.crush_cache/packing_<hash of the spec>/ (a rerun does not "
+                   "repack); the rectangle is then the grains' square unless given",
+                   false));
   k.push_back(text("mesh.assembly.pieces[].packing_file", "",
                    "copies from a `crush pack` packing.csv (id,x,y,angle,side: cm, radians), relative to the deck's "
                    "folder; the rectangle is then the grains' square unless given",

@@ -34,6 +34,15 @@ double contact_number(const std::string& dir, const std::string& key) {  // summ
   const auto k = s.find("\"" + key + "\"", c);
   return std::stod(s.substr(s.find(':', k) + 1));
 }
+// A Kel-F flyer at 295 m/s onto PMMA at rest: the interface velocity and pressure where the two
+// Hugoniots cross, rho_k (c_k + s_k (V - u)) (V - u) = rho_p (c_p + s_p u) u (bisection)
+void kelf_on_pmma(double& u_m, double& p_m) {
+  const double V = 0.0295, rk = 2.02, ck = 0.1772, sk = 1.763, rp = 1.182, cp = 0.218, sp = 2.088;
+  auto f = [&](double u) { return rk * (ck + sk * (V - u)) * (V - u) - rp * (cp + sp * u) * u; };
+  double lo = 0.0, hi = V;
+  for (int i = 0; i < 200; ++i) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  u_m = 0.5 * (lo + hi), p_m = rp * (cp + sp * u_m) * u_m;
+}
 std::string run_dir(const std::string& deck_rel) {  // where run_deck wrote (helpers.cpp's naming)
   std::string tag = deck_rel;
   for (auto& c : tag)
@@ -109,12 +118,8 @@ TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities)
 }
 
 TEST(ContactProblems, FlyerPlateGivesTheImpedanceMatchThenSeparates) {
-  // Kel-F at V onto PMMA at rest: rho_k (c_k + s_k (V - u)) (V - u) = rho_p (c_p + s_p u) u
-  const double V = 0.0295, rk = 2.02, ck = 0.1772, sk = 1.763, rp = 1.182, cp = 0.218, sp = 2.088;
-  auto f = [&](double u) { return rk * (ck + sk * (V - u)) * (V - u) - rp * (cp + sp * u) * u; };
-  double lo = 0.0, hi = V;
-  for (int i = 0; i < 200; ++i) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
-  const double u_m = 0.5 * (lo + hi), p_m = rp * (cp + sp * u_m) * u_m;
+  double u_m, p_m;
+  kelf_on_pmma(u_m, p_m);
   const RunOut mid = run_deck("verification/contact_impact.yaml", {"time.end=0.6"});
   ASSERT_EQ(mid.result.exit_code, 0) << mid.result.message;
   int n = 0;
@@ -208,11 +213,8 @@ contact: {}
 hydro: {q1: 0.3, q2: 1.0}
 time: {end: 0.6}
 )";
-  const double V = 0.0295, rk = 2.02, ck = 0.1772, sk = 1.763, rp = 1.182, cp = 0.218, sp = 2.088;
-  auto f = [&](double u) { return rk * (ck + sk * (V - u)) * (V - u) - rp * (cp + sp * u) * u; };
-  double lo = 0.0, hi = V;
-  for (int i = 0; i < 200; ++i) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
-  const double u_m = 0.5 * (lo + hi), p_m = rp * (cp + sp * u_m) * u_m;
+  double u_m, p_m;
+  kelf_on_pmma(u_m, p_m);
   const RunOut r = crush_test::run_deck_text(deck, "contact_nonmatching");
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
   // plate zones: after the flyer's 200, row-major 3 rows of 200; columns 10..40 are shocked

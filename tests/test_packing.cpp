@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -167,4 +168,38 @@ time: {end: 1.0}
     EXPECT_NE(m.find("'grain[1]'"), std::string::npos) << m;
     EXPECT_NE(m.find("overlap"), std::string::npos) << m;
   }
+}
+
+TEST(Packing, ADeckPacksItsSpecimenOnceAndReusesIt) {
+  const std::string d = crush_test::scratch_dir("pack_deck");
+  std::ofstream(d + "/spec.yaml") << "length: 0.12\nwidth: 0.08\nporosity: 0.27\nseed: 2\n";
+  const std::string deck = d + "/deck.yaml";
+  std::ofstream(deck) << R"(mesh:
+  assembly:
+    pieces:
+      - name: grain
+        region: sugar
+        rectangle: {nx: 2, ny: 2}
+        packing_spec: spec.yaml
+materials:
+  sugar: {eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}}
+regions:
+  sugar: {material: sugar, rho: 1.5805, p: 0.0}
+time: {end: 1.0}
+)";
+  const Problem P1 = build_problem(Deck::load(deck));
+  int caches = 0;
+  std::string cache;
+  for (const auto& e : std::filesystem::directory_iterator(d + "/.crush_cache")) ++caches, cache = e.path().string();
+  ASSERT_EQ(caches, 1);
+  const auto t = std::filesystem::last_write_time(cache + "/packing.csv");
+  const Problem P2 = build_problem(Deck::load(deck));  // from the cache: the file is not rewritten
+  EXPECT_EQ(std::filesystem::last_write_time(cache + "/packing.csv"), t);
+  EXPECT_EQ(P1.mesh.num_bodies, P2.mesh.num_bodies);
+  EXPECT_GT(P1.mesh.num_bodies, 10);
+  std::ofstream(d + "/spec.yaml") << "length: 0.12\nwidth: 0.08\nporosity: 0.27\nseed: 3\n";  // another spec: another packing
+  build_problem(Deck::load(deck));
+  caches = 0;
+  for (const auto& e : std::filesystem::directory_iterator(d + "/.crush_cache")) (void)e, ++caches;
+  EXPECT_EQ(caches, 2);
 }
