@@ -27,7 +27,7 @@ GrainPack& grains(int n) {
   static auto* cache = new std::map<int, std::unique_ptr<GrainPack>>;
   auto& g = (*cache)[n];
   if (g) return *g;
-  const double side = 0.012, pitch = side * (1.0 + 1e-4);
+  const double side = 0.012, pitch = side * (1.0 + 1e-9);  // touching: every neighbour pair pushes
   std::string d = R"(title: bench_contact_grains
 mesh:
   assembly:
@@ -45,7 +45,7 @@ mesh:
     eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}
     strength: {shear_modulus: 0.1, yield: {constant: {Y0: 1.1e-3}}}
 regions:
-  grains: {material: sugar, rho: 1.5805, p: 1.0e-4}
+  grains: {material: sugar, rho: 1.5805, p: 1.0e-3}
 contact: {}
 time: {end: 1.0}
 )";
