@@ -54,6 +54,23 @@ struct VoteMin {
     }
   }
 };
+// The impulse boundary node i receives from the pairs it is in, p one per candidate along the
+// pair's normal: +p as the slave, -(1 - xi) p and -xi p as the segment's start and end node.
+KOKKOS_INLINE_FUNCTION void pair_impulse_sum(int i, const View1<int>& first, const View1<int>& moff,
+                                             const View1<int>& mlist, const View1<int>& sel, const View1<Real>& xi,
+                                             const View1<Real>& nx, const View1<Real>& ny, const View1<Real>& p,
+                                             Real& sx, Real& sy) {
+  sx = 0.0, sy = 0.0;
+  for (int slot = first(i); slot < first(i + 1); ++slot)  // as the slave
+    if (sel(slot)) sx += p(slot) * nx(slot), sy += p(slot) * ny(slot);
+  for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node
+    const int slot = mlist(q) >> 1, role = mlist(q) & 1;
+    if (!sel(slot)) continue;
+    const Real wt = role ? xi(slot) : 1.0 - xi(slot);
+    sx -= wt * p(slot) * nx(slot), sy -= wt * p(slot) * ny(slot);
+  }
+}
+
 // node -> its index in the surface's boundary-node list (-1: not on a surface)
 View1<int> boundary_index(int num_nodes, const Surface& s) {
   View1<int> bidx("contact_node_bidx", num_nodes);
@@ -225,16 +242,8 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
         });
     Kokkos::parallel_for(
         "crush::contact_node_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-          Real sx = 0.0, sy = 0.0;
-          for (int slot = first(i); slot < first(i + 1); ++slot) {  // as the slave
-            if (sel(slot)) sx += imp(slot) * nx(slot), sy += imp(slot) * ny(slot);
-          }
-          for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node
-            const int slot = mlist(q) >> 1, role = mlist(q) & 1;
-            if (!sel(slot)) continue;
-            const Real wt = role ? xi(slot) : 1.0 - xi(slot);
-            sx -= wt * imp(slot) * nx(slot), sy -= wt * imp(slot) * ny(slot);
-          }
+          Real sx, sy;
+          pair_impulse_sum(i, first, moff, mlist, sel, xi, nx, ny, imp, sx, sy);
           px(i) = sx, py(i) = sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
@@ -338,16 +347,9 @@ void Contact::after_advance(const Mesh& mesh, Real) {
         });
     Kokkos::parallel_for(
         "crush::contact_rebound_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-          Real sx = 0.0, sy = 0.0;
-          for (int slot = first(i); slot < first(i + 1); ++slot) {  // as the slave: pulled back along -n
-            if (sel(slot)) sx -= kimp(slot) * nx(slot), sy -= kimp(slot) * ny(slot);
-          }
-          for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node
-            const int slot = mlist(q) >> 1, role = mlist(q) & 1;
-            if (!sel(slot)) continue;
-            const Real wt = role ? xi(slot) : 1.0 - xi(slot);
-            sx += wt * kimp(slot) * nx(slot), sy += wt * kimp(slot) * ny(slot);
-          }
+          Real sx, sy;  // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
+          pair_impulse_sum(i, first, moff, mlist, sel, xi, nx, ny, kimp, sx, sy);
+          sx = -sx, sy = -sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
           dux(i) = rx, duy(i) = ry;
