@@ -130,26 +130,32 @@ TEST(Packing, UnreachableTargetsAndBadSpecsAreClearErrors) {
 
 #include "problem.hpp"
 
+namespace {
+// A deck of one assembly piece of sugar grains whose copies come from `source` (packing_file: ... or
+// packing_spec: ...), each grain n x n zones.
+std::string grain_deck(int n, const std::string& source, const std::string& extra = "") {
+  return R"(mesh:
+  assembly:
+    pieces:
+      - name: grain
+        region: sugar
+        rectangle: {nx: )" + std::to_string(n) + ", ny: " + std::to_string(n) + R"(}
+        )" + source + R"(
+materials:
+  sugar: {eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}}
+regions:
+  sugar: {material: sugar, rho: 1.5805, p: 0.0}
+)" + extra + "time: {end: 1.0}\n";
+}
+}  // namespace
+
 TEST(Packing, AMeshOfThePackingOneBodyPerGrainWithoutOverlap) {
   const PackSpec s = small_spec(4);
   const PackResult r = pack_grains(s);
   const std::string d = crush_test::scratch_dir("pack_mesh");
   write_packing(r, s, d);
   const std::string deck = d + "/deck.yaml";
-  std::ofstream(deck) << R"(mesh:
-  assembly:
-    pieces:
-      - name: grain
-        region: sugar
-        rectangle: {nx: 3, ny: 3}
-        packing_file: packing.csv
-materials:
-  sugar: {eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}}
-regions:
-  sugar: {material: sugar, rho: 1.5805, p: 0.0}
-contact: {}
-time: {end: 1.0}
-)";
+  std::ofstream(deck) << grain_deck(3, "packing_file: packing.csv", "contact: {}\n");
   const Problem P = build_problem(Deck::load(deck));
   EXPECT_EQ(P.mesh.num_bodies, static_cast<int>(r.grains.size()));
   EXPECT_EQ(P.mesh.num_zones, 9 * static_cast<int>(r.grains.size()));
@@ -174,19 +180,7 @@ TEST(Packing, ADeckPacksItsSpecimenOnceAndReusesIt) {
   const std::string d = crush_test::scratch_dir("pack_deck");
   std::ofstream(d + "/spec.yaml") << "length: 0.12\nwidth: 0.08\nporosity: 0.27\nseed: 2\n";
   const std::string deck = d + "/deck.yaml";
-  std::ofstream(deck) << R"(mesh:
-  assembly:
-    pieces:
-      - name: grain
-        region: sugar
-        rectangle: {nx: 2, ny: 2}
-        packing_spec: spec.yaml
-materials:
-  sugar: {eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}}
-regions:
-  sugar: {material: sugar, rho: 1.5805, p: 0.0}
-time: {end: 1.0}
-)";
+  std::ofstream(deck) << grain_deck(2, "packing_spec: spec.yaml");
   const Problem P1 = build_problem(Deck::load(deck));
   int caches = 0;
   std::string cache;
