@@ -95,6 +95,8 @@ add_library(crush_drivers STATIC
   drivers/assembler.cpp
   drivers/packing.cpp
   drivers/problem.cpp
+  drivers/mesh_deck.cpp
+  drivers/overlap.cpp
   drivers/output.cpp
   drivers/metrics.cpp
   drivers/run.cpp

@@ -9,6 +9,7 @@ struct AnalysisParams {
   double onset_fraction = 0.95;
   double plateau_delay = 0.3;
   double plateau_window = 1.0;
+  double pre_arrival_margin = 0.5;  // the pre-arrival window ends this long before the arrival
 };
 
 }  // namespace crush

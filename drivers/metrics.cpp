@@ -36,6 +36,17 @@ GaugeMetrics gauge_metrics(const std::vector<double>& t, const std::vector<doubl
   m.onset = io < u.size() ? at(io, a.onset_fraction * m.plateau) - a.time_zero : -1;
   m.peak = *std::max_element(u.begin() + ia, u.begin() + iend + 1);
   m.peak_excess = m.peak - m.plateau;
+  // pre-arrival fluctuations: trapezoid time average of u^2 over [time_zero, arrival - margin]
+  const double tend = m.arrival + a.time_zero - a.pre_arrival_margin;
+  double s2 = 0, span = 0, umx = 0;
+  for (size_t i = 1; i < t.size() && t[i] <= tend; ++i) {
+    if (t[i - 1] < a.time_zero) continue;
+    const double dt = t[i] - t[i - 1];
+    s2 += 0.5 * dt * (u[i - 1] * u[i - 1] + u[i] * u[i]);
+    span += dt;
+    umx = std::max({umx, std::fabs(u[i - 1]), std::fabs(u[i])});
+  }
+  if (span > 0) m.pre_rms = std::sqrt(s2 / span), m.pre_max = umx;
   m.valid = true;
   return m;
 }
@@ -51,6 +62,8 @@ Json gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisP
     j["plateau_m_per_s"] = json_num(m.plateau * 1e4);
     j["peak_m_per_s"] = json_num(m.peak * 1e4);
     j["peak_excess_m_per_s"] = json_num(m.peak_excess * 1e4);
+    j["pre_arrival_rms_m_per_s"] = m.pre_rms >= 0 ? json_num(m.pre_rms * 1e4) : Json(nullptr);
+    j["pre_arrival_max_m_per_s"] = m.pre_max >= 0 ? json_num(m.pre_max * 1e4) : Json(nullptr);
     j["valid"] = m.valid ? "yes" : "no";
   }
   return s;

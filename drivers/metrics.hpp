@@ -6,6 +6,9 @@
 //   onset:    first time after arrival that u >= onset_fraction * plateau
 //   peak_excess: max(u) from arrival to the end of the plateau window, minus the plateau (the
 //             "early peak" above the plateau)
+//   pre_arrival_rms / _max: rms and largest |u| over [time_zero, arrival - pre_arrival_margin] (time
+//             weighted): the fluctuations before the wave, which the mesoscale model shows (paper,
+//             Fig. 5a) and a continuum model does not; -1 when that window is empty
 #pragma once
 #include <string>
 #include <vector>
@@ -17,6 +20,7 @@ namespace crush {
 
 struct GaugeMetrics {
   double arrival = -1, onset = -1, plateau = 0, peak = 0, peak_excess = 0;
+  double pre_rms = -1, pre_max = -1;
   bool valid = false;
 };
 

@@ -106,7 +106,7 @@ struct SnapField {
   std::string name;
   Entity entity;
 };
-const char* const kDerivedZoneFields[] = {"region", "sigma_xx"};
+const char* const kDerivedZoneFields[] = {"region", "body", "sigma_xx"};
 
 std::vector<SnapField> snapshot_fields() {
   std::vector<SnapField> v;
@@ -150,6 +150,10 @@ void SnapshotWriter::write(const Problem& Pc, double t, int cycle) {
   for_each_field(P.zs, put);
   const ZoneFields f = gather_zone_fields(P);  // the derived fields
   h.reals("region", std::vector<double>(f.region.begin(), f.region.end()));
+  {
+    auto zb = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_body);
+    h.reals("body", std::vector<double>(zb.data(), zb.data() + nz));  // each grain its own id (ParaView: colour by body)
+  }
   h.reals("sigma_xx", f.sigma_xx);
   h.real("time", t);
   const int cc = cycle;

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -61,6 +63,76 @@ std::vector<std::vector<int>> contacts(const std::vector<Grain>& g, double gap) 
     }
   for (auto& v : nb) std::sort(v.begin(), v.end());
   return nb;
+}
+
+// Corners of a grain's true square, counter-clockwise.
+void grain_corners(const Grain& g, double* cx, double* cy) {
+  const double c = std::cos(g.angle), sn = std::sin(g.angle), h = 0.5 * g.side;
+  const double px[4] = {-h, h, h, -h}, py[4] = {-h, -h, h, h};
+  for (int k = 0; k < 4; ++k) cx[k] = g.x + c * px[k] - sn * py[k], cy[k] = g.y + sn * px[k] + c * py[k];
+}
+
+// Separating-axis distance of two convex quads: the largest over both quads' edge normals of the
+// smallest signed distance of the other's corners (negative: they overlap by that much), and the
+// axis (unit, pointing from a to b).
+double sat_gap(const Grain& a, const Grain& b, double& nx, double& ny) {
+  double ax[4], ay[4], bx[4], by[4];
+  grain_corners(a, ax, ay);
+  grain_corners(b, bx, by);
+  double best = -1e300;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double* px = pass ? bx : ax;
+    const double* py = pass ? by : ay;
+    const double* qx = pass ? ax : bx;
+    const double* qy = pass ? ay : by;
+    for (int i = 0; i < 4; ++i) {
+      const double ex = px[(i + 1) & 3] - px[i], ey = py[(i + 1) & 3] - py[i], l = std::hypot(ex, ey);
+      const double mx = ey / l, my = -ex / l;  // outward normal of a counter-clockwise edge
+      double d = 1e300;
+      for (int k = 0; k < 4; ++k) d = std::min(d, (qx[k] - px[i]) * mx + (qy[k] - py[i]) * my);
+      if (d > best) best = d, nx = pass ? -mx : mx, ny = pass ? -my : my;
+    }
+  }
+  return best;
+}
+
+// Box2D keeps touching grains ~2 um apart (its polygon skins) but lets a few press through them by a
+// fraction of a micron; a mesh must start without overlap. Push every pair closer than min_gap apart
+// along its separating axis (half each) and every grain back inside the box, sweep after sweep in a
+// fixed order, until none is left. Returns the largest total displacement of a grain.
+double separate_grains(std::vector<Grain>& g, double min_gap, double L, double W) {
+  std::vector<double> mx(g.size(), 0.0), my(g.size(), 0.0);
+  for (int sweep = 0; sweep < 200; ++sweep) {
+    const auto nb = contacts(g, 2.0 * min_gap);
+    bool moved = false;
+    for (size_t a = 0; a < g.size(); ++a)
+      for (int b : nb[a]) {
+        if (b <= static_cast<int>(a)) continue;
+        double nx = 0, ny = 0;
+        const double d = sat_gap(g[a], g[b], nx, ny);
+        if (d >= min_gap) continue;
+        const double push = 0.5 * (2.0 * min_gap - d);  // aim past min_gap: the SAT gap grows slower than the push
+        g[a].x -= push * nx, g[a].y -= push * ny, g[b].x += push * nx, g[b].y += push * ny;
+        mx[a] -= push * nx, my[a] -= push * ny, mx[b] += push * nx, my[b] += push * ny;
+        moved = true;
+      }
+    for (size_t a = 0; a < g.size(); ++a) {
+      double cx[4], cy[4];
+      grain_corners(g[a], cx, cy);
+      double x0 = cx[0], x1 = cx[0], y0 = cy[0], y1 = cy[0];
+      for (int k = 1; k < 4; ++k)
+        x0 = std::min(x0, cx[k]), x1 = std::max(x1, cx[k]), y0 = std::min(y0, cy[k]), y1 = std::max(y1, cy[k]);
+      const double dx = x0 < min_gap ? min_gap - x0 : (x1 > L - min_gap ? L - min_gap - x1 : 0.0);
+      const double dy = y0 < min_gap ? min_gap - y0 : (y1 > W - min_gap ? W - min_gap - y1 : 0.0);
+      if (dx != 0 || dy != 0) g[a].x += dx, g[a].y += dy, mx[a] += dx, my[a] += dy, moved = true;
+    }
+    if (!moved) {
+      double worst = 0;
+      for (size_t a = 0; a < g.size(); ++a) worst = std::max(worst, std::hypot(mx[a], my[a]));
+      return worst;
+    }
+  }
+  bad("porosity", "cannot separate the packed grains (too dense for their box?)");
 }
 }  // namespace
 
@@ -231,6 +303,7 @@ PackResult pack_grains(const PackSpec& s) {
   R.mean_coordination_after = R.grains.empty() ? 0 : sum_after / R.grains.size();
   R.mean_coordination_kept = R.mean_coordination_after;
   R.porosity = porosity(R.grains.size());
+  R.separation_shift = separate_grains(R.grains, 1e-3 * side, s.length, s.width);
   R.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return R;
 }
@@ -289,6 +362,7 @@ void write_packing(const PackResult& r, const PackSpec& s, const std::string& di
   j["engine"] = "Box2D " + std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
                 std::to_string(b2_version.revision);
   j["box2d_steps"] = r.steps;
+  j["separation_shift_cm"] = r.separation_shift;
   j["wall_seconds"] = r.wall_seconds;
   write_file_atomic(dir + "/packing.json", j.dump(2) + "\n");
 }

@@ -50,6 +50,9 @@ struct PackResult {
   double mean_coordination_removed = 0, mean_coordination_kept = 0;
   double wall_seconds = 0;
   int steps = 0;
+  // the largest shift of a grain by the final separation (every pair >= 1e-3 side apart, every grain
+  // that far inside the box: Box2D lets a few press a fraction of a micron through its skins)
+  double separation_shift = 0;
 };
 
 // Throws std::invalid_argument with the offending key for a spec that cannot be packed.

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "assembler.hpp"
+#include "mesh_deck.hpp"
 #include "mesh_gen.hpp"
 #include "packing.hpp"
 #include "setup.hpp"
@@ -174,216 +175,6 @@ Regions read_regions(const DeckNode& root, Problem& P) {
   return R;
 }
 
-int region_index(const Problem& P, const DeckNode& n, const std::string& key) {
-  const std::string reg = n.str(key);
-  const int ri = index_of(P.region_names, reg);
-  if (ri < 0) n.fail(key, "unknown region '" + reg + "' (regions: " + list_names(P.region_names) + ")");
-  return ri;
-}
-
-// A file a deck names: relative paths are relative to the deck's folder (decks read from text: the
-// working directory).
-std::string deck_relative(const std::string& path, const std::string& deck_file) {
-  const std::filesystem::path dp(deck_file);
-  if (std::filesystem::path(path).is_relative() && dp.has_parent_path() && std::filesystem::exists(dp))
-    return (dp.parent_path() / path).string();
-  return path;
-}
-
-// A placements file: one copy per line, "x, y[, angle]" (cm, cm, degrees); '#' starts a comment and
-// a first line that is not numeric is a header. Relative paths are relative to the deck's folder.
-std::vector<Placement> read_placements_file(const DeckNode& piece, const std::string& deck_file) {
-  const std::string path = deck_relative(piece.str("placements_file"), deck_file);
-  std::ifstream in(path);
-  if (!in) piece.fail("placements_file", "cannot open '" + path + "'");
-  std::vector<Placement> v;
-  int line_no = 0;
-  bool first_content = true;  // the first line with content may be a header
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    for (char& c : line)
-      if (c == ',' || c == ';' || c == '\t') c = ' ';
-    std::istringstream ls(line);
-    std::vector<double> vals;
-    std::string tok;
-    bool bad = false;
-    while (ls >> tok) {
-      char* end = nullptr;
-      const double x = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0' || !std::isfinite(x)) bad = true;
-      vals.push_back(x);
-    }
-    if (vals.empty()) continue;
-    const bool header_allowed = first_content;
-    first_content = false;
-    if (bad && header_allowed) continue;  // a header line
-    if (bad || vals.size() < 2 || vals.size() > 3)
-      throw DeckError(path + ":" + std::to_string(line_no) + ": placement must be 'x, y' or 'x, y, angle' (numbers), "
-                      "named by " + piece.where("placements_file"));
-    v.push_back({vals[0], vals[1], vals.size() == 3 ? vals[2] : 0.0});
-  }
-  if (v.empty()) piece.fail("placements_file", "'" + path + "' holds no placements");
-  return v;
-}
-
-// A `crush pack` packing.csv: id,x,y,angle,side[,coordination] (cm, radians) -> placements (degrees)
-// and the grains' side (one for all: the file must agree with itself).
-std::vector<Placement> read_packing_file(const DeckNode& piece, const std::string& key, std::string path,
-                                         const std::string& deck_file, double& side) {
-  path = deck_relative(path, deck_file);
-  std::ifstream in(path);
-  if (!in) piece.fail(key, "cannot open '" + path + "' (make it with `crush pack SPEC --out DIR`)");
-  std::vector<Placement> v;
-  std::string line;
-  int line_no = 0;
-  side = 0.0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line_no == 1 || line.empty()) continue;  // the header
-    std::stringstream ls(line);
-    std::vector<double> f;
-    for (std::string tok; std::getline(ls, tok, ',');) {
-      char* end = nullptr;
-      const double x = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || !std::isfinite(x))
-        throw DeckError(path + ":" + std::to_string(line_no) + ": not a packing.csv row (id,x,y,angle,side), named by " +
-                        piece.where(key));
-      f.push_back(x);
-    }
-    if (f.size() < 5)
-      throw DeckError(path + ":" + std::to_string(line_no) + ": not a packing.csv row (id,x,y,angle,side), named by " +
-                      piece.where(key));
-    if (side > 0.0 && std::fabs(f[4] - side) > 1e-12 * side)
-      throw DeckError(path + ":" + std::to_string(line_no) + ": grains of different sides in one packing");
-    side = f[4];
-    v.push_back({f[1], f[2], f[3] * 180.0 / M_PI});
-  }
-  if (v.empty()) piece.fail(key, "'" + path + "' holds no grains");
-  return v;
-}
-
-// The packing of a piece's packing_spec: made at setup once, then reused from
-// <deck folder>/.crush_cache/packing_<hash>/ (the hash of every spec value and the engine). Returns
-// the packing.csv path. Only ever creates that folder; nothing of the user's is touched.
-std::string cached_packing(const DeckNode& piece, const std::string& deck_file) {
-  const std::string spec_path = deck_relative(piece.str("packing_spec"), deck_file);
-  const std::filesystem::path dp(deck_file);
-  const std::filesystem::path base = dp.has_parent_path() && std::filesystem::exists(dp) ? dp.parent_path() : ".";
-  PackSpec spec;
-  try {
-    spec = read_pack_spec(spec_path);
-  } catch (const DeckError& e) {
-    piece.fail("packing_spec", e.what());
-  }
-  char b[512];
-  std::snprintf(b, sizeof b, "%.17g %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g %u %d crush-pack-1", spec.length,
-                spec.width, spec.grain, spec.area_equivalent ? 1 : 0, spec.porosity, spec.friction, spec.restitution,
-                spec.press, spec.contact_gap, spec.seed, spec.max_steps);
-  unsigned long long h = 1469598103934665603ull;
-  for (const char* c = b; *c; ++c) h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
-  char hex[24];
-  std::snprintf(hex, sizeof hex, "%016llx", h);
-  const std::filesystem::path dir = base / ".crush_cache" / (std::string("packing_") + hex);
-  const std::string csv = (dir / "packing.csv").string();
-  if (std::filesystem::exists(csv)) return csv;
-  std::fprintf(stderr, "[crush] packing %s (cached in %s)\n", spec_path.c_str(), dir.string().c_str());
-  PackResult r;
-  try {
-    r = pack_grains(spec);
-  } catch (const std::invalid_argument& e) {
-    piece.fail("packing_spec", std::string(spec_path) + ": key '" + e.what());
-  }
-  const std::filesystem::path tmp = dir.string() + ".partial";
-  std::filesystem::create_directories(tmp);
-  write_packing(r, spec, tmp.string());
-  std::error_code ec;
-  std::filesystem::rename(tmp, dir, ec);  // another process may have made it meanwhile: then keep theirs
-  if (ec) std::filesystem::remove_all(tmp);
-  return csv;
-}
-
-// mesh.assembly: pieces (a shape, a region) placed any number of times.
-std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const std::string& deck_file) {
-  std::vector<Piece> pieces;
-  std::set<std::string> names;
-  for (const auto& pn : a.child("pieces").list()) {
-    Piece pc;
-    pc.name = pn.str("name");
-    if (!names.insert(pc.name).second) pn.fail("name", "duplicate piece name '" + pc.name + "'");
-    const int region = region_index(P, pn, "region");
-    const DeckNode r = pn.child("rectangle");
-    std::vector<Placement> packed;
-    double side = 0.0;
-    if (pn.has("packing_file") && pn.has("packing_spec"))
-      pn.fail("packing_spec", "give packing_file or packing_spec, not both");
-    if (pn.has("packing_file")) packed = read_packing_file(pn, "packing_file", pn.str("packing_file"), deck_file, side);
-    if (pn.has("packing_spec")) {
-      const std::string csv = cached_packing(pn, deck_file);
-      packed = read_packing_file(pn, "packing_spec", csv, "", side);
-    }
-    if (!r.has("length") && side <= 0.0) r.fail("length", "missing required key (x extent)");
-    if (!r.has("height") && side <= 0.0) r.fail("height", "missing required key (y extent)");
-    const double L = r.has("length") ? r.real("length") : side, H = r.has("height") ? r.real("height") : side;
-    BlockSpec bs;
-    bs.name = "block", bs.region = region, bs.length = L, bs.nx = r.integer("nx"), bs.body = 0;
-    // centred on the piece's origin, so a placement's angle turns it about its centre
-    pc.mesh = generate_blocks({bs}, H, r.integer("ny"), -0.5 * L, -0.5 * H, 0.0);
-    for (const char* drop : {"block.xmin", "block.xmax"}) pc.mesh.node_sets.erase(drop), pc.mesh.node_set_normal.erase(drop);
-    for (const auto& pl : pn.child("placements").list())
-      pc.at.push_back({pl.real("x"), pl.real("y"), pl.real("angle")});
-    if (pn.has("placements_file")) {
-      const auto f = read_placements_file(pn, deck_file);
-      pc.at.insert(pc.at.end(), f.begin(), f.end());
-    }
-    pc.at.insert(pc.at.end(), packed.begin(), packed.end());
-    if (pc.at.empty()) pn.fail("placements", "the piece has no placements (placements, placements_file or packing_file)");
-    pieces.push_back(std::move(pc));
-  }
-  if (pieces.empty()) a.fail("pieces", "needs at least one piece");
-  return pieces;
-}
-
-// The host mesh from whichever generator the deck names, through the assembler.
-HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::string& deck_file) {
-  const DeckNode mesh = root.child("mesh");
-  const std::string gen = mesh.only_key();
-  std::vector<Piece> pieces;
-  if (gen == "blocks") {
-    const DeckNode b = mesh.child("blocks");
-    std::vector<BlockSpec> blocks;
-    std::set<std::string> names;
-    for (const auto& s : b.child("stack").list()) {
-      BlockSpec bs;
-      bs.name = s.str("name");
-      if (!names.insert(bs.name).second) s.fail("name", "duplicate block name '" + bs.name + "'");
-      bs.region = region_index(P, s, "region");
-      bs.length = s.real("length");
-      bs.nx = s.integer("nx");
-      bs.body = s.integer("body");
-      blocks.push_back(bs);
-    }
-    if (blocks.empty()) b.fail("stack", "needs at least one block");
-    if (b.str("interfaces") == "glued")
-      for (auto& bs : blocks) bs.body = 0;  // one body: every block shares its interface nodes
-    pieces.push_back({"blocks",
-                      generate_blocks(blocks, b.real("height"), b.integer("ny"), b.real("x0"), b.real("y0"),
-                                      b.real("saltzman_skew")),
-                      {Placement{}}, true});
-  } else if (gen == "polar") {
-    const DeckNode p = mesh.child("polar");
-    pieces.push_back({"polar",
-                      generate_polar(p.real("radius"), p.integer("nr"), p.integer("ntheta"), p.real("angle"),
-                                     region_index(P, p, "region")),
-                      {Placement{}}, true});
-  } else if (gen == "assembly") {
-    pieces = assembly_pieces(mesh.child("assembly"), P, deck_file);
-  } else {
-    mesh.fail(gen, "unknown mesh generator '" + gen + "' (this crush has blocks, polar, assembly)");
-  }
-  return assemble(pieces);
-}
 
 void check_regions_used(const HostMesh& hm, const Problem& P, const Regions& R) {
   std::vector<int> used(P.region_names.size(), 0);
@@ -582,7 +373,9 @@ void check_no_overlap(const DeckNode& root, const Problem& P, const HostMesh& hm
   }
 }
 
-// Gauges: the nearest node of the zone that contains the point.
+// Gauges: a point given by (x, y) -> the nearest node of the zone that contains it; a node set
+// (`nodes`) -> its node nearest (x, y) (a coordinate not given: the set's centroid), or with
+// `average: line` the trapezoid-weighted mean over the whole set.
 void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
   const int nz = hm.num_zones();
   std::set<std::string> gnames;
@@ -590,23 +383,70 @@ void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
     Gauge G;
     G.name = g.str("name");
     if (!gnames.insert(G.name).second) g.fail("name", "duplicate gauge name '" + G.name + "'");
-    G.x = g.real("x"), G.y = g.real("y");
-    int zin = -1;
-    for (int z = 0; z < nz && zin < 0; ++z) {
-      double h = 0;
-      for (int k = 0; k < 4; ++k) {
-        const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
-        h = std::max(h, std::hypot(hm.x[b] - hm.x[a], hm.y[b] - hm.y[a]));
+    G.line = g.str("average") == "line";
+    if (g.has("nodes")) {
+      const std::string set = g.str("nodes");
+      auto it = P.node_sets.find(set);
+      if (it == P.node_sets.end() || it->second.empty()) {
+        std::vector<std::string> names;
+        for (const auto& kv : P.node_sets) names.push_back(kv.first);
+        if (names.size() > 24) names.resize(24), names.push_back("...");
+        g.fail("nodes", "unknown node set '" + set + "' (this mesh has: " + list_names(names) + ")");
       }
-      if (point_in_quad(hm, z, G.x, G.y, 1e-9 * h)) zin = z;
+      std::vector<int> ns = it->second;
+      double cx = 0, cy = 0;
+      for (int n : ns) cx += hm.x[n] / ns.size(), cy += hm.y[n] / ns.size();
+      G.x = g.has("x") ? g.real("x") : cx;
+      G.y = g.has("y") ? g.real("y") : cy;
+      if (G.line) {
+        if (g.has("x") || g.has("y")) g.fail(g.has("x") ? "x" : "y", "a line gauge averages its whole node set: no point");
+        // order along the set: its larger extent
+        double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+        for (int n : ns) x0 = std::min(x0, hm.x[n]), x1 = std::max(x1, hm.x[n]), y0 = std::min(y0, hm.y[n]), y1 = std::max(y1, hm.y[n]);
+        const bool along_y = (y1 - y0) >= (x1 - x0);
+        auto pos = [&](int n) { return along_y ? hm.y[n] : hm.x[n]; };
+        std::stable_sort(ns.begin(), ns.end(), [&](int a, int b) { return pos(a) < pos(b); });
+        const size_t m = ns.size();
+        if (m < 2) g.fail("nodes", "a line gauge needs a node set of two or more nodes");
+        const double span = pos(ns[m - 1]) - pos(ns[0]);
+        if (!(span > 0)) g.fail("nodes", "node set '" + set + "' has no length to average over");
+        for (size_t i = 0; i < m; ++i) {
+          const double a = i > 0 ? pos(ns[i - 1]) : pos(ns[0]), b = i + 1 < m ? pos(ns[i + 1]) : pos(ns[m - 1]);
+          G.w.push_back(0.5 * (b - a) / span);
+        }
+        G.nodes = ns;
+        G.node = ns[m / 2];
+        G.x = cx, G.y = cy;
+      } else {
+        double bd = 1e300;
+        for (int n : ns) {
+          const double d = std::hypot(hm.x[n] - G.x, hm.y[n] - G.y);
+          if (d < bd) bd = d, G.node = n;
+        }
+      }
+    } else {
+      if (G.line) g.fail("average", "a line gauge needs `nodes` (the node set it averages)");
+      if (!g.has("x")) g.fail("x", "missing required key (or give `nodes`)");
+      if (!g.has("y")) g.fail("y", "missing required key (or give `nodes`)");
+      G.x = g.real("x"), G.y = g.real("y");
+      int zin = -1;
+      for (int z = 0; z < nz && zin < 0; ++z) {
+        double h = 0;
+        for (int k = 0; k < 4; ++k) {
+          const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
+          h = std::max(h, std::hypot(hm.x[b] - hm.x[a], hm.y[b] - hm.y[a]));
+        }
+        if (point_in_quad(hm, z, G.x, G.y, 1e-9 * h)) zin = z;
+      }
+      if (zin < 0) g.fail("x", "gauge point (" + std::to_string(G.x) + ", " + std::to_string(G.y) + ") is outside the mesh");
+      double bd = 1e300;
+      for (int k = 0; k < 4; ++k) {
+        const int n = hm.zone_nodes[4 * zin + k];
+        const double d = std::hypot(hm.x[n] - G.x, hm.y[n] - G.y);
+        if (d < bd) bd = d, G.node = n;
+      }
     }
-    if (zin < 0) g.fail("x", "gauge point (" + std::to_string(G.x) + ", " + std::to_string(G.y) + ") is outside the mesh");
-    double bd = 1e300;
-    for (int k = 0; k < 4; ++k) {
-      const int n = hm.zone_nodes[4 * zin + k];
-      const double d = std::hypot(hm.x[n] - G.x, hm.y[n] - G.y);
-      if (d < bd) bd = d, G.node = n;
-    }
+    if (!G.line) G.nodes = {G.node}, G.w = {1.0};
     P.gauges.push_back(G);
   }
 }
@@ -621,8 +461,12 @@ void read_contact(const DeckNode& root, Problem& P) {
   cp.search_every = c.integer("search_every");
   cp.iterations = c.integer("iterations");
   cp.relaxation = c.real("relaxation");
+  cp.recovery_speed = c.real("recovery_speed");
   cp.max_candidates = c.integer("max_candidates");
   cp.dt_fraction = c.real("dt_fraction");
+  P.overlap_tolerance = c.real("overlap_tolerance");
+  if (P.mesh.num_bodies < 2 && !root.child("mesh").has("blocks"))
+    c.fail("", "the mesh has one body: nothing to contact (contact needs two or more bodies)");
   if (P.mesh.num_bodies < 2) {  // e.g. mesh.blocks.interfaces: glued -- nothing to contact
     P.contact_on = false;
     P.contact_note = "inactive: the mesh has one body (mesh.blocks.interfaces: glued?)";
@@ -697,6 +541,7 @@ void read_controls(const DeckNode& root, Problem& P) {
   P.analysis.onset_fraction = an.real("onset_fraction");
   P.analysis.plateau_delay = an.real("plateau_delay");
   P.analysis.plateau_window = an.real("plateau_window");
+  P.analysis.pre_arrival_margin = an.real("pre_arrival_margin");
   const DeckNode ck = root.child("checkpoint");
   P.ckpt.every_cycles = ck.integer("every_cycles");
   P.ckpt.every_seconds = ck.real("every_seconds");
@@ -730,6 +575,12 @@ Problem build_problem(const Deck& deck) {
   std::vector<double> u, v;
   initial_velocities(P, hm, R, u, v);
   boundary_conditions(root, P, u, v);
+  {  // the initial momentum (per unit depth), for the summary's balance (a restart rebuilds the same)
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_mass);
+    auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_u);
+    auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_v);
+    for (size_t n = 0; n < m.extent(0); ++n) P.momentum0[0] += m(n) * hu(n), P.momentum0[1] += m(n) * hv(n);
+  }
   build_surfaces(root, P);
   check_no_overlap(root, P, hm);
   place_gauges(root, P, hm);

@@ -12,10 +12,16 @@
 
 namespace crush {
 
+// A Lagrangian velocity gauge: one node (a point gauge), or the weighted mean over a node set (a
+// line gauge, like a magnetic gauge that averages over its length: trapezoid weights of the nodes'
+// initial spacing along the set, summed in that order).
 struct Gauge {
   std::string name;
-  int node = -1;
-  double x = 0.0, y = 0.0;  // where the deck asked for it
+  int node = -1;              // a point gauge's node
+  std::vector<int> nodes;     // what it averages (a point gauge: {node})
+  std::vector<double> w;      // their weights (sum 1; a point gauge: {1})
+  bool line = false;
+  double x = 0.0, y = 0.0;    // where the deck asked for it (a line gauge: the set's centroid)
 };
 
 struct CheckpointParams {
@@ -47,6 +53,8 @@ struct Problem {
   bool contact_on = false;                             // the deck has a `contact` section (and 2+ bodies)
   std::string contact_note;                            // why a `contact` section is inactive
   ContactParams contact;
+  double overlap_tolerance = 0.1;
+  double momentum0[2] = {0.0, 0.0};  // initial momentum x, y (g cm/us per cm of depth)  // contact.overlap_tolerance: allowed overlap, x the shortest segment
   HydroParams hp;
   StepControl sc;
   double t_end = 0.0, dt_init = 0.0, dt_min = 0.0;

@@ -15,6 +15,8 @@
 
 #include "boundary_work.hpp"
 #include "contact.hpp"
+#include "h5io.hpp"
+#include "overlap.hpp"
 #include "metrics.hpp"
 #include "output.hpp"
 
@@ -31,14 +33,28 @@ const char* failure_name(int f) {
   return (f >= 0 && f < kNumFailures) ? names[f] : "?";
 }
 
-// Records gauge velocities on the device; copies to the host in chunks.
+// Records gauge velocities on the device (each gauge the weighted sum over its nodes, in their
+// order: a point gauge's one node is copied exactly); copies to the host in chunks.
 class GaugeRecorder {
  public:
   GaugeRecorder(const Problem& P, int chunk = 512) : ng_(static_cast<int>(P.gauges.size())), chunk_(chunk) {
-    nodes_ = View1<int>("gauge_nodes", ng_);
-    auto h = Kokkos::create_mirror_view(nodes_);
-    for (int g = 0; g < ng_; ++g) h(g) = P.gauges[g].node;
-    Kokkos::deep_copy(nodes_, h);
+    int total = 0;
+    for (const auto& g : P.gauges) total += static_cast<int>(g.nodes.size());
+    off_ = View1<int>("gauge_offsets", ng_ + 1);
+    nodes_ = View1<int>("gauge_nodes", total);
+    w_ = View1<Real>("gauge_weights", total);
+    auto ho = Kokkos::create_mirror_view(off_);
+    auto hn = Kokkos::create_mirror_view(nodes_);
+    auto hw = Kokkos::create_mirror_view(w_);
+    int k = 0;
+    for (int g = 0; g < ng_; ++g) {
+      ho(g) = k;
+      for (size_t i = 0; i < P.gauges[g].nodes.size(); ++i, ++k) hn(k) = P.gauges[g].nodes[i], hw(k) = P.gauges[g].w[i];
+    }
+    ho(ng_) = k;
+    Kokkos::deep_copy(off_, ho);
+    Kokkos::deep_copy(nodes_, hn);
+    Kokkos::deep_copy(w_, hw);
     buf_ = Kokkos::View<Real**, Kokkos::LayoutRight, MemSpace>("gauge_buffer", chunk_, 2 * (ng_ > 0 ? ng_ : 1));
     hist_.u.resize(ng_);
     hist_.v.resize(ng_);
@@ -48,13 +64,21 @@ class GaugeRecorder {
       hist_.t.push_back(t);
       return;
     }
+    const auto off = off_;
     const auto nodes = nodes_;
+    const auto w = w_;
     const auto buf = buf_;
     const auto nu = m.node_u, nv = m.node_v;
     const int row = rows_;
     Kokkos::parallel_for("crush::gauges", RangePolicy(0, ng_), KOKKOS_LAMBDA(const int g) {
-      buf(row, 2 * g) = nu(nodes(g));
-      buf(row, 2 * g + 1) = nv(nodes(g));
+      const int k0 = off(g), k1 = off(g + 1);
+      Real su = nu(nodes(k0)), sv = nv(nodes(k0));
+      if (k1 - k0 > 1) {
+        su *= w(k0), sv *= w(k0);
+        for (int k = k0 + 1; k < k1; ++k) su += w(k) * nu(nodes(k)), sv += w(k) * nv(nodes(k));
+      }
+      buf(row, 2 * g) = su;
+      buf(row, 2 * g + 1) = sv;
     });
     times_.push_back(t);
     if (++rows_ == chunk_) flush();
@@ -81,7 +105,8 @@ class GaugeRecorder {
     times_.clear();
   }
   int ng_, chunk_, rows_ = 0;
-  View1<int> nodes_;
+  View1<int> off_, nodes_;
+  View1<Real> w_;
   Kokkos::View<Real**, Kokkos::LayoutRight, MemSpace> buf_;
   std::vector<double> times_;
   GaugeHistory hist_;
@@ -160,6 +185,66 @@ std::string first_bad_node(const Mesh& m) {
 }
 
 }  // namespace
+
+// Bodies by name (the names without an index): first and last body id and the count, for the
+// pictures and for users (a grain's body id is in every snapshot).
+Json body_groups_json(const Problem& P) {
+  Json j = Json::object();
+  for (const auto& [name, ids] : P.body_names) {
+    if (name.find('[') != std::string::npos || ids.empty()) continue;
+    j[name] = {{"first", *std::min_element(ids.begin(), ids.end())},
+               {"last", *std::max_element(ids.begin(), ids.end())},
+               {"count", ids.size()}};
+  }
+  return j;
+}
+
+// The geometric overlap of the bodies at every snapshot of the run (read back from the snapshot
+// files, so a restarted run reports the same): an independent check on the contact.
+Json snapshot_overlap_json(const Problem& P, const std::string& dir, const std::vector<SnapshotWriter::Snap>& snaps) {
+  const Mesh& m = P.mesh;
+  auto zb = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_body);
+  auto nb = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_body);
+  auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
+  const int nz = m.num_zones, nn = m.num_nodes;
+  std::vector<int> zbv(zb.data(), zb.data() + nz), nbv(nb.data(), nb.data() + nn), znv(4 * static_cast<size_t>(nz));
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) znv[4 * z + k] = zn(z, k);
+  auto s0 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node0);
+  auto s1 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node1);
+  double tol = -1.0;  // overlap_tolerance x the shortest boundary segment of the first snapshot
+  Json per = Json::array();
+  double worst = 0.0, worst_t = 0.0;
+  int worst_nodes = 0;
+  for (const auto& sn : snaps) {
+    std::vector<double> xy;
+    try {
+      xy = H5In(dir + "/" + sn.file).reals("coordinates");
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (xy.size() != 2 * static_cast<size_t>(nn)) continue;
+    std::vector<double> x(nn), y(nn);
+    for (int n = 0; n < nn; ++n) x[n] = xy[2 * n], y[n] = xy[2 * n + 1];
+    if (tol < 0) {
+      double hmin = 1e300;
+      for (int g = 0; g < P.surface.num_segments; ++g) hmin = std::min(hmin, std::hypot(x[s1(g)] - x[s0(g)], y[s1(g)] - y[s0(g)]));
+      tol = P.overlap_tolerance * hmin;
+    }
+    const OverlapReport r = measure_overlap(x, y, znv, zbv, nbv, 1e-9 * tol);
+    per.push_back({{"t", sn.t}, {"nodes_inside", r.nodes_inside}, {"max_depth_cm", r.max_depth}});
+    if (r.max_depth >= worst) worst = r.max_depth, worst_t = sn.t;
+    worst_nodes = std::max(worst_nodes, r.nodes_inside);
+  }
+  Json j;
+  j["tolerance_cm"] = tol;
+  j["within_tolerance"] = worst <= tol;
+  j["max_depth_cm"] = worst;
+  j["at_t"] = worst_t;
+  j["max_nodes_inside"] = worst_nodes;
+  j["snapshots"] = per;
+  return j;
+}
 
 RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart) {
   using clock = std::chrono::steady_clock;
@@ -403,6 +488,17 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   s["energy_final"] = json_num(e_end);
   for (const auto& c : hydro.contributors()) s[c->name()] = json_num(rs.work[c->name()]);  // boundary_work, ...
   s["relative_energy_change"] = json_num(R.energy_rel_change);
+  {  // momentum: x is exchanged only with prescribed-velocity and fixed nodes (symmetry planes and
+     // frictionless walls along x push in y); y also with the symmetry planes
+    auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_mass);
+    auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_u);
+    auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_v);
+    double px = 0, py = 0, scale = 0;
+    for (size_t n = 0; n < m.extent(0); ++n) px += m(n) * hu(n), py += m(n) * hv(n), scale += m(n) * std::fabs(hu(n));
+    s["momentum_initial"] = {json_num(P.momentum0[0]), json_num(P.momentum0[1])};
+    s["momentum_final"] = {json_num(px), json_num(py)};
+    s["momentum_x_relative_change"] = json_num(P.momentum0[0] != 0 ? (px - P.momentum0[0]) / std::fabs(P.momentum0[0]) : px / (scale > 0 ? scale : 1.0));
+  }
   s["energy_change"] = json_num(R.energy_change);
   s["dt_limiter_counts"] = limits;
   s["dt_most_limiting_zone"] = top_zone;
@@ -411,9 +507,12 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   s["kokkos_backend"] = backend_name();
   s["threads"] = ExecSpace().concurrency();
   s["snapshots"] = snaps.count();
+  s["analysis_time_zero"] = P.analysis.time_zero;
   s["gauge_metrics"] = gauge_metrics_json(P, gauges.history(), P.analysis);
   s["porosity_profile"] = porosity_profile_json(P, gather_zone_fields(P));
   if (!P.contact_note.empty()) s["contact"] = P.contact_note;
+  if (P.mesh.num_bodies > 1) s["bodies"] = body_groups_json(P);
+  if (contact) s["overlap"] = snapshot_overlap_json(P, opt.dir, snaps.snaps());
   if (contact) {
     const ContactStats& cs = contact->stats();
     Json cj;

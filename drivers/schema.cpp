@@ -121,6 +121,57 @@ std::vector<KeySpec> build() {
                    "folder; the rectangle is then the grains' square unless given",
                    false));
 
+  k.push_back(sec("mesh.layers",
+                  "bodies stacked along x with one width (flyer | plate | packed grains | window), `gap` apart, "
+                  "each layer its own body (they meet through the deck's `contact`); node sets <layer>.xmin/.xmax/"
+                  ".ymin/.ymax (grains: <layer>[i].xmin ...), ymin / ymax (every rectangle layer's nodes on y = 0 / "
+                  "y = width), walls (every side-wall node)"));
+  k.push_back(real("mesh.layers.width", "cm", "", 0, inf, "y extent of every layer (and of the packing box)", true));
+  k.push_back(real("mesh.layers.gap", "cm", "1e-4", 0, inf,
+                   "x gap between neighbouring layers at t = 0 (contact needs them apart; 1 um closes in 0.003 us at 295 m/s)"));
+  k.push_back(real("mesh.layers.x0", "cm", "0", -inf, inf, "x of the first layer's left edge"));
+  k.push_back(list("mesh.layers.stack", "the layers, left to right", true));
+  k.push_back(text("mesh.layers.stack[].name", "", "layer name (its body name and node-set prefix)", true));
+  k.push_back(text("mesh.layers.stack[].region", "", "region (initial state, material) of the layer's zones", true));
+  k.push_back(opt_real("mesh.layers.stack[].length", "cm", 0, inf, "x extent of a rectangle layer (packed: the packing's)", true));
+  k.push_back(real("mesh.layers.stack[].zone", "cm", "0.0025", 0, inf,
+                   "a rectangle layer's zone size: nx = round(length/zone), ny = round(width/zone)", true));
+  k.push_back(integer("mesh.layers.stack[].zones_per_side", "4", 1, 1000, "a packed layer: zones along each grain's side"));
+  k.push_back(text("mesh.layers.stack[].packing_file", "",
+                   "a packed layer from a `crush pack` packing.csv (relative to the deck's folder; its box must be "
+                   "[0, packing_length] x [0, width])", false));
+  k.push_back(real("mesh.layers.stack[].packing_length", "cm", "0.4", 0, inf, "with packing_file: the packing box's length", true));
+  k.push_back(sec("mesh.layers.stack[].packing",
+                  "a packed layer made at setup (simulated dry pluviation, `crush pack`'s keys but the width, which is "
+                  "mesh.layers.width) and cached under <deck folder>/.crush_cache/packing_<hash>/; grain x = 0 on the "
+                  "layer's left edge (the floor the grains were rained onto)"));
+  k.push_back(real("mesh.layers.stack[].packing.length", "cm", "0.4", 0, 100, "the specimen along x (the paper's 4 mm)", true));
+  k.push_back(real("mesh.layers.stack[].packing.grain", "cm", "0.012", 0, 10, "the grains' equivalent diameter (0.120 mm)", true));
+  k.push_back(choice("mesh.layers.stack[].packing.equivalent", "area|side", "area",
+                     "area: the square has the circle's area (side d sqrt(pi)/2); side: side = d"));
+  k.push_back(real("mesh.layers.stack[].packing.porosity", "", "0.27", 0, 1, "2D porosity target (the paper's 0.27)", true, true));
+  k.push_back(opt_real("mesh.layers.stack[].packing.porosity_3d", "", 0, 1,
+                       "instead of porosity: a 3D porosity mapped by the paper's Eq. 3 (0.35 -> 0.265)", true));
+  k.push_back(reals("mesh.layers.stack[].packing.range_3d", "", "0.0,0.66", 0, 1, "Eq. 3: the 3D porosity range"));
+  k.push_back(reals("mesh.layers.stack[].packing.range_2d", "", "0.0,0.5", 0, 1, "Eq. 3: the 2D porosity range"));
+  k.push_back(real("mesh.layers.stack[].packing.friction", "", "0.3", 0, 10, "grain friction during deposition only"));
+  k.push_back(real("mesh.layers.stack[].packing.restitution", "", "0", 0, 1, "restitution during deposition"));
+  k.push_back(real("mesh.layers.stack[].packing.press", "", "0.05", 0, 1000,
+                   "light compression: piston pressure in units of the bed's weight per width"));
+  k.push_back(real("mesh.layers.stack[].packing.contact_gap", "", "0.05", 0, 1,
+                   "coordination: grains closer than this fraction of a side touch (thinning removes the most coordinated)"));
+  k.push_back(integer("mesh.layers.stack[].packing.seed", "1", 0, 4294967295.0, "random seed of the pluviation (one packing = one sample)"));
+  k.push_back(integer("mesh.layers.stack[].packing.max_steps", "20000", 1, 1e8, "Box2D steps allowed for the deposition"));
+  k.push_back(sec("mesh.layers.side_walls",
+                  "two fixed bodies along y = -gap and y = width + gap over the packed layers: frictionless walls "
+                  "through contact, the grains' symmetry planes (give the deck `boundaries: {nodes: walls, type: fixed}`)"));
+  k.push_back(text("mesh.layers.side_walls.region", "", "the walls' region", true));
+  k.push_back(real("mesh.layers.side_walls.thickness", "cm", "0.01", 0, inf, "wall thickness (y)", true));
+  k.push_back(real("mesh.layers.side_walls.zone", "cm", "0.005", 0, inf, "wall zone size", true));
+  k.push_back(real("mesh.layers.side_walls.overhang", "cm", "0.15", 0, inf,
+                   "how far the walls reach past the packed layers along x: more than the face and the backing "
+                   "move in the run (grains must not squeeze out around a wall's end)"));
+
   // ---- materials ----
   k.push_back(named("materials", "materials by name", true));
   k.push_back(sec("materials.*.eos", "equation of state: exactly one model", true, true));
@@ -231,16 +282,29 @@ std::vector<KeySpec> build() {
   k.push_back(integer("contact.iterations", "12", 1, 1000, "relaxed Jacobi sweeps over the pairs per cycle"));
   k.push_back(real("contact.relaxation", "", "0.5", 0, 1,
                    "Jacobi relaxation (0.5 splits a contact seen from both bodies exactly in one sweep)", true));
-  k.push_back(integer("contact.max_candidates", "8", 1, 64,
+  k.push_back(real("contact.recovery_speed", "cm/us", "0", 0, inf,
+                   "how fast an overlap left at a step's start is taken out (0: kept, only new approach is stopped; "
+                   "a dense pack, where the Jacobi sweeps leave a residual every step, needs a few m/s or its "
+                   "overlaps ratchet up; the energy that puts in is in the contact work)"));
+  k.push_back(integer("contact.max_candidates", "8", 1, 1024,
                       "candidate segments per node; more within reach stops the run (never a dropped contact)"));
   k.push_back(real("contact.dt_fraction", "", "0.25", 0, 1,
                    "contact dt vote: no pair closes more than this fraction of its segment in one step", true));
+  k.push_back(real("contact.overlap_tolerance", "", "0.1", 0, 1,
+                   "the overlap summary.json accepts (\"overlap\": every snapshot checked geometrically, independently of "
+                   "the contact kernel), as a fraction of the shortest boundary segment at t = 0"));
 
   // ---- gauges ----
-  k.push_back(list("gauges", "Lagrangian velocity gauges: the node nearest each point, followed in time"));
+  k.push_back(list("gauges", "Lagrangian velocity gauges: the node nearest each point (or a node set's mean), followed in time"));
   k.push_back(text("gauges[].name", "", "gauge name (a column of gauges.csv)", true));
-  k.push_back(real("gauges[].x", "cm", "", -inf, inf, "initial x of the gauge point"));
-  k.push_back(real("gauges[].y", "cm", "", -inf, inf, "initial y of the gauge point"));
+  k.push_back(opt_real("gauges[].x", "cm", -inf, inf, "initial x of the gauge point (required without `nodes`)"));
+  k.push_back(opt_real("gauges[].y", "cm", -inf, inf, "initial y of the gauge point (required without `nodes`)"));
+  k.push_back(text("gauges[].nodes", "",
+                   "a node set (e.g. face.xmax): the gauge is its node nearest (x, y) (a coordinate not given: the "
+                   "set's centroid), or with average: line the set's mean", false));
+  k.push_back(choice("gauges[].average", "point|line", "point",
+                     "point: one node; line: the trapezoid-weighted mean velocity over the node set (a magnetic "
+                     "gauge averages over its length)"));
 
   // ---- hydro ----
   k.push_back(sec("hydro", "numerical parameters of the hydro scheme"));
@@ -306,6 +370,8 @@ std::vector<KeySpec> build() {
                    "the plateau window starts this long after the arrival"));
   k.push_back(real("analysis.plateau_window", "us", "1.0", 0, inf,
                    "the plateau is the median of u over this window (the first plateau after arrival)", true));
+  k.push_back(real("analysis.pre_arrival_margin", "us", "0.5", 0, inf,
+                   "the pre-arrival fluctuation window [time_zero, arrival - this] (rms and max |u| in summary.json)"));
   return k;
 }
 }  // namespace

@@ -12,8 +12,15 @@ SPEC (YAML):
       label: "G (Mbar)"              # legend / table heading
       values: [0.025, 0.05, 0.1, 0.2]          # or  range: {from: a, to: b, count: n, log: false}
       set: {materials.sugar.strength.shear_modulus: "{v}"}   # arithmetic of {v}: + - * / ** int() round()
-Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error)
-and OUT/<name>_overlay.png (the gauge histories of every run of that sweep).
+  set: {output.snapshot_times: "[12.0]"}     # optional: deck keys set verbatim on every run
+  ensemble:                          # optional: every point over an ensemble of packings (one is one sample)
+    key: mesh.layers.stack.sugar.packing.seed
+    seeds: [1, 2, 3]                 # or count: N (seeds 1..N)
+  gauges: [transmitted_line]         # optional: the gauges of the band plots (default input, transmitted)
+Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error),
+OUT/<name>_overlay.png (the gauge histories of every run of that sweep) and, with an ensemble,
+OUT/sweep_summary.csv (per point: runs ok, mean, std, min, max of every metric) and
+OUT/<name>_bands.png (per point the ensemble's mean gauge history with a +-1 sigma band).
 """
 import argparse
 import ast
@@ -67,7 +74,7 @@ def load_spec(path):
         fail(path, f"cannot read the spec: {e}")
     if not isinstance(spec, dict):
         fail(path, "must be a map with keys base, sweeps (and optionally jobs, out)")
-    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title"}
+    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title", "set", "ensemble", "gauges"}
     if unknown:
         fail(path, f"unknown key(s): {', '.join(sorted(unknown))}")
     if "base" not in spec or "sweeps" not in spec:
@@ -101,12 +108,29 @@ def load_spec(path):
                 fail(path, f"{where}.set.{key}: {e}")
         sweeps.append(dict(name=s["name"], label=s.get("label", s["name"]), values=vals, set=s["set"],
                            labels=s.get("labels")))
+    ens = spec.get("ensemble")
+    if ens is not None:
+        if not isinstance(ens, dict) or "key" not in ens or ("seeds" not in ens and "count" not in ens):
+            fail(path, "ensemble: needs key and seeds (or count)")
+        bad = set(ens) - {"key", "seeds", "count"}
+        if bad:
+            fail(path, f"ensemble: unknown key(s): {', '.join(sorted(bad))}")
+        seeds = [int(x) for x in ens["seeds"]] if "seeds" in ens else list(range(1, int(ens["count"]) + 1))
+        if not seeds:
+            fail(path, "ensemble: no seeds")
+        spec["_seeds"] = seeds
+    if "set" in spec and not isinstance(spec["set"], dict):
+        fail(path, "set: must be a map of deck key: value")
     return spec, base, sweeps
 
 
+GAUGE_METRICS = ("arrival_us", "onset_us", "plateau_m_per_s", "peak_excess_m_per_s", "pre_arrival_rms_m_per_s")
 METRIC_COLUMNS = ["input_arrival_us", "input_onset_us", "input_plateau_m_per_s", "input_peak_excess_m_per_s",
                   "transmitted_arrival_us", "transmitted_onset_us", "transmitted_plateau_m_per_s",
-                  "transmitted_peak_excess_m_per_s", "mean_final_porosity", "wall_seconds", "cycles"]
+                  "transmitted_peak_excess_m_per_s", "transmitted_pre_arrival_rms_m_per_s",
+                  "input_line_onset_us", "input_line_plateau_m_per_s", "transmitted_line_arrival_us",
+                  "transmitted_line_onset_us", "transmitted_line_plateau_m_per_s",
+                  "transmitted_line_pre_arrival_rms_m_per_s", "mean_final_porosity", "wall_seconds", "cycles"]
 
 
 def run_one(exe, base, outdir, sets):
@@ -128,8 +152,8 @@ def metrics_row(outdir):
     except OSError:
         return row
     for g, m in s.get("gauge_metrics", {}).items():
-        for key in ("arrival_us", "onset_us", "plateau_m_per_s", "peak_excess_m_per_s"):
-            if f"{g}_{key}" in row:
+        for key in GAUGE_METRICS:
+            if f"{g}_{key}" in row and m.get(key) is not None:
                 row[f"{g}_{key}"] = m.get(key, "")
     por = s.get("porosity_profile", {})
     if por:
@@ -137,6 +161,74 @@ def metrics_row(outdir):
     row["wall_seconds"] = s.get("wall_seconds", "")
     row["cycles"] = s.get("cycles", "")
     return row
+
+
+def write_summary(out, sweeps, tasks):
+    """Per sweep point: the ensemble's count, mean, std (n - 1), min and max of every metric."""
+    with open(os.path.join(out, "sweep_summary.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        head = ["sweep", "value", "label", "runs_ok", "runs"]
+        for c in METRIC_COLUMNS:
+            head += [f"{c}_mean", f"{c}_std", f"{c}_min", f"{c}_max"]
+        w.writerow(head)
+        for s in sweeps:
+            for i, v in enumerate(s["values"]):
+                ts = [t for t in tasks if t["sweep"] == s["name"] and t["index"] == i]
+                ok = [t for t in ts if t["rc"] == 0]
+                row = [s["name"], v, ts[0]["label"], len(ok), len(ts)]
+                for c in METRIC_COLUMNS:
+                    xs = [float(t["metrics"][c]) for t in ok if t["metrics"].get(c) not in ("", None)]
+                    if xs:
+                        mean = sum(xs) / len(xs)
+                        std = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else 0.0
+                        row += [mean, std, min(xs), max(xs)]
+                    else:
+                        row += ["", "", "", ""]
+                w.writerow(row)
+    print(f"crush sweep: {os.path.join(out, 'sweep_summary.csv')}")
+
+
+def plot_bands(out, s, tasks, gauges):
+    """Each point's ensemble: the mean gauge history and a +-1 sigma band, on a common time grid."""
+    import numpy as np
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    drew = False
+    styles = ["-", "--", ":", "-."]
+    for i, v in enumerate(s["values"]):
+        ok = [t for t in tasks if t["index"] == i and t["rc"] == 0]
+        if not ok:
+            continue
+        for j, gname in enumerate(gauges):
+            curves = []
+            for t in ok:
+                tt, g = plot_run.read_gauges(t["dir"])
+                if gname in g:
+                    t0 = plot_run.summary(t["dir"]).get("analysis_time_zero", 0.0)
+                    curves.append((tt - t0, g[gname] * 1e4))
+            if not curves:
+                continue
+            grid = np.linspace(0.0, min(c[0][-1] for c in curves), 600)
+            ys = np.array([np.interp(grid, c[0], c[1]) for c in curves])
+            mean, sd = ys.mean(axis=0), ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros(len(grid))
+            lab = f"{ok[0]['label']} ({len(ys)} packings)" if j == 0 else None
+            ax.plot(grid, mean, styles[j % 4], color=f"C{i}", lw=1.4, label=lab)
+            ax.fill_between(grid, mean - sd, mean + sd, color=f"C{i}", alpha=0.2, lw=0)
+            drew = True
+    if not drew:
+        plt.close(fig)
+        return None
+    ax.set_xlabel("time after impact (us)")
+    ax.set_ylabel("particle velocity (m/s)")
+    ax.set_title(f"{s['name']}: ensemble mean +- 1 sigma ({', '.join(gauges)}: " +
+                 ", ".join(f"{styles[j % 4]}" for j in range(len(gauges))) + ")")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    png = os.path.join(out, f"{s['name']}_bands.png")
+    fig.savefig(png, dpi=130)
+    plt.close(fig)
+    return png
 
 
 def main():
@@ -151,27 +243,46 @@ def main():
     jobs = a.jobs or int(spec.get("jobs", 2))
     os.makedirs(out, exist_ok=True)
     tasks = []
+    seeds = spec.get("_seeds")
+    common = {k: str(v) for k, v in (spec.get("set") or {}).items()}
     for s in sweeps:
         for i, v in enumerate(s["values"]):
-            sets = {k: evaluate(e, v) for k, e in s["set"].items()}
+            sets = dict(common)
+            sets.update({k: evaluate(e, v) for k, e in s["set"].items()})
             label = s["labels"][i] if s.get("labels") else f"{s['label']} = {v:g}"
-            tasks.append(dict(sweep=s["name"], value=v, label=label, sets=sets,
-                              dir=os.path.join(out, "runs", f"{s['name']}_{i:02d}")))
-    print(f"crush sweep: {len(tasks)} runs of {base}, {jobs} at a time, into {out}")
+            for seed in (seeds or [None]):
+                st = dict(sets)
+                d = os.path.join(out, "runs", f"{s['name']}_{i:02d}")
+                if seed is not None:
+                    st[spec["ensemble"]["key"]] = seed
+                    d += f"_seed{seed}"
+                tasks.append(dict(sweep=s["name"], index=i, value=v, label=label, sets=st, seed=seed, dir=d))
+    print(f"crush sweep: {len(tasks)} runs of {base}"
+          + (f" ({len(seeds)} packings per point)" if seeds else "") + f", {jobs} at a time, into {out}", flush=True)
     with cf.ThreadPoolExecutor(max_workers=jobs) as pool:
         futs = {pool.submit(run_one, a.crush, base, t["dir"], t["sets"]): t for t in tasks}
         for f in cf.as_completed(futs):
             t = futs[f]
             t["rc"], t["error"] = f.result()
             status = "ok" if t["rc"] == 0 else f"FAILED ({t['error']})"
-            print(f"  {t['sweep']} {t['value']:g}: {status}", flush=True)
+            seed = f" seed {t['seed']}" if t["seed"] is not None else ""
+            print(f"  {t['sweep']} {t['value']:g}{seed}: {status}", flush=True)
     with open(os.path.join(out, "sweep_metrics.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["sweep", "value", "label", "status", "exit_code", "error"] + METRIC_COLUMNS + ["run_dir"])
+        w.writerow(["sweep", "value", "label", "seed", "status", "exit_code", "error"] + METRIC_COLUMNS + ["run_dir"])
         for t in tasks:
             m = metrics_row(t["dir"]) if t["rc"] == 0 else {c: "" for c in METRIC_COLUMNS}
-            w.writerow([t["sweep"], t["value"], t["label"], "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]
+            t["metrics"] = m
+            w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"],
+                        "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]
                        + [m[c] for c in METRIC_COLUMNS] + [t["dir"]])
+    if seeds:
+        write_summary(out, sweeps, tasks)
+        for s in sweeps:
+            png = plot_bands(out, s, [t for t in tasks if t["sweep"] == s["name"]],
+                             spec.get("gauges") or ["input", "transmitted"])
+            if png:
+                print(f"crush sweep: {png}")
     for s in sweeps:
         ok = [t for t in tasks if t["sweep"] == s["name"] and t["rc"] == 0]
         if ok:

@@ -169,7 +169,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const auto dux = dux_, duy = duy_, px = px_, py = py_, predx = predx_, predy = predy_;
   const auto moff = mi_off_, mlist = mi_list_;
   const int nb = nb_;
-  const Real capture = capture_, omega = p_.relaxation;
+  const Real capture = capture_, omega = p_.relaxation, back = p_.recovery_speed * dt;
 
   // 1. where each boundary node would be at the end of the step without contact
   Kokkos::parallel_for(
@@ -197,7 +197,8 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           const Real cx = st.node_x(a) + pr.xi * (st.node_x(b) - st.node_x(a));
           const Real cy = st.node_y(a) + pr.xi * (st.node_y(b) - st.node_y(a));
           const Real g0 = (st.node_x(s) - cx) * pr.nx + (st.node_y(s) - cy) * pr.ny;
-          gt(slot) = g0 < 0.0 ? g0 : 0.0;
+          // an overlap left over is taken out at no more than recovery_speed (0: kept, never grown)
+          gt(slot) = g0 < 0.0 ? (g0 + back < 0.0 ? g0 + back : 0.0) : 0.0;
           // effective inverse mass along the normal, each node under its boundary condition
           Real rx, ry, ws, wa, wb;
           node_impulse_response(st, s, pr.nx, pr.ny, rx, ry);

@@ -12,8 +12,11 @@
 // position is predicted from its force (node_advance.hpp); per slave and master body the nearest
 // candidate segment is projected (closest point on the segment, or its vertex with the normal from
 // the vertex to the node); a normal impulse P >= 0 per pair closes the predicted gap down to
-// min(gap at the step start, 0) -- a pair never pushes apart what was already apart, and never
-// pulls (tension releases). Pairs are coupled by a fixed number of relaxed Jacobi sweeps (every
+// min(gap at the step start + recovery_speed dt, 0) -- a pair never pushes apart what was already
+// apart, and never pulls (tension releases). With recovery_speed > 0 an overlap the Jacobi sweeps
+// left behind is taken out at that speed (a speed, not a fraction: a fraction per step would fling
+// nodes out of a deep overlap at its depth over dt), so it cannot ratchet up over thousands of
+// cycles in a dense pack; the work that does (positive, small) is in the contact work. Pairs are coupled by a fixed number of relaxed Jacobi sweeps (every
 // pair from the same iterate, sums per node through a sorted CSR), so the result is the same on any
 // number of threads. The impulse enters as node forces 2P/dt n (u changes by 2P/m, the positions'
 // ubar by P/m), equal and opposite with the segment's shape weights (1 - xi, xi): linear momentum
@@ -41,6 +44,7 @@ struct ContactParams {
   int search_every = 4;     // cycles between searches (the margin covers the motion in between)
   int iterations = 12;      // Jacobi sweeps per cycle
   Real relaxation = 0.5;    // Jacobi relaxation factor
+  Real recovery_speed = 0.0;  // cm/us: how fast an overlap left at a step's start is taken out
   int max_candidates = 8;   // candidate segments per node
   Real dt_fraction = 0.25;  // dt vote: closing speed * dt <= dt_fraction * segment length
   // which bodies touch: empty = every body against every other; else body -> group and an ng x ng mask

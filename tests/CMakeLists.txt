@@ -31,9 +31,15 @@ gtest_discover_tests(crush_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OM
 # Results are bit-identical on 1 and 2 OpenMP threads for every shipped deck: run the executable
 # both ways and compare gauges.csv and final_zones.csv byte for byte.
 file(GLOB CRUSH_SHIPPED_DECKS ${PROJECT_SOURCE_DIR}/inputs/*.yaml ${PROJECT_SOURCE_DIR}/inputs/verification/*.yaml)
+# the mesoscale case (~90 s a run) has its own shortened check below
+list(FILTER CRUSH_SHIPPED_DECKS EXCLUDE REGEX "sugar_mesoscale")
 add_test(NAME Determinism.OneVsTwoThreads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:crush>
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism ${CRUSH_SHIPPED_DECKS})
+# The sugar mesoscale case over its first 3 us: 1 vs 2 threads, restart, energy, momentum, overlap.
+add_test(NAME Mesoscale.DeterminismRestartConservation
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_meso.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/meso)
 # The README's deck reference is generated from the schema and must match it.
 add_test(NAME Docs.DeckReferenceMatchesSchema
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)

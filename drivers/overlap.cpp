@@ -1,0 +1,59 @@
+#include "overlap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace crush {
+
+OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<double>& y, const std::vector<int>& zn,
+                              const std::vector<int>& zone_body, const std::vector<int>& node_body, double tol) {
+  OverlapReport r;
+  const int nz = static_cast<int>(zone_body.size());
+  if (nz == 0) return r;
+  double hmax = 0;  // bucket size: the largest zone edge
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) {
+      const int a = zn[4 * z + k], b = zn[4 * z + ((k + 1) & 3)];
+      hmax = std::max(hmax, std::hypot(x[b] - x[a], y[b] - y[a]));
+    }
+  if (!(hmax > 0)) return r;
+  auto cell = [&](double px, double py) {
+    return (static_cast<long long>(std::floor(py / hmax)) << 32) + static_cast<long long>(std::floor(px / hmax));
+  };
+  std::unordered_map<long long, std::vector<int>> bins;
+  for (int z = 0; z < nz; ++z) {
+    double cx = 0, cy = 0;
+    for (int k = 0; k < 4; ++k) cx += 0.25 * x[zn[4 * z + k]], cy += 0.25 * y[zn[4 * z + k]];
+    bins[cell(cx, cy)].push_back(z);
+  }
+  const int nn = static_cast<int>(x.size());
+  for (int n = 0; n < nn; ++n) {
+    const long long c0 = cell(x[n], y[n]);
+    double deepest = -1.0;
+    int zd = -1;
+    for (long long dy = -1; dy <= 1; ++dy)
+      for (long long dx = -1; dx <= 1; ++dx) {
+        auto it = bins.find(c0 + (dy << 32) + dx);
+        if (it == bins.end()) continue;
+        for (int z : it->second) {
+          if (zone_body[z] == node_body[n]) continue;
+          double depth = 1e300;  // distance inside: the smallest over the zone's edges
+          for (int k = 0; k < 4 && depth > tol; ++k) {
+            const int a = zn[4 * z + k], b = zn[4 * z + ((k + 1) & 3)];
+            if (a == b) continue;
+            const double ex = x[b] - x[a], ey = y[b] - y[a], len = std::hypot(ex, ey);
+            depth = std::min(depth, (ex * (y[n] - y[a]) - ey * (x[n] - x[a])) / len);
+          }
+          if (depth > tol && depth > deepest) deepest = depth, zd = z;
+        }
+      }
+    if (zd >= 0) {
+      ++r.nodes_inside;
+      if (deepest > r.max_depth) r.max_depth = deepest, r.worst_node = n, r.worst_zone = zd;
+    }
+  }
+  return r;
+}
+
+}  // namespace crush

@@ -1,0 +1,20 @@
+// crush: a geometric check that no body's node lies inside another body's zone -- independent of
+// the contact kernel (host code, its own bucket grid over zone centres). Used at setup (a deck whose
+// bodies overlap is refused) and at every snapshot of a contact run (summary.json "overlap").
+#pragma once
+#include <vector>
+
+namespace crush {
+
+struct OverlapReport {
+  int nodes_inside = 0;    // nodes strictly inside a zone of another body
+  double max_depth = 0.0;  // cm: the deepest such node's distance to that zone's boundary
+  int worst_node = -1, worst_zone = -1;
+};
+
+// x, y: node coordinates; zn: 4 nodes per zone (counter-clockwise); zone_body / node_body: body ids.
+// A node at most `tol` inside counts as touching, not overlapping.
+OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<double>& y, const std::vector<int>& zn,
+                              const std::vector<int>& zone_body, const std::vector<int>& node_body, double tol);
+
+}  // namespace crush

@@ -1,0 +1,66 @@
+# The sugar mesoscale case (Seo, Luscher & Daphalapurkar, ../shared/paper, Figs. 2c, 2e, 5 and
+# supplementary C, Table II): the Kel-F flyer (295 m/s) -> Kel-F impact face -> 4 mm of explicitly
+# meshed square sugar grains (0.120 mm equivalent diameter, packed by simulated dry pluviation and
+# thinned to the 2D porosity 0.27) -> PMMA backing, between symmetry walls. Each grain is a Lagrangian
+# body (Mie-Grueneisen, elastic-perfectly plastic); every body touches every other through
+# frictionless node-to-face contact (grain-grain, grain-face, grain-backing, grain-wall, flyer-face).
+# Gauges: a point gauge at the face centres (the line of sight) and a line-averaged gauge across the
+# specimen width (a magnetic gauge averages over its length), on the Kel-F face and on the PMMA face.
+#
+# `bash ci/meso.sh` packs (once, cached), runs and draws. Choices the paper leaves open (each a deck
+# key; README "Mesoscale case" says why and shows the studies they come from):
+#  - specimen width 2.4 mm (mesh.layers.width: 20 grains across; the width study 1 / 2.4 / 4 mm);
+#  - 4 x 4 zones per grain (zones_per_side; the resolution study 2 / 4 / 8);
+#  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 25 um zones (the
+#    grains' size where they touch it), flyer and backing in 50 um zones (they only carry the wave);
+#  - layers 1 um apart at t = 0 (mesh.layers.gap; the flyer closes it in 0.003 us: time zero is the
+#    impact, analysis.time_zero = gap / 295 m/s);
+#  - the side walls: fixed Kel-F strips 1 um outside the specimen, frictionless through contact, so
+#    they act on the grains as the symmetry planes act on the plates;
+#  - grain Hugoniot slope s = 2.0 (not in Table II; the continuum deck's value).
+title: sugar_mesoscale
+mesh:
+  layers:
+    width: 0.24
+    gap: 1.0e-4
+    stack:
+      - {name: flyer, region: flyer, length: 1.5, zone: 0.005}
+      - {name: face, region: face, length: 0.5, zone: 0.0025}
+      - name: sugar
+        region: grains
+        zones_per_side: 4
+        packing: {length: 0.4, grain: 0.012, equivalent: area, porosity: 0.27, seed: 1}
+      - {name: backing, region: backing, length: 1.0, zone: 0.005}
+    side_walls: {region: wall, thickness: 0.01, zone: 0.005}
+materials:
+  kelf:
+    eos: {mie_gruneisen: {rho0: 2.02, c0: 0.1772, s: 1.763, gamma0: 0.4}}
+    strength: {shear_modulus: 0.0126, yield: {constant: {Y0: 1.67e-4}}}
+  pmma:
+    eos: {mie_gruneisen: {rho0: 1.182, c0: 0.218, s: 2.088, gamma0: 0.85}}
+    strength: {shear_modulus: 0.0232, yield: {constant: {Y0: 4.2e-4}}}
+  sugar_grain:   # Table II
+    eos: {mie_gruneisen: {rho0: 1.58, c0: 0.304, s: 2.0, gamma0: 1.04}}
+    strength: {shear_modulus: 0.1, yield: {constant: {Y0: 1.1e-3}}}
+regions:
+  flyer: {material: kelf, rho: 2.02, p: 0.0, velocity: [0.0295, 0.0]}
+  face: {material: kelf, rho: 2.02, p: 0.0}
+  grains: {material: sugar_grain, rho: 1.58, p: 0.0}
+  backing: {material: pmma, rho: 1.182, p: 0.0}
+  wall: {material: kelf, rho: 2.02, p: 0.0}
+contact: {max_candidates: 64, recovery_speed: 0.001}    # every body against every other, frictionless; see README "Mesoscale case"
+boundaries:
+  - {nodes: ymin, type: symmetry}
+  - {nodes: ymax, type: symmetry}
+  - {nodes: walls, type: fixed}
+gauges:
+  - {name: input, nodes: face.xmax, y: 0.12}
+  - {name: transmitted, nodes: backing.xmin, y: 0.12}
+  - {name: input_line, nodes: face.xmax, average: line}
+  - {name: transmitted_line, nodes: backing.xmin, average: line}
+hydro: {q1: 0.3, q2: 1.0}
+time: {end: 12.0}
+output:
+  snapshot_times: [0.5, 1.0, 1.5, 2.0, 2.4, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 6.83, 7.5, 8.0, 9.0, 10.0, 11.0, 12.0]
+  progress_interval: 5
+analysis: {time_zero: 0.0034, arrival_fraction: 0.5, onset_fraction: 0.95, plateau_delay: 0.3, plateau_window: 1.0}
