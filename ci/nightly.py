@@ -41,7 +41,10 @@ sys.path.insert(0, os.path.join(ROOT, "drivers"))
 DECKS = ["inputs/sugar_continuum.yaml", "inputs/sugar_continuum_classic.yaml"] + sorted(
     os.path.join("inputs/verification", f) for f in os.listdir(os.path.join(ROOT, "inputs/verification"))
     if f.endswith(".yaml"))
+DECKS.append("inputs/sugar_mesoscale.yaml")  # one packing (seed 1), the full 12 us
 QUICK = ["inputs/sugar_continuum.yaml", "inputs/verification/sod.yaml", "inputs/verification/ep_piston.yaml"]
+# Deck-specific overrides of every run of that deck (its reference, its round-off twins, the check)
+DECK_SETS = {"sugar_mesoscale": ["output.snapshot_times=[12.0]"]}  # one snapshot: the overlap check, little disk
 REF = os.path.join(ROOT, "tests", "reference")
 NSAMPLES = 600
 # Metrics that round-off decides, so the nightly reports them but does not fail on them. The
@@ -70,7 +73,7 @@ def resample(t, g):
 
 def run_deck(exe, deck, out, sets=()):
     cmd = [exe, "run", os.path.join(ROOT, deck), "--out", out, "--quiet", "--force"]
-    for s in sets:
+    for s in DECK_SETS.get(name_of(deck), []) + list(sets):
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:

@@ -232,7 +232,11 @@ Json snapshot_overlap_json(const Problem& P, const std::string& dir, const std::
       tol = P.overlap_tolerance * hmin;
     }
     const OverlapReport r = measure_overlap(x, y, znv, zbv, nbv, 1e-9 * tol);
-    per.push_back({{"t", sn.t}, {"nodes_inside", r.nodes_inside}, {"max_depth_cm", r.max_depth}});
+    Json e = {{"t", sn.t}, {"nodes_inside", r.nodes_inside}, {"max_depth_cm", r.max_depth}};
+    if (r.worst_node >= 0)
+      e["deepest"] = {{"node", r.worst_node}, {"body", nbv[r.worst_node]}, {"x", x[r.worst_node]}, {"y", y[r.worst_node]},
+                      {"inside_zone", r.worst_zone}, {"of_body", zbv[r.worst_zone]}};
+    per.push_back(e);
     if (r.max_depth >= worst) worst = r.max_depth, worst_t = sn.t;
     worst_nodes = std::max(worst_nodes, r.nodes_inside);
   }

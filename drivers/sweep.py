@@ -7,11 +7,14 @@ SPEC (YAML):
   base: ../sugar_continuum.yaml      # relative to the spec file
   jobs: 2                            # runs at a time (default 2: this machine's cores)
   out: runs/sweeps/NAME              # default runs/sweeps/<spec file name>
-  sweeps:                            # each swept on its own around the base deck
+  sweeps:                            # each swept on its own around the base deck (or: cases, below)
     - name: shear_modulus
       label: "G (Mbar)"              # legend / table heading
       values: [0.025, 0.05, 0.1, 0.2]          # or  range: {from: a, to: b, count: n, log: false}
       set: {materials.sugar.strength.shear_modulus: "{v}"}   # arithmetic of {v}: + - * / ** int() round()
+    - name: hardening                # named cases: deck keys set verbatim (any YAML value)
+      cases:
+        - {label: "Fit 1", set: {materials.m.strength.yield: "{linear_hardening: {Y0: 0.004, H: 0.005}}"}}
   set: {output.snapshot_times: "[12.0]"}     # optional: deck keys set verbatim on every run
   ensemble:                          # optional: every point over an ensemble of packings (one is one sample)
     key: mesh.layers.stack.sugar.packing.seed
@@ -85,8 +88,20 @@ def load_spec(path):
     sweeps = []
     for i, s in enumerate(spec["sweeps"]):
         where = f"sweeps[{i}]"
+        if isinstance(s, dict) and "cases" in s:  # named cases, each a map of deck keys set verbatim
+            bad = set(s) - {"name", "label", "cases"}
+            if bad:
+                fail(path, f"{where}: unknown key(s): {', '.join(sorted(bad))}")
+            cases = s["cases"]
+            if not isinstance(cases, list) or not cases or not all(
+                    isinstance(c, dict) and set(c) <= {"label", "set"} and isinstance(c.get("set"), dict) for c in cases):
+                fail(path, f"{where}.cases: a list of {{label, set: {{deck key: value}}}}")
+            sweeps.append(dict(name=s["name"], label=s.get("label", s["name"]), values=list(range(len(cases))),
+                               set={}, cases=[{k: str(v) for k, v in c["set"].items()} for c in cases],
+                               labels=[c.get("label", f"case {i}") for i, c in enumerate(cases)]))
+            continue
         if not isinstance(s, dict) or "name" not in s or "set" not in s:
-            fail(path, f"{where}: needs name, set and values (or range)")
+            fail(path, f"{where}: needs name, set and values (or range), or cases")
         bad = set(s) - {"name", "label", "values", "range", "set", "labels"}
         if bad:
             fail(path, f"{where}: unknown key(s): {', '.join(sorted(bad))}")
@@ -249,6 +264,8 @@ def main():
         for i, v in enumerate(s["values"]):
             sets = dict(common)
             sets.update({k: evaluate(e, v) for k, e in s["set"].items()})
+            if s.get("cases"):
+                sets.update(s["cases"][i])
             label = s["labels"][i] if s.get("labels") else f"{s['label']} = {v:g}"
             for seed in (seeds or [None]):
                 st = dict(sets)

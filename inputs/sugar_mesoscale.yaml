@@ -9,10 +9,15 @@
 #
 # `bash ci/meso.sh` packs (once, cached), runs and draws. Choices the paper leaves open (each a deck
 # key; README "Mesoscale case" says why and shows the studies they come from):
-#  - specimen width 2.4 mm (mesh.layers.width: 20 grains across; the width study 1 / 2.4 / 4 mm);
-#  - 4 x 4 zones per grain (zones_per_side; the resolution study 2 / 4 / 8);
-#  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 25 um zones (the
-#    grains' size where they touch it), flyer and backing in 50 um zones (they only carry the wave);
+#  - specimen width 2.4 mm (mesh.layers.width: 20 grains across; the width study 1.2 / 2.4 / 4.8 mm,
+#    inputs/sweeps/meso_width.yaml);
+#  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 / 3 / 4, meso_resolution.yaml);
+#  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones (the
+#    grains' zone size where they touch it), flyer and backing in 50 um zones (they carry the wave);
+#  - contact: candidates up to 64 per node (crushed pore corners gather many short segments),
+#    overlaps left by the Jacobi sweeps taken out at 50 m/s (contact.recovery_speed; without it they
+#    ratchet up), and an overlap tolerance of 0.25 x the shortest segment (8 um; measured: the deepest
+#    node ~6 um inside at 12 us, where the reflected wave crushes the grains against the backing);
 #  - layers 1 um apart at t = 0 (mesh.layers.gap; the flyer closes it in 0.003 us: time zero is the
 #    impact, analysis.time_zero = gap / 295 m/s);
 #  - the side walls: fixed Kel-F strips 1 um outside the specimen, frictionless through contact, so
@@ -25,10 +30,10 @@ mesh:
     gap: 1.0e-4
     stack:
       - {name: flyer, region: flyer, length: 1.5, zone: 0.005}
-      - {name: face, region: face, length: 0.5, zone: 0.0025}
+      - {name: face, region: face, length: 0.5, zone: 0.0035}   # ~ the grains' zones (0.106 mm / 3)
       - name: sugar
         region: grains
-        zones_per_side: 4
+        zones_per_side: 3
         packing: {length: 0.4, grain: 0.012, equivalent: area, porosity: 0.27, seed: 1}
       - {name: backing, region: backing, length: 1.0, zone: 0.005}
     side_walls: {region: wall, thickness: 0.01, zone: 0.005}
@@ -48,14 +53,24 @@ regions:
   grains: {material: sugar_grain, rho: 1.58, p: 0.0}
   backing: {material: pmma, rho: 1.182, p: 0.0}
   wall: {material: kelf, rho: 2.02, p: 0.0}
-contact: {max_candidates: 64, recovery_speed: 0.001}    # every body against every other, frictionless; see README "Mesoscale case"
+contact:       # frictionless; the walls touch only the grains (a plate sliding past a wall's end would catch on it)
+  pairs:
+    - {a: sugar, b: sugar}      # grain-grain (the copies of one layer among themselves)
+    - {a: sugar, b: face}
+    - {a: sugar, b: backing}
+    - {a: sugar, b: wall_low}
+    - {a: sugar, b: wall_high}
+    - {a: flyer, b: face}
+  max_candidates: 64
+  recovery_speed: 0.005
+  overlap_tolerance: 0.25
 boundaries:
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
   - {nodes: walls, type: fixed}
 gauges:
-  - {name: input, nodes: face.xmax, y: 0.12}
-  - {name: transmitted, nodes: backing.xmin, y: 0.12}
+  - {name: input, nodes: face.xmax}           # the node at the centre (the line of sight)
+  - {name: transmitted, nodes: backing.xmin}
   - {name: input_line, nodes: face.xmax, average: line}
   - {name: transmitted_line, nodes: backing.xmin, average: line}
 hydro: {q1: 0.3, q2: 1.0}

@@ -119,6 +119,17 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
     Kokkos::deep_copy(body_group_, hg);
     Kokkos::deep_copy(group_mask_, hm);
   }
+  {  // a body whose every node is fixed is a rigid obstacle: its surface pushes along its own normals
+     // only (master, never slave), so a fixed frictionless wall exerts no force along itself
+    auto bc = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_bc);
+    auto nbd = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_body);
+    rigid_ = View1<char>("contact_rigid_body", mesh.num_bodies > 0 ? mesh.num_bodies : 1);
+    auto hr = Kokkos::create_mirror_view(rigid_);
+    for (size_t b = 0; b < hr.extent(0); ++b) hr(b) = 1;
+    for (size_t n = 0; n < bc.extent(0); ++n)
+      if (bc(n) != kBcFixed) hr(nbd(n)) = 0;
+    Kokkos::deep_copy(rigid_, hr);
+  }
   tmp_seg_ = zeros<int>("contact_search_slots", static_cast<size_t>(nb_) * K_);
   tmp_count_ = zeros<int>("contact_search_count", nb_);
   cand_first_ = zeros<int>("contact_cand_first", nb_ + 1);

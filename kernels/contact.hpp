@@ -29,7 +29,8 @@
 // counted in the contact work (summary.json), which is never positive.
 //
 // Every boundary node is a slave and every segment a master (symmetric two-pass), which a patch test
-// needs; the Jacobi relaxation (default 0.5) splits a contact found from both sides between them.
+// needs -- but the nodes of a rigid body (every node fixed, e.g. a side wall) are never slaves, so a
+// frictionless wall pushes only along its own normal; the Jacobi relaxation (default 0.5) splits a contact found from both sides between them.
 #pragma once
 #include <string>
 #include <vector>
@@ -92,6 +93,7 @@ class Contact : public NodeForceContributor {
   bool searched_ = false;
   View1<int> node_bidx_;           // node -> boundary index (-1: not on a surface)
   View1<int> body_group_;          // body -> group (empty: all against all)
+  View1<char> rigid_;              // body -> every node fixed (a rigid obstacle: master only)
   View1<char> group_mask_;
   // search
   View1<int> tmp_seg_, tmp_count_;     // the search's nb x K slots and counts

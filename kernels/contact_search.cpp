@@ -90,6 +90,7 @@ void Contact::search(const Mesh& mesh, Real dt) {
   const auto cand = tmp_seg_, count = tmp_count_;
   const auto nbody = mesh.node_body;
   const auto bgroup = body_group_;
+  const auto rigid = rigid_;
   const auto gmask = group_mask_;
   const int ng = p_.num_groups;
   const Real reach2 = reach * reach;
@@ -100,6 +101,10 @@ void Contact::search(const Mesh& mesh, Real dt) {
         const int s = bnodes(i);
         const Real px = nx(s), py = ny(s);
         const int body = nbody(s);
+        if (rigid(body)) {  // a rigid body's nodes are not slaves
+          count(i) = 0;
+          return;
+        }
         I64 cx = static_cast<I64>((px - xmin) * inv_h), cy = static_cast<I64>((py - ymin) * inv_h);
         cx = cx < 0 ? 0 : (cx >= GX ? GX - 1 : cx);
         cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
