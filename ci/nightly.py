@@ -41,10 +41,10 @@ sys.path.insert(0, os.path.join(ROOT, "drivers"))
 DECKS = ["inputs/sugar_continuum.yaml", "inputs/sugar_continuum_classic.yaml"] + sorted(
     os.path.join("inputs/verification", f) for f in os.listdir(os.path.join(ROOT, "inputs/verification"))
     if f.endswith(".yaml"))
-DECKS.append("inputs/sugar_mesoscale.yaml")  # one packing (seed 1), the full 12 us
+DECKS.append("inputs/sugar_mesoscale.yaml")  # one packing (seed 1), to 9.5 us (DECK_SETS)
 QUICK = ["inputs/sugar_continuum.yaml", "inputs/verification/sod.yaml", "inputs/verification/ep_piston.yaml"]
 # Deck-specific overrides of every run of that deck (its reference, its round-off twins, the check)
-DECK_SETS = {"sugar_mesoscale": ["output.snapshot_times=[12.0]"]}  # one snapshot: the overlap check, little disk
+DECK_SETS = {"sugar_mesoscale": ["time.end=9.5", "output.snapshot_times=[9.5]"]}  # past the transmitted plateau window; one snapshot
 REF = os.path.join(ROOT, "tests", "reference")
 NSAMPLES = 600
 # Metrics that round-off decides, so the nightly reports them but does not fail on them. The

@@ -10,6 +10,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
+#include <fstream>
+#include <chrono>
+#include <random>
+#include <sys/file.h>
+#include <fcntl.h>
 #include <unistd.h>
 #include <iostream>
 #include <string>
@@ -41,7 +47,91 @@ int usage(const char* msg = nullptr) {
   return 2;
 }
 
-bool is_crush_run_dir(const fs::path& d) { return fs::exists(d / "summary.json") || fs::exists(d / "deck.yaml"); }
+// ---- run directories (README "Reliability"): crush only ever replaces a directory it wrote, marked by
+// kRunMarker (the run's identity), and in it only what it wrote; the previous completed run stays
+// until a new one completes; one process at a time holds DIR.lock.
+const char* const kRunMarker = ".crush_run";
+bool is_crush_run_dir(const fs::path& d) { return fs::is_regular_file(d / kRunMarker); }
+
+// What crush writes into a run directory: a name not in this list is the user's.
+bool crush_wrote(const fs::path& rel) {
+  const std::string n = rel.filename().string();
+  static const char* exact[] = {".crush_run", "deck.yaml", "deck_effective.yaml", "summary.json", "gauges.csv",
+                                "final_zones.csv", "dt_history.csv", "fields.xdmf", "checkpoints"};
+  for (const char* e : exact)
+    if (n == e) return true;
+  auto ends = [&](const char* suf) {
+    const size_t k = std::strlen(suf);
+    return n.size() >= k && n.compare(n.size() - k, k, suf) == 0;
+  };
+  if (n.rfind("snap_", 0) == 0 && ends(".h5")) return true;
+  if (n.rfind("ckpt_", 0) == 0 && ends(".h5")) return true;
+  return ends(".png") || ends(".gif");  // the pictures plot_run.py / plot_meso.py draw into it
+}
+// The entries of a run directory crush did not write (its checkpoints/ folder included).
+std::vector<std::string> foreign_entries(const fs::path& d) {
+  std::vector<std::string> v;
+  for (const auto& e : fs::recursive_directory_iterator(d)) {
+    const fs::path rel = fs::relative(e.path(), d);
+    const bool in_ckpt = rel.begin() != rel.end() && *rel.begin() == "checkpoints";
+    if (e.is_directory() && rel == "checkpoints") continue;
+    if (!crush_wrote(rel) || (in_ckpt && rel.filename().string().rfind("ckpt_", 0) != 0 && rel != "checkpoints"))
+      v.push_back(rel.string());
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+// The run identity: a fresh one, or the one in the marker of the run a checkpoint continues.
+std::string run_identity(const fs::path& continues) {
+  if (!continues.empty()) {
+    std::ifstream in(continues / kRunMarker);
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("id: ", 0) == 0) return line.substr(4);
+  }
+  std::random_device rd;
+  char b[40];
+  std::snprintf(b, sizeof b, "%08x%08x%08llx", rd(), rd(),
+                static_cast<unsigned long long>(std::chrono::system_clock::now().time_since_epoch().count() & 0xffffffffull));
+  return b;
+}
+void write_marker(const fs::path& dir, const std::string& id, const std::string& deck) {
+  std::ofstream(dir / kRunMarker) << "a crush run directory: crush may replace what it wrote here, nothing else\n"
+                                  << "id: " << id << "\ndeck: " << deck << "\n";
+}
+// An exclusive lock on DIR (DIR.lock, flock: released when the process ends, however it ends).
+class RunLock {
+ public:
+  explicit RunLock(const fs::path& dir) : path_(dir.string() + ".lock") {
+    fs::create_directories(dir.parent_path());
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT, 0644);
+    if (fd_ < 0) throw DeckError("--out " + dir.string() + ": cannot create the lock " + path_ + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char b[64] = {0};
+      ssize_t k = ::pread(fd_, b, sizeof b - 1, 0);
+      ::close(fd_);
+      fd_ = -1;
+      std::string holder = k > 0 ? std::string(b, static_cast<size_t>(k)) : "?";
+      while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+      throw DeckError("--out " + dir.string() + ": another crush (pid " + holder + ") is running in it (" + path_ + ")");
+    }
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd_, 0) == 0) {
+      ssize_t w = ::pwrite(fd_, pid.data(), pid.size(), 0);
+      (void)w;
+    }
+  }
+  ~RunLock() {
+    if (fd_ >= 0) {
+      ::unlink(path_.c_str());
+      ::close(fd_);
+    }
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
 
 // Keys that may change on a restart; anything else would make the continuation another problem.
 bool restart_may_set(const std::string& assignment) {
@@ -219,9 +309,26 @@ int main(int argc, char** argv) {
         if (out.empty()) out = "runs/" + fs::path(deck_file).stem().string();
         const fs::path dir = fs::absolute(out);
         if (fs::exists(dir) && !fs::is_directory(dir)) throw DeckError("--out " + out + ": exists and is not a directory");
-        if (fs::exists(dir) && !fs::is_empty(dir) && !is_crush_run_dir(dir) && !force)
-          throw DeckError("--out " + out + ": exists, is not empty and is not a crush run directory; "
-                          "choose another or pass --force");
+        (void)force;  // accepted for old scripts; it never lets crush delete what it did not write
+        if (fs::exists(dir) && !fs::is_empty(dir) && !is_crush_run_dir(dir))
+          throw DeckError("--out " + out + ": exists, is not empty and is not a crush run directory (no " + kRunMarker +
+                          "): crush will not replace it; choose another directory");
+        if (fs::exists(dir) && is_crush_run_dir(dir)) {
+          const auto foreign = foreign_entries(dir);
+          if (!foreign.empty()) {
+            std::string l;
+            for (size_t i = 0; i < foreign.size() && i < 8; ++i) l += (i ? ", " : "") + foreign[i];
+            if (foreign.size() > 8) l += ", ...";
+            throw DeckError("--out " + out + ": the run directory holds files crush did not write (" + l +
+                            "): move them out first; crush replaces only a run directory of its own");
+          }
+        }
+        const RunLock lock(dir);
+        const fs::path stage_probe = dir.string() + ".partial";
+        if (fs::exists(stage_probe) && !fs::is_empty(stage_probe) && !is_crush_run_dir(stage_probe) &&
+            !(fs::exists(stage_probe / "summary.json") || fs::exists(stage_probe / "checkpoints")))
+          throw DeckError("--out " + out + ": " + stage_probe.string() +
+                          " exists and is not crush's staging directory: crush will not replace it");
         // write into a staging directory, then swap it in: an existing DIR is never half-overwritten
         const fs::path stage = dir.string() + ".partial";
         fs::path prev;  // a crashed run's staging directory we restart from, moved aside
@@ -232,8 +339,10 @@ int main(int argc, char** argv) {
           src_dir = prev;
           ckpt = (prev / "checkpoints" / fs::path(ckpt).filename()).string();
         }
+        const std::string run_id = run_identity(src_dir);
         fs::remove_all(stage);
         fs::create_directories(stage);
+        write_marker(stage, run_id, deck_file);
         if (!src_dir.empty()) {
           // carry over the checkpoints up to this one and the snapshots written so far
           fs::create_directories(stage / "checkpoints");
@@ -261,7 +370,14 @@ int main(int argc, char** argv) {
         opt.quiet = quiet;
         opt.overrides = all_sets;
         const RunResult R = run_problem(P, deck, opt, ckpt.empty() ? nullptr : &rs);
-        if (fs::exists(dir)) {
+        // a completed earlier run survives a new run that fails or is interrupted: the new one then
+        // stays beside it (DIR.partial, from which --restart continues), named in the message
+        const bool keep_previous = fs::exists(dir) && is_crush_run_dir(dir) && fs::exists(dir / "summary.json") &&
+                                   R.exit_code != 0 && src_dir.empty();
+        fs::path written = dir;
+        if (keep_previous) {
+          written = stage;
+        } else if (fs::exists(dir)) {
           const fs::path old = dir.string() + ".old";
           fs::remove_all(old);
           fs::rename(dir, old);
@@ -273,15 +389,18 @@ int main(int argc, char** argv) {
         }
         if (R.exit_code == 3) {
           std::fprintf(stderr, "crush: run FAILED: %s\ncrush: state at failure written to %s\n", R.message.c_str(),
-                       dir.c_str());
+                       written.c_str());
         } else if (R.exit_code > 128) {
           std::fprintf(stderr, "crush: %s; outputs so far in %s\ncrush: continue with: crush run --restart %s\n",
-                       R.message.c_str(), dir.c_str(), dir.c_str());
+                       R.message.c_str(), written.c_str(), written.c_str());
         }
+        if (keep_previous)
+          std::fprintf(stderr, "crush: the previous completed run in %s is kept (this run did not complete)\n", dir.c_str());
+        const fs::path& dir_out = written;
         std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e (%.2e of %.2e Mbar cm^3/cm)\n",
                     P.title.empty() ? deck_file.c_str() : P.title.c_str(), R.status.c_str(), R.cycles, R.t, R.wall,
                     R.zone_cycles_per_s, R.energy_rel_change, R.energy_change, R.energy_scale);
-        std::printf("crush: output in %s\n", dir.c_str());
+        std::printf("crush: output in %s\n", dir_out.c_str());
         rc = R.exit_code;
       }
     } catch (const DeckError& e) {

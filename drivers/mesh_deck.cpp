@@ -325,11 +325,12 @@ void layer_sets(HostMesh& hm, const DeckNode& L, const std::vector<LayerInfo>& i
       hi.insert(hi.end(), hm.node_sets[n + ".ymax"].begin(), hm.node_sets[n + ".ymax"].end());
     }
   }
-  for (const char* side : {"wall_low", "wall_high"})
-    for (const char* e : {".ymin", ".ymax"}) {
-      auto it = hm.node_sets.find(std::string(side) + e);
-      if (it != hm.node_sets.end()) walls.insert(walls.end(), it->second.begin(), it->second.end());
-    }
+  for (const char* side : {"wall_low", "wall_high"}) {  // every node of the wall bodies
+    auto it = hm.body_names.find(side);
+    if (it == hm.body_names.end()) continue;
+    for (int n = 0; n < hm.num_nodes(); ++n)
+      if (std::find(it->second.begin(), it->second.end(), hm.node_body[n]) != it->second.end()) walls.push_back(n);
+  }
   std::sort(walls.begin(), walls.end());
   walls.erase(std::unique(walls.begin(), walls.end()), walls.end());
   hm.node_sets["ymin"] = lo;

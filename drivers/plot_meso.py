@@ -138,7 +138,7 @@ def draw_pressure(ax, R, d, t, vmax=None):
 
 def solid_fraction(R, times, cell=0.02):
     picks = [R.snaps[0]] + [R.nearest(t) for t in times]
-    fig, axes = plt.subplots(len(picks), 1, figsize=(9, 1.9 * len(picks) + 0.6), squeeze=False)
+    fig, axes = plt.subplots(len(picks), 1, figsize=(8, 2.3 * len(picks) + 0.4), squeeze=False)
     for ax, (t, f) in zip(axes[:, 0], picks):
         d = R.read(f)
         x0, x1, y0, y1 = d["x0"], d["x1"], d["y0"], d["y1"]
@@ -148,9 +148,9 @@ def solid_fraction(R, times, cell=0.02):
                                  weights=d["area"][g])
         sf = H.T / ((x1 - x0) / nx * (y1 - y0) / ny)
         im = ax.imshow(np.clip(sf, 0, 1), origin="lower", extent=[x0, x1, y0, y1], cmap="cividis", vmin=0.4,
-                       vmax=1.0, aspect="equal")
-        ax.set_title(f"solid fraction (cells of {cell * 10:.1f} mm) at t = {t - R.t0:.2f} us; "
-                     f"specimen mean {1 - porosity_of(d):.3f}", fontsize=9)
+                       vmax=1.0, aspect="auto")
+        ax.set_title(f"t = {t - R.t0:.2f} us: solid fraction in {cell * 10:.1f} mm cells "
+                     f"(specimen {1 - porosity_of(d):.3f})", fontsize=9)
         ax.set_ylabel("y (cm)")
         plt.colorbar(im, ax=ax, fraction=0.03, pad=0.01)
     axes[-1, 0].set_xlabel("x (cm)")

@@ -20,6 +20,8 @@ SPEC (YAML):
     key: mesh.layers.stack.sugar.packing.seed
     seeds: [1, 2, 3]                 # or count: N (seeds 1..N)
   gauges: [transmitted_line]         # optional: the gauges of the band plots (default input, transmitted)
+  accept_failed_after: 9.5           # optional (us): a run that fails (exit 3) after this time still gives
+                                     # its metrics (they need only the record before it); its row says so
 Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error),
 OUT/<name>_overlay.png (the gauge histories of every run of that sweep) and, with an ensemble,
 OUT/sweep_summary.csv (per point: runs ok, mean, std, min, max of every metric) and
@@ -77,7 +79,7 @@ def load_spec(path):
         fail(path, f"cannot read the spec: {e}")
     if not isinstance(spec, dict):
         fail(path, "must be a map with keys base, sweeps (and optionally jobs, out)")
-    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title", "set", "ensemble", "gauges"}
+    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title", "set", "ensemble", "gauges", "accept_failed_after"}
     if unknown:
         fail(path, f"unknown key(s): {', '.join(sorted(unknown))}")
     if "base" not in spec or "sweeps" not in spec:
@@ -189,7 +191,7 @@ def write_summary(out, sweeps, tasks):
         for s in sweeps:
             for i, v in enumerate(s["values"]):
                 ts = [t for t in tasks if t["sweep"] == s["name"] and t["index"] == i]
-                ok = [t for t in ts if t["rc"] == 0]
+                ok = [t for t in ts if t.get("usable")]
                 row = [s["name"], v, ts[0]["label"], len(ok), len(ts)]
                 for c in METRIC_COLUMNS:
                     xs = [float(t["metrics"][c]) for t in ok if t["metrics"].get(c) not in ("", None)]
@@ -211,7 +213,7 @@ def plot_bands(out, s, tasks, gauges):
     drew = False
     styles = ["-", "--", ":", "-."]
     for i, v in enumerate(s["values"]):
-        ok = [t for t in tasks if t["index"] == i and t["rc"] == 0]
+        ok = [t for t in tasks if t["index"] == i and t.get("usable")]
         if not ok:
             continue
         for j, gname in enumerate(gauges):
@@ -252,6 +254,7 @@ def main():
     ap.add_argument("--crush", default=os.environ.get("CRUSH_EXE", "crush"))
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--no-run", action="store_true", help="only redo the tables and plots from the runs already in OUT")
     a = ap.parse_args()
     spec, base, sweeps = load_spec(a.spec)
     out = a.out or spec.get("out") or os.path.join("runs", "sweeps", os.path.splitext(os.path.basename(a.spec))[0])
@@ -276,8 +279,15 @@ def main():
                 tasks.append(dict(sweep=s["name"], index=i, value=v, label=label, sets=st, seed=seed, dir=d))
     print(f"crush sweep: {len(tasks)} runs of {base}"
           + (f" ({len(seeds)} packings per point)" if seeds else "") + f", {jobs} at a time, into {out}", flush=True)
+    def existing(t):
+        try:
+            st = json.load(open(os.path.join(t["dir"], "summary.json"))).get("status")
+        except (OSError, ValueError):
+            return 1, "no run"
+        return {"completed": (0, ""), "failed": (3, "failed")}.get(st, (1, st or "?"))
     with cf.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futs = {pool.submit(run_one, a.crush, base, t["dir"], t["sets"]): t for t in tasks}
+        futs = {(pool.submit(existing, t) if a.no_run else pool.submit(run_one, a.crush, base, t["dir"], t["sets"])): t
+                for t in tasks}
         for f in cf.as_completed(futs):
             t = futs[f]
             t["rc"], t["error"] = f.result()
@@ -287,8 +297,18 @@ def main():
     with open(os.path.join(out, "sweep_metrics.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["sweep", "value", "label", "seed", "status", "exit_code", "error"] + METRIC_COLUMNS + ["run_dir"])
+        late = spec.get("accept_failed_after")
         for t in tasks:
-            m = metrics_row(t["dir"]) if t["rc"] == 0 else {c: "" for c in METRIC_COLUMNS}
+            t["usable"] = t["rc"] == 0
+            if t["rc"] == 3 and late is not None:
+                try:
+                    ft = json.load(open(os.path.join(t["dir"], "summary.json"))).get("final_time") or 0.0
+                except (OSError, ValueError):
+                    ft = 0.0
+                if ft >= float(late):
+                    t["usable"] = True
+                    t["error"] = f"failed at t = {ft:.3f} us, after {late} us: metrics kept ({t['error']})"
+            m = metrics_row(t["dir"]) if t["usable"] else {c: "" for c in METRIC_COLUMNS}
             t["metrics"] = m
             w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"],
                         "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]

@@ -14,7 +14,7 @@
 #  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 / 3 / 4, meso_resolution.yaml);
 #  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones (the
 #    grains' zone size where they touch it), flyer and backing in 50 um zones (they carry the wave);
-#  - contact: candidates up to 64 per node (crushed pore corners gather many short segments),
+#  - contact: candidates up to 128 per node (crushed pore corners gather many short segments),
 #    overlaps left by the Jacobi sweeps taken out at 50 m/s (contact.recovery_speed; without it they
 #    ratchet up), and an overlap tolerance of 0.25 x the shortest segment (8 um; measured: the deepest
 #    node ~6 um inside at 12 us, where the reflected wave crushes the grains against the backing);
@@ -61,7 +61,7 @@ contact:       # frictionless; the walls touch only the grains (a plate sliding 
     - {a: sugar, b: wall_low}
     - {a: sugar, b: wall_high}
     - {a: flyer, b: face}
-  max_candidates: 64
+  max_candidates: 128
   recovery_speed: 0.005
   overlap_tolerance: 0.25
 boundaries:

@@ -21,7 +21,8 @@ add_executable(crush_tests
   test_verification.cpp
   test_assembly.cpp
   test_contact.cpp
-  test_packing.cpp)
+  test_packing.cpp
+  test_mesoscale.cpp)
 target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crush_tests PRIVATE crush_drivers GTest::gtest)
 target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -40,6 +41,10 @@ add_test(NAME Determinism.OneVsTwoThreads
 add_test(NAME Mesoscale.DeterminismRestartConservation
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_meso.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/meso)
+# Run directories: never replace what crush did not write, keep a completed run, lock (issue 29).
+add_test(NAME Cli.RunDirectoryNeverLosesUserData
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rundir.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/rundir)
 # The README's deck reference is generated from the schema and must match it.
 add_test(NAME Docs.DeckReferenceMatchesSchema
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)

@@ -58,11 +58,12 @@ TEST(Packing, ReachesTheTargetWithoutOverlapOrFloatingGrains) {
   EXPECT_NEAR(r.porosity, s.porosity, 0.005);
   EXPECT_EQ(r.floating, 0);
   EXPECT_LT(r.porosity_before_thinning, r.porosity);  // pluviation packs denser; thinning loosens
-  // no two true squares overlap (Box2D's skin keeps them ~2 um apart; 1e-4 of a side for round-off)
+  // no two true squares closer than 1e-3 of a side (Box2D's skin keeps most ~2 um apart, and the
+  // final separation pass pushes apart the few it lets press through)
   for (size_t i = 0; i < r.grains.size(); ++i)
     for (size_t j = i + 1; j < r.grains.size(); ++j)
       if (std::hypot(r.grains[i].x - r.grains[j].x, r.grains[i].y - r.grains[j].y) < 1.5 * r.side)
-        EXPECT_FALSE(overlap(r.grains[i], r.grains[j], 1e-4 * r.side)) << i << " " << j;
+        EXPECT_FALSE(overlap(r.grains[i], r.grains[j], -0.999e-3 * r.side)) << i << " " << j;
   // every grain inside the box
   for (const Grain& g : r.grains) {
     EXPECT_GT(g.x, 0.0);
@@ -74,6 +75,25 @@ TEST(Packing, ReachesTheTargetWithoutOverlapOrFloatingGrains) {
   EXPECT_NEAR(rasterised_porosity(r, s, 40), r.porosity, 0.002);
   // thinning took the most-coordinated grains first
   EXPECT_GT(r.mean_coordination_removed, r.mean_coordination_kept);
+}
+
+// The mesoscale deck's specimen (620 grains): Box2D lets one pair press 0.03 um into each other
+// there; after the separation pass every pair is >= 1e-3 side apart and every grain inside the box.
+TEST(Packing, TheMesoscaleSpecimenStartsWithoutOverlap) {
+  const PackSpec s = read_pack_spec(crush_test::deck_path("packing/sugar_mesoscale.yaml"));
+  const PackResult r = pack_grains(s);
+  ASSERT_GT(r.grains.size(), 600u);
+  EXPECT_GT(r.separation_shift, 0.0);            // the pass had work to do
+  EXPECT_LT(r.separation_shift, 0.01 * r.side);  // and moved no grain more than 1% of a side
+  int close = 0;
+  for (size_t i = 0; i < r.grains.size(); ++i)
+    for (size_t j = i + 1; j < r.grains.size(); ++j)
+      if (std::hypot(r.grains[i].x - r.grains[j].x, r.grains[i].y - r.grains[j].y) < 1.5 * r.side) {
+        const bool o = overlap(r.grains[i], r.grains[j], -0.999e-3 * r.side);
+        EXPECT_FALSE(o) << i << " " << j;
+        close += o;
+      }
+  EXPECT_EQ(close, 0);
 }
 
 TEST(Packing, SameSeedSameBytesOtherSeedOtherPacking) {

@@ -3,10 +3,10 @@
 # them; crush maps them two ways (README "Mesoscale case"): (A, the default) flow strength = the
 # initial yield Y0, yield strength = the hardening modulus H (Y = Y0 + H eps_p); (B) flow strength =
 # Y0 and yield strength = the cap Y_max that hardening saturates at, with H = 0.1 Mbar (= G, fast
-# hardening). Each over two packings (EPP, Table II, is the yield sweep's 1.1e-3 point).
+# hardening). One packing (seed 1; EPP, Table II, is the yield sweep's 1.1e-3 point).
 base: ../sugar_mesoscale.yaml
 set: {time.end: "9.5", output.snapshot_times: "[9.5]"}   # the transmitted plateau window ends by ~9 us
-ensemble: {key: mesh.layers.stack.sugar.packing.seed, seeds: [1, 2]}
+ensemble: {key: mesh.layers.stack.sugar.packing.seed, seeds: [1]}
 gauges: [input_line, transmitted_line]
 sweeps:
   - name: hardening

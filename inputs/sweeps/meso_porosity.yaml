@@ -3,6 +3,7 @@
 base: ../sugar_mesoscale.yaml
 set: {output.snapshot_times: "[12.0]"}   # the whole record: the loosest packing arrives late
 ensemble: {key: mesh.layers.stack.sugar.packing.seed, seeds: [1, 2, 3]}
+accept_failed_after: 9.5   # a run failing later (a crushed grain zone past its EOS range) keeps its metrics
 gauges: [input_line, transmitted_line]
 sweeps:
   - name: porosity

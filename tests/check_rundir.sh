@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Run directories never lose a user's data (issue 29, "data loss"):
+#  1. a directory crush did not write (no .crush_run marker) is never replaced, --force or not,
+#     even when it holds a deck.yaml;
+#  2. in a run directory of its own crush replaces only what it wrote: a user's file in it is refused;
+#  3. a completed run survives a rerun that fails (exit 3): the new run stays in DIR.partial;
+#  4. one process at a time: a second crush into a locked directory exits 2 naming the holder's pid.
+set -uo pipefail
+exe=$1; src=$2; work=$3
+export OMP_PROC_BIND=false OMP_NUM_THREADS=1
+rm -rf "$work"; mkdir -p "$work"
+deck="$src/inputs/verification/sod.yaml"
+fail=0
+bad() { echo "FAIL $*"; fail=1; }
+ok() { echo "ok   $*"; }
+
+# 1. a user's project folder with a deck in it
+mkdir -p "$work/proj"; cp "$deck" "$work/proj/deck.yaml"; echo "my thesis" > "$work/proj/thesis.txt"
+for f in "" "--force"; do
+  "$exe" run "$work/proj/deck.yaml" --out "$work/proj" --quiet $f >/dev/null 2>"$work/e1"; rc=$?
+  [ $rc -eq 2 ] && grep -q "not a crush run directory" "$work/e1" && grep -q "my thesis" "$work/proj/thesis.txt" \
+    && ok "a folder crush did not write is refused ${f:-without --force} (exit 2), its files intact" \
+    || bad "folder not refused ${f}: rc $rc, $(cat "$work/e1")"
+done
+# 2. a note dropped into a run directory
+"$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>&1 || bad "first run"
+[ -f "$work/run/.crush_run" ] || bad "no .crush_run marker in a run directory"
+echo "notes" > "$work/run/notes.txt"
+"$exe" run "$deck" --out "$work/run" --quiet --force >/dev/null 2>"$work/e2"; rc=$?
+[ $rc -eq 2 ] && grep -q "notes.txt" "$work/e2" && [ -f "$work/run/notes.txt" ] \
+  && ok "a user's file in a run directory: refused naming it (exit 2), kept" || bad "notes: rc $rc $(cat "$work/e2")"
+rm "$work/run/notes.txt"
+# 3. a completed run, then a rerun that fails
+cp "$work/run/summary.json" "$work/summary.before"
+"$exe" run "$deck" --out "$work/run" --quiet --set debug.inject_nan_cycle=5 --set debug.inject_nan_field=zone_e \
+  >/dev/null 2>"$work/e3"; rc=$?
+[ $rc -eq 3 ] || bad "the failing rerun exited $rc, not 3"
+cmp -s "$work/summary.before" "$work/run/summary.json" && grep -q '"completed"' "$work/run/summary.json" \
+  && [ -f "$work/run.partial/summary.json" ] && grep -q "previous completed run" "$work/e3" \
+  && ok "a failed rerun keeps the completed run; the failure is in run.partial" || bad "completed run lost: $(cat "$work/e3")"
+# ... and a rerun that completes replaces it
+"$exe" run "$deck" --out "$work/run" --quiet --set time.end=0.1 >/dev/null 2>&1 || bad "completing rerun"
+grep -q '"final_time": 0.1' "$work/run/summary.json" && ok "a completed rerun replaces it" || bad "not replaced"
+# 4. the lock
+echo 4242 > "$work/run.lock"
+flock -n "$work/run.lock" sleep 4 & holder=$!
+sleep 0.5
+"$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>"$work/e4"; rc=$?
+[ $rc -eq 2 ] && grep -q "pid 4242" "$work/e4" && ok "a locked run directory: exit 2 naming the holder" \
+  || bad "lock: rc $rc $(cat "$work/e4")"
+wait $holder
+"$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>&1 && ok "the lock is released with its holder" || bad "after the lock"
+exit $fail
