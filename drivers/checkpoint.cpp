@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <type_traits>
 
@@ -250,11 +251,28 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
       rs.work.clear();
       for (size_t i = 0; i < names.size(); ++i) rs.work[names[i]] = values[i];
     }
+    // every value read is checked before it is used (a checkpoint may come from anywhere)
+    if (!(rs.t >= 0.0) || !std::isfinite(rs.t)) refuse(path, "run/t is not a time (negative or not finite)");
+    if (rs.cycle < 0) refuse(path, "run/cycle is negative");
+    if (!(rs.dt_last >= 0.0) || !std::isfinite(rs.dt_last)) refuse(path, "run/dt_last is not a step (negative or not finite)");
+    if (!(rs.cand.dt > 0.0)) refuse(path, "run/cand_dt is not a positive step");
+    if (rs.cand.cause < 0 || rs.cand.cause >= num_dt_causes())
+      refuse(path, "run/cand_cause " + std::to_string(rs.cand.cause) + " is not a dt cause (0.." +
+                       std::to_string(num_dt_causes() - 1) + ")");
+    if (rs.cand.id < 0) refuse(path, "run/cand_id is negative");
     rs.limit_count = h.longs("run/limit_count");  // its causes: the built-in ones and the deck's contributors'
     if (rs.limit_count.size() < static_cast<size_t>(kNumBuiltinDtLimits)) refuse(path, "too few dt cause counts");
+    if (rs.limit_count.size() > static_cast<size_t>(num_dt_causes()))
+      refuse(path, "run/limit_count has " + std::to_string(rs.limit_count.size()) + " dt causes, this run knows " +
+                       std::to_string(num_dt_causes()));
+    for (long long c : rs.limit_count)
+      if (c < 0) refuse(path, "run/limit_count has a negative count");
     const auto lz = h.longs("run/limit_zone_ids"), lc = h.longs("run/limit_zone_counts", lz.size());
     rs.limit_zone.clear();
-    for (size_t i = 0; i < lz.size(); ++i) rs.limit_zone[lz[i]] = lc[i];
+    for (size_t i = 0; i < lz.size(); ++i) {
+      if (lz[i] < 0 || lc[i] < 0) refuse(path, "run/limit_zone_ids or _counts has a negative entry");
+      rs.limit_zone[lz[i]] = lc[i];
+    }
     rs.dt_log = h.text("run/dt_log");
     rs.wall_before = h.real("run/wall_before");
     rs.segment = static_cast<int>(h.integer("run/segment"));
@@ -276,7 +294,19 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
     const auto files = split_lines(h.text("snapshots/files"));
     if (files.size() != st.size()) refuse(path, "inconsistent snapshot list");
     rs.snaps.clear();
-    for (size_t i = 0; i < st.size(); ++i) rs.snaps.push_back({st[i], files[i], snn[i], snz[i]});
+    for (size_t i = 0; i < st.size(); ++i) {
+      // a snapshot is a plain file name crush writes (snap_NNNNN.h5), never a path: the restart
+      // copies these files into the new run directory
+      const std::string& f = files[i];
+      bool plain = f.size() >= 13 && f.rfind("snap_", 0) == 0 && f.compare(f.size() - 3, 3, ".h5") == 0;
+      for (size_t k = 5; plain && k + 3 < f.size(); ++k) plain = f[k] >= '0' && f[k] <= '9';
+      if (!plain) refuse(path, "snapshot name '" + f + "' is not a snapshot file name (snap_NNNNN.h5)");
+      if (snn[i] != P.mesh.num_nodes || snz[i] != P.mesh.num_zones)
+        refuse(path, "snapshot " + f + " is of another mesh (" + std::to_string(snn[i]) + " nodes, " +
+                         std::to_string(snz[i]) + " zones)");
+      if (!std::isfinite(st[i]) || st[i] < 0.0) refuse(path, "snapshot " + f + " has no valid time");
+      rs.snaps.push_back({st[i], f, snn[i], snz[i]});
+    }
   } catch (const DeckError&) {
     throw;
   } catch (const std::exception& e) {

@@ -237,8 +237,9 @@ def plot_bands(out, s, tasks, gauges):
         return None
     ax.set_xlabel("time after impact (us)")
     ax.set_ylabel("particle velocity (m/s)")
-    ax.set_title(f"{s['name']}: ensemble mean +- 1 sigma ({', '.join(gauges)}: " +
-                 ", ".join(f"{styles[j % 4]}" for j in range(len(gauges))) + ")")
+    names = {"-": "solid", "--": "dashed", ":": "dotted", "-.": "dash-dot"}
+    ax.set_title(f"{s['name']}: ensemble mean +- 1 sigma; " +
+                 ", ".join(f"{g} {names[styles[j % 4]]}" for j, g in enumerate(gauges)), fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

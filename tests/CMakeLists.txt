@@ -45,6 +45,10 @@ add_test(NAME Mesoscale.DeterminismRestartConservation
 add_test(NAME Cli.RunDirectoryNeverLosesUserData
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rundir.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/rundir)
+# Crafted checkpoints are refused before any value in them is used (issue 29).
+add_test(NAME Restart.UntrustedCheckpointIsRefused
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_untrusted_ckpt.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/untrusted)
 # The README's deck reference is generated from the schema and must match it.
 add_test(NAME Docs.DeckReferenceMatchesSchema
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)

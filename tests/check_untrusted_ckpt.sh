@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# A checkpoint can come from anywhere (issue 29, "untrusted files"): values crafted into one must be
+# refused (exit 2, naming the problem) before they are used -- a dt-cause code used as an index, a
+# negative count, a snapshot "name" that is a path out of the run directory, a snapshot of another
+# mesh -- and nothing is written outside the run directory.
+set -uo pipefail
+exe=$1; src=$2; work=$3
+export OMP_PROC_BIND=false OMP_NUM_THREADS=1
+rm -rf "$work"; mkdir -p "$work"
+fail=0
+"$exe" run "$src/inputs/verification/sod.yaml" --out "$work/run" --quiet --set checkpoint.every_cycles=50 \
+  --set "output.snapshot_times=[0.05,0.1]" >/dev/null 2>&1 || { echo "FAIL base run"; exit 1; }
+ck=$(ls "$work/run/checkpoints/" | sort | tail -1)
+craft() {  # name, python statement on h5py File f, expected message
+  cp "$work/run/checkpoints/$ck" "$work/$1.h5"
+  /usr/bin/python3 - "$work/$1.h5" "$2" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r+")
+def put(name, value, dtype=None):
+    v = np.asarray(value, dtype=dtype if dtype else f[name].dtype)
+    del f[name]
+    f.create_dataset(name, data=v)
+def text(name, s):
+    put(name, np.frombuffer(s.encode(), dtype=np.int8))
+exec(sys.argv[2])
+f.close()
+PY
+  "$exe" run --restart "$work/$1.h5" --out "$work/out_$1" --quiet >/dev/null 2>"$work/$1.err"; rc=$?
+  if [ $rc -eq 2 ] && grep -q -- "$3" "$work/$1.err" && [ ! -e "$work/out_$1" ]; then
+    echo "ok   $1: exit 2, $(grep -o -- "$3.*" "$work/$1.err" | head -1 | cut -c1-90)"
+  else
+    echo "FAIL $1: exit $rc: $(cat "$work/$1.err")"; fail=1
+  fi
+}
+craft dt_cause_out_of_range 'put("run/cand_cause", [999])' "is not a dt cause"
+craft dt_cause_negative 'put("run/cand_cause", [-3])' "is not a dt cause"
+craft too_many_dt_causes 'put("run/limit_count", [1] * 40)' "dt causes, this run knows"
+craft negative_count 'put("run/limit_count", [1, -5, 0, 0, 0, 0])' "negative count"
+craft snapshot_path_escape 'text("snapshots/files", "../../escape.h5\nsnap_00001.h5\n")' "is not a snapshot file name"
+craft snapshot_other_mesh 'put("snapshots/nz", [7, 7])' "of another mesh"
+craft time_not_finite 'put("run/t", [float("nan")])' "is not a time"
+[ ! -e "$work/../escape.h5" ] && [ ! -e "$work/escape.h5" ] || { echo "FAIL a file was written outside"; fail=1; }
+exit $fail
