@@ -186,6 +186,8 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
   try {
     const H5In h(path);
     if (!h.has("meta/format") || h.text("meta/format") != kFormatName) refuse(path, "not a crush checkpoint");
+    if (!h.has_checksums()) refuse(path, "has no checksums (altered, or written by a crush before checksums)");
+    h.verify_all();  // every dataset against its checksum: a flipped bit anywhere is refused here
     const long long fv = h.integer("meta/format_version");
     if (fv != kFormatVersion)
       refuse(path, "checkpoint format " + std::to_string(fv) + ", this crush reads format " +
@@ -320,17 +322,29 @@ std::string resolve_checkpoint(const std::string& arg) {
   while (d.size() > 1 && d.back() == '/') d.pop_back();
   if (!fs::is_directory(d) && !fs::is_directory(d + ".partial"))
     refuse(arg, "no such checkpoint file or run directory");
-  std::string best;
-  long long best_cycle = -1;
+  std::vector<std::pair<long long, std::string>> all;
   for (const std::string& dir : {d + "/checkpoints", d + ".partial/checkpoints", d}) {
     if (!fs::is_directory(dir)) continue;
     for (const auto& e : fs::directory_iterator(dir)) {
       const long long c = checkpoint_cycle_from_name(e.path().filename().string());
-      if (c > best_cycle) best_cycle = c, best = e.path().string();
+      if (c >= 0) all.emplace_back(c, e.path().string());
     }
   }
-  if (best.empty()) refuse(arg, "no checkpoint (checkpoints/ckpt_*.h5) in this run directory or its .partial");
-  return best;
+  if (all.empty()) refuse(arg, "no checkpoint (checkpoints/ckpt_*.h5) in this run directory or its .partial");
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+  // the newest checkpoint that is whole: a truncated or corrupt one is passed over, and said so
+  std::string why;
+  for (const auto& [c, p] : all) {
+    try {
+      read_checkpoint_meta(p);
+      if (!why.empty())
+        std::fprintf(stderr, "crush: warning: falling back to %s (cycle %lld): %s\n", p.c_str(), c, why.c_str());
+      return p;
+    } catch (const DeckError& e) {
+      why += (why.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  refuse(arg, "no valid checkpoint: " + why);
 }
 
 }  // namespace crush

@@ -1,5 +1,8 @@
 #include "h5io.hpp"
 
+#include <cstdlib>
+#include <cstring>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -27,6 +30,23 @@ H5Out::~H5Out() {
   }
 }
 
+unsigned long long h5_checksum(const void* data, size_t bytes) {
+  unsigned long long h = 1469598103934665603ull;
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+namespace {
+char type_code(hid_t t) {
+  if (H5Tequal(t, H5T_NATIVE_DOUBLE) > 0) return 'd';
+  if (H5Tequal(t, H5T_NATIVE_INT) > 0) return 'i';
+  if (H5Tequal(t, H5T_NATIVE_LLONG) > 0) return 'l';
+  return 'c';
+}
+size_t type_size(char c) { return c == 'd' ? sizeof(double) : c == 'i' ? sizeof(int) : c == 'l' ? sizeof(long long) : 1; }
+}  // namespace
+
 void H5Out::write(const std::string& name, hid_t type, const void* data, size_t n0, size_t n1) {
   hsize_t dims[2] = {n0, n1};
   const hid_t space = H5Screate_simple(n1 ? 2 : 1, dims, nullptr);
@@ -36,6 +56,10 @@ void H5Out::write(const std::string& name, hid_t type, const void* data, size_t 
   if (ds >= 0) H5Dclose(ds);
   H5Sclose(space);
   if (ds < 0 || st < 0) throw std::runtime_error("HDF5: cannot write dataset '" + name + "' to " + tmp_);
+  const char c = type_code(type);
+  char b[64];
+  std::snprintf(b, sizeof b, " %c %016llx\n", c, h5_checksum(data, n0 * (n1 ? n1 : 1) * type_size(c)));
+  sums_ += name + b;
 }
 
 void H5Out::reals(const std::string& name, const double* d, size_t n0, size_t n1) {
@@ -52,6 +76,16 @@ void H5Out::group(const std::string& name) {
 }
 
 void H5Out::commit() {
+  {
+    const std::string sums = sums_;  // not itself listed
+    hsize_t n = sums.size();
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t ds = H5Dcreate2(file_, "checksums", H5T_NATIVE_CHAR, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const herr_t st = ds >= 0 && n > 0 ? H5Dwrite(ds, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, sums.data()) : (ds >= 0 ? 0 : -1);
+    if (ds >= 0) H5Dclose(ds);
+    H5Sclose(space);
+    if (st < 0) throw std::runtime_error("HDF5: cannot write the checksums to " + tmp_);
+  }
   const bool ok = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0 && H5Fclose(file_) >= 0;
   file_ = -1;
   if (!ok) {
@@ -68,6 +102,26 @@ void H5Out::commit() {
 
 H5In::H5In(std::string path) : path_(std::move(path)) {
   file_ = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_ >= 0 && has("checksums")) {
+    const auto d = dims("checksums");
+    std::string t(d.empty() ? 0 : d[0], '\0');
+    if (!t.empty()) {
+      const hid_t ds = H5Dopen2(file_, "checksums", H5P_DEFAULT);
+      const herr_t st = ds >= 0 ? H5Dread(ds, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, &t[0]) : -1;
+      if (ds >= 0) H5Dclose(ds);
+      if (st < 0) throw std::runtime_error(path_ + ": cannot read its checksums");
+    }
+    size_t a = 0;
+    while (a < t.size()) {
+      const size_t e = t.find('\n', a);
+      const std::string line = t.substr(a, e == std::string::npos ? std::string::npos : e - a);
+      a = e == std::string::npos ? t.size() : e + 1;
+      const size_t s2 = line.rfind(' '), s1 = s2 == std::string::npos || s2 == 0 ? std::string::npos : line.rfind(' ', s2 - 1);
+      if (s1 == std::string::npos || s2 != s1 + 2) throw std::runtime_error(path_ + ": malformed checksum list");
+      sums_.push_back({line.substr(0, s1), Sum{line[s1 + 1], std::strtoull(line.c_str() + s2 + 1, nullptr, 16)}});
+    }
+    if (sums_.empty()) sums_.push_back({"", Sum{'c', 0}});  // a file with no datasets still "has" checksums
+  }
   if (file_ < 0) throw std::runtime_error(path_ + ": cannot open as an HDF5 file");
 }
 H5In::~H5In() {
@@ -113,7 +167,31 @@ std::vector<T> H5In::read(const std::string& name, hid_t type, size_t expect) co
   const herr_t st = ds >= 0 ? H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : -1;
   if (ds >= 0) H5Dclose(ds);
   if (st < 0) throw std::runtime_error(path_ + ": cannot read dataset '" + name + "'");
+  if (!sums_.empty()) {
+    const Sum* c = sum_of(name);
+    if (!c) throw std::runtime_error(path_ + ": dataset '" + name + "' has no checksum (the file was altered)");
+    if (h5_checksum(v.data(), n * sizeof(T)) != c->hash || type_size(c->type) != sizeof(T))
+      throw std::runtime_error(path_ + ": dataset '" + name + "' fails its checksum (the file is corrupt)");
+  }
   return v;
+}
+
+const H5In::Sum* H5In::sum_of(const std::string& name) const {
+  for (const auto& [n, s] : sums_)
+    if (n == name) return &s;
+  return nullptr;
+}
+
+void H5In::verify_all() const {
+  for (const auto& [n, s] : sums_) {
+    if (n.empty()) continue;
+    switch (s.type) {
+      case 'd': read<double>(n, H5T_NATIVE_DOUBLE, size_t(-1)); break;
+      case 'i': read<int>(n, H5T_NATIVE_INT, size_t(-1)); break;
+      case 'l': read<long long>(n, H5T_NATIVE_LLONG, size_t(-1)); break;
+      default: read<char>(n, H5T_NATIVE_CHAR, size_t(-1)); break;
+    }
+  }
 }
 
 std::vector<double> H5In::reals(const std::string& name, size_t e) const { return read<double>(name, H5T_NATIVE_DOUBLE, e); }

@@ -31,7 +31,11 @@ class H5Out {
   void write(const std::string& name, hid_t type, const void* data, size_t n0, size_t n1);
   std::string path_, tmp_;
   hid_t file_ = -1;
+  std::string sums_;  // "name type hash" per dataset, written as the dataset `checksums` by commit()
 };
+
+// FNV-1a 64 of a dataset's bytes (native layout), the checksum files carry per dataset.
+unsigned long long h5_checksum(const void* data, size_t bytes);
 
 class H5In {
  public:
@@ -48,12 +52,19 @@ class H5In {
   long long integer(const std::string& name) const { return longs(name, 1)[0]; }
   std::string text(const std::string& name) const;
   const std::string& path() const { return path_; }
+  // Checksums: a file crush wrote has a `checksums` dataset; with it every read is verified (a
+  // mismatch throws naming the dataset). verify_all() reads and checks every dataset it lists.
+  bool has_checksums() const { return !sums_.empty(); }
+  void verify_all() const;
 
  private:
   template <class T>
   std::vector<T> read(const std::string& name, hid_t type, size_t expect) const;
   std::string path_;
   hid_t file_ = -1;
+  struct Sum { char type; unsigned long long hash; };
+  std::vector<std::pair<std::string, Sum>> sums_;
+  const Sum* sum_of(const std::string& name) const;
 };
 
 }  // namespace crush
