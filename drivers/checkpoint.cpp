@@ -185,9 +185,8 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
   CheckpointMeta m;
   try {
     const H5In h(path);
+    h.verify(false);
     if (!h.has("meta/format") || h.text("meta/format") != kFormatName) refuse(path, "not a crush checkpoint");
-    if (!h.has_checksums()) refuse(path, "has no checksums (altered, or written by a crush before checksums)");
-    h.verify_all();  // every dataset against its checksum: a flipped bit anywhere is refused here
     const long long fv = h.integer("meta/format_version");
     if (fv != kFormatVersion)
       refuse(path, "checkpoint format " + std::to_string(fv) + ", this crush reads format " +
@@ -201,6 +200,11 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
     if (m.schema_hash != schema_fingerprint())
       refuse(path, "written with another deck schema (fingerprint " + m.schema_hash + ", this crush has " +
                        schema_fingerprint() + "); restart it with the crush that wrote it (" + m.git_hash + ")");
+    // then every dataset against its checksum (a flipped bit anywhere is refused here); the version
+    // and schema come first (read unverified), as the more useful message for a file of another crush
+    h.verify(true);
+    if (!h.has_checksums()) refuse(path, "has no checksums (altered, or written by a crush before checksums)");
+    h.verify_all();
     m.deck_file = h.text("meta/deck_file");
     m.deck_text = h.text("meta/deck_text");
     m.overrides = split_lines(h.text("meta/deck_overrides"));

@@ -167,7 +167,7 @@ std::vector<T> H5In::read(const std::string& name, hid_t type, size_t expect) co
   const herr_t st = ds >= 0 ? H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : -1;
   if (ds >= 0) H5Dclose(ds);
   if (st < 0) throw std::runtime_error(path_ + ": cannot read dataset '" + name + "'");
-  if (!sums_.empty()) {
+  if (!sums_.empty() && verify_) {
     const Sum* c = sum_of(name);
     if (!c) throw std::runtime_error(path_ + ": dataset '" + name + "' has no checksum (the file was altered)");
     if (h5_checksum(v.data(), n * sizeof(T)) != c->hash || type_size(c->type) != sizeof(T))
@@ -183,6 +183,7 @@ const H5In::Sum* H5In::sum_of(const std::string& name) const {
 }
 
 void H5In::verify_all() const {
+  verify_ = true;
   for (const auto& [n, s] : sums_) {
     if (n.empty()) continue;
     switch (s.type) {

@@ -55,6 +55,7 @@ class H5In {
   // Checksums: a file crush wrote has a `checksums` dataset; with it every read is verified (a
   // mismatch throws naming the dataset). verify_all() reads and checks every dataset it lists.
   bool has_checksums() const { return !sums_.empty(); }
+  void verify(bool on) const { verify_ = on; }  // off: reads are not checked (identity fields read first)
   void verify_all() const;
 
  private:
@@ -64,6 +65,7 @@ class H5In {
   hid_t file_ = -1;
   struct Sum { char type; unsigned long long hash; };
   std::vector<std::pair<std::string, Sum>> sums_;
+  mutable bool verify_ = true;
   const Sum* sum_of(const std::string& name) const;
 };
 

@@ -51,7 +51,6 @@ int usage(const char* msg = nullptr) {
 // kRunMarker (the run's identity), and in it only what it wrote; the previous completed run stays
 // until a new one completes; one process at a time holds DIR.lock.
 const char* const kRunMarker = ".crush_run";
-bool is_crush_run_dir(const fs::path& d) { return fs::is_regular_file(d / kRunMarker); }
 
 // What crush writes into a run directory: a name not in this list is the user's.
 bool crush_wrote(const fs::path& rel) {
@@ -81,6 +80,13 @@ std::vector<std::string> foreign_entries(const fs::path& d) {
   std::sort(v.begin(), v.end());
   return v;
 }
+// A run directory: it has crush's marker, or (written before the marker) a summary.json and
+// nothing but files crush writes -- replacing it then loses nothing of the user's.
+bool is_crush_run_dir(const fs::path& d) {
+  if (fs::is_regular_file(d / kRunMarker)) return true;
+  return fs::is_regular_file(d / "summary.json") && foreign_entries(d).empty();
+}
+
 // The run identity: a fresh one, or the one in the marker of the run a checkpoint continues.
 std::string run_identity(const fs::path& continues) {
   if (!continues.empty()) {

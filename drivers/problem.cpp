@@ -14,6 +14,7 @@
 #include "mesh_gen.hpp"
 #include "packing.hpp"
 #include "setup.hpp"
+#include "dt_vote.hpp"
 
 namespace crush {
 
@@ -472,6 +473,9 @@ void read_contact(const DeckNode& root, Problem& P) {
     P.contact_note = "inactive: the mesh has one body (mesh.blocks.interfaces: glued?)";
     return;
   }
+  // the contact's dt cause, known from setup on (a checkpoint's per-cause counts are checked against
+  // the causes of this problem before the run starts; Contact registers the same name again)
+  register_dt_cause("contact");
   const auto pairs = c.child("pairs").list();
   if (pairs.empty()) return;  // every body against every other
   std::vector<std::vector<int>> sets;  // distinct body sets named by the pairs: the groups
