@@ -9,10 +9,11 @@
 # A benchmark that falls more than 10% below the best stored runs --confirm more rounds (default 2;
 # only the flagged ones) before the comparison is final: a phase of the VM that hit one benchmark
 # passes, a real regression stays below. Only the final comparison stores (--store) or fails.
+# (the default filter leaves out BM_Case_SugarMesoscale, ~4 min a round: --filter BM_ runs it too)
 # usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S] [--rounds N] [--confirm N] [--store]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-filter="BM_" out="build/bench" mt=0.3 rounds=2 confirm=2 store=""
+filter="-BM_Case_SugarMesoscale" out="build/bench" mt=0.3 rounds=2 confirm=2 store=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --filter) filter=$2; shift 2 ;;
