@@ -54,7 +54,8 @@ const char* const kRunMarker = ".crush_run";
 
 // What crush writes into a run directory: a name not in this list is the user's.
 bool crush_wrote(const fs::path& rel) {
-  const std::string n = rel.filename().string();
+  std::string n = rel.filename().string();
+  if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0) n.resize(n.size() - 4);  // a write cut short
   static const char* exact[] = {".crush_run", "deck.yaml", "deck_effective.yaml", "summary.json", "gauges.csv",
                                 "final_zones.csv", "dt_history.csv", "fields.xdmf", "checkpoints"};
   for (const char* e : exact)
