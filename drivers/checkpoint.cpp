@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <type_traits>
 
 #include "h5io.hpp"
@@ -121,6 +122,7 @@ void write_checkpoint(const std::string& path, const Problem& Pc, const RunState
   h.text("meta/deck_text", meta.deck_text);
   h.text("meta/deck_overrides", join_lines(meta.overrides));
   h.text("meta/reason", meta.reason);
+  h.text("meta/run_id", meta.run_id);
   h.text("meta/backend", ExecSpace::name());
   h.integer("meta/num_zones", P.mesh.num_zones);
   h.integer("meta/num_nodes", P.mesh.num_nodes);
@@ -209,6 +211,7 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
     m.deck_text = h.text("meta/deck_text");
     m.overrides = split_lines(h.text("meta/deck_overrides"));
     m.reason = h.text("meta/reason");
+    m.run_id = h.has("meta/run_id") ? h.text("meta/run_id") : "";
     m.cycle = h.integer("run/cycle");
     m.t = h.real("run/t");
   } catch (const DeckError&) {
@@ -336,11 +339,26 @@ std::string resolve_checkpoint(const std::string& arg) {
   }
   if (all.empty()) refuse(arg, "no checkpoint (checkpoints/ckpt_*.h5) in this run directory or its .partial");
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+  // the run the directory belongs to (its marker, or its .partial's): another run's checkpoint
+  // dropped into it is passed over (and left where it is), never continued
+  std::string own;
+  for (const std::string& m : {d + "/.crush_run", d + ".partial/.crush_run"}) {
+    std::ifstream in(m);
+    for (std::string line; own.empty() && std::getline(in, line);)
+      if (line.rfind("id: ", 0) == 0) own = line.substr(4);
+    if (!own.empty()) break;
+  }
   // the newest checkpoint that is whole: a truncated or corrupt one is passed over, and said so
   std::string why;
   for (const auto& [c, p] : all) {
     try {
-      read_checkpoint_meta(p);
+      const CheckpointMeta m = read_checkpoint_meta(p);
+      if (!own.empty() && m.run_id != own) {
+        std::fprintf(stderr, "crush: warning: %s belongs to another run (%s, this directory's is %s): not continued, "
+                             "left in place\n", p.c_str(), m.run_id.empty() ? "unknown" : m.run_id.c_str(), own.c_str());
+        why += (why.empty() ? "" : "; ") + p + " belongs to another run";
+        continue;
+      }
       if (!why.empty())
         std::fprintf(stderr, "crush: warning: falling back to %s (cycle %lld): %s\n", p.c_str(), c, why.c_str());
       return p;

@@ -35,6 +35,7 @@ struct CheckpointMeta {
   std::string deck_file, deck_text;
   std::vector<std::string> overrides;  // the --set assignments of the run
   std::string crush_version, git_hash, schema_hash, reason;
+  std::string run_id;  // the identity of the run (its directory's .crush_run marker); "" if unknown
   long long cycle = 0;
   double t = 0.0;
 };

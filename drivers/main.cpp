@@ -25,6 +25,7 @@
 #include "packing.hpp"
 #include "problem.hpp"
 #include "checkpoint.hpp"
+#include "h5io.hpp"
 #include "run.hpp"
 
 namespace fs = std::filesystem;
@@ -86,6 +87,14 @@ std::vector<std::string> foreign_entries(const fs::path& d) {
 bool is_crush_run_dir(const fs::path& d) {
   if (fs::is_regular_file(d / kRunMarker)) return true;
   return fs::is_regular_file(d / "summary.json") && foreign_entries(d).empty();
+}
+
+// The identity in a run directory's marker ("" if none).
+std::string run_identity_of(const fs::path& d) {
+  std::ifstream in(d / kRunMarker);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("id: ", 0) == 0) return line.substr(4);
+  return "";
 }
 
 // The run identity: a fresh one, or the one in the marker of the run a checkpoint continues.
@@ -321,7 +330,22 @@ int main(int argc, char** argv) {
           throw DeckError("--out " + out + ": exists, is not empty and is not a crush run directory (no " + kRunMarker +
                           "): crush will not replace it; choose another directory");
         if (fs::exists(dir) && is_crush_run_dir(dir)) {
-          const auto foreign = foreign_entries(dir);
+          auto foreign = foreign_entries(dir);
+          // another run's checkpoint dropped into it is the user's too: never replaced
+          const std::string own = run_identity_of(dir);
+          if (!own.empty() && fs::is_directory(dir / "checkpoints"))
+            for (const auto& e : fs::directory_iterator(dir / "checkpoints")) {
+              if (checkpoint_cycle_from_name(e.path().filename().string()) < 0) continue;
+              std::string id;  // unreadable (truncated) or without an identity: this run's leftover
+              try {
+                const H5In h(e.path().string());
+                h.verify(false);
+                if (h.has("meta/run_id")) id = h.text("meta/run_id");
+              } catch (const std::exception&) {
+              }
+              if (!id.empty() && id != own)
+                foreign.push_back("checkpoints/" + e.path().filename().string() + " (another run's)");
+            }
           if (!foreign.empty()) {
             std::string l;
             for (size_t i = 0; i < foreign.size() && i < 8; ++i) l += (i ? ", " : "") + foreign[i];
@@ -376,6 +400,7 @@ int main(int argc, char** argv) {
         opt.deck_file = deck_file;
         opt.quiet = quiet;
         opt.overrides = all_sets;
+        opt.run_id = run_id;
         const RunResult R = run_problem(P, deck, opt, ckpt.empty() ? nullptr : &rs);
         // a completed earlier run survives a new run that fails or is interrupted: the new one then
         // stays beside it (DIR.partial, from which --restart continues), named in the message

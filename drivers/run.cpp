@@ -325,6 +325,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     meta.deck_text = deck.text();
     meta.overrides = opt.overrides;
     meta.reason = reason;
+    meta.run_id = opt.run_id;
     const std::string path = ckdir + "/" + checkpoint_name(rs.cycle);
     write_checkpoint(path, P, rs, meta, rs.wall_before + wall());
     R.last_checkpoint = path;

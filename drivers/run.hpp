@@ -15,6 +15,7 @@ struct RunOptions {
   std::string deck_file;  // for provenance
   bool quiet = false;     // no progress lines
   std::vector<std::string> overrides;  // the --set assignments (stored in checkpoints)
+  std::string run_id;                  // the run's identity (.crush_run), stored in checkpoints
 };
 
 struct RunResult {

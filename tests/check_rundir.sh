@@ -4,7 +4,9 @@
 #     even when it holds a deck.yaml;
 #  2. in a run directory of its own crush replaces only what it wrote: a user's file in it is refused;
 #  3. a completed run survives a rerun that fails (exit 3): the new run stays in DIR.partial;
-#  4. one process at a time: a second crush into a locked directory exits 2 naming the holder's pid.
+#  4. one process at a time: a second crush into a locked directory exits 2 naming the holder's pid;
+#  5. a checkpoint of another run dropped into a run directory is never continued by --restart DIR
+#     (the run identity is in the marker and in every checkpoint) and never deleted.
 set -uo pipefail
 exe=$1; src=$2; work=$3
 export OMP_PROC_BIND=false OMP_NUM_THREADS=1
@@ -50,4 +52,14 @@ sleep 0.5
   || bad "lock: rc $rc $(cat "$work/e4")"
 wait $holder
 "$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>&1 && ok "the lock is released with its holder" || bad "after the lock"
+# 5. another run's checkpoint in a run directory
+"$exe" run "$deck" --out "$work/a" --quiet --set checkpoint.every_cycles=40 --set checkpoint.keep=100 >/dev/null 2>&1 || bad "run a"
+"$exe" run "$deck" --out "$work/b" --quiet --set checkpoint.every_cycles=40 --set checkpoint.keep=100 --set time.end=0.3 \
+  >/dev/null 2>&1 || bad "run b"
+bnew=$(ls "$work/b/checkpoints/" | sort | tail -1)
+cp "$work/b/checkpoints/$bnew" "$work/a/checkpoints/"
+"$exe" run --restart "$work/a" --quiet >/dev/null 2>"$work/e5"; rc=$?
+grep -q "belongs to another run" "$work/e5" && [ -f "$work/a/checkpoints/$bnew" ] \
+  && ok "another run's checkpoint: not continued (rc $rc: $(grep -o 'crush: error.*' "$work/e5" | cut -c1-80)), left in place" \
+  || bad "foreign checkpoint: rc $rc $(cat "$work/e5")"
 exit $fail
