@@ -5,33 +5,4 @@
 # the grains outlined, solid_fraction.png, pressure_xt.png (slab-averaged), porosity_t.png,
 # pressure.gif. The packing is made at setup (Box2D, ~6 s) and cached under inputs/.crush_cache/.
 # usage: bash ci/meso.sh [--out DIR] [--set key=value ...]   (default DIR: runs/sugar_mesoscale)
-set -euo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-bash ci/setup.sh openmp
-cmake --preset openmp >/dev/null
-cmake --build --preset openmp --target crush
-export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
-out=runs/sugar_mesoscale
-args=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --out) out=$2; shift 2 ;;
-    *) args+=("$1"); shift ;;
-  esac
-done
-./build/openmp/crush run inputs/sugar_mesoscale.yaml --out "$out" "${args[@]}"
-echo "crush: pictures:"
-/usr/bin/python3 drivers/plot_meso.py "$out" | sed 's/^/  /'
-/usr/bin/python3 - "$out/summary.json" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-for g, m in s.get("gauge_metrics", {}).items():
-    rms = m.get("pre_arrival_rms_m_per_s")
-    print(f"crush: {g:17s} arrival {m['arrival_us']:.3f} us, plateau onset {m['onset_us']:.3f} us, "
-          f"plateau {m['plateau_m_per_s']:.1f} m/s, early peak {m['peak_excess_m_per_s']:+.1f} m/s"
-          + (f", pre-arrival rms {rms:.2f} m/s" if rms is not None else ""))
-o = s.get("overlap", {})
-if o:
-    print(f"crush: largest overlap at any snapshot {o['max_depth_cm'] * 1e4:.3f} um "
-          f"(tolerance {o['tolerance_cm'] * 1e4:.3f} um): {'ok' if o['within_tolerance'] else 'BEYOND TOLERANCE'}")
-PY
+exec bash "$(dirname "${BASH_SOURCE[0]}")/run_case.sh" inputs/sugar_mesoscale.yaml drivers/plot_meso.py runs/sugar_mesoscale "$@"

@@ -18,8 +18,10 @@ OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<do
       hmax = std::max(hmax, std::hypot(x[b] - x[a], y[b] - y[a]));
     }
   if (!(hmax > 0)) return r;
+  // a point inside a quad is within two edges of its centre along each axis: cells of 2 hmax, 3 x 3
+  const double h = 2.0 * hmax;
   auto cell = [&](double px, double py) {
-    return (static_cast<long long>(std::floor(py / hmax)) << 32) + static_cast<long long>(std::floor(px / hmax));
+    return (static_cast<long long>(std::floor(py / h)) << 32) + static_cast<long long>(std::floor(px / h));
   };
   std::unordered_map<long long, std::vector<int>> bins;
   for (int z = 0; z < nz; ++z) {

@@ -11,6 +11,7 @@
 
 #include "assembler.hpp"
 #include "mesh_deck.hpp"
+#include "overlap.hpp"
 #include "mesh_gen.hpp"
 #include "packing.hpp"
 #include "setup.hpp"
@@ -333,45 +334,25 @@ void build_surfaces(const DeckNode& root, Problem& P) {
 // inside a zone of another is a deck error naming both bodies. Zones binned on a grid (host, O(N)).
 void check_no_overlap(const DeckNode& root, const Problem& P, const HostMesh& hm) {
   if (hm.num_bodies < 2) return;
-  const int nz = hm.num_zones();
-  double hmax = 0.0, xmin = 1e300, ymin = 1e300;
-  for (int z = 0; z < nz; ++z)
+  double hmax = 0.0;
+  for (int z = 0; z < hm.num_zones(); ++z)
     for (int k = 0; k < 4; ++k) {
       const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
-      hmax = std::max(hmax, std::max(std::fabs(hm.x[b] - hm.x[a]), std::fabs(hm.y[b] - hm.y[a])));
-      xmin = std::min(xmin, hm.x[a]), ymin = std::min(ymin, hm.y[a]);
+      hmax = std::max(hmax, std::hypot(hm.x[b] - hm.x[a], hm.y[b] - hm.y[a]));
     }
-  if (!(hmax > 0.0)) return;
-  const double h = 2.0 * hmax;  // a zone's box fits in one cell and its neighbours
-  auto cell = [&](double x, double y) {
-    return (static_cast<long long>((y - ymin) / h) << 32) + static_cast<long long>((x - xmin) / h);
-  };
-  std::map<long long, std::vector<int>> bins;
-  for (int z = 0; z < nz; ++z) {
-    double cx = 0, cy = 0;
-    for (int k = 0; k < 4; ++k) cx += 0.25 * hm.x[hm.zone_nodes[4 * z + k]], cy += 0.25 * hm.y[hm.zone_nodes[4 * z + k]];
-    bins[cell(cx, cy)].push_back(z);
-  }
+  // the same geometric check summary.json's "overlap" makes at every snapshot (drivers/overlap.cpp)
+  const OverlapReport r = measure_overlap(hm.x, hm.y, hm.zone_nodes, hm.zone_body, hm.node_body, 1e-9 * hmax);
+  if (r.nodes_inside == 0) return;
   auto name = [&](int b) {
     for (const auto& [n, v] : P.body_names)
       if (v.size() == 1 && v[0] == b) return "'" + n + "'";
     return "body " + std::to_string(b);
   };
-  for (int n = 0; n < hm.num_nodes(); ++n) {
-    const long long c0 = cell(hm.x[n], hm.y[n]);
-    for (long long dy = -1; dy <= 1; ++dy)
-      for (long long dx = -1; dx <= 1; ++dx) {
-        auto it = bins.find(c0 + (dy << 32) + dx);
-        if (it == bins.end()) continue;
-        for (int z : it->second) {
-          if (hm.zone_body[z] == hm.node_body[n]) continue;
-          if (point_in_quad(hm, z, hm.x[n], hm.y[n], -1e-9 * hmax))  // strictly inside
-            root.child("mesh").fail("", name(hm.node_body[n]) + " and " + name(hm.zone_body[z]) +
-                                            " overlap: node " + std::to_string(n) + " at (" + std::to_string(hm.x[n]) +
-                                            ", " + std::to_string(hm.y[n]) + ") is inside zone " + std::to_string(z));
-        }
-      }
-  }
+  const int n = r.worst_node, z = r.worst_zone;
+  root.child("mesh").fail("", name(hm.node_body[n]) + " and " + name(hm.zone_body[z]) + " overlap: node " +
+                                  std::to_string(n) + " at (" + std::to_string(hm.x[n]) + ", " + std::to_string(hm.y[n]) +
+                                  ") is inside zone " + std::to_string(z) + " (" + std::to_string(r.nodes_inside) +
+                                  " nodes inside another body)");
 }
 
 // Gauges: a point given by (x, y) -> the nearest node of the zone that contains it; a node set
