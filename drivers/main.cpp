@@ -131,6 +131,17 @@ class RunLock {
       while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
       throw DeckError("--out " + dir.string() + ": another crush (pid " + holder + ") is running in it (" + path_ + ")");
     }
+    {  // a file of that name that is not a crush lock (a pid, or empty) is the user's: refuse, touch nothing
+      char b[64] = {0};
+      const ssize_t k = ::pread(fd_, b, sizeof b - 1, 0);
+      bool pid_like = k >= 0 && k < static_cast<ssize_t>(sizeof b - 1);
+      for (ssize_t i = 0; pid_like && i < k; ++i) pid_like = (b[i] >= '0' && b[i] <= '9') || b[i] == '\n';
+      if (!pid_like) {
+        ::close(fd_);
+        fd_ = -1;
+        throw DeckError("--out " + dir.string() + ": " + path_ + " exists and is not a crush lock: crush will not touch it");
+      }
+    }
     const std::string pid = std::to_string(::getpid()) + "\n";
     if (::ftruncate(fd_, 0) == 0) {
       ssize_t w = ::pwrite(fd_, pid.data(), pid.size(), 0);

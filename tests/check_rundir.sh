@@ -52,6 +52,11 @@ sleep 0.5
   || bad "lock: rc $rc $(cat "$work/e4")"
 wait $holder
 "$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>&1 && ok "the lock is released with its holder" || bad "after the lock"
+# 4b. a user's file that happens to be named DIR.lock is neither overwritten nor deleted
+echo "my lock notes" > "$work/other.lock"
+"$exe" run "$deck" --out "$work/other" --quiet >/dev/null 2>"$work/e4b"; rc=$?
+[ $rc -eq 2 ] && grep -q "my lock notes" "$work/other.lock" && ok "a user's DIR.lock file: refused (exit 2), kept" \
+  || bad "user lock file: rc $rc $(cat "$work/e4b")"
 # 5. another run's checkpoint in a run directory
 "$exe" run "$deck" --out "$work/a" --quiet --set checkpoint.every_cycles=40 --set checkpoint.keep=100 >/dev/null 2>&1 || bad "run a"
 "$exe" run "$deck" --out "$work/b" --quiet --set checkpoint.every_cycles=40 --set checkpoint.keep=100 --set time.end=0.3 \
