@@ -48,7 +48,8 @@ ZoneFields gather_zone_fields(const Problem& P) {
   auto hsxy = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_sxy);
   auto heps = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_eps_p);
   auto hwp = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_wp);
-  f.wp.resize(nz);
+  auto hlag = Kokkos::create_mirror_view_and_copy(HostSpace(), zs.zone_chi_lag);
+  f.wp.resize(nz), f.chi_lag.resize(nz);
   f.sxx.resize(nz), f.syy.resize(nz), f.sxy.resize(nz), f.eps_p.resize(nz), f.sigma_xx.resize(nz);
   for (int z = 0; z < nz; ++z) {
     double cx = 0, cy = 0, u = 0, v = 0;
@@ -63,6 +64,7 @@ ZoneFields gather_zone_fields(const Problem& P) {
     const MaterialResult mr = material_update(P.materials[mat(z)], rho(z), e(z), chi(z));
     f.cs_eq[z] = std::sqrt(mr.cs2_eq);
     f.sxx[z] = hsxx(z), f.syy[z] = hsyy(z), f.sxy[z] = hsxy(z), f.eps_p[z] = heps(z), f.wp[z] = hwp(z);
+    f.chi_lag[z] = hlag(z);
     f.sigma_xx[z] = -(p(z) + q(z)) + hsxx(z);  // longitudinal stress, tension positive
   }
   return f;
@@ -70,13 +72,13 @@ ZoneFields gather_zone_fields(const Problem& P) {
 
 void write_final_zones_csv(const std::string& path, const Problem& P) {
   const ZoneFields f = gather_zone_fields(P);
-  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters,cs_eq,s_xx,s_yy,s_xy,eps_p,sigma_xx\n";
+  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters,cs_eq,s_xx,s_yy,s_xy,eps_p,sigma_xx,chi_lag\n";
   char b[1024];
   for (size_t z = 0; z < f.rho.size(); ++z) {
-    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", z,
+    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", z,
                   P.region_names[f.region[z]].c_str(), f.cx[z], f.cy[z], f.rho[z], f.p[z], f.e[z], f.u[z],
                   f.v[z], f.cs[z], f.q[z], f.chi[z], f.iters[z], f.cs_eq[z], f.sxx[z], f.syy[z], f.sxy[z],
-                  f.eps_p[z], f.sigma_xx[z]);
+                  f.eps_p[z], f.sigma_xx[z], f.chi_lag[z]);
     s += b;
   }
   write_file_atomic(path, s);

@@ -23,7 +23,7 @@ inline Json json_num(double v) { return std::isfinite(v) ? Json(v) : Json(nullpt
 
 // Host copies of the zone-centred output fields.
 struct ZoneFields {
-  std::vector<double> cx, cy, rho, p, e, u, v, cs, q, chi, cs_eq, sxx, syy, sxy, eps_p, sigma_xx, wp;
+  std::vector<double> cx, cy, rho, p, e, u, v, cs, q, chi, cs_eq, sxx, syy, sxy, eps_p, sigma_xx, wp, chi_lag;
   std::vector<int> region, iters;
 };
 ZoneFields gather_zone_fields(const Problem& P);

@@ -94,6 +94,7 @@ Material make_material(const DeckNode& m) {
       mat.porous.reversible = p.boolean("reversible") ? 1 : 0;
       mat.porous.tol = p.real("tolerance");
       mat.porous.max_iter = p.integer("max_iterations");
+      mat.porous.tau = p.real("relaxation_time");
       mk_prepare(mat.porous);
     } else if (pk != "p_alpha") {
       por.fail(pk, "unknown porous model '" + pk + "' (this crush has menikoff_kober, p_alpha)");
@@ -106,6 +107,7 @@ Material make_material(const DeckNode& m) {
       mat.porous.curve = p.str("curve") == "quadratic" ? kCrushQuadratic : kCrushLinear;
       mat.porous.tol = p.real("tolerance");
       mat.porous.max_iter = p.integer("max_iterations");
+      mat.porous.tau = p.real("relaxation_time");
     }
   }
   return mat;

@@ -204,6 +204,11 @@ std::vector<KeySpec> build() {
                    "Newton stop: |F(chi)| <= tolerance * g(chi)", true));
   k.push_back(integer("materials.*.porous.menikoff_kober.max_iterations", "60", 1, 1000,
                       "iteration cap; a zone that does not converge stops the run"));
+  k.push_back(real("materials.*.porous.menikoff_kober.relaxation_time", "us", "0", 0, 1e3,
+                   "rate-dependent compaction: chi relaxes toward its equilibrium, dchi/dt = (chi_eq - chi)/tau, "
+                   "integrated exactly over each step (stable for any dt/tau); 0 = rate independent "
+                   "(equilibrium every step, bit for bit the model without the key). The non-equilibrium "
+                   "response is MK's frozen one (the solid at fixed chi): see the README on the precursor"));
   k.push_back(sec("materials.*.porous.p_alpha",
                   "classical P-alpha (Herrmann, Carroll-Holt): P = P_s(alpha rho, e)/alpha, alpha on a crush curve"));
   k.push_back(real("materials.*.porous.p_alpha.alpha0", "", "", 1, inf, "initial distension rho_s/rho", true));
@@ -214,6 +219,9 @@ std::vector<KeySpec> build() {
   k.push_back(real("materials.*.porous.p_alpha.tolerance", "", "1e-13", 0, 1e-3,
                    "Newton stop: |alpha - alpha_c(P)| <= tolerance * alpha", true));
   k.push_back(integer("materials.*.porous.p_alpha.max_iterations", "60", 1, 1000, "iteration cap"));
+  k.push_back(real("materials.*.porous.p_alpha.relaxation_time", "us", "0", 0, 1e3,
+                   "rate-dependent compaction: chi = 1/alpha relaxes toward the crush curve's value, "
+                   "dchi/dt = (chi_eq - chi)/tau; 0 = rate independent"));
 
   k.push_back(sec("materials.*.strength", "deviatoric strength: hypoelastic (Jaumann rate) with J2 radial return"));
   k.push_back(real("materials.*.strength.shear_modulus", "Mbar", "", 0, inf, "shear modulus G", true));

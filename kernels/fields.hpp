@@ -58,6 +58,8 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
   X(Real, zone_q, Zone, "zones/q", "q", "Mbar", kCkpt, 0, "artificial viscosity (scalar measure)")                \
   X(Real, zone_du, Zone, "zones/du", "", "cm/us", kCkpt, 0, "velocity scale of the viscosity, for dt")            \
   X(Real, zone_chi, Zone, "zones/chi", "chi", "", kCkpt, 1, "solid fraction (1: not porous)")                     \
+  X(Real, zone_chi_lag, Zone, "zones/chi_lag", "chi_lag", "", kCkpt, 0,                                           \
+    "chi - chi_eq: how far rate-dependent compaction lags equilibrium (0 without relaxation)")                     \
   X(int, zone_iters, Zone, "zones/iters", "", "", kCkpt, 0, "iterations of the last porous solve")                \
   X(int, zone_iters_max, Zone, "zones/iters_max", "", "", kCkpt, 0, "most iterations of any porous solve")        \
   X(Real, zone_sxx, Zone, "zones/s_xx", "s_xx", "Mbar", kCkpt, 0, "deviatoric stress xx")                         \

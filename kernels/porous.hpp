@@ -34,6 +34,8 @@ struct PorousParams {
   // the solve
   Real tol = 1.0e-13;  // relative residual |F| / g (MK) or |G| (P-alpha)
   int max_iter = 60;
+  // rate dependence (relaxation.hpp): relaxation time of the solid fraction, us; 0 = equilibrium
+  Real tau = 0.0;
   // MK: Taylor coefficients of B(chi_ref + delta) = sum_n b_n delta^(n+1), set by mk_prepare
   static constexpr int kBSeries = 14;
   Real b_series[kBSeries] = {};
@@ -48,6 +50,7 @@ struct PorousResultT {
   T cs2{};               // frozen sound speed^2 (solid at fixed chi): for dt and viscosity
   T cs2_path{};          // dp/drho along the loading path: equilibrium while compacting
   T cs2_eq{};            // equilibrium sound speed^2 (output)
+  T chi_lag{};           // chi - chi_eq (relaxation; 0 at equilibrium)
   IntT<T> iters{};
   IntT<T> converged = choose(fill_mask<T>(true), 1, 0);
   IntT<T> compacting{};  // 1 if chi moved this evaluation

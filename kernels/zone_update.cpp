@@ -79,7 +79,8 @@ struct ZoneEnd {
                                              const Geometry<T>& g) const {
     using IO = ZoneIO<T>;
     const T rho = g.rho;
-    const MaterialResultT<T> r = material_update(mat, rho, g.e, IO::load(zs.zone_chi, z0, nz));
+    const MaterialResultT<T> r = material_update(mat, rho, g.e, IO::load(zs.zone_chi, z0, nz), dt);
+    if (mat.porous.tau > 0.0) IO::store(zs.zone_chi_lag, z0, nz, r.chi_lag);
     IntT<T> fail = fail_code(g.area, g.e, g.ac, r);
     T cs2 = choose(r.cs2 > 0.0, r.cs2, 0.0);
     if (mat.strength.type != kYieldNone) {

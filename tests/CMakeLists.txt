@@ -22,7 +22,8 @@ add_executable(crush_tests
   test_assembly.cpp
   test_contact.cpp
   test_packing.cpp
-  test_mesoscale.cpp)
+  test_mesoscale.cpp
+  test_relaxation.cpp)
 target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crush_tests PRIVATE crush_drivers GTest::gtest)
 target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -107,3 +108,8 @@ set_tests_properties(Build.FmaFreeBinaries PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME Bench.TrackFlagsDropsBelowTheStoredBest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_track.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/bench_track)
+# relaxation_time = 0 is the rate-independent model bit for bit (every porous deck, issue 27)
+add_test(NAME Relaxation.ZeroTauIsBitForBitRateIndependent
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rate_independent.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/rate_independent)
+set_tests_properties(Relaxation.ZeroTauIsBitForBitRateIndependent PROPERTIES SKIP_RETURN_CODE 77)

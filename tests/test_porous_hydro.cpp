@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 
+#include "exact/porous_hugoniot.hpp"
 #include "exact/roots.hpp"
 #include "helpers.hpp"
 #include "sugar_constants.hpp"
@@ -15,33 +16,6 @@ using namespace crush;
 using namespace crush_test;
 
 namespace {
-struct Jump { double us, p, rho, chi; };
-
-// MK: behind the wave P V = g(chi) (equilibrium), so Us = up + g(chi)/up; chi is the root of
-// chi P_s(1/(chi V1), e1 - B(chi)) = P1 with the jump conditions giving V1, P1, e1.
-Jump mk_hugoniot(double up) {
-  const EosParams s = sugar_solid();
-  PorousParams m;
-  m.type = kPorousMK, m.p_c = 1.18e-3, m.chi_ref = 0.65, m.p_ref = 1e-6, m.v_ref = 1 / 1.5805;
-  const double rho0 = 0.65 * 1.5805, V0 = 1 / rho0;
-  auto state = [&](double chi, double& us, double& V1, double& P1) {
-    us = up + mk_g(m, chi) / up;
-    V1 = V0 * (1 - up / us);
-    P1 = rho0 * us * up;
-    return 0.5 * P1 * (V0 - V1);  // e1 (e0 = 0)
-  };
-  const double chi = bisect(
-      [&](double c) {
-        double us, V1, P1;
-        const double e1 = state(c, us, V1, P1);
-        return c * eos_eval(s, 1 / (c * V1), e1 - mk_B(m, c)).p - P1;
-      },
-      0.6500001, 0.99999);
-  double us, V1, P1;
-  state(chi, us, V1, P1);
-  return {us, P1, 1 / V1, chi};
-}
-
 // classical P-alpha: P_s(alpha_c(P1) / V1, e1) / alpha_c(P1) = P1, one equation in Us.
 Jump palpha_hugoniot(double up) {
   const EosParams s = sugar_solid();
