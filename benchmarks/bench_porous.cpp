@@ -65,10 +65,12 @@ SolveSet& solve_set() {
 
 // as the cycle runs it: on the host backends in SIMD packs of consecutive states (the lanes of a
 // pack iterate in lock step, so a pack costs as much as its slowest lane), else one per thread
-void mk_solve(const SolveSet& S) {
+// (tau > 0: rate-dependent, relaxed over a step dt; tau = 0: the rate-independent solve)
+void mk_solve(const SolveSet& S, double tau, double dt) {
   const auto rho = S.rho, e = S.e, chi_old = S.chi_old, p = S.p, chi = S.chi;
   const auto iters = S.iters;
-  const crush::Material mat = S.mat;
+  crush::Material mat = S.mat;
+  mat.porous.tau = tau;
   const int n = static_cast<int>(rho.extent(0));
 #if CRUSH_HOST_SIMD
   using crush::VReal;
@@ -78,14 +80,14 @@ void mk_solve(const SolveSet& S) {
                          using IO = crush::ZoneIO<VReal>;
                          const int z0 = b * W;
                          const crush::MaterialResultT<VReal> r =
-                             crush::material_update(mat, IO::load(rho, z0, n), IO::load(e, z0, n), IO::load(chi_old, z0, n));
+                             crush::material_update(mat, IO::load(rho, z0, n), IO::load(e, z0, n), IO::load(chi_old, z0, n), dt);
                          IO::store(p, z0, n, r.p);
                          IO::store(chi, z0, n, r.chi);
                          IO::store_int(iters, z0, n, r.iters);
                        });
 #else
   Kokkos::parallel_for("bench::mk_solve", crush::RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-    const crush::MaterialResult r = crush::material_update(mat, rho(i), e(i), chi_old(i));
+    const crush::MaterialResult r = crush::material_update(mat, rho(i), e(i), chi_old(i), dt);
     p(i) = r.p;
     chi(i) = r.chi;
     iters(i) = r.iters;
@@ -94,10 +96,10 @@ void mk_solve(const SolveSet& S) {
 }
 }  // namespace
 
-static void BM_Kernel_MKSolve(benchmark::State& st) {
+static void mk_solve_bench(benchmark::State& st, double tau) {
   SolveSet& S = solve_set();
   for (auto _ : st) {
-    mk_solve(S);
+    mk_solve(S, tau, 0.002);  // dt 0.002 us: the sugar strip's (20 um zones)
     Kokkos::fence();
   }
   auto hi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), S.iters);
@@ -109,7 +111,12 @@ static void BM_Kernel_MKSolve(benchmark::State& st) {
   st.counters["mean_iters"] = sum / n;
   st.counters["max_iters"] = mx;
 }
+static void BM_Kernel_MKSolve(benchmark::State& st) { mk_solve_bench(st, 0.0); }
 BENCHMARK(BM_Kernel_MKSolve)->Unit(benchmark::kMillisecond)->UseRealTime();
+// rate-dependent compaction (tau 0.005 us, the relaxed sugar case's): the same solve, then the
+// relaxation and one more residual at the relaxed chi
+static void BM_Kernel_MKSolveRelaxed(benchmark::State& st) { mk_solve_bench(st, 0.005); }
+BENCHMARK(BM_Kernel_MKSolveRelaxed)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_Cycle_PorousStrip(benchmark::State& st) {
   // ~3e5 zones: 3000 x 100 MK sugar strip with a piston at 0.02 cm/us, after 400 cycles
@@ -120,10 +127,12 @@ static void BM_Cycle_PorousStrip(benchmark::State& st) {
 BENCHMARK(BM_Cycle_PorousStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // the paper's continuum sugar on an nx x ny strip: Mie-Grueneisen + MK chi solve + J2 with Y(P)
-static crush::Problem sugar_strip(int nx, int ny) {
+// (tau > 0: with rate-dependent compaction)
+static crush::Problem sugar_strip(int nx, int ny, double tau = 0.0) {
   return crush::build_problem(crush::Deck::from_string(
       read_deck(), "sugar_strip",
       {"mesh.blocks.stack.sugar.nx=" + std::to_string(nx), "mesh.blocks.ny=" + std::to_string(ny),
+       "materials.sugar.porous.menikoff_kober.relaxation_time=" + std::to_string(tau),
        "mesh.blocks.height=0.1", "materials.sugar.strength.shear_modulus=0.1",
        "materials.sugar.strength.yield.pressure_sigmoid.b=0.132",
        "materials.sugar.strength.yield.pressure_sigmoid.c=1.9e-3",
@@ -152,3 +161,15 @@ static void BM_Cycle_L2SugarStrip(benchmark::State& st) {
   crush_bench::time_cycles(st, P, 400);
 }
 BENCHMARK(BM_Cycle_L2SugarStrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// the two strips above with rate-dependent compaction (tau 0.005 us)
+static void BM_Cycle_SugarStripRelaxed(benchmark::State& st) {
+  crush::Problem P = sugar_strip(3000, 100, 0.005);
+  crush_bench::time_cycles(st, P, 400);
+}
+BENCHMARK(BM_Cycle_SugarStripRelaxed)->Unit(benchmark::kMillisecond)->UseRealTime();
+static void BM_Cycle_L2SugarStripRelaxed(benchmark::State& st) {
+  crush::Problem P = sugar_strip(300, 10, 0.005);
+  crush_bench::time_cycles(st, P, 400);
+}
+BENCHMARK(BM_Cycle_L2SugarStripRelaxed)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -38,7 +38,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "drivers"))
 
-DECKS = ["inputs/sugar_continuum.yaml", "inputs/sugar_continuum_classic.yaml"] + sorted(
+DECKS = ["inputs/sugar_continuum.yaml", "inputs/sugar_continuum_classic.yaml", "inputs/sugar_continuum_relaxed.yaml"] + sorted(
     os.path.join("inputs/verification", f) for f in os.listdir(os.path.join(ROOT, "inputs/verification"))
     if f.endswith(".yaml"))
 DECKS.append("inputs/sugar_mesoscale.yaml")  # one packing (seed 1), to 9.5 us (DECK_SETS)

@@ -34,6 +34,14 @@ GaugeMetrics gauge_metrics(const std::vector<double>& t, const std::vector<doubl
   size_t io = ia;
   while (io < u.size() && u[io] < a.onset_fraction * m.plateau) ++io;
   m.onset = io < u.size() ? at(io, a.onset_fraction * m.plateau) - a.time_zero : -1;
+  // rise time: first crossings of 10% and 90% of the plateau
+  if (m.plateau > 0.0) {
+    size_t i10 = 0, i90;
+    while (i10 < u.size() && u[i10] < 0.1 * m.plateau) ++i10;
+    i90 = i10;
+    while (i90 < u.size() && u[i90] < 0.9 * m.plateau) ++i90;
+    if (i90 < u.size()) m.rise = at(i90, 0.9 * m.plateau) - at(i10, 0.1 * m.plateau);
+  }
   m.peak = *std::max_element(u.begin() + ia, u.begin() + iend + 1);
   m.peak_excess = m.peak - m.plateau;
   // pre-arrival fluctuations: trapezoid time average of u^2 over [time_zero, arrival - margin]
@@ -60,6 +68,7 @@ Json gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisP
     j["onset_us"] = json_num(m.onset);
     j["plateau_cm_per_us"] = json_num(m.plateau);
     j["plateau_m_per_s"] = json_num(m.plateau * 1e4);
+    j["rise_10_90_us"] = json_num(m.rise);
     j["peak_m_per_s"] = json_num(m.peak * 1e4);
     j["peak_excess_m_per_s"] = json_num(m.peak_excess * 1e4);
     j["pre_arrival_rms_m_per_s"] = m.pre_rms >= 0 ? json_num(m.pre_rms * 1e4) : Json(nullptr);

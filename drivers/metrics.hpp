@@ -4,6 +4,7 @@
 //   plateau:  the first plateau: median of u over [arrival + plateau_delay,
 //             arrival + plateau_delay + plateau_window]
 //   onset:    first time after arrival that u >= onset_fraction * plateau
+//   rise:     10-90% rise time: from the first time u >= 0.1 plateau to the first u >= 0.9 plateau
 //   peak_excess: max(u) from arrival to the end of the plateau window, minus the plateau (the
 //             "early peak" above the plateau)
 //   pre_arrival_rms / _max: rms and largest |u| over [time_zero, arrival - pre_arrival_margin] (time
@@ -19,7 +20,7 @@
 namespace crush {
 
 struct GaugeMetrics {
-  double arrival = -1, onset = -1, plateau = 0, peak = 0, peak_excess = 0;
+  double arrival = -1, onset = -1, plateau = 0, peak = 0, peak_excess = 0, rise = -1;
   double pre_rms = -1, pre_max = -1;
   bool valid = false;
 };

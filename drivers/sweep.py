@@ -141,13 +141,15 @@ def load_spec(path):
     return spec, base, sweeps
 
 
-GAUGE_METRICS = ("arrival_us", "onset_us", "plateau_m_per_s", "peak_excess_m_per_s", "pre_arrival_rms_m_per_s")
+GAUGE_METRICS = ("arrival_us", "onset_us", "plateau_m_per_s", "peak_excess_m_per_s", "pre_arrival_rms_m_per_s",
+                 "rise_10_90_us")
 METRIC_COLUMNS = ["input_arrival_us", "input_onset_us", "input_plateau_m_per_s", "input_peak_excess_m_per_s",
                   "transmitted_arrival_us", "transmitted_onset_us", "transmitted_plateau_m_per_s",
                   "transmitted_peak_excess_m_per_s", "transmitted_pre_arrival_rms_m_per_s",
                   "input_line_onset_us", "input_line_plateau_m_per_s", "transmitted_line_arrival_us",
                   "transmitted_line_onset_us", "transmitted_line_plateau_m_per_s",
-                  "transmitted_line_pre_arrival_rms_m_per_s", "mean_final_porosity", "wall_seconds", "cycles"]
+                  "transmitted_line_pre_arrival_rms_m_per_s", "input_rise_10_90_us", "transmitted_rise_10_90_us",
+                  "mean_final_porosity", "wall_seconds", "cycles"]
 
 
 def run_one(exe, base, outdir, sets):

@@ -45,6 +45,9 @@ KOKKOS_INLINE_FUNCTION PorousResultT<T> mk_relax(const EosParams& solid, const P
   // chi_old in the pair (delta, phi), the more precise variable exact, as mk_eval's lower bound
   const MkVarT<T> xo = mk_select(chi_old < 0.5 * (1.0 + m.chi_ref), mk_from_delta(m, chi_old - m.chi_ref),
                                  mk_from_phi(m, 1.0 - chi_old));
+  // a pack in which no lane's equilibrium moved from chi_old (at rest, unloading): nothing to
+  // relax, and the equilibrium result is already the state at chi_old
+  if (!any_of(mor(eq.delta != xo.d, eq.phi != xo.f))) return out;
   const MkVarT<T> xn = mk_select(eq.delta <= eq.phi, mk_from_delta(m, xo.d + w * (eq.delta - xo.d)),
                                  mk_from_phi(m, xo.f + w * (eq.phi - xo.f)));
   const T V = 1.0 / rho;

@@ -198,3 +198,42 @@ TEST_P(RelaxedPiston, SteadyWaveMatchesTheRayleighLineStructure) {
   EXPECT_NEAR(u / n, up, 0.005 * up);
 }
 INSTANTIATE_TEST_SUITE_P(Tau, RelaxedPiston, ::testing::Values(0.002, 0.01));
+
+TEST(Relaxation, ClosedProblemConservesTotalEnergy) {
+  // a relaxing porous slab thrown at a wall in a closed box: compaction, release, tension. The
+  // relaxation moves chi at fixed e, so the compatible hydro's energy balance closes as without it.
+  for (const std::string key : {"menikoff_kober", "p_alpha"}) {
+    const std::string deck = key == "p_alpha" ? "verification/palpha_piston.yaml" : "verification/mk_piston.yaml";
+    const RunOut r = run_deck(deck, {"boundaries.0.type=symmetry", "regions.sugar.velocity=[-0.03, 0.0]", "time.end=6.0",
+                                     "materials.sugar.porous." + key + ".relaxation_time=0.01"});
+    ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+    double chimax = 0, lagmin = 0;
+    for (double c : r.zones.chi) chimax = std::max(chimax, c);
+    for (double l : r.zones.chi_lag) lagmin = std::min(lagmin, l);
+    EXPECT_GT(chimax, 0.85) << key;  // it did compact
+    EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12) << key;
+  }
+}
+
+TEST(Relaxation, TauFarBelowDtIsStableAndTendsToEquilibrium) {
+  // dt ~ 1.4e-3 us here. tau = 1e-7 us: w = 1 exactly, the equilibrium run bit for bit; tau = dt/5:
+  // stable (no dt vote needed) and within 1% of the equilibrium wave; tau = 20 dt is resolved.
+  const std::string key = "materials.sugar.porous.menikoff_kober.relaxation_time=";
+  const RunOut r0 = run_deck("verification/mk_piston.yaml", {"time.end=4.0"});
+  const RunOut r1 = run_deck("verification/mk_piston.yaml", {"time.end=4.0", key + "1e-7"});
+  const RunOut r2 = run_deck("verification/mk_piston.yaml", {"time.end=4.0", key + "2.5e-4"});
+  ASSERT_EQ(r0.result.exit_code, 0);
+  ASSERT_EQ(r1.result.exit_code, 0);
+  ASSERT_EQ(r2.result.exit_code, 0) << r2.result.message;
+  EXPECT_EQ(r1.zones.p, r0.zones.p);
+  EXPECT_EQ(r1.zones.chi, r0.zones.chi);
+  EXPECT_EQ(r1.node_u, r0.node_u);
+  const Jump J = mk_hugoniot(0.02);
+  const double level = 0.65 + 0.5 * (J.chi - 0.65);
+  const double x0 = crossing(r0.zones.cx, r0.zones.chi, level), x2 = crossing(r2.zones.cx, r2.zones.chi, level);
+  EXPECT_NEAR(x2, x0, 0.01 * x0);
+  double lag = 0;
+  for (double l : r2.zones.chi_lag) lag = std::min(lag, l);
+  EXPECT_LT(lag, 0.0);           // it does relax (w < 1) ...
+  EXPECT_GT(lag, -0.05 * (J.chi - 0.65));  // ... and stays close to equilibrium
+}
