@@ -4,7 +4,7 @@ sugar_relaxation sweep, and a table of what the README reports.
 
 usage: plot_relaxation.py SWEEP_DIR [--png PATH]
 Reads SWEEP_DIR/sweep_metrics.csv and each run's gauges.csv. Per tau: the 10-90% rise time and
-the onset (summary.json's), the transmitted velocity 0.5 us before the experiment's onset (6.83 us:
+the onset and the plateau (summary.json's: the median over arrival + 0.3 .. + 1.3 us), the transmitted velocity 0.5 us before the experiment's onset (6.83 us:
 a frozen precursor shows here), the early peak (largest transmitted velocity from arrival to
 11 us minus the late state) and the late state (mean over 11-12 us, after the reverberations; the
 end state that must not depend on tau).
@@ -32,8 +32,8 @@ def main():
         raise SystemExit(f"plot_relaxation: no completed run in {a.sweep_dir}")
     fig, ax = plt.subplots(figsize=(8, 4.6))
     cmap = plt.get_cmap("viridis")
-    print("| tau (us) | rise 10-90% (us) | arrival (us) | onset (us) | u at 6.33 us (m/s) | early peak (m/s) | late state 11-12 us (m/s) |")
-    print("|---|---|---|---|---|---|---|")
+    print("| tau (us) | rise 10-90% (us) | arrival (us) | onset (us) | plateau window (m/s) | u at 6.33 us (m/s) | early peak (m/s) | late state 11-12 us (m/s) |")
+    print("|---|---|---|---|---|---|---|---|")
     for i, r in enumerate(rows):
         g = np.genfromtxt(os.path.join(r["run_dir"], "gauges.csv"), delimiter=",", names=True)
         t, u = g["time"], g["transmitted_u"] * 1e4
@@ -42,7 +42,7 @@ def main():
         peak = u[(t >= arr) & (t <= 11.0)].max() - late
         pre = np.interp(T_EXP_ONSET - 0.5, t, u)
         print(f"| {float(r['value']):g} | {float(r['transmitted_rise_10_90_us']):.2f} | {arr:.2f} | "
-              f"{float(r['transmitted_onset_us']):.2f} | {pre:.2f} | {peak:+.1f} | {late:.1f} |")
+              f"{float(r['transmitted_onset_us']):.2f} | {float(r['transmitted_plateau_m_per_s']):.1f} | {pre:.2f} | {peak:+.1f} | {late:.1f} |")
         ax.plot(t, u, color=cmap(i / max(1, len(rows) - 1)), lw=1.2, label=f"tau = {float(r['value']):g} us")
     ax.axvline(T_EXP_ONSET, color="k", ls=":", lw=1)
     ax.text(T_EXP_ONSET, 5, " experiment's onset", fontsize=8)
