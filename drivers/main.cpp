@@ -43,6 +43,7 @@ int usage(const char* msg = nullptr) {
                "       crush pack SPEC --out DIR                (a grain packing: packing.csv/json/png; see inputs/packing/)\n"
                "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
+               "       crush calibrate SPEC [--jobs N] [--out DIR]   (see inputs/calibrate/)\n"
                "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped),\n"
                "             130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
   return 2;
@@ -254,8 +255,8 @@ int main(int argc, char** argv) {
                   (f.flags & kCompare) ? "compared" : ((f.flags & kCkpt) ? f.ckpt : "no"), f.snap[0] ? f.snap : "no", f.doc);
     return 0;
   }
-  if (cmd == "sweep") {  // the sweep driver is a Python script next to this source (drivers/sweep.py)
-    const std::string script = std::string(CRUSH_SOURCE_DIR) + "/drivers/sweep.py";
+  if (cmd == "sweep" || cmd == "calibrate") {  // Python drivers next to this source (drivers/sweep.py, calibrate.py)
+    const std::string script = std::string(CRUSH_SOURCE_DIR) + "/drivers/" + cmd + ".py";
     std::vector<std::string> a{"/usr/bin/python3", script, "--crush", fs::absolute(fs::path("/proc/self/exe")).string()};
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -265,7 +266,7 @@ int main(int argc, char** argv) {
     for (auto& s : a) av.push_back(s.data());
     av.push_back(nullptr);
     execv(av[0], av.data());
-    std::perror("crush sweep: cannot start /usr/bin/python3");
+    std::perror(("crush " + cmd + ": cannot start /usr/bin/python3").c_str());
     return 2;
   }
   if (cmd == "pack") return pack_command(own);

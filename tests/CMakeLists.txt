@@ -113,3 +113,7 @@ add_test(NAME Relaxation.ZeroTauIsBitForBitRateIndependent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rate_independent.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/rate_independent)
 set_tests_properties(Relaxation.ZeroTauIsBitForBitRateIndependent PROPERTIES SKIP_RETURN_CODE 77)
+# crush calibrate: recovery from synthetic targets, honest sigma, a degenerate pair, bad specs (issue 26)
+add_test(NAME Calibrate.RecoversKnownParametersWithHonestUncertainty
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/calibrate)
