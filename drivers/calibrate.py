@@ -270,7 +270,10 @@ class Model:
             cmd += ["--set", f"{k}={v}"]
         for p, v in zip(self.s.params, self.natural(th)):
             cmd += ["--set", f"{p['key']}={v!r}"]
-        pr = subprocess.run(cmd, capture_output=True, text=True)
+        env = dict(os.environ)
+        if self.s.jobs > 1 and "OMP_NUM_THREADS" not in env:
+            env["OMP_NUM_THREADS"] = "1"  # jobs runs side by side, one core each (results do not depend on it)
+        pr = subprocess.run(cmd, capture_output=True, text=True, env=env)
         res = dict(dir=d, ok=pr.returncode == 0, error="")
         if pr.returncode == 2:  # a deck error is the spec's fault: stop, naming it
             lines = [l for l in pr.stderr.splitlines() if "error" in l]
@@ -390,6 +393,9 @@ def analyse(model, J, th):
             infinite |= np.abs(v) > 1e-3
     D = model.dnat(th)
     C = C_th * np.outer(D, D)
+    # conditional: the uncertainty within the determined subspace (what it would be were the
+    # undetermined combinations fixed by other knowledge)
+    std_cond = np.sqrt(np.diag(C))
     th_std = np.where(infinite, np.inf, np.sqrt(np.diag(C_th)))
     std = np.where(infinite, np.inf, np.sqrt(np.diag(C)))
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -404,7 +410,8 @@ def analyse(model, J, th):
                                      combination={k: round(float(c), 4) for k, c in zip(keys, v) if abs(c) > 1e-3},
                                      meaning="the fit does not constrain moving the parameters (log10 for log ones, "
                                              "value/|start| for linear ones) along this direction"))
-    return dict(C=C, std=std, th_std=th_std, corr=corr, sv=sv, undetermined=undetermined)
+    return dict(C=C, std=std, th_std=th_std, corr=corr, sv=sv, undetermined=undetermined, std_cond=std_cond,
+                th_std_cond=np.sqrt(np.diag(C_th)))
 
 
 def fin(x):
@@ -512,6 +519,7 @@ def main():
         best={k: v for k, v in zip(keys, best)}, start={k: p["start"] for k, p in zip(keys, spec.params)},
         std={k: fin(s) for k, s in zip(keys, an["std"])},
         determined={k: bool(np.isfinite(s)) for k, s in zip(keys, an["std"])},
+        std_conditional={k: fin(s) for k, s in zip(keys, an["std_cond"])},
         scale={k: p["scale"] for k, p in zip(keys, spec.params)},
         std_scaled={k: fin(s) for k, s in zip(keys, an["th_std"])},
         at_bound={k: bool(abs(t - l) < 1e-9 or abs(t - u) < 1e-9) for k, t, l, u in zip(keys, th, lo, hi)},
@@ -543,8 +551,9 @@ def main():
         w.writerows(log)
     print(f"crush calibrate: {fit.message} after {state['it']} iterations, {model.nruns} runs; "
           f"chi2 {result['chi2']:.4g} ({len(r)} residuals, {len(th)} parameters)")
-    for k, v, s in zip(short, best, an["std"]):
-        print(f"  {k:>24s} = {v:.6g} +- {s:.3g}" if np.isfinite(s) else f"  {k:>24s} = {v:.6g} (UNDETERMINED)")
+    for k, v, s, sc in zip(short, best, an["std"], an["std_cond"]):
+        print(f"  {k:>24s} = {v:.6g} +- {s:.3g}" if np.isfinite(s) else
+              f"  {k:>24s} = {v:.6g} (UNDETERMINED; +- {sc:.3g} with the undetermined combinations fixed)")
     for u in an["undetermined"]:
         print(f"  UNDETERMINED: {u['combination']} (singular value {u['singular_value']:.3g})")
     if not a.no_plots:

@@ -2,6 +2,7 @@
 the fitted metrics against their targets, the objective along each parameter and the 2-D contour
 of the two most correlated ones."""
 import os
+import warnings
 
 import matplotlib
 
@@ -11,7 +12,7 @@ import numpy as np  # noqa: E402
 
 
 def _span(th, s, lo, hi, n):
-    half = 3.0 * s if np.isfinite(s) and s > 0 else (hi - lo) / 2
+    half = 3.0 * s if np.isfinite(s) and 0 < s < (hi - lo) / 2 else (hi - lo) / 2
     a, b = max(lo, th - half), min(hi, th + half)
     if b - a < 1e-12:
         a, b = lo, hi
@@ -63,7 +64,7 @@ def plot_all(model, spec, out, th, an, lo, hi, fun, keys, short):
     n = spec.profile_points
     cost = lambda p: float(np.sum(fun(p) ** 2))  # noqa: E731
     for i, k in enumerate(keys):
-        xs = _span(th[i], an["th_std"][i], lo[i], hi[i], n)
+        xs = _span(th[i], an["th_std_cond"][i], lo[i], hi[i], n)
         pts = []
         for x in xs:
             p = np.array(th, dtype=float)
@@ -87,12 +88,20 @@ def plot_all(model, spec, out, th, an, lo, hi, fun, keys, short):
         fig.savefig(os.path.join(out, f"profile_{short[i].replace('.', '_')}.png"), dpi=110)
         plt.close(fig)
     if len(keys) >= 2:
-        corr = np.array(an["corr"])
+        # the most correlated pair, from the covariance within the determined subspace (the
+        # marginal one is infinite for a parameter in an undetermined direction)
+        sc = np.array(an["std_cond"])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            corr = np.array(an["C"]) / np.outer(sc, sc)
+        corr = np.nan_to_num(corr)
         np.fill_diagonal(corr, 0.0)
-        i, j = np.unravel_index(np.argmax(np.abs(np.nan_to_num(corr))), corr.shape)
+        i, j = np.unravel_index(np.argmax(np.abs(corr)), corr.shape)
+        if i == j:
+            i, j = 0, 1
+        an_corr = corr[i][j]
         m = min(n, 7)
-        xi = _span(th[i], an["th_std"][i], lo[i], hi[i], m)
-        xj = _span(th[j], an["th_std"][j], lo[j], hi[j], m)
+        xi = _span(th[i], an["th_std_cond"][i], lo[i], hi[i], m)
+        xj = _span(th[j], an["th_std_cond"][j], lo[j], hi[j], m)
         pts = []
         for a in xi:
             for b in xj:
@@ -105,7 +114,12 @@ def plot_all(model, spec, out, th, an, lo, hi, fun, keys, short):
         Y = [model.natural(np.where(np.arange(len(th)) == j, b, th))[j] for b in xj]
         fig, ax = plt.subplots(figsize=(6, 4.8))
         cs = ax.contourf(X, Y, np.log10(Z - Z.min() + 1e-3 * max(Z.min(), 1e-9) + 1e-12), levels=14, cmap="viridis")
-        ax.contour(X, Y, Z - cost(th), levels=[1.0, 4.0], colors="w", linewidths=1)
+        dz = Z - cost(th)
+        if dz.max() > 1.0:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                ax.contour(X, Y, dz, levels=[lv for lv in (1.0, 4.0) if lv < dz.max()],
+                           colors="w", linewidths=1)
         fig.colorbar(cs, label="log10(chi2 - chi2 min)")
         b = model.natural(th)
         ax.plot([b[i]], [b[j]], "r*", ms=12)
@@ -115,7 +129,7 @@ def plot_all(model, spec, out, th, an, lo, hi, fun, keys, short):
             ax.set_yscale("log")
         ax.set_xlabel(keys[i], fontsize=8)
         ax.set_ylabel(keys[j], fontsize=8)
-        ax.set_title(f"objective: correlation {an['corr'][i][j]:+.2f} (white: 1 and 2 sigma)", fontsize=9)
+        ax.set_title(f"objective: correlation {an_corr:+.2f} (white: 1 and 2 sigma)", fontsize=9)
         fig.tight_layout()
         fig.savefig(os.path.join(out, "contour.png"), dpi=110)
         plt.close(fig)
