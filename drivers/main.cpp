@@ -44,6 +44,7 @@ int usage(const char* msg = nullptr) {
                "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
                "       crush calibrate SPEC [--jobs N] [--out DIR]   (see inputs/calibrate/)\n"
+               "       crush extract MESO_RUN [--ensemble RUN ...] [--out DIR]   (continuum parameters from a mesoscale run)\n"
                "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped),\n"
                "             130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
   return 2;
@@ -255,7 +256,7 @@ int main(int argc, char** argv) {
                   (f.flags & kCompare) ? "compared" : ((f.flags & kCkpt) ? f.ckpt : "no"), f.snap[0] ? f.snap : "no", f.doc);
     return 0;
   }
-  if (cmd == "sweep" || cmd == "calibrate") {  // Python drivers next to this source (drivers/sweep.py, calibrate.py)
+  if (cmd == "sweep" || cmd == "calibrate" || cmd == "extract") {  // Python drivers next to this source (drivers/<cmd>.py)
     const std::string script = std::string(CRUSH_SOURCE_DIR) + "/drivers/" + cmd + ".py";
     std::vector<std::string> a{"/usr/bin/python3", script, "--crush", fs::absolute(fs::path("/proc/self/exe")).string()};
     std::error_code ec;
