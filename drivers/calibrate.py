@@ -400,6 +400,12 @@ def analyse(model, J, th):
     std = np.where(infinite, np.inf, np.sqrt(np.diag(C)))
     with np.errstate(invalid="ignore", divide="ignore"):
         corr = C / np.outer(np.where(infinite, np.nan, std), np.where(infinite, np.nan, std))
+    determined = []
+    for s, v in zip(sv, Vt):
+        if not (s < 1.0 or s <= 1e-6 * smax):
+            v = v / np.abs(v).max()
+            determined.append(dict(singular_value=float(s), one_sigma_extent_scaled=1.0 / s,
+                                   combination={k: round(float(c), 4) for k, c in zip(keys, v) if abs(c) > 1e-3}))
     undetermined = []
     for s, v in zip(sv, Vt):
         # a direction along which one sigma of the fit spans more than one unit of the scaled
@@ -410,7 +416,7 @@ def analyse(model, J, th):
                                      combination={k: round(float(c), 4) for k, c in zip(keys, v) if abs(c) > 1e-3},
                                      meaning="the fit does not constrain moving the parameters (log10 for log ones, "
                                              "value/|start| for linear ones) along this direction"))
-    return dict(C=C, std=std, th_std=th_std, corr=corr, sv=sv, undetermined=undetermined, std_cond=std_cond,
+    return dict(C=C, std=std, th_std=th_std, corr=corr, sv=sv, undetermined=undetermined, determined=determined, std_cond=std_cond,
                 th_std_cond=np.sqrt(np.diag(C_th)))
 
 
@@ -525,7 +531,8 @@ def main():
         at_bound={k: bool(abs(t - l) < 1e-9 or abs(t - u) < 1e-9) for k, t, l, u in zip(keys, th, lo, hi)},
         covariance=[[fin(x) for x in row] for row in an["C"]],
         correlation=[[fin(x) for x in row] for row in an["corr"]], parameter_order=keys,
-        singular_values=[float(s) for s in an["sv"]], undetermined=an["undetermined"],
+        singular_values=[float(s) for s in an["sv"]], determined_combinations=an["determined"],
+        undetermined=an["undetermined"],
         best_run=best_run["dir"], best_run_ok=best_run["ok"],
         targets=[dict(name=t["name"], value=(None if t["kind"] == "history" else t["value"]),
                       sigma=t["sigma"], fitted=(None if v is None or t["kind"] == "history" else float(v)))
@@ -554,6 +561,8 @@ def main():
     for k, v, s, sc in zip(short, best, an["std"], an["std_cond"]):
         print(f"  {k:>24s} = {v:.6g} +- {s:.3g}" if np.isfinite(s) else
               f"  {k:>24s} = {v:.6g} (UNDETERMINED; +- {sc:.3g} with the undetermined combinations fixed)")
+    for u in an["determined"]:
+        print(f"  determined: {u['combination']} (singular value {u['singular_value']:.3g})")
     for u in an["undetermined"]:
         print(f"  UNDETERMINED: {u['combination']} (singular value {u['singular_value']:.3g})")
     if not a.no_plots:
