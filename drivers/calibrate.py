@@ -280,7 +280,8 @@ class Model:
             raise SpecError(f"{self.s.path}: a run was refused by the deck: {lines[-1] if lines else pr.stderr.strip()}")
         if pr.returncode != 0:
             lines = [l for l in pr.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
-            res["error"] = lines[-1] if lines else f"exit {pr.returncode}"
+            why = [l for l in lines if "fail" in l or "error" in l]
+            res["error"] = (why[0] if why else lines[-1]) if lines else f"exit {pr.returncode}"
         res["r"] = self.residuals(res)
         self.cache[key] = res
         return res
@@ -499,6 +500,10 @@ def main():
         cost = float(r @ r)
         res = model.run(th, "eval")
         flag = "" if res["ok"] else f"  (run failed: {res['error']}: penalty)"
+        if res["ok"]:
+            miss = [t["name"] for t, v in zip(spec.targets, res["values"]) if v is None]
+            if miss:
+                flag = f"  (no value for {', '.join(miss)}: penalty)"
         vals = model.natural(th)
         print(f"  iteration {state['it']:2d}: chi2 {cost:.6g}  " + "  ".join(f"{s} {v:.6g}" for s, v in zip(short, vals))
               + f"  ({model.nruns} runs){flag}", flush=True)

@@ -94,6 +94,39 @@ for k in ("materials.sugar.porous.menikoff_kober.P_c", "materials.sugar.porous.m
     assert s is None or s > 1.0, (k, s)  # no finite sigma, or more than a decade: not a tight fit
 assert c["std_scaled"]["boundaries.0.u"] < 0.2  # the piston speed stays determined (to ~5%: the near-null direction leaks into it)
 PY
+# ---- 3b. a gauge-history target (P_c alone from the x02 velocity history, noise 2.5% of up) ----
+$py - <<'PY'
+import numpy as np
+g = np.genfromtxt("truth/gauges.csv", delimiter=",", names=True)
+t = np.arange(2.0, 4.4, 0.01)
+u = np.interp(t, g["time"], g["x02_u"]) + 5e-4 * np.random.default_rng(11).standard_normal(t.size)
+np.savetxt("history.csv", np.c_[t, u], delimiter=",", header="time,u", comments="", fmt="%.10g")
+PY
+cat > history.yaml <<SPEC
+base: $deck
+set: {mesh.blocks.stack.sugar.nx: 400, time.end: 4.5}
+profiles: false
+parameters:
+  - {key: materials.sugar.porous.menikoff_kober.P_c, start: 1.534e-3, bounds: [2.0e-4, 1.0e-2], scale: log}
+targets:
+  - {history: history.csv, gauge: x02, window: [2.0, 4.4], noise: 5.0e-4}
+SPEC
+"$exe" calibrate history.yaml --out history.out > history.log 2>&1 || { tail -3 history.log; bad "history: calibrate failed"; }
+$py - <<'PY' || bad "history: P_c not recovered from the gauge history"
+import json
+c = json.load(open("history.out/calibration.json"))
+k = "materials.sugar.porous.menikoff_kober.P_c"
+b, s = c["best"][k], c["std"][k]
+print(f"history: P_c = {b:.6g} +- {s:.3g} (truth 1.18e-3; {abs(b - 1.18e-3) / s:.2f} sigma)")
+assert abs(b - 1.18e-3) < 2 * s and s < 0.1 * 1.18e-3
+PY
+# ---- 3c. a run that cannot give the metric is a penalty, not a crash ----
+# (every run stops with exit 3: a porous solve held to 1 iteration cannot converge)
+spec penalty "$arr" "$plat"
+sed -i 's/time.end: 4.5}/time.end: 4.5, materials.sugar.porous.menikoff_kober.max_iterations: 1, materials.sugar.porous.menikoff_kober.tolerance: 1.0e-15}/' penalty.yaml
+"$exe" calibrate penalty.yaml --out penalty.out --no-plots > penalty.log 2>&1 || { tail -3 penalty.log; bad "penalty: calibrate crashed (exit $?)"; }
+grep -q "penalty)" penalty.log && [ -f penalty.out/calibration.json ] || bad "penalty: no penalty reported"
+echo "penalty: $(grep -m1 'penalty)' penalty.log)"
 # ---- 4. bad specs ----
 check_bad() {  # name expected-text
   if "$exe" calibrate "$1.yaml" --out "$1.out" > "$1.log" 2>&1; then bad "$1: accepted"; return; fi
