@@ -280,7 +280,7 @@ class Model:
             raise SpecError(f"{self.s.path}: a run was refused by the deck: {lines[-1] if lines else pr.stderr.strip()}")
         if pr.returncode != 0:
             lines = [l for l in pr.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
-            why = [l for l in lines if "fail" in l or "error" in l]
+            why = [l for l in lines if "failed" in l.lower() or "error" in l.lower()]
             res["error"] = (why[0] if why else lines[-1]) if lines else f"exit {pr.returncode}"
         res["r"] = self.residuals(res)
         self.cache[key] = res
