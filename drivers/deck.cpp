@@ -1,6 +1,8 @@
 // crush: deck loading, --set overrides and validation against the schema.
 #include "deck.hpp"
 
+#include <cerrno>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -133,6 +135,41 @@ Deck Deck::from_string(const std::string& text, const std::string& name,
   return d;
 }
 
+namespace {
+// how many places of the tree hold node n (more than one: a YAML anchor and its aliases)
+int holders(const YAML::Node& root, const YAML::Node& n) {
+  int k = 0;
+  std::vector<YAML::Node> todo{root};
+  while (!todo.empty()) {
+    const YAML::Node cur = todo.back();
+    todo.pop_back();
+    if (cur.IsMap()) {
+      for (const auto& kv : cur) {
+        if (kv.second.is(n)) ++k;
+        if (kv.second.IsMap() || kv.second.IsSequence()) todo.push_back(kv.second);
+      }
+    } else if (cur.IsSequence()) {
+      for (const auto& e : cur) {
+        if (e.is(n)) ++k;
+        if (e.IsMap() || e.IsSequence()) todo.push_back(e);
+      }
+    }
+  }
+  return k;
+}
+}  // namespace
+
+// An override must not reach through a YAML alias: yaml-cpp shares the anchor's node among its
+// aliases, so editing one copy would silently edit every copy.
+void Deck::refuse_shared(const std::string& a, const YAML::Node& n, const std::string& dpath) const {
+  if ((n.IsMap() || n.IsSequence() || n.IsScalar()) && holders(root_, n) > 1) {
+    const YAML::Mark m = n.Mark();
+    throw DeckError("--set " + a + ": '" + dpath + "' is a YAML anchor shared with its aliases (" + file_ +
+                    (m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string()) +
+                    "): editing it would change every copy; write the copies out in the deck, or edit the anchor there");
+  }
+}
+
 void Deck::apply_override(const std::string& a) {
   const auto eq = a.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -172,15 +209,21 @@ void Deck::apply_override(const std::string& a) {
     const bool last = i + 1 == comps.size();
     if (cur.IsSequence()) {
       // a list element by index or by its `name`
-      int idx = -1;
-      char* end = nullptr;
-      const long v = std::strtol(c.c_str(), &end, 10);
-      if (end && *end == '\0') idx = static_cast<int>(v);
-      for (size_t j = 0; idx < 0 && j < cur.size(); ++j)
+      // (range-checked as the full number: 4294967296 is no element, not element 0)
+      long long idx = -1;
+      const bool digits = !c.empty() && c.find_first_not_of("0123456789") == std::string::npos;
+      if (digits) {
+        errno = 0;
+        char* end = nullptr;
+        const unsigned long long v = std::strtoull(c.c_str(), &end, 10);
+        idx = (errno == ERANGE || v >= cur.size()) ? static_cast<long long>(cur.size()) : static_cast<long long>(v);
+      }
+      for (size_t j = 0; !digits && idx < 0 && j < cur.size(); ++j)
         if (cur[j].IsMap() && cur[j]["name"] && cur[j]["name"].IsScalar() && cur[j]["name"].Scalar() == c)
-          idx = static_cast<int>(j);
-      if (idx < 0 || idx >= static_cast<int>(cur.size()))
+          idx = static_cast<long long>(j);
+      if (idx < 0 || idx >= static_cast<long long>(cur.size()))
         throw DeckError("--set " + a + ": '" + dpath + "' has no element '" + c + "'");
+      refuse_shared(a, cur[idx], dpath + "[" + std::to_string(idx) + "]");
       dpath += "[" + std::to_string(idx) + "]";
       if (last) {
         cur[idx] = val;
@@ -193,6 +236,7 @@ void Deck::apply_override(const std::string& a) {
     if (!cur.IsMap() && cur.IsDefined() && !cur.IsNull())
       throw DeckError("--set " + a + ": '" + dpath + "' is not a section");
     dpath = join(dpath, c);
+    if (cur[c]) refuse_shared(a, cur[c], dpath);
     if (last) {
       cur[c] = val;
     } else {

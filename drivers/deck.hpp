@@ -82,6 +82,7 @@ class Deck {
 
  private:
   void apply_override(const std::string& assignment);
+  void refuse_shared(const std::string& assignment, const YAML::Node& n, const std::string& dpath) const;
   void validate() const;
   void validate_node(const YAML::Node& n, const std::string& spath, const std::string& dpath) const;
   std::string file_, text_;

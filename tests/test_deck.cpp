@@ -114,3 +114,28 @@ TEST(Deck, SchemaDocumentsEveryKey) {
   const std::string md = schema_text(true);
   EXPECT_NE(md.find("`hydro.cfl`"), std::string::npos);
 }
+
+// issue 29: a list index is range-checked as the whole number (4294967296 used to wrap to element
+// 0), and an override that reaches through a YAML alias is refused (it would edit every copy)
+TEST(Deck, OverrideIndexIsRangeCheckedNotWrapped) {
+  for (const char* bad : {"gauges.4294967296.x=0.2", "gauges[4294967296].x=0.2", "gauges.18446744073709551617.x=0.2",
+                          "gauges.-1.x=0.2", "gauges.1.x=0.2"}) {
+    const std::string e = error_of(kGood, {bad});
+    EXPECT_NE(e.find("'gauges' has no element"), std::string::npos) << bad << ": " << e;
+  }
+  const Deck d = Deck::from_string(kGood, "good.yaml", {"gauges.0.x=0.25"});
+  EXPECT_DOUBLE_EQ(d.root().child("gauges").list()[0].real("x"), 0.25);
+}
+
+TEST(Deck, OverrideThroughAnAliasIsRefused) {
+  const std::string text = replace(kGood, "  air:\n    eos: {ideal_gas: {gamma: 1.4}}\n",
+                                   "  air: &gas\n    eos: {ideal_gas: {gamma: 1.4}}\n  air2: *gas\n");
+  ASSERT_EQ(error_of(text), "");  // the aliased deck itself is fine
+  for (const char* set : {"materials.air2.eos.ideal_gas.gamma=1.6", "materials.air.eos.ideal_gas.gamma=1.6",
+                          "materials.air2={eos: {ideal_gas: {gamma: 1.3}}}"}) {
+    const std::string e = error_of(text, {set});
+    EXPECT_NE(e.find("is a YAML anchor shared with its aliases (bad.yaml:"), std::string::npos) << set << ": " << e;
+  }
+  // an unshared key beside it is still editable
+  EXPECT_EQ(error_of(text, {"hydro.cfl=0.3"}), "");
+}
