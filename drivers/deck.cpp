@@ -2,6 +2,8 @@
 #include "deck.hpp"
 
 #include <cerrno>
+#include <cstring>
+#include <filesystem>
 
 #include <algorithm>
 #include <cmath>
@@ -109,11 +111,25 @@ const KeySpec* find_spec(const std::string& schema_path) {
 
 // ------------------------------------------------------------------------------------------
 Deck Deck::load(const std::string& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) throw DeckError(file + ": cannot open deck file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return from_string(ss.str(), file, overrides);
+  // a deck is a regular file of at most kMaxDeckBytes: `crush check /dev/zero` must not read forever
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (ec || !fs::exists(st)) throw DeckError(file + ": cannot open deck file: no such file");
+  if (fs::is_directory(st)) throw DeckError(file + ": is a directory, not a deck file");
+  if (!fs::is_regular_file(st)) throw DeckError(file + ": not a regular file (a device, pipe or socket is not a deck)");
+  const auto size = fs::file_size(file, ec);
+  if (!ec && size > kMaxDeckBytes)
+    throw DeckError(file + ": " + std::to_string(size) + " bytes: larger than a deck may be (" +
+                    std::to_string(kMaxDeckBytes >> 20) + " MB)");
+  errno = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw DeckError(file + ": cannot open deck file: " + std::string(errno ? std::strerror(errno) : "unreadable"));
+  std::string text(static_cast<size_t>(ec ? 0 : size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (in.bad()) throw DeckError(file + ": cannot read deck file");
+  return from_string(text, file, overrides);
 }
 
 Deck Deck::from_string(const std::string& text, const std::string& name,

@@ -31,6 +31,10 @@ struct KeySpec {
 const std::vector<KeySpec>& deck_schema();
 const KeySpec* find_spec(const std::string& schema_path);
 
+// The largest deck file crush reads (a deck is a few kB; a typo naming a device or a huge file
+// must not take the machine).
+constexpr unsigned long long kMaxDeckBytes = 64ull << 20;
+
 class DeckError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

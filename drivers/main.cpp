@@ -7,6 +7,7 @@
 // 128+signal interrupted by SIGINT/SIGTERM (a checkpoint and the outputs so far were written).
 #include <Kokkos_Core.hpp>
 #include <cstdio>
+#include <new>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -45,8 +46,8 @@ int usage(const char* msg = nullptr) {
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
                "       crush calibrate SPEC [--jobs N] [--out DIR]   (see inputs/calibrate/)\n"
                "       crush extract MESO_RUN [--ensemble RUN ...] [--out DIR]   (continuum parameters from a mesoscale run)\n"
-               "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped),\n"
-               "             130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
+               "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped), 4 internal error (a bug),\n"
+               "             5 out of memory, 130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
   return 2;
 }
 
@@ -189,6 +190,7 @@ int pack_command(const std::vector<std::string>& own) {
   std::string spec_file, out;
   for (size_t i = 1; i < own.size(); ++i) {
     if (own[i] == "--out" && i + 1 < own.size()) out = own[++i];
+    else if (own[i] == "--out") return usage("option '--out' needs a value");
     else if (!own[i].empty() && own[i][0] == '-') return usage(("unknown option '" + own[i] + "'").c_str());
     else if (spec_file.empty()) spec_file = own[i];
     else return usage("only one packing spec");
@@ -283,6 +285,8 @@ int main(int argc, char** argv) {
     else if (a == "--restart" && i + 1 < own.size() && cmd == "run") restart_arg = own[++i];
     else if (a == "--force") force = true;
     else if (a == "--quiet") quiet = true;
+    else if (a == "--out" || a == "--set" || (a == "--restart" && cmd == "run"))
+      return usage(("option '" + a + "' needs a value").c_str());
     else if (!a.empty() && a[0] == '-') return usage(("unknown option '" + a + "'").c_str());
     else if (deck_file.empty()) deck_file = a;
     else return usage("only one deck per run");
@@ -451,8 +455,12 @@ int main(int argc, char** argv) {
     } catch (const DeckError& e) {
       std::fprintf(stderr, "crush: error: %s\n", e.what());
       rc = 2;
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "crush: error: out of memory: the problem needs more memory than this machine has "
+                           "(make the mesh smaller, or see CRUSH_MAX_MEMORY_GB in the README)\n");
+      rc = 5;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "crush: internal error: %s\n", e.what());
+      std::fprintf(stderr, "crush: internal error (a bug: please report the deck and this message): %s\n", e.what());
       rc = 4;
     }
   }

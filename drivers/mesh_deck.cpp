@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -15,6 +16,37 @@
 namespace crush {
 
 namespace {
+
+// Memory a mesh of `zones` zones will take, refused before anything is allocated when it exceeds
+// what the machine has available (MemAvailable) or the cap CRUSH_MAX_MEMORY_GB: a typo in nx must
+// not take the machine. ~700 B a zone: the state fields (fields.hpp: 25 zone, 12 corner and ~12
+// node doubles a zone), the mesh, the host copy the setup builds and the snapshot buffers.
+constexpr double kBytesPerZone = 700.0;
+double available_bytes() {
+  double avail = 0.0;
+  std::ifstream mi("/proc/meminfo");
+  std::string key;
+  double kb = 0.0;
+  std::string unit;
+  while (mi >> key >> kb >> unit)
+    if (key == "MemAvailable:") avail = kb * 1024.0;
+  if (const char* cap = std::getenv("CRUSH_MAX_MEMORY_GB")) {
+    const double c = std::atof(cap) * 1073741824.0;
+    if (c > 0.0 && (avail <= 0.0 || c < avail)) avail = c;
+  }
+  return avail;
+}
+void mesh_budget(const DeckNode& at, const std::string& key, double zones) {
+  const double need = zones * kBytesPerZone, avail = available_bytes();
+  if (avail > 0.0 && need > avail) {
+    char b[256];
+    std::snprintf(b, sizeof b, "%.3g zones need ~%.3g GB (~%.0f B a zone), more than the %.3g GB available%s",
+                  zones, need / 1073741824.0, kBytesPerZone, avail / 1073741824.0,
+                  std::getenv("CRUSH_MAX_MEMORY_GB") ? " (CRUSH_MAX_MEMORY_GB)" : " on this machine");
+    at.fail(key, b);
+  }
+}
+
 std::string list_names(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
@@ -218,6 +250,7 @@ std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const st
     if (!r.has("height") && side <= 0.0) r.fail("height", "missing required key (y extent)");
     const double L = r.has("length") ? r.real("length") : side, H = r.has("height") ? r.real("height") : side;
     // centred on the piece's origin, so a placement's angle turns it about its centre
+    mesh_budget(r, "ny", static_cast<double>(r.integer("nx")) * r.integer("ny"));
     pc.mesh = rectangle(region, L, H, r.integer("nx"), r.integer("ny"));
     for (const auto& pl : pn.child("placements").list())
       pc.at.push_back({pl.real("x"), pl.real("y"), pl.real("angle")});
@@ -362,6 +395,9 @@ HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::stri
       blocks.push_back(bs);
     }
     if (blocks.empty()) b.fail("stack", "needs at least one block");
+    double nxs = 0.0;
+    for (const auto& bs : blocks) nxs += bs.nx;
+    mesh_budget(b, "ny", nxs * b.integer("ny"));
     if (b.str("interfaces") == "glued")
       for (auto& bs : blocks) bs.body = 0;  // one body: every block shares its interface nodes
     pieces.push_back({"blocks",
@@ -370,6 +406,7 @@ HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::stri
                       {Placement{}}, true});
   } else if (gen == "polar") {
     const DeckNode p = mesh.child("polar");
+    mesh_budget(p, "ntheta", static_cast<double>(p.integer("nr")) * p.integer("ntheta"));
     pieces.push_back({"polar",
                       generate_polar(p.real("radius"), p.integer("nr"), p.integer("ntheta"), p.real("angle"),
                                      region_index(P, p, "region")),

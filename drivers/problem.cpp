@@ -19,6 +19,10 @@
 
 namespace crush {
 
+// The most snapshots a run writes (each a full HDF5 field file, listed in fields.xdmf).
+constexpr size_t kMaxSnapshots = 10000;
+
+
 namespace {
 
 template <class T>
@@ -517,6 +521,9 @@ void read_controls(const DeckNode& root, Problem& P) {
   P.max_cycles = t.integer("max_cycles");
   const DeckNode o = root.child("output");
   P.snapshot_times = o.reals("snapshot_times");
+  if (P.snapshot_times.size() > kMaxSnapshots)
+    o.fail("snapshot_times", std::to_string(P.snapshot_times.size()) + " snapshot times: more than the " +
+                                 std::to_string(kMaxSnapshots) + " a run may write (each is a full field file)");
   std::sort(P.snapshot_times.begin(), P.snapshot_times.end());
   // times after time.end are dropped (so a --set time.end=... shortens a run without editing them)
   while (!P.snapshot_times.empty() && P.snapshot_times.back() > P.t_end) P.snapshot_times.pop_back();

@@ -117,3 +117,8 @@ set_tests_properties(Relaxation.ZeroTauIsBitForBitRateIndependent PROPERTIES SKI
 add_test(NAME Calibrate.RecoversKnownParametersWithHonestUncertainty
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/calibrate)
+# Reliability II (issue 29): resource bounds (a device, a directory, a 70 MB deck, a mesh larger
+# than the machine, 10001 snapshots) and options without values: exit 2 naming what and why
+add_test(NAME Cli.ResourceBoundsAndMessages
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_resource_bounds.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/resource_bounds)
