@@ -369,8 +369,9 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
           next_snap < P.snapshot_times.size() ? std::min(P.snapshot_times[next_snap], P.t_end) : P.t_end;
       choice = choose_dt(rs.cand, rs.dt_last, rs.t, stop, P.sc);
       if (choice.dt < P.dt_min && choice.limiter != kDtEnd) {
-        fail_msg = std::string("time step collapsed: dt ") + std::to_string(choice.dt) + " < time.dt_min " +
-                   std::to_string(P.dt_min) + " (limited by " + limiter_name(choice.limiter) + ")";
+        char b[160];  // %g: 1e-13 is not "0.000000"
+        std::snprintf(b, sizeof b, "time step collapsed: dt %.6g us < time.dt_min %.6g us", choice.dt, P.dt_min);
+        fail_msg = std::string(b) + " (limited by " + limiter_name(choice.limiter) + ")";
         fail_zone = choice.id;
         break;
       }
