@@ -337,6 +337,12 @@ int main(int argc, char** argv) {
                                "is bit-identical only with the same build\n", meta.git_hash.c_str(), CRUSH_GIT_HASH);
       }
       if (cmd == "check") {
+        // the initial state as the run's first step sees it: an inverted or tangled zone, or an EOS
+        // out of range at t = 0, fails here rather than at cycle 0 of the run
+        const DtVote v0 = zone_init(P.mesh, P.zs, P.hp);
+        if (v0.dt < 0.0)
+          throw DeckError(deck_file + ": the initial state fails at t = 0: " + failure_name(v0.cause) + " in zone " +
+                          std::to_string(v0.id));
         std::printf("%s: ok (%d zones, %d nodes)\n", deck_file.c_str(), P.mesh.num_zones, P.mesh.num_nodes);
       } else {
         if (out.empty()) out = "runs/" + fs::path(deck_file).stem().string();

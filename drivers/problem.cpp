@@ -234,6 +234,19 @@ void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Reg
       const double dd = std::hypot(cx - px, cy - py);
       if (dd < bd) bd = dd, best = z;
     }
+    // the point must lie in the mesh (on a boundary counts: Sedov's origin is a mesh corner)
+    auto zone_size = [&](int z) {
+      const int a = hm.zone_nodes[4 * z], c = hm.zone_nodes[4 * z + 2];
+      return std::hypot(hm.x[c] - hm.x[a], hm.y[c] - hm.y[a]);
+    };
+    bool inside = best >= 0 && point_in_quad(hm, best, px, py, 1e-6 * zone_size(best));
+    for (int z = 0; !inside && z < nz; ++z) inside = point_in_quad(hm, z, px, py, 1e-6 * zone_size(z));
+    if (!inside) {
+      char b[200];
+      std::snprintf(b, sizeof b, "the point (%g, %g) is outside the mesh (the nearest zone centre is %.3g cm away)",
+                    px, py, bd);
+      d.fail("x", b);
+    }
     he(best) += d.real("energy") / hmass(best);
   }
   Kokkos::deep_copy(P.zs.zone_e, he);

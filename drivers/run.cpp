@@ -22,9 +22,6 @@
 
 namespace crush {
 
-namespace {
-
-const char* limiter_name(int l) { return dt_cause_name(l); }
 const char* failure_name(int f) {
   static const char* names[] = {"none", "zone with non-positive volume (inverted zone)",
                                 "zone with a non-positive corner volume (tangled corner)",
@@ -32,6 +29,10 @@ const char* failure_name(int f) {
                                 "porous solve did not converge"};
   return (f >= 0 && f < kNumFailures) ? names[f] : "?";
 }
+
+namespace {
+
+const char* limiter_name(int l) { return dt_cause_name(l); }
 
 // Records gauge velocities on the device (each gauge the weighted sum over its nodes, in their
 // order: a point gauge's one node is copied exactly); copies to the host in chunks.

@@ -32,6 +32,9 @@ struct RunResult {
 
 // A fresh run, or (restart != nullptr) the continuation of the state read from a checkpoint
 // into P and *restart (see checkpoint.hpp); the continuation is bit-identical.
+// The name of a failure code (kFail*, hydro_state.hpp).
+const char* failure_name(int f);
+
 RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart = nullptr);
 
 }  // namespace crush

@@ -58,11 +58,26 @@ def evaluate(expr, v):
         if isinstance(n, ast.Name) and n.id == "v":
             return v
         if isinstance(n, ast.BinOp) and type(n.op) in _OPS:
-            return _OPS[type(n.op)](ev(n.left), ev(n.right))
+            # bounded arithmetic: floats only (no unbounded integers: 9**9**9**9 must not hang)
+            a, b = float(ev(n.left)), float(ev(n.right))
+            if isinstance(n.op, ast.Pow) and (abs(b) > 1000 or (a == 0 and b < 0)):
+                raise ValueError(f"power {a:g} ** {b:g} is out of bounds (exponent at most 1000 in size)")
+            try:
+                r = _OPS[type(n.op)](a, b)
+            except ZeroDivisionError:
+                raise ValueError("division by zero")
+            except OverflowError:
+                raise ValueError("the value overflows")
+            if isinstance(r, complex) or not math.isfinite(r):
+                raise ValueError(f"the value is not a finite real number ({r})")
+            return r
         if isinstance(n, ast.UnaryOp) and type(n.op) in _OPS:
             return _OPS[type(n.op)](ev(n.operand))
         if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id in _FUNCS and len(n.args) == 1:
-            return _FUNCS[n.func.id](ev(n.args[0]))
+            try:
+                return _FUNCS[n.func.id](ev(n.args[0]))
+            except (ValueError, OverflowError) as e:
+                raise ValueError(f"{n.func.id}(): {e}")
         raise ValueError(f"not allowed in a sweep expression: {ast.dump(n)}")
     return ev(ast.parse(str(expr).replace("{v}", "v"), mode="eval"))
 
@@ -108,10 +123,25 @@ def load_spec(path):
         if bad:
             fail(path, f"{where}: unknown key(s): {', '.join(sorted(bad))}")
         if "values" in s:
-            vals = [float(x) for x in s["values"]]
+            if not isinstance(s["values"], list) or not s["values"]:
+                fail(path, f"{where}.values: a non-empty list of numbers")
+            try:
+                vals = [float(x) for x in s["values"]]
+            except (TypeError, ValueError):
+                fail(path, f"{where}.values: every value must be a number (got {s['values']!r})")
         elif "range" in s:
             r = s["range"]
-            n = int(r["count"])
+            if not isinstance(r, dict) or not {"from", "to", "count"} <= set(r):
+                fail(path, f"{where}.range: needs from, to and count")
+            try:
+                n = int(r["count"])
+                lo_, hi_ = float(r["from"]), float(r["to"])
+            except (TypeError, ValueError):
+                fail(path, f"{where}.range: from, to and count must be numbers")
+            if n < 2 or n > 10000:
+                fail(path, f"{where}.range.count: {n}: a range needs 2 to 10000 points (one point: use values)")
+            if r.get("log") and (lo_ <= 0 or hi_ <= 0):
+                fail(path, f"{where}.range: a log range needs positive from and to (got {lo_:g}, {hi_:g})")
             if r.get("log"):
                 vals = [r["from"] * (r["to"] / r["from"]) ** (k / (n - 1)) for k in range(n)]
             else:
@@ -119,10 +149,11 @@ def load_spec(path):
         else:
             fail(path, f"{where}: needs values or range")
         for key, expr in s["set"].items():
-            try:
-                evaluate(expr, vals[0])
-            except (ValueError, SyntaxError) as e:
-                fail(path, f"{where}.set.{key}: {e}")
+            for v in vals:  # every value: a division by zero at one of them is the spec's error too
+                try:
+                    evaluate(expr, v)
+                except (ValueError, SyntaxError, TypeError) as e:
+                    fail(path, f"{where}.set.{key}: at value {v:g}: {e}")
         sweeps.append(dict(name=s["name"], label=s.get("label", s["name"]), values=vals, set=s["set"],
                            labels=s.get("labels")))
     ens = spec.get("ensemble")

@@ -122,3 +122,7 @@ add_test(NAME Calibrate.RecoversKnownParametersWithHonestUncertainty
 add_test(NAME Cli.ResourceBoundsAndMessages
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_resource_bounds.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/resource_bounds)
+# Reliability II (issue 29): bounded sweep arithmetic, sweep spec mistakes as exit-2 messages
+add_test(NAME Sweep.SpecErrorsExitTwoNeverHang
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_spec.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/sweep_spec)

@@ -32,6 +32,8 @@ PY
 expect "10001 snapshot times are refused" 2 "10001 snapshot times: more than the 10000" "$exe" check many_snapshots.yaml
 expect "--out without a value says so (used to say 'unknown option')" 2 "option '--out' needs a value" "$exe" run "$sod" --out
 expect "--set without a value says so" 2 "option '--set' needs a value" "$exe" check "$sod" --set
+expect "an energy deposit outside the mesh is refused (used to go to the nearest zone)" 2 "is outside the mesh" \
+  "$exe" check "$src/inputs/verification/sedov.yaml" --set initial.energy_deposits.0.x=5.0
 [ -e "$work/huge" ] || [ -e runs ] && { echo "FAIL something was written"; fail=1; }
 [ $fail = 0 ] && echo "PASS: resource bounds and messages"
 exit $fail
