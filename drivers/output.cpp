@@ -162,36 +162,71 @@ void SnapshotWriter::write(const Problem& Pc, double t, int cycle) {
   h.ints("cycle", &cc, 1);
   h.commit();
   snaps_.push_back({t, name, nn, nz});
-  write_xdmf(P);
+  append_xdmf(P);
 }
 
+namespace {
+const char* const kXdmfHead =
+    "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    "  <Grid Name=\"crush\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+const char* const kXdmfTail = "  </Grid>\n </Domain>\n</Xdmf>\n";
+
+std::string xdmf_entry(const SnapshotWriter::Snap& s, const std::vector<SnapField>& fields) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "   <Grid Name=\"mesh\" GridType=\"Uniform\">\n"
+    << "    <Time Value=\"" << s.t << "\"/>\n"
+    << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << s.nz << "\">\n"
+    << "     <DataItem Dimensions=\"" << s.nz << " 4\" NumberType=\"Int\" Format=\"HDF\">" << s.file
+    << ":/connectivity</DataItem>\n    </Topology>\n"
+    << "    <Geometry GeometryType=\"XY\">\n"
+    << "     <DataItem Dimensions=\"" << s.nn << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+    << s.file << ":/coordinates</DataItem>\n    </Geometry>\n";
+  for (const SnapField& a : fields) {
+    const bool node = a.entity == Entity::Node;
+    o << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"Scalar\" Center=\"" << (node ? "Node" : "Cell")
+      << "\">\n     <DataItem Dimensions=\"" << (node ? s.nn : s.nz)
+      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << a.name
+      << "</DataItem>\n    </Attribute>\n";
+  }
+  o << "   </Grid>\n";
+  return o.str();
+}
+}  // namespace
+
+// The whole index, written atomically (the first snapshot, and after a restart).
 void SnapshotWriter::write_xdmf(const Problem& P) const {
   (void)P;
   const std::vector<SnapField> fields = snapshot_fields();
-  std::ostringstream o;
-  o.precision(17);
-  o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"crush\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const auto& s : snaps_) {
-    o << "   <Grid Name=\"mesh\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << s.t << "\"/>\n"
-      << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << s.nz << "\">\n"
-      << "     <DataItem Dimensions=\"" << s.nz << " 4\" NumberType=\"Int\" Format=\"HDF\">" << s.file
-      << ":/connectivity</DataItem>\n    </Topology>\n"
-      << "    <Geometry GeometryType=\"XY\">\n"
-      << "     <DataItem Dimensions=\"" << s.nn << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-      << s.file << ":/coordinates</DataItem>\n    </Geometry>\n";
-    for (const SnapField& a : fields) {
-      const bool node = a.entity == Entity::Node;
-      o << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"Scalar\" Center=\"" << (node ? "Node" : "Cell")
-        << "\">\n     <DataItem Dimensions=\"" << (node ? s.nn : s.nz)
-        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << a.name
-        << "</DataItem>\n    </Attribute>\n";
+  std::string o = kXdmfHead;
+  for (const auto& s : snaps_) o += xdmf_entry(s, fields);
+  o += kXdmfTail;
+  write_file_atomic(dir_ + "/fields.xdmf", o);
+}
+
+// One more snapshot: its entry is written over the closing tags, which follow it again, so the
+// index is not rewritten whole at every snapshot (O(N^2) bytes over a run). Anything unexpected
+// at the end of the file (edited, cut short): the whole index is written instead.
+void SnapshotWriter::append_xdmf(const Problem& P) const {
+  const std::string path = dir_ + "/fields.xdmf";
+  const std::string tail = kXdmfTail;
+  if (snaps_.size() > 1) {
+    if (FILE* f = std::fopen(path.c_str(), "r+b")) {
+      std::string end(tail.size(), '\0');
+      const bool ok = std::fseek(f, -static_cast<long>(tail.size()), SEEK_END) == 0 &&
+                      std::fread(&end[0], 1, end.size(), f) == end.size() && end == tail &&
+                      std::fseek(f, -static_cast<long>(tail.size()), SEEK_END) == 0;
+      if (ok) {
+        const std::string add = xdmf_entry(snaps_.back(), snapshot_fields()) + tail;
+        const bool wrote = std::fwrite(add.data(), 1, add.size(), f) == add.size() && std::fflush(f) == 0;
+        std::fclose(f);
+        if (wrote) return;
+      } else {
+        std::fclose(f);
+      }
     }
-    o << "   </Grid>\n";
   }
-  o << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  write_file_atomic(dir_ + "/fields.xdmf", o.str());
+  write_xdmf(P);
 }
 
 }  // namespace crush

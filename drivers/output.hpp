@@ -39,7 +39,7 @@ void write_gauges_csv(const std::string& path, const Problem& P, const GaugeHist
 class SnapshotWriter {
  public:
   explicit SnapshotWriter(std::string dir) : dir_(std::move(dir)) {}
-  // Writes snap_NNNNN.h5 and rewrites fields.xdmf to list every snapshot so far.
+  // Writes snap_NNNNN.h5 and adds it to fields.xdmf (which lists every snapshot so far).
   void write(const Problem& P, double t, int cycle);
   int count() const { return static_cast<int>(snaps_.size()); }
   struct Snap { double t; std::string file; int nn, nz; };
@@ -49,6 +49,7 @@ class SnapshotWriter {
 
  private:
   void write_xdmf(const Problem& P) const;
+  void append_xdmf(const Problem& P) const;
   std::string dir_;
   std::vector<Snap> snaps_;
 };
