@@ -130,15 +130,21 @@ def main():
     if not 3 <= a.slabs <= 200:
         die(f"--slabs {a.slabs}: between 3 and 200")
     out = a.out or os.path.join(a.run, "extract")
-    os.makedirs(out, exist_ok=True)
-    deck = yaml.safe_load(open(os.path.join(a.run, "deck_effective.yaml")))
+    try:
+        deck = yaml.safe_load(open(os.path.join(a.run, "deck_effective.yaml")))
+    except (OSError, yaml.YAMLError) as e:
+        die(f"{a.run}: not a crush run directory (no readable deck_effective.yaml: {e})")
     layer, first, last, tz = packed_group(a.run)
-    width = float(deck["mesh"]["layers"]["width"])
-    stack = {e["name"]: e for e in deck["mesh"]["layers"]["stack"]}
-    grain_mat = deck["regions"][stack[layer]["region"]]["material"]
-    gm = deck["materials"][grain_mat]
-    rho_s = float(gm["eos"]["mie_gruneisen"]["rho0"])
+    try:
+        width = float(deck["mesh"]["layers"]["width"])
+        stack = {e["name"]: e for e in deck["mesh"]["layers"]["stack"]}
+        grain_mat = deck["regions"][stack[layer]["region"]]["material"]
+        gm = deck["materials"][grain_mat]
+        rho_s = float(gm["eos"]["mie_gruneisen"]["rho0"])
+    except (KeyError, TypeError, ValueError) as e:
+        die(f"{a.run}: the run's deck is not a mesh.layers deck with a packed layer of Mie-Grueneisen grains ({e!r})")
     snaps = load_snapshots(a.run)
+    os.makedirs(out, exist_ok=True)
     print(f"crush extract: {len(snaps)} snapshots ({snaps[0]['t']:.2f}-{snaps[-1]['t']:.2f} us), packed layer "
           f"'{layer}' ({last - first + 1} grains), {a.slabs} slabs", flush=True)
     rows, L0 = windows(snaps, first, last, a.slabs, width)
@@ -186,11 +192,17 @@ def main():
 
     def sig(Pp, a0, b0, c0, d0):
         return a0 + b0 / (1.0 + np.exp(-(Pp - c0) / d0))
+    # (fitted in kbar, where every quantity is of order one; a sigmoid that fits worse than the
+    # constant median -- flat data -- gives way to the constant)
+    Pk, Yk = P * 1e3, Y * 1e3
+    ya, yb, yc, yd = float(np.median(Y)), 0.0, float(np.median(P)), 1e-4
     try:
-        p0 = [max(Y.min(), 0.0), max(Y.max() - Y.min(), 1e-6), float(np.median(P)), max(P.std(), 1e-6)]
-        (ya, yb, yc, yd), _ = curve_fit(sig, P, Y, p0=p0, bounds=([0, 0, 0, 1e-7], [1, 1, 1, 1]), maxfev=20000)
+        p0 = [max(Yk.min(), 0.0), max(Yk.max() - Yk.min(), 1e-3), float(np.median(Pk)), max(Pk.std(), 1e-3)]
+        (fa, fb, fc, fd), _ = curve_fit(sig, Pk, Yk, p0=p0, bounds=([0, 0, 0, 1e-4], [1e3, 1e3, 1e3, 1e3]), maxfev=20000)
+        if np.sqrt(np.mean((sig(Pk, fa, fb, fc, fd) - Yk) ** 2)) <= np.sqrt(np.mean((Yk - np.median(Yk)) ** 2)):
+            ya, yb, yc, yd = fa * 1e-3, fb * 1e-3, fc * 1e-3, fd * 1e-3
     except (RuntimeError, ValueError):
-        ya, yb, yc, yd = float(np.median(Y)), 0.0, float(np.median(P)), 1e-4
+        pass
     # G: the first loading, |s| below a third of its largest
     e = np.array([p["eps"] for p in load])
     sabs = np.abs(np.array([p["s"] for p in load]))

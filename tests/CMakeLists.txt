@@ -126,3 +126,8 @@ add_test(NAME Cli.ResourceBoundsAndMessages
 add_test(NAME Sweep.SpecErrorsExitTwoNeverHang
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_spec.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/sweep_spec)
+# crush extract on a synthetic mesoscale run with a known compaction law and yield (issue 26)
+add_test(NAME Extract.RecoversAKnownCompactionLaw
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_extract.py $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/extract)
+set_tests_properties(Extract.RecoversAKnownCompactionLaw PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
