@@ -67,31 +67,28 @@ def compose_lines(path):
     """The spec as Python data, and the line of every key path ('a.b[0].c' -> line)."""
     try:
         text = open(path, encoding="utf-8").read()
+        data, node = yaml.safe_load(text), yaml.compose(text)
     except (OSError, UnicodeDecodeError) as e:
         raise SpecError(f"{path}: cannot read the spec: {e}")
-    try:
-        node = yaml.compose(text)
     except yaml.YAMLError as e:
         raise SpecError(f"{path}: not valid YAML: {e}")
-    lines = {}
-
-    def walk(n, where):
-        lines[where] = n.start_mark.line + 1
-        if isinstance(n, yaml.MappingNode):
-            out = {}
-            for k, v in n.value:
-                key = k.value
-                p = f"{where}.{key}" if where else key
-                lines[p] = k.start_mark.line + 1
-                out[key] = walk(v, p)
-            return out
-        if isinstance(n, yaml.SequenceNode):
-            return [walk(v, f"{where}[{i}]") for i, v in enumerate(n.value)]
-        return yaml.safe_load(yaml.serialize(n)) if n.tag != "tag:yaml.org,2002:str" else n.value
-
     if node is None:
         raise SpecError(f"{path}: the spec is empty")
-    return walk(node, ""), lines
+    lines = {}
+
+    def walk(n, where):  # the data come from safe_load; this only records where each key is
+        lines[where] = n.start_mark.line + 1
+        if isinstance(n, yaml.MappingNode):
+            for k, v in n.value:
+                p = f"{where}.{k.value}" if where else k.value
+                lines[p] = k.start_mark.line + 1
+                walk(v, p)
+        elif isinstance(n, yaml.SequenceNode):
+            for i, v in enumerate(n.value):
+                walk(v, f"{where}[{i}]")
+
+    walk(node, "")
+    return data, lines
 
 
 class Spec:

@@ -91,14 +91,13 @@ def windows(snaps, first, last, nslab, width):
     slab_of[order] = np.minimum((np.arange(nb) * nslab) // nb, nslab - 1)
     rows = []
     L0 = None
-    phi0 = None
     for s in snaps:
         g = (s["body"] >= first) & (s["body"] <= last)
         b = s["body"][g] - first
         bx = np.bincount(b, weights=s["area"][g] * s["cx"][g], minlength=nb)
         ba = np.bincount(b, weights=s["area"][g], minlength=nb)
-        sl = slab_of
-        X = np.bincount(sl, weights=bx, minlength=nslab) / np.maximum(np.bincount(sl, weights=ba, minlength=nslab), 1e-300)
+        X = np.bincount(slab_of, weights=bx, minlength=nslab) / np.maximum(
+            np.bincount(slab_of, weights=ba, minlength=nslab), 1e-300)
         L = np.diff(X)
         if L0 is None:
             L0 = L.copy()

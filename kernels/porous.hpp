@@ -82,6 +82,11 @@ template <class T>
 KOKKOS_INLINE_FUNCTION MkVarT<T> mk_from_phi(const PorousParams& m, T f) {
   return {(1.0 - m.chi_ref) - f, f};
 }
+// a stored solid fraction (>= chi_ref) as the pair, the more precise variable from chi itself
+template <class T>
+KOKKOS_INLINE_FUNCTION MkVarT<T> mk_from_chi(const PorousParams& m, T chi) {
+  return mk_select(chi < 0.5 * (1.0 + m.chi_ref), mk_from_delta(m, chi - m.chi_ref), mk_from_phi(m, 1.0 - chi));
+}
 template <class T>
 KOKKOS_INLINE_FUNCTION T mk_chi(const PorousParams& m, const MkVarT<T>& x) {
   return choose(x.d <= x.f, m.chi_ref + x.d, 1.0 - x.f);
@@ -242,10 +247,7 @@ KOKKOS_INLINE_FUNCTION PorousResultT<T> mk_eval(const EosParams& solid, const Po
   const MkVarT<T> top = mk_from_phi(m, fill<T>(1.0e-15 * c));  // chi < 1
   MkVarT<T> lo = mk_from_delta(m, fill<T>(0.0));
   if (!m.reversible)
-    lo = mk_select(chi_old > m.chi_ref,
-                   mk_select(chi_old < 0.5 * (1.0 + m.chi_ref), mk_from_delta(m, chi_old - m.chi_ref),
-                             mk_from_phi(m, 1.0 - chi_old)),
-                   lo);
+    lo = mk_select(chi_old > m.chi_ref, mk_from_chi(m, chi_old), lo);
   lo = mk_select(mk_less(top, lo), top, lo);
   MkEvalT<T> r = mk_residual(solid, m, V, e, lo);
   MkVarT<T> x = lo;
@@ -308,6 +310,13 @@ KOKKOS_INLINE_FUNCTION Real palpha_curve(const PorousParams& m, Real p, Real& da
   return m.alpha0 - (m.alpha0 - 1.0) * (p - m.p_e) / w;
 }
 
+// adiabatic slope along the crush curve: c_s^2 / (1 - (dPs/drhos rho - P) alpha'(P) / alpha)
+KOKKOS_INLINE_FUNCTION Real palpha_cs2_eq(const EosResult& s, Real rho, Real p, Real alpha, Real dadp) {
+  const Real den = 1.0 - (s.dpdrho * rho - p) * dadp / alpha;
+  const Real c2c = den > 0.0 ? s.cs2 / den : s.cs2;
+  return c2c > 0.0 ? c2c : 0.0;
+}
+
 KOKKOS_INLINE_FUNCTION PorousResult palpha_eval(const EosParams& solid, const PorousParams& m, Real rho, Real e,
                                                 Real chi_old) {
   PorousResult out;
@@ -355,10 +364,7 @@ KOKKOS_INLINE_FUNCTION PorousResult palpha_eval(const EosParams& solid, const Po
   out.iters = it;
   out.p = p;
   out.cs2 = s.cs2;
-  // adiabatic slope along the crush curve: c_s^2 / (1 - (dPs/drhos rho - P) alpha'(P) / alpha)
-  const Real den = 1.0 - (s.dpdrho * rho - p) * dadp / alpha;
-  const Real c2c = den > 0.0 ? s.cs2 / den : s.cs2;
-  out.cs2_eq = c2c > 0.0 ? c2c : 0.0;
+  out.cs2_eq = palpha_cs2_eq(s, rho, p, alpha, dadp);
   out.cs2_path = out.compacting ? out.cs2_eq : out.cs2;
   out.status = s.status;
   return out;

@@ -43,8 +43,7 @@ KOKKOS_INLINE_FUNCTION PorousResultT<T> mk_relax(const EosParams& solid, const P
                                                  T chi_old, const PorousResultT<T>& eq, Real w) {
   PorousResultT<T> out = eq;
   // chi_old in the pair (delta, phi), the more precise variable exact, as mk_eval's lower bound
-  const MkVarT<T> xo = mk_select(chi_old < 0.5 * (1.0 + m.chi_ref), mk_from_delta(m, chi_old - m.chi_ref),
-                                 mk_from_phi(m, 1.0 - chi_old));
+  const MkVarT<T> xo = mk_from_chi(m, chi_old);
   // a pack in which no lane's equilibrium moved from chi_old (at rest, unloading): nothing to
   // relax, and the equilibrium result is already the state at chi_old
   if (!any_of(mor(eq.delta != xo.d, eq.phi != xo.f))) return out;
@@ -79,9 +78,7 @@ KOKKOS_INLINE_FUNCTION PorousResult palpha_relax(const EosParams& solid, const P
   out.chi = chi;
   out.p = p;
   out.cs2 = s.cs2;
-  const Real den = 1.0 - (s.dpdrho * rho - p) * dadp / alpha;
-  const Real c2c = den > 0.0 ? s.cs2 / den : s.cs2;
-  out.cs2_eq = c2c > 0.0 ? c2c : 0.0;
+  out.cs2_eq = palpha_cs2_eq(s, rho, p, alpha, dadp);
   out.cs2_path = s.cs2 + w * (eq.cs2_path - s.cs2);
   out.chi_lag = chi - eq.chi;
   out.compacting = chi > chi_old ? 1 : 0;

@@ -30,6 +30,18 @@ target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURC
                            CRUSH_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 gtest_discover_tests(crush_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 
+# A script test of the crush executable: SCRIPT CRUSH SOURCE_DIR SCRATCH/<scratch> (bash, or python
+# for *.py), with OMP_PROC_BIND=false; extra set_tests_properties arguments after the scratch name.
+function(crush_script_test name script scratch)
+  set(runner bash)
+  if(script MATCHES "[.]py$")
+    set(runner /usr/bin/python3)
+  endif()
+  add_test(NAME ${name} COMMAND ${runner} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                                ${CMAKE_CURRENT_BINARY_DIR}/scratch/${scratch})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" ${ARGN})
+endfunction()
+
 # Results are bit-identical on 1 and 2 OpenMP threads for every shipped deck: run the executable
 # both ways and compare gauges.csv and final_zones.csv byte for byte.
 file(GLOB CRUSH_SHIPPED_DECKS ${PROJECT_SOURCE_DIR}/inputs/*.yaml ${PROJECT_SOURCE_DIR}/inputs/verification/*.yaml)
@@ -39,17 +51,11 @@ add_test(NAME Determinism.OneVsTwoThreads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:crush>
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism ${CRUSH_SHIPPED_DECKS})
 # The sugar mesoscale case over its first 3 us: 1 vs 2 threads, restart, energy, momentum, overlap.
-add_test(NAME Mesoscale.DeterminismRestartConservation
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_meso.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/meso)
+crush_script_test(Mesoscale.DeterminismRestartConservation check_meso.sh meso)
 # Run directories: never replace what crush did not write, keep a completed run, lock (issue 29).
-add_test(NAME Cli.RunDirectoryNeverLosesUserData
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rundir.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/rundir)
+crush_script_test(Cli.RunDirectoryNeverLosesUserData check_rundir.sh rundir)
 # Crafted checkpoints are refused before any value in them is used (issue 29).
-add_test(NAME Restart.UntrustedCheckpointIsRefused
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_untrusted_ckpt.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/untrusted)
+crush_script_test(Restart.UntrustedCheckpointIsRefused check_untrusted_ckpt.sh untrusted)
 # The README's deck reference is generated from the schema and must match it.
 add_test(NAME Docs.DeckReferenceMatchesSchema
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)
@@ -64,9 +70,7 @@ add_test(NAME Cli.BadDeckExitsTwoAndWritesNothing
 add_test(NAME Nightly.QuickGaugeRegression
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --quick --no-plots --crush $<TARGET_FILE:crush>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly)
-add_test(NAME Nightly.DetectsAChangedGaugeHistory
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_nightly_detects.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_perturbed)
+crush_script_test(Nightly.DetectsAChangedGaugeHistory check_nightly_detects.sh nightly_perturbed)
 # ... and that a round-off-level change is not a regression: one ulp of the flyer velocity (not the
 # hydro.cfl ulps the references' round-off spread was measured with) in both sugar decks.
 add_test(NAME Nightly.RoundOffIsNotARegression
@@ -75,25 +79,17 @@ add_test(NAME Nightly.RoundOffIsNotARegression
                  --set "regions.flyer.velocity=[0.029500000000000002, 0.0]")
 set_tests_properties(Nightly.QuickGaugeRegression Nightly.DetectsAChangedGaugeHistory Nightly.RoundOffIsNotARegression
                      PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
-add_test(NAME Sweep.FailedRunIsReportedOthersContinue
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/sweep)
-set_tests_properties(Sweep.FailedRunIsReportedOthersContinue PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+crush_script_test(Sweep.FailedRunIsReportedOthersContinue check_sweep.sh sweep)
 # The bad-input corpus (tests/bad_decks/*.yaml, each with the message it must produce).
 add_test(NAME Cli.BadDeckCorpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_decks.sh $<TARGET_FILE:crush>
                  ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks ${CMAKE_CURRENT_BINARY_DIR}/scratch/bad_decks)
 set_tests_properties(Cli.BadDeckCorpus PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 # Provoked failures: exit 3, cause / cycle / time / zone / position / material, final dump.
-add_test(NAME Cli.ProvokedFailuresAreDiagnosed
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_failures.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/failures)
-set_tests_properties(Cli.ProvokedFailuresAreDiagnosed PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+crush_script_test(Cli.ProvokedFailuresAreDiagnosed check_failures.sh failures)
 # Checkpoint / restart: bit-identical continuation from several cycles (hydro, porous, strength,
 # the sugar case), SIGINT and SIGKILL mid-run, refusal of foreign checkpoints, extending a run.
-add_test(NAME Restart.BitIdenticalContinuation
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/restart)
+crush_script_test(Restart.BitIdenticalContinuation check_restart.sh restart)
 # The deck loader under libFuzzer + ASan + UBSan: regressions replayed, then 20 s of fuzzing
 # (ci/setup.sh installs clang; without it the test fails, it is never skipped; `bash ci/fuzz.sh 600`
 # for a long run).
@@ -109,25 +105,13 @@ add_test(NAME Bench.TrackFlagsDropsBelowTheStoredBest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_track.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/bench_track)
 # relaxation_time = 0 is the rate-independent model bit for bit (every porous deck, issue 27)
-add_test(NAME Relaxation.ZeroTauIsBitForBitRateIndependent
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rate_independent.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/rate_independent)
-set_tests_properties(Relaxation.ZeroTauIsBitForBitRateIndependent PROPERTIES SKIP_RETURN_CODE 77)
+crush_script_test(Relaxation.ZeroTauIsBitForBitRateIndependent check_rate_independent.sh rate_independent SKIP_RETURN_CODE 77)
 # crush calibrate: recovery from synthetic targets, honest sigma, a degenerate pair, bad specs (issue 26)
-add_test(NAME Calibrate.RecoversKnownParametersWithHonestUncertainty
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/calibrate)
+crush_script_test(Calibrate.RecoversKnownParametersWithHonestUncertainty check_calibrate.sh calibrate)
 # Reliability II (issue 29): resource bounds (a device, a directory, a 70 MB deck, a mesh larger
 # than the machine, 10001 snapshots) and options without values: exit 2 naming what and why
-add_test(NAME Cli.ResourceBoundsAndMessages
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_resource_bounds.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/resource_bounds)
+crush_script_test(Cli.ResourceBoundsAndMessages check_resource_bounds.sh resource_bounds)
 # Reliability II (issue 29): bounded sweep arithmetic, sweep spec mistakes as exit-2 messages
-add_test(NAME Sweep.SpecErrorsExitTwoNeverHang
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_spec.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/sweep_spec)
+crush_script_test(Sweep.SpecErrorsExitTwoNeverHang check_sweep_spec.sh sweep_spec)
 # crush extract on a synthetic mesoscale run with a known compaction law and yield (issue 26)
-add_test(NAME Extract.RecoversAKnownCompactionLaw
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_extract.py $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/extract)
-set_tests_properties(Extract.RecoversAKnownCompactionLaw PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
+crush_script_test(Extract.RecoversAKnownCompactionLaw check_extract.py extract)

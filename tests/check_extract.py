@@ -20,6 +20,7 @@ import numpy as np
 import yaml
 
 exe, src, work = sys.argv[1:4]
+os.environ["OMP_NUM_THREADS"] = "1"  # (the one continuum run it makes is small)
 shutil.rmtree(work, ignore_errors=True)
 run = os.path.join(work, "meso")
 os.makedirs(run)

@@ -17,6 +17,12 @@ std::string scratch_dir(const std::string& name) {
   return d.string();
 }
 
+double falling_crossing(const std::vector<double>& x, const std::vector<double>& f, double level) {
+  for (size_t z = f.size() - 1; z > 0; --z)
+    if (f[z - 1] >= level && f[z] < level) return x[z - 1] + (level - f[z - 1]) * (x[z] - x[z - 1]) / (f[z] - f[z - 1]);
+  return -1;
+}
+
 namespace {
 RunOut run_loaded(const crush::Deck& deck, const std::string& dir);
 }

@@ -27,6 +27,10 @@ RunOut run_deck(const std::string& deck_rel, const std::vector<std::string>& set
 // directory is scratch_dir(name).
 RunOut run_deck_text(const std::string& text, const std::string& name, const std::vector<std::string>& sets = {});
 
+// x where the zone field f (zones ordered by x) last falls through level, interpolated; -1 if never
+// (the front of a wave running toward +x).
+double falling_crossing(const std::vector<double>& x, const std::vector<double>& f, double level);
+
 // Read a CSV written by crush (header + numeric columns except the region column).
 std::vector<std::vector<std::string>> read_csv(const std::string& path);
 

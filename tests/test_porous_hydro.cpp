@@ -32,20 +32,13 @@ Jump palpha_hugoniot(double up) {
   return {us, P1, 1 / V1, 1 / crush(P1)};
 }
 
-double crossing_p(const RunOut& r, double level) {  // rightmost fall of p through level
-  for (size_t z = r.zones.p.size() - 1; z > 0; --z)
-    if (r.zones.p[z - 1] >= level && r.zones.p[z] < level)
-      return r.zones.cx[z - 1] + (level - r.zones.p[z - 1]) * (r.zones.cx[z] - r.zones.cx[z - 1]) /
-                                     (r.zones.p[z] - r.zones.p[z - 1]);
-  return -1;
-}
 void check_wave(const std::string& deck, double up, const Jump& J) {
   const double t2 = 0.6 / J.us, t1 = 0.5 * t2;
   double xf[2];
   for (int i = 0; i < 2; ++i) {
     const RunOut r = run_deck(deck, {"boundaries.0.u=" + std::to_string(up), "time.end=" + std::to_string(i ? t2 : t1)});
     ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
-    xf[i] = crossing_p(r, 0.5 * J.p);
+    xf[i] = falling_crossing(r.zones.cx, r.zones.p, 0.5 * J.p);  // the front
     if (i == 1) {  // the plateau between the piston and the front
       const double x0 = up * t2 + 0.1 * (xf[1] - up * t2), x1 = xf[1] - 0.15 * (xf[1] - up * t2);
       double p = 0, rho = 0, chi = 0;

@@ -138,12 +138,6 @@ struct Profile {
   }
 };
 
-// rightmost x where the zone field f falls through level (zones ordered by x)
-double crossing(const std::vector<double>& x, const std::vector<double>& f, double level) {
-  for (size_t z = f.size() - 1; z > 0; --z)
-    if (f[z - 1] >= level && f[z] < level) return x[z - 1] + (level - f[z - 1]) * (x[z] - x[z - 1]) / (f[z] - f[z - 1]);
-  return -1;
-}
 double interp(const std::vector<double>& x, const std::vector<double>& f, double at) {
   for (size_t z = 1; z < x.size(); ++z)
     if (x[z] >= at) return f[z - 1] + (at - x[z - 1]) * (f[z] - f[z - 1]) / (x[z] - x[z - 1]);
@@ -171,9 +165,9 @@ TEST_P(RelaxedPiston, SteadyWaveMatchesTheRayleighLineStructure) {
                              "time.end=" + std::to_string(t_end)});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
   const auto& x = r.zones.cx;
-  const double x50 = crossing(x, r.zones.chi, c0 + 0.5 * dc);
+  const double x50 = falling_crossing(x, r.zones.chi, c0 + 0.5 * dc);
   double s_run[5];
-  for (int i = 0; i < 5; ++i) s_run[i] = x50 - crossing(x, r.zones.chi, c0 + levels[i] * dc);
+  for (int i = 0; i < 5; ++i) s_run[i] = x50 - falling_crossing(x, r.zones.chi, c0 + levels[i] * dc);
   const double width_run = s_run[4] - s_run[0];
   std::printf("tau %g: width 10-90%% ODE %.5f cm (%.0f zones), crush %.5f cm\n", tau, width, width / dx, width_run);
   EXPECT_NEAR(width_run, width, 0.05 * width);
@@ -230,7 +224,7 @@ TEST(Relaxation, TauFarBelowDtIsStableAndTendsToEquilibrium) {
   EXPECT_EQ(r1.node_u, r0.node_u);
   const Jump J = mk_hugoniot(0.02);
   const double level = 0.65 + 0.5 * (J.chi - 0.65);
-  const double x0 = crossing(r0.zones.cx, r0.zones.chi, level), x2 = crossing(r2.zones.cx, r2.zones.chi, level);
+  const double x0 = falling_crossing(r0.zones.cx, r0.zones.chi, level), x2 = falling_crossing(r2.zones.cx, r2.zones.chi, level);
   EXPECT_NEAR(x2, x0, 0.01 * x0);
   double lag = 0;
   for (double l : r2.zones.chi_lag) lag = std::min(lag, l);
