@@ -143,7 +143,14 @@ def main():
     except (KeyError, TypeError, ValueError) as e:
         die(f"{a.run}: the run's deck is not a mesh.layers deck with a packed layer of Mie-Grueneisen grains ({e!r})")
     snaps = load_snapshots(a.run)
+    # OUT is crush's: a non-empty directory without the marker is the user's and is not written into
+    marker = os.path.join(out, ".crush_extract")
+    if os.path.isdir(out) and os.listdir(out) and not os.path.exists(marker):
+        die(f"{out} exists, is not empty and is not an extraction crush wrote: choose another --out")
+    if os.path.exists(out) and not os.path.isdir(out):
+        die(f"{out} exists and is not a directory")
     os.makedirs(out, exist_ok=True)
+    open(marker, "w").write(os.path.abspath(a.run) + "\n")
     print(f"crush extract: {len(snaps)} snapshots ({snaps[0]['t']:.2f}-{snaps[-1]['t']:.2f} us), packed layer "
           f"'{layer}' ({last - first + 1} grains), {a.slabs} slabs", flush=True)
     rows, L0 = windows(snaps, first, last, a.slabs, width)

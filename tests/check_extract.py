@@ -87,4 +87,13 @@ assert np.all(np.abs(Yfit - Yb) < 0.03 * Yb), (Yfit, Yb)
 for bad in (os.path.join(work, "nothing"), work):
     pb = subprocess.run([exe, "extract", bad, "--out", os.path.join(work, "bad")], capture_output=True, text=True)
     assert pb.returncode == 2 and "crush extract: error" in pb.stderr, (bad, pb.returncode, pb.stderr)
+# a user's non-empty directory as --out is refused and left as it was
+own = os.path.join(work, "thesis")
+os.makedirs(own)
+open(os.path.join(own, "extract.json"), "w").write("mine")
+pb = subprocess.run([exe, "extract", run, "--out", own, "--slabs", "6"], capture_output=True, text=True)
+assert pb.returncode == 2 and "is not an extraction crush wrote" in pb.stderr, (pb.returncode, pb.stderr)
+assert open(os.path.join(own, "extract.json")).read() == "mine" and os.listdir(own) == ["extract.json"]
+# a rerun into its own output is fine
+assert subprocess.run([exe, "extract", run, "--out", out, "--slabs", "6"], capture_output=True).returncode == 0
 print("PASS: crush extract recovers the synthetic compaction law and yield")

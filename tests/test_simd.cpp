@@ -297,11 +297,14 @@ TEST(SimdPack, MieGruneisenLanesEqualScalarBitForBit) {
 // in one pack, each give the bits of their own one-zone solve.
 TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) {
   const EosParams solid = crush_test::sugar_solid();
-  for (int variant = 0; variant < 4; ++variant) {
+  // variants 4, 5: MK and P-alpha with rate-dependent compaction (tau 0.01 us over a 0.003 us step)
+  for (int variant = 0; variant < 6; ++variant) {
     Material mat;
     mat.eos = solid;
     PorousParams& m = mat.porous;
-    if (variant < 3) {
+    const double dt = variant >= 4 ? 0.003 : 0.0;
+    if (variant >= 4) m.tau = 0.01;
+    if (variant < 3 || variant == 4) {
       m.type = kPorousMK;
       m.p_c = 1.18e-3, m.chi_ref = 0.65, m.p_ref = 1e-6, m.v_ref = 1 / 1.5805;
       m.reversible = variant == 1;
@@ -317,22 +320,23 @@ TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) {
       e.push_back(i % 5 == 0 ? 0.0 : 2e-5 * ((i * 13) % 17));
       chi_old.push_back(i % 3 == 0 ? 0.65 : (i % 3 == 1 ? 0.7 + 0.0029 * i : 1.0 - 1e-9 * (i + 1)));
     }
-    int iterated = 0, mixed = 0, unconverged = 0, phi_branch = 0;
+    int iterated = 0, mixed = 0, unconverged = 0, phi_branch = 0, lagging = 0;
     for (int i0 = 0; i0 < 97; ++i0) {
       const VReal r = lanes_of(rho, i0), en = lanes_of(e, 5 * i0), c0 = lanes_of(chi_old, 7 * i0);
-      const MaterialResultT<VReal> pr = material_update(mat, r, en, c0);
+      const MaterialResultT<VReal> pr = material_update(mat, r, en, c0, dt);
       int lo = 1000, hi = -1;
       for (int i = 0; i < kSimdWidth; ++i) {
-        const MaterialResult s = material_update(mat, r[i], en[i], c0[i]);
+        const MaterialResult s = material_update(mat, r[i], en[i], c0[i], dt);
         ASSERT_EQ(bits(pr.p[i]), bits(s.p)) << "variant " << variant << " rho " << r[i] << " e " << en[i] << " chi0 " << c0[i];
         ASSERT_EQ(bits(pr.chi[i]), bits(s.chi));
         ASSERT_EQ(bits(pr.cs2[i]), bits(s.cs2));
         ASSERT_EQ(bits(pr.cs2_path[i]), bits(s.cs2_path));
         ASSERT_EQ(bits(pr.cs2_eq[i]), bits(s.cs2_eq));
+        ASSERT_EQ(bits(pr.chi_lag[i]), bits(s.chi_lag));
         ASSERT_EQ(pr.iters[i], s.iters);
         ASSERT_EQ(pr.converged[i], s.converged);
         ASSERT_EQ(pr.status[i], s.status);
-        iterated += s.iters > 0, unconverged += !s.converged, phi_branch += s.chi > 0.99;
+        iterated += s.iters > 0, unconverged += !s.converged, phi_branch += s.chi > 0.99, lagging += s.chi_lag < 0.0;
         lo = std::min(lo, s.iters), hi = std::max(hi, s.iters);
       }
       mixed += hi > lo;
@@ -340,8 +344,9 @@ TEST(SimdPack, PorousSolveLanesEqualScalarBitForBit) {
     printf("variant %d: %d iterated, %d mixed packs, %d unconverged, %d near full density\n", variant, iterated, mixed, unconverged, phi_branch);
     EXPECT_GT(iterated, 12 * kSimdWidth) << variant;
     EXPECT_GT(mixed, kSimdWidth > 2 ? 20 : 5) << variant;  // packs whose lanes needed different iteration counts
-    if (variant < 3) EXPECT_GT(phi_branch, 2 * kSimdWidth) << variant;
+    if (variant < 3 || variant == 4) EXPECT_GT(phi_branch, 2 * kSimdWidth) << variant;
     if (variant == 2) EXPECT_GT(unconverged, kSimdWidth);
+    if (variant >= 4) EXPECT_GT(lagging, 4 * kSimdWidth) << variant;  // the relaxation did act
   }
 }
 
