@@ -191,6 +191,21 @@ void check_regions_used(const HostMesh& hm, const Problem& P, const Regions& R) 
     if (!used[r]) R.node[r].fail("", "region '" + P.region_names[r] + "' is not used by any zone of the mesh");
 }
 
+// rz: the mesh lies in the half plane y = r >= 0 (the axis is its edge, never crossed).
+void check_rz_mesh(const DeckNode& root, const HostMesh& hm) {
+  double ymax = 0;
+  for (double y : hm.y) ymax = std::max(ymax, std::fabs(y));
+  for (int n = 0; n < hm.num_nodes(); ++n)
+    if (hm.y[n] < -1e-12 * ymax) {
+      char b[240];
+      std::snprintf(b, sizeof b,
+                    "rz needs every node at y = r >= 0, but node %d is at (%g, %g): move the mesh above the axis "
+                    "(mesh.blocks.y0, a polar angle within [0, 180])",
+                    n, hm.x[n], hm.y[n]);
+      root.fail("geometry", b);
+    }
+}
+
 // Device mesh, zone state at the regions' initial state, masses, energy deposits.
 void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Regions& R) {
   const int nz = hm.num_zones();
@@ -220,7 +235,8 @@ void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Reg
   Kokkos::deep_copy(P.zs.zone_mat, hmat);
   Kokkos::deep_copy(P.zs.zone_rho, hrho);
   Kokkos::deep_copy(P.zs.zone_chi, hchi);
-  initialize_masses(P.mesh, P.zs);
+  if (P.hp.geometry == kRz) make_rz_fields(P.mesh);
+  initialize_masses(P.mesh, P.zs, P.hp.geometry);
 
   // energy deposits: into the zone whose centre is nearest the point
   auto hmass = Kokkos::create_mirror_view_and_copy(HostSpace(), P.zs.zone_mass);
@@ -309,6 +325,22 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
           const double cr = ax[n] * nrm.second - ay[n] * nrm.first;
           if (std::fabs(cr) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
         }
+      }
+    }
+  }
+  if (P.hp.geometry == kRz) {  // the axis: its nodes move along it only (with any plane: fixed)
+    auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_y);
+    double ymax = 0;
+    for (int n = 0; n < nn; ++n) ymax = std::max(ymax, std::fabs(hy(n)));
+    for (int n = 0; n < nn; ++n) {
+      if (std::fabs(hy(n)) > 1e-12 * ymax) continue;
+      if (bc[n] == kBcFree) {
+        bc[n] = kBcSlide, ax[n] = 0.0, ay[n] = 1.0;
+      } else if (bc[n] == kBcSlide) {
+        if (std::fabs(ax[n]) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
+      } else if (bc[n] == kBcVelocity && ay[n] != 0.0) {
+        root.fail("boundaries", "a prescribed velocity with v = " + std::to_string(ay[n]) +
+                                    " on the axis (rz: nodes on y = 0 move along the axis only)");
       }
     }
   }
@@ -571,10 +603,12 @@ Problem build_problem(const Deck& deck) {
   Problem P;
   const DeckNode root = deck.root();
   P.title = root.str("title");
+  P.hp.geometry = root.str("geometry") == "rz" ? kRz : kPlanar;
   read_materials(root, P);
   const Regions R = read_regions(root, P);
   const HostMesh hm = build_host_mesh(root, P, deck.file());
   check_regions_used(hm, P, R);
+  if (P.hp.geometry == kRz) check_rz_mesh(root, hm);
   P.node_sets = hm.node_sets;
   P.node_set_normal = hm.node_set_normal;
   P.body_names = hm.body_names;

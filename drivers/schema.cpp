@@ -59,6 +59,10 @@ std::vector<KeySpec> build() {
   k.push_back(choice("units", "cm-g-us", "cm-g-us",
                      "unit system of every value in the deck: cm, g, us (pressure Mbar, velocity cm/us, "
                      "specific energy Mbar*cm^3/g); the only one accepted"));
+  k.push_back(choice("geometry", "planar|rz", "planar",
+                     "planar: x-y per unit depth (plane strain); rz: axisymmetric, x = z along the axis, "
+                     "y = r >= 0 (the line y = 0 is the axis: its nodes slide along it), masses, energies "
+                     "and deposits per radian (x 2 pi for the whole body)"));
 
   // ---- mesh ----
   k.push_back(sec("mesh", "the mesh: exactly one generator", true, true));
@@ -82,7 +86,7 @@ std::vector<KeySpec> build() {
                      "contact: blocks of different `body` are separate bodies (meeting through the deck's "
                      "`contact` section); glued: every block shares its interface nodes, body ids ignored "
                      "(the strip is one body; the earlier model of an impact)"));
-  k.push_back(sec("mesh.polar", "polar (\"pie\") mesh about the origin for cylindrical problems in planar geometry"));
+  k.push_back(sec("mesh.polar", "polar (\"pie\") mesh about the origin: cylindrical problems in planar geometry, spherical ones in rz"));
   k.push_back(real("mesh.polar.radius", "cm", "", 0, inf, "outer radius", true));
   k.push_back(integer("mesh.polar.nr", "", 1, 1e6, "zones along the radius"));
   k.push_back(integer("mesh.polar.ntheta", "", 1, 1e6, "zones along the angle"));

@@ -30,7 +30,13 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
   X(Real, node_v, Node, "nodes/v", "node_v", "cm/us", kCkpt, 0, "velocity y (end of step)")                       \
   X(Real, node_ubar, Node, "nodes/ubar", "", "cm/us", kCkpt, 0, "step-averaged velocity x, (u_0 + u)/2")          \
   X(Real, node_vbar, Node, "nodes/vbar", "", "cm/us", kCkpt, 0, "step-averaged velocity y")                       \
-  X(Real, node_mass, Node, "nodes/mass", "", "g/cm", kCkpt, 0, "mass per unit depth (sum of its corner masses)")   \
+  X(Real, node_mass, Node, "nodes/mass", "", "g/cm", kCkpt, 0,                                                   \
+    "mass per unit depth (planar) or per radian (rz): the sum of its corner masses")                               \
+  X(Real, node_mass_a, Node, "", "", "g/cm", kFieldNone, 0,                                                        \
+    "the mass the node accelerates with: node_mass itself (planar; the same View), rz: the area-weighted mass "    \
+    "sum_c rho_z A_c of the step's half-step geometry (recomputed every step)")                                    \
+  X(Real, node_w, Node, "", "", "cm", kFieldNone, 0,                                                               \
+    "rz: node_mass / node_mass_a, the weight of the node's work in the energy update (unused in planar)")          \
   X(Real, node_fx, Node, "", "", "Mbar cm", kFieldNone, 0,                                                         \
     "force x of the node phase: corner sum plus contributors (recomputed every step)")                             \
   X(Real, node_fy, Node, "", "", "Mbar cm", kFieldNone, 0, "force y of the node phase")                           \
@@ -41,14 +47,16 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
 // The corner state (corner c = 4 z + k).
 #define CRUSH_CORNER_FIELDS(X)                                                                                    \
   X(Real, corner_mass, Corner, "corners/mass", "", "g/cm", kCkpt, 0, "fixed sub-zonal mass (hourglass control)")  \
+  X(Real, corner_mass_a, Corner, "", "", "g/cm^2", kFieldNone, 0,                                                  \
+    "rz: the corner's area-weighted mass rho_z A_c at the half step (unused in planar)")                           \
   X(Real, corner_fx, Corner, "corners/fx", "", "Mbar cm", kCkpt, 0, "force x of the zone on the corner's node")    \
   X(Real, corner_fy, Corner, "corners/fy", "", "Mbar cm", kCkpt, 0, "force y of the zone on the corner's node")
 
 // The zone state: hydro, porous and strength state.
 #define CRUSH_ZONE_FIELDS(X)                                                                                      \
   X(int, zone_mat, Zone, "mesh/zone_material", "", "", kCompare, 0, "material index")                             \
-  X(Real, zone_mass, Zone, "zones/mass", "", "g/cm", kCkpt, 0, "mass per unit depth (fixed)")                     \
-  X(Real, zone_area, Zone, "zones/area", "", "cm^2", kCkpt, 0, "volume per unit depth, end of step")              \
+  X(Real, zone_mass, Zone, "zones/mass", "", "g/cm", kCkpt, 0, "mass per unit depth (planar) or per radian (rz), fixed")                     \
+  X(Real, zone_area, Zone, "zones/area", "", "cm^2", kCkpt, 0, "volume per unit depth (planar) or per radian (rz), end of step")              \
   X(Real, zone_rho, Zone, "zones/rho", "rho", "g/cm^3", kCkpt, 0, "density")                                      \
   X(Real, zone_e, Zone, "zones/e", "e", "Mbar cm^3/g", kCkpt, 0, "specific internal energy")                      \
   X(Real, zone_p, Zone, "zones/p", "p", "Mbar", kCkpt, 0, "pressure")                                             \

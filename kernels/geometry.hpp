@@ -99,11 +99,58 @@ KOKKOS_INLINE_FUNCTION T quad_char_length(const QuadT<T>& q) {
   return choose(m < kNone, choose(m < 0.0, -r, r), kNone);
 }
 
+// ---- axisymmetric (RZ) volumes: x is z along the axis, y is r >= 0 ----
+// Volume per radian of the solid swept by a polygon turned about the axis: its first moment
+// int r dA = 1/6 sum_k (x_k y_k+1 - x_k+1 y_k)(y_k + y_k+1) (no division anywhere).
+template <class T>
+KOKKOS_INLINE_FUNCTION T rz_moment4(const T x[4], const T y[4]) {
+  T s = fill<T>(0.0);
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) & 3;
+    s += cross2<T>(x[k], y[k], x[kp], y[kp]) * (y[k] + y[kp]);
+  }
+  return (1.0 / 6.0) * s;
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T quad_rz_volume(const QuadT<T>& q) {
+  return rz_moment4(q.x, q.y);
+}
+// dV/dx_k, dV/dy_k of the volume per radian (for the volume rate dV/dt = sum gV . u).
+template <class T>
+KOKKOS_INLINE_FUNCTION void quad_rz_volume_gradient(const QuadT<T>& q, T gx[4], T gy[4]) {
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) & 3, km = (k + 3) & 3;
+    const T ck = cross2<T>(q.x[k], q.y[k], q.x[kp], q.y[kp]);
+    const T cm = cross2<T>(q.x[km], q.y[km], q.x[k], q.y[k]);
+    gx[k] = (1.0 / 6.0) * (q.y[kp] * (q.y[k] + q.y[kp]) - q.y[km] * (q.y[km] + q.y[k]));
+    gy[k] = (1.0 / 6.0) * (q.x[km] * (q.y[km] + q.y[k]) - q.x[kp] * (q.y[k] + q.y[kp]) + ck + cm);
+  }
+}
+// The four corner volumes per radian (corner k: x_k, midpoint(k, k+1), zone centre,
+// midpoint(k-1, k)); they add up to the zone's volume.
+template <class T>
+KOKKOS_INLINE_FUNCTION void rz_corner_volumes(const QuadT<T>& q, T c[4]) {
+  const T zx = 0.25 * (q.x[0] + q.x[1] + q.x[2] + q.x[3]);
+  const T zy = 0.25 * (q.y[0] + q.y[1] + q.y[2] + q.y[3]);
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) & 3, km = (k + 3) & 3;
+    const T px[4] = {q.x[k], 0.5 * (q.x[k] + q.x[kp]), zx, 0.5 * (q.x[km] + q.x[k])};
+    const T py[4] = {q.y[k], 0.5 * (q.y[k] + q.y[kp]), zy, 0.5 * (q.y[km] + q.y[k])};
+    c[k] = rz_moment4(px, py);
+  }
+}
+
 // ---- the geometry policy ----
-// What the cycle's kernels call for a zone's volume, its corner volumes and the volume gradient
-// that pressure pushes nodes along. Planar: per unit depth, so the volumes are the areas above.
-// RZ (axisymmetric, later) is a second specialisation (r-weighted volumes, the axis as a boundary);
-// the kernels reach geometry only through Geometry<G>, and HydroParams::geometry picks G.
+// What the cycle's kernels call for a zone's volume (its density is mass / volume), its corner
+// volumes (the corner masses and the sub-zonal densities) and the gradient that the stress pushes
+// nodes along.
+//  planar: per unit depth; volumes are the areas above, the force gradient is dA/dx.
+//  rz:     per radian; volumes are the first moments int r dA. Momentum is area-weighted
+//          (Wilkins; PENNANT's choice): the force gradient is still dA/dx, nodes accelerate by the
+//          planar force over an area-weighted mass sum_c rho_z A_c, plus the hoop terms of the
+//          deviator; an equiangular polar mesh then keeps spherical symmetry exactly. The zone
+//          work is weighted per node by m_V / m_A (the node's true over its area mass), which
+//          makes the total energy (true masses) close to round-off (README: "RZ geometry").
 enum GeometryKind : int { kPlanar = 0, kRz = 1 };
 template <int G>
 struct Geometry;
@@ -119,11 +166,28 @@ struct Geometry<kPlanar> {
     corner_areas(q, c);
   }
   template <class T>
-  KOKKOS_INLINE_FUNCTION static void volume_gradient(const QuadT<T>& q, T gx[4], T gy[4]) {
+  KOKKOS_INLINE_FUNCTION static void force_gradient(const QuadT<T>& q, T gx[4], T gy[4]) {
     quad_area_gradient(q, gx, gy);
   }
 };
-// The geometry the kernels are built for (the RZ issue makes them templates on it).
+template <>
+struct Geometry<kRz> {
+  static constexpr int kind = kRz;
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static T zone_volume(const QuadT<T>& q) {
+    return quad_rz_volume(q);
+  }
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static void corner_volumes(const QuadT<T>& q, T c[4]) {
+    rz_corner_volumes(q, c);
+  }
+  // area-weighted momentum: the stress acts through the planar area gradient
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static void force_gradient(const QuadT<T>& q, T gx[4], T gy[4]) {
+    quad_area_gradient(q, gx, gy);
+  }
+};
+// The planar policy (host setup code and tests that are planar only).
 using Geo = Geometry<kPlanar>;
 
 }  // namespace crush

@@ -18,13 +18,15 @@
 
 namespace crush {
 
-// The kernels are built for the planar geometry policy (Geo, geometry.hpp); any other is refused.
+// The kernels are templates on the geometry policy (geometry.hpp), picked by hp.geometry.
 inline void require_geometry(const HydroParams& hp) {
-  if (hp.geometry != Geo::kind) throw std::invalid_argument("crush: the hydro kernels are built for planar geometry only");
+  if (hp.geometry != kPlanar && hp.geometry != kRz) throw std::invalid_argument("crush: unknown geometry");
 }
 
 void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt);
-void gather_node_forces(const Mesh& mesh);
+// rz: also node_mass_a = sum of the corners' area masses and node_w = node_mass / node_mass_a
+// (the rz cycle always runs the gather and the advance split)
+void gather_node_forces(const Mesh& mesh, bool rz = false);
 void advance_nodes(const Mesh& mesh, Real dt);
 void gather_and_advance_nodes(const Mesh& mesh, Real dt);
 // The zones' dt vote (cause kDtCfl or kDtVolume, id the zone's global id), or a failure (dt < 0,

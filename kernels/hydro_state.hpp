@@ -24,7 +24,7 @@ struct HydroParams {
   Real q2 = 1.0;         // quadratic viscosity coefficient
   Real q_gamma = 5.0 / 3.0;  // gamma in the (gamma+1)/4 factor of the quadratic term
   int viscosity = 0;     // 0 tensor (Campbell-Shashkov), 1 edge
-  int geometry = 0;      // GeometryKind (geometry.hpp): planar only, RZ is room for now
+  int geometry = 0;      // GeometryKind (geometry.hpp): kPlanar or kRz (x = z, y = r)
   Real hg_alpha = 0.5;   // sub-zonal pressure (hourglass) coefficient
   Real hg_cs_min = 0.0;  // sound-speed floor in the hourglass pressure
   // set at setup, not a deck key: some material has strength, so the host kernels prefetch the

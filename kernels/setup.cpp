@@ -4,7 +4,10 @@
 
 namespace crush {
 
-void initialize_masses(const Mesh& mesh, const ZoneState& zs) {
+// (namespace scope, not internal linkage: it holds the CUDA build's device lambdas)
+template <int G>
+void zone_masses(const Mesh& mesh, const ZoneState& zs) {
+  using Gm = Geometry<G>;
   const auto zn = mesh.zone_nodes;
   const auto nx = mesh.node_x, ny = mesh.node_y;
   const auto cm = mesh.corner_mass;
@@ -17,12 +20,18 @@ void initialize_masses(const Mesh& mesh, const ZoneState& zs) {
           q.y[k] = ny(zn(z, k));
         }
         Real ac[4];
-        Geo::corner_volumes(q, ac);
-        const Real a = Geo::zone_volume(q);
+        Gm::corner_volumes(q, ac);
+        const Real a = Gm::zone_volume(q);
         za(z) = a;
         zm(z) = zr(z) * a;
         for (int k = 0; k < 4; ++k) cm(4 * z + k) = zr(z) * ac[k];
       });
+}
+
+void initialize_masses(const Mesh& mesh, const ZoneState& zs, int geometry) {
+  if (geometry == kRz) zone_masses<kRz>(mesh, zs);
+  else zone_masses<kPlanar>(mesh, zs);
+  const auto cm = mesh.corner_mass;
   const auto off = mesh.node_corner_offset, list = mesh.node_corner_list;
   const auto nm = mesh.node_mass;
   Kokkos::parallel_for(

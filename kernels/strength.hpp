@@ -2,7 +2,7 @@
 // return onto the von Mises surface, as pure device functions over one zone.
 //  the deviator has an explicit out-of-plane component zz; in planar (plane strain) geometry it is
 //  the trace-free closure zz = -(xx + yy) (plane_strain_zz), set wherever a deviator is formed;
-//  RZ (later) will evolve it as the hoop component from u_r / r instead;
+//  in RZ it is the hoop component, evolved from its own rate u_r / r (strength_update_rz);
 //  rotation: the Jaumann spin is applied as an exactly orthogonal Cayley (Hughes-Winget) rotation,
 //            so a rigid rotation leaves the stress invariants unchanged to round-off;
 //  return:   s = s* Y/sigma_eq when sigma_eq = sqrt(3/2 s*:s*) > Y, with
@@ -161,6 +161,43 @@ KOKKOS_INLINE_FUNCTION ReturnResultT<T> strength_update(const StrengthParams& m,
   t.yy += twoG * (g.dvdy - third);
   t.xy += twoG * 0.5 * (g.dudy + g.dvdx);
   return radial_return(m, plane_strain_zz(t), p, eps_p);
+}
+
+// RZ (x = z, y = r): the hoop strain rate u_r / r of a zone, as its volume rate less its area
+// rate, (dV/dt)/V - (dA/dt)/A: consistent with the density change, no division by r.
+template <class T>
+KOKKOS_INLINE_FUNCTION T rz_hoop_rate(const QuadT<T>& q, const T u[4], const T v[4]) {
+  T ax[4], ay[4], vx[4], vy[4];
+  quad_area_gradient(q, ax, ay);
+  quad_rz_volume_gradient(q, vx, vy);
+  T da = fill<T>(0.0), dv = fill<T>(0.0);
+  for (int k = 0; k < 4; ++k) {
+    da += ax[k] * u[k] + ay[k] * v[k];
+    dv += vx[k] * u[k] + vy[k] * v[k];
+  }
+  return dv / quad_rz_volume(q) - da / quad_area(q);
+}
+
+// The deviatoric rate of one step in RZ: the in-plane part as in plane strain, and the hoop
+// component zz from its own rate; the 3D trace (dudx + dvdy + hoop) is removed from each.
+template <class T>
+KOKKOS_INLINE_FUNCTION void add_rz_deviatoric_rate(DevStressT<T>& t, const VelGradT<T>& g, T hoop, Real two_g_dt) {
+  const T third = (g.dudx + g.dvdy + hoop) * (1.0 / 3.0);
+  t.xx += two_g_dt * (g.dudx - third);
+  t.yy += two_g_dt * (g.dvdy - third);
+  t.xy += two_g_dt * 0.5 * (g.dudy + g.dvdx);
+  t.zz += two_g_dt * (hoop - third);
+}
+
+// One zone's stress update over dt in RZ: rotate (the in-plane spin leaves the hoop component
+// alone), elastic trial on all four components, radial return.
+template <class T>
+KOKKOS_INLINE_FUNCTION ReturnResultT<T> strength_update_rz(const StrengthParams& m, const DevStressT<T>& s0,
+                                                           const VelGradT<T>& g, T hoop, Real dt, T p, T eps_p) {
+  const T omega = 0.5 * (g.dvdx - g.dudy);
+  DevStressT<T> t = jaumann_rotate(s0, omega, dt);
+  add_rz_deviatoric_rate(t, g, hoop, 2.0 * m.G * dt);
+  return radial_return(m, t, p, eps_p);
 }
 
 }  // namespace crush

@@ -21,7 +21,12 @@ KOKKOS_INLINE_FUNCTION bool min_loc_better(Real v, std::int64_t loc, Real best_v
   return v < best_v || (v == best_v && loc < best_loc);
 }
 
+// G: the geometry policy (geometry.hpp). RZ: the work of each node's force is weighted by the
+// node's node_w (its true over its area mass), the volumes are per radian, and the deviator's hoop
+// component is evolved from its own rate.
+template <int G>
 struct ZoneEnd {
+  using Gm = crush::Geometry<G>;
   Mesh mesh;
   ZoneState zs;
   Real dt = 0.0, cfl = 0.0, cflv = 0.0;
@@ -37,14 +42,18 @@ struct ZoneEnd {
     T ub[4], vb[4], e, area, ac[4], dl, rho;
   };
   template <class T>
-  KOKKOS_INLINE_FUNCTION void geometry(Geometry<T>& g, T e0, T m, const T fx[4], const T fy[4]) const {
+  KOKKOS_INLINE_FUNCTION void geometry(Geometry<T>& g, T e0, T m, const T fx[4], const T fy[4], const T w[4]) const {
     T work = fill<T>(0.0);
-    if (do_work)
-      for (int k = 0; k < 4; ++k) work -= fx[k] * g.ub[k] + fy[k] * g.vb[k];
+    if (do_work) {
+      if constexpr (G == kRz)
+        for (int k = 0; k < 4; ++k) work -= w[k] * (fx[k] * g.ub[k] + fy[k] * g.vb[k]);
+      else
+        for (int k = 0; k < 4; ++k) work -= fx[k] * g.ub[k] + fy[k] * g.vb[k];
+    }
     g.e = e0;
     g.e += dt * work / m;
-    g.area = Geo::zone_volume(g.q);
-    Geo::corner_volumes(g.q, g.ac);
+    g.area = Gm::zone_volume(g.q);
+    Gm::corner_volumes(g.q, g.ac);
     g.dl = quad_char_length(g.q);
     g.rho = m / g.area;
   }
@@ -91,10 +100,17 @@ struct ZoneEnd {
         for (int k = 0; k < 4; ++k)
           qh.x[k] = g.q.x[k] - 0.5 * dt * g.ub[k], qh.y[k] = g.q.y[k] - 0.5 * dt * g.vb[k];
         const VelGradT<T> vg = quad_velocity_gradient(qh, g.ub, g.vb);
-        // planar: s_zz is the plane-strain closure (strength_update forms it), stored for output
-        const DevStressT<T> s0{IO::load(zs.zone_sxx, z0, nz), IO::load(zs.zone_syy, z0, nz), IO::load(zs.zone_sxy, z0, nz)};
+        // planar: s_zz is the plane-strain closure (strength_update forms it), stored for output;
+        // rz: s_zz is the hoop component, a state of its own
+        DevStressT<T> s0{IO::load(zs.zone_sxx, z0, nz), IO::load(zs.zone_syy, z0, nz), IO::load(zs.zone_sxy, z0, nz)};
         const T eps = IO::load(zs.zone_eps_p, z0, nz);
-        const ReturnResultT<T> rr = strength_update(mat.strength, s0, vg, dt, r.p, eps);
+        ReturnResultT<T> rr;
+        if constexpr (G == kRz) {
+          s0.zz = IO::load(zs.zone_szz, z0, nz);
+          rr = strength_update_rz(mat.strength, s0, vg, rz_hoop_rate(qh, g.ub, g.vb), dt, r.p, eps);
+        } else {
+          rr = strength_update(mat.strength, s0, vg, dt, r.p, eps);
+        }
         IO::store_if(zs.zone_sxx, z0, nz, ok, rr.s.xx);
         IO::store_if(zs.zone_syy, z0, nz, ok, rr.s.yy);
         IO::store_if(zs.zone_sxy, z0, nz, ok, rr.s.xy);
@@ -177,7 +193,7 @@ struct ZoneEnd {
     const int nz = mesh_zones();
     const int z0 = b * W;
     Geometry<VReal> g;
-    VReal fx[4], fy[4];
+    VReal fx[4], fy[4], w[4];
     // the fields this block reads, kPrefetchBlocks blocks ahead (simd.hpp)
     prefetch_block<4>(mesh.zone_nodes, z0);
     prefetch_block<4>(mesh.corner_fx, z0), prefetch_block<4>(mesh.corner_fy, z0);
@@ -190,12 +206,13 @@ struct ZoneEnd {
     gather_nodes(mesh.node_y, nodes, g.q.y);
     gather_nodes(mesh.node_ubar, nodes, g.ub);
     gather_nodes(mesh.node_vbar, nodes, g.vb);
-    for (int k = 0; k < 4; ++k) fx[k] = fy[k] = splat(0.0);
+    for (int k = 0; k < 4; ++k) fx[k] = fy[k] = w[k] = splat(0.0);
     if (do_work) {
       load_corner_lanes(mesh.corner_fx, z0, nz, fx);
       load_corner_lanes(mesh.corner_fy, z0, nz, fy);
+      if constexpr (G == kRz) gather_nodes(mesh.node_w, nodes, w);
     }
-    geometry(g, load_lanes(zs.zone_e, z0, nz), load_lanes(zs.zone_mass, z0, nz), fx, fy);
+    geometry(g, load_lanes(zs.zone_e, z0, nz), load_lanes(zs.zone_mass, z0, nz), fx, fy, w);
     // the material: in packs when the block is one material, else zone by zone
     ZoneEos<VReal> r;
     const int mat0 = block_material(zs.zone_mat, z0, nz);
@@ -222,7 +239,7 @@ struct ZoneEnd {
 #else
   KOKKOS_INLINE_FUNCTION void operator()(const int z, MinLocV& best) const {
     Geometry<Real> g;
-    Real fx[4], fy[4];
+    Real fx[4], fy[4], w[4];
     for (int k = 0; k < 4; ++k) {
       const int n = mesh.zone_nodes(z, k);
       g.q.x[k] = mesh.node_x(n);
@@ -231,8 +248,9 @@ struct ZoneEnd {
       g.vb[k] = mesh.node_vbar(n);
       fx[k] = do_work ? mesh.corner_fx(4 * z + k) : 0.0;
       fy[k] = do_work ? mesh.corner_fy(4 * z + k) : 0.0;
+      w[k] = (G == kRz && do_work) ? mesh.node_w(n) : 0.0;
     }
-    geometry(g, zs.zone_e(z), zs.zone_mass(z), fx, fy);
+    geometry(g, zs.zone_e(z), zs.zone_mass(z), fx, fy, w);
     const ZoneEos<Real> r = material(zs.materials(zs.zone_mat(z)), z, mesh_zones(), g);
     const Real cs = kmath::sqrt(r.cs2);
     const Real area_old = zs.zone_area(z);
@@ -250,10 +268,10 @@ struct ZoneEnd {
 #endif
 };
 
-DtVote run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt,
-                         bool do_work, const char* name) {
-  require_geometry(hp);
-  ZoneEnd f;
+template <int G>
+DtVote run_zone_end_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt, bool do_work,
+                      const char* name) {
+  ZoneEnd<G> f;
   f.mesh = mesh;
   f.zs = zs;
   f.dt = dt;
@@ -273,6 +291,13 @@ DtVote run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp
   c.id = mesh.zone_gid(static_cast<int>(best.loc / kLocStride));
   c.cause = static_cast<int>(best.loc % kLocStride);
   return c;
+}
+
+DtVote run_zone_end(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt, bool do_work,
+                    const char* name) {
+  require_geometry(hp);
+  return hp.geometry == kRz ? run_zone_end_g<kRz>(mesh, zs, hp, dt, do_work, name)
+                            : run_zone_end_g<kPlanar>(mesh, zs, hp, dt, do_work, name);
 }
 
 }  // namespace
