@@ -235,7 +235,6 @@ void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Reg
   Kokkos::deep_copy(P.zs.zone_mat, hmat);
   Kokkos::deep_copy(P.zs.zone_rho, hrho);
   Kokkos::deep_copy(P.zs.zone_chi, hchi);
-  if (P.hp.geometry == kRz) make_rz_fields(P.mesh);
   initialize_masses(P.mesh, P.zs, P.hp.geometry);
 
   // energy deposits: into the zone whose centre is nearest the point

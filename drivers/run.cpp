@@ -26,7 +26,8 @@ const char* failure_name(int f) {
   static const char* names[] = {"none", "zone with non-positive volume (inverted zone)",
                                 "zone with a non-positive corner volume (tangled corner)",
                                 "NaN or Inf in the zone state", "EOS evaluated outside its range",
-                                "porous solve did not converge"};
+                                "porous solve did not converge",
+                                "tangled zone (a side of non-positive height: its edges cross)"};
   return (f >= 0 && f < kNumFailures) ? names[f] : "?";
 }
 
@@ -265,7 +266,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   SnapshotWriter snaps(opt.dir);
   GaugeRecorder gauges(P);
   HydroCycle hydro;  // the cycle and its node-force contributors, in order (integrator.hpp)
-  hydro.add(std::make_unique<BoundaryWork>(mesh, P.hp.geometry == kRz));
+  hydro.add(std::make_unique<BoundaryWork>(mesh));
   Contact* contact = nullptr;
   if (P.contact_on) {
     auto c = std::make_unique<Contact>(mesh, P.surface, P.contact);

@@ -265,7 +265,7 @@ std::vector<KeySpec> build() {
   k.push_back(real("initial.energy_deposits[].x", "cm", "", -inf, inf, "point x"));
   k.push_back(real("initial.energy_deposits[].y", "cm", "", -inf, inf, "point y"));
   k.push_back(real("initial.energy_deposits[].energy", "Mbar*cm^3/cm", "", 0, inf,
-                   "energy per unit depth added to that zone (planar 2D: per cm of depth)"));
+                   "energy added to that zone: per cm of depth (planar), per radian (rz: x 2 pi for the whole body)"));
 
   // ---- boundaries ----
   k.push_back(list("boundaries", "boundary conditions on named node sets (unlisted nodes are free surfaces)"));

@@ -32,11 +32,6 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
   X(Real, node_vbar, Node, "nodes/vbar", "", "cm/us", kCkpt, 0, "step-averaged velocity y")                       \
   X(Real, node_mass, Node, "nodes/mass", "", "g/cm", kCkpt, 0,                                                   \
     "mass per unit depth (planar) or per radian (rz): the sum of its corner masses")                               \
-  X(Real, node_mass_a, Node, "", "", "g/cm", kFieldNone, 0,                                                        \
-    "the mass the node accelerates with: node_mass itself (planar; the same View), rz: the area-weighted mass "    \
-    "sum_c rho_z A_c of the step's half-step geometry (recomputed every step)")                                    \
-  X(Real, node_w, Node, "", "", "cm", kFieldNone, 0,                                                               \
-    "rz: node_mass / node_mass_a, the weight of the node's work in the energy update (unused in planar)")          \
   X(Real, node_fx, Node, "", "", "Mbar cm", kFieldNone, 0,                                                         \
     "force x of the node phase: corner sum plus contributors (recomputed every step)")                             \
   X(Real, node_fy, Node, "", "", "Mbar cm", kFieldNone, 0, "force y of the node phase")                           \
@@ -47,8 +42,6 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
 // The corner state (corner c = 4 z + k).
 #define CRUSH_CORNER_FIELDS(X)                                                                                    \
   X(Real, corner_mass, Corner, "corners/mass", "", "g/cm", kCkpt, 0, "fixed sub-zonal mass (hourglass control)")  \
-  X(Real, corner_mass_a, Corner, "", "", "g/cm^2", kFieldNone, 0,                                                  \
-    "rz: the corner's area-weighted mass rho_z A_c at the half step (unused in planar)")                           \
   X(Real, corner_fx, Corner, "corners/fx", "", "Mbar cm", kCkpt, 0, "force x of the zone on the corner's node")    \
   X(Real, corner_fy, Corner, "corners/fy", "", "Mbar cm", kCkpt, 0, "force y of the zone on the corner's node")
 

@@ -142,15 +142,15 @@ KOKKOS_INLINE_FUNCTION void rz_corner_volumes(const QuadT<T>& q, T c[4]) {
 
 // ---- the geometry policy ----
 // What the cycle's kernels call for a zone's volume (its density is mass / volume), its corner
-// volumes (the corner masses and the sub-zonal densities) and the gradient that the stress pushes
-// nodes along.
-//  planar: per unit depth; volumes are the areas above, the force gradient is dA/dx.
-//  rz:     per radian; volumes are the first moments int r dA. Momentum is area-weighted
-//          (Wilkins; PENNANT's choice): the force gradient is still dA/dx, nodes accelerate by the
-//          planar force over an area-weighted mass sum_c rho_z A_c, plus the hoop terms of the
-//          deviator; an equiangular polar mesh then keeps spherical symmetry exactly. The zone
-//          work is weighted per node by m_V / m_A (the node's true over its area mass), which
-//          makes the total energy (true masses) close to round-off (README: "RZ geometry").
+// volumes (the corner masses and the sub-zonal densities) and the gradient dV/dx that pressure
+// pushes nodes along.
+//  planar: per unit depth; volumes are the areas above.
+//  rz:     per radian; volumes are the first moments int r dA, and the scheme is the
+//          control-volume (volume-weighted) compatible one: true masses, forces p dV/dx, so each
+//          zone's work is exactly -p dV and the total energy closes to round-off with no
+//          correction. (The area-weighted form keeps spherical symmetry on polar meshes exactly but
+//          is compatible with -p dV only up to O(h / r): tried here, it drove Sedov's first zones to
+//          negative energy; README "RZ geometry".)
 enum GeometryKind : int { kPlanar = 0, kRz = 1 };
 template <int G>
 struct Geometry;
@@ -181,10 +181,9 @@ struct Geometry<kRz> {
   KOKKOS_INLINE_FUNCTION static void corner_volumes(const QuadT<T>& q, T c[4]) {
     rz_corner_volumes(q, c);
   }
-  // area-weighted momentum: the stress acts through the planar area gradient
   template <class T>
   KOKKOS_INLINE_FUNCTION static void force_gradient(const QuadT<T>& q, T gx[4], T gy[4]) {
-    quad_area_gradient(q, gx, gy);
+    quad_rz_volume_gradient(q, gx, gy);
   }
 };
 // The planar policy (host setup code and tests that are planar only).

@@ -50,7 +50,8 @@ enum ZoneFailure : int {
   kFailNaN = 3,
   kFailEosRange = 4,
   kFailPorousSolve = 5,
-  kNumFailures = 6
+  kFailTangled = 6,  // a side triangle of non-positive height: the zone's edges cross
+  kNumFailures = 7
 };
 // Encoding of the zone reduction's location: loc = zone * kLocStride + code, in 64 bits.
 constexpr std::int64_t kLocStride = 8;

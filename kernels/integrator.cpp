@@ -16,12 +16,11 @@ DtVote HydroCycle::step(const Mesh& mesh, const ZoneState& zs, const HydroParams
     require_geometry(hp);
     zone_forces(mesh, zs, hp, dt);
   }
-  const bool rz = hp.geometry == kRz;
-  bool split = always_split_ || rz;
+  bool split = always_split_;
   for (const auto& c : contributors_) split = split || c->adds_forces();
   {
     Region r("crush::nodes");
-    if (split) gather_node_forces(mesh, rz);
+    if (split) gather_node_forces(mesh);
     for (const auto& c : contributors_) {
       Region rc(c->name());
       c->apply(mesh, zs, dt);

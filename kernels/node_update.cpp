@@ -40,28 +40,10 @@ KOKKOS_INLINE_FUNCTION void advance_node(const NodeState& s, int n, Real fx, Rea
 
 }  // namespace
 
-void gather_node_forces(const Mesh& mesh, bool rz) {
+void gather_node_forces(const Mesh& mesh) {
   const auto off = mesh.node_corner_offset, list = mesh.node_corner_list;
   const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy;
   const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
-  if (rz) {  // and the area-weighted mass the node accelerates with, and its work weight
-    const auto cma = mesh.corner_mass_a, nm = mesh.node_mass, nma = mesh.node_mass_a, nw = mesh.node_w;
-    Kokkos::parallel_for(
-        "crush::gather_node_forces_rz", RangePolicy(0, mesh.num_nodes), KOKKOS_LAMBDA(const int n) {
-          Real fx = 0.0, fy = 0.0, ma = 0.0;
-          for (int j = off(n); j < off(n + 1); ++j) {
-            const int c = list(j);
-            fx += cfx(c);
-            fy += cfy(c);
-            ma += cma(c);
-          }
-          nfx(n) = fx;
-          nfy(n) = fy;
-          nma(n) = ma;
-          nw(n) = ma > 0.0 ? nm(n) / ma : 0.0;
-        });
-    return;
-  }
   Kokkos::parallel_for(
       "crush::gather_node_forces", RangePolicy(0, mesh.num_nodes), KOKKOS_LAMBDA(const int n) {
         Real fx, fy;

@@ -1,0 +1,25 @@
+# Noh, spherical, in rz on a quarter-disc ("pie") mesh: cold gamma = 5/3 gas converging radially
+# at unit speed onto the origin. x = z along the axis, y = r; the pie's theta_min edge is the axis,
+# its theta_max edge the plane z = 0 (symmetry). Exact: shock at r = t/3, post-shock rho = 64,
+# pre-shock rho = (1 + t/r)^2; at t = 0.6 the shock is at r = 0.2.
+# The mesh and coefficients of LANL PENNANT's test/noh deck (30 x 100 pie, q1 0.1, q2 1.0).
+# OPEN (issue 25): with crush's control-volume rz scheme this run stops at t ~ 0.014 us (exit 3):
+# the zones next to the axis are squeezed onto it by the radius-scaled viscous forces. The
+# area-weighted variant ran it (53.9 at half the shock radius, PENNANT 54) but failed Sedov; see
+# README "RZ geometry". Kept as the reproducer; not in the determinism or nightly lists.
+title: noh_spherical
+geometry: rz
+mesh:
+  polar: {radius: 1.0, nr: 100, ntheta: 30, angle: 90, region: gas}
+materials:
+  gas:
+    eos: {ideal_gas: {gamma: 1.6666666666666667}}
+regions:
+  gas: {material: gas, rho: 1.0, e: 0.0, radial_velocity: -1.0}
+boundaries:
+  - {nodes: theta_max, type: symmetry}
+hydro: {cfl: 0.5, q1: 0.1, q2: 1.0, hourglass_cs_min: 0.1}
+gauges:
+  - {name: r03, x: 0.3, y: 0.0}
+time: {end: 0.6, dt_init: 1.0e-4}
+analysis: {plateau_delay: 0.02, plateau_window: 0.1}

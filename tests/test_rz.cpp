@@ -1,0 +1,172 @@
+// Axisymmetric (rz) geometry: the volume kernels against closed forms and finite differences, the
+// hoop rate and the four-component stress update, and rz runs against exact or planar answers:
+// spherical Sedov (similarity solution integrated here), an axial shock tube far from the axis
+// (must equal the planar run), a uniaxial-strain elastic-plastic piston on the axis (must agree
+// with the planar run to the order of the zone size), total energy to round-off.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "exact/sedov.hpp"
+#include "geometry.hpp"
+#include "helpers.hpp"
+#include "strength.hpp"
+
+using namespace crush;
+using namespace crush_test;
+
+namespace {
+Quad random_rz_quad(std::mt19937& g, double r0) {
+  std::uniform_real_distribution<double> d(-0.2, 0.2);
+  const double bx[4] = {0, 1, 1, 0}, by[4] = {0, 0, 1, 1};
+  Quad q;
+  for (int k = 0; k < 4; ++k) q.x[k] = bx[k] + d(g), q.y[k] = r0 + by[k] + d(g);
+  return q;
+}
+}  // namespace
+
+TEST(RzGeometry, VolumeOfARectangleIsItsRevolvedVolumePerRadian) {
+  // [x0, x1] x [r0, r1]: V = (x1 - x0) (r1^2 - r0^2) / 2; a triangle (repeated node) too
+  Quad q{{0.5, 2.0, 2.0, 0.5}, {1.0, 1.0, 3.0, 3.0}};
+  EXPECT_NEAR(quad_rz_volume(q), 1.5 * (9.0 - 1.0) / 2.0, 1e-14);
+  Quad t{{0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}};  // right triangle on the axis: V = A * r_c = 0.5 / 3
+  EXPECT_NEAR(quad_rz_volume(t), 0.5 / 3.0, 1e-15);
+}
+
+TEST(RzGeometry, CornerVolumesAddUpAndGradientMatchesFiniteDifferences) {
+  std::mt19937 g(3);
+  for (int i = 0; i < 40; ++i) {
+    const Quad q = random_rz_quad(g, i % 2 ? 0.25 : 5.0);
+    double c[4];
+    rz_corner_volumes(q, c);
+    const double v = quad_rz_volume(q);
+    EXPECT_NEAR(c[0] + c[1] + c[2] + c[3], v, 1e-13 * v);
+    for (int k = 0; k < 4; ++k) EXPECT_GT(c[k], 0.0);
+    double gx[4], gy[4];
+    quad_rz_volume_gradient(q, gx, gy);
+    const double h = 1e-6;
+    for (int k = 0; k < 4; ++k) {
+      Quad a = q, b = q;
+      a.x[k] += h, b.x[k] -= h;
+      EXPECT_NEAR(gx[k], (quad_rz_volume(a) - quad_rz_volume(b)) / (2 * h), 1e-8);
+      a = q, b = q;
+      a.y[k] += h, b.y[k] -= h;
+      EXPECT_NEAR(gy[k], (quad_rz_volume(a) - quad_rz_volume(b)) / (2 * h), 1e-8);
+    }
+  }
+}
+
+TEST(RzGeometry, HoopRateOfALinearFieldIsExact) {
+  // v = a r (a radial stretch): u_r / r = a exactly; an axial motion u = b z has no hoop rate
+  std::mt19937 g(5);
+  for (int i = 0; i < 20; ++i) {
+    const Quad q = random_rz_quad(g, 0.1 + i);
+    double u[4], v[4];
+    for (int k = 0; k < 4; ++k) u[k] = 0.3 * q.x[k] - 0.1, v[k] = 0.7 * q.y[k];
+    EXPECT_NEAR(rz_hoop_rate(q, u, v), 0.7, 1e-12);
+    for (int k = 0; k < 4; ++k) v[k] = 0.0;
+    EXPECT_NEAR(rz_hoop_rate(q, u, v), 0.0, 1e-12);
+  }
+}
+
+TEST(RzStrength, HoopComponentEvolvesFromItsOwnRateAndStaysTraceFree) {
+  StrengthParams m;
+  m.type = kYieldConstant, m.G = 0.1, m.y0 = 1.0;  // elastic here
+  // a radial stretch at rate a: D_rr = D_tt = a, D_zz = 0 -> s_rr = s_tt = 2G a dt / 3, s_zz = -4G a dt / 3
+  const double a = 1e-3, dt = 0.5;
+  VelGrad gr{0.0, 0.0, 0.0, a};
+  const ReturnResult r = strength_update_rz(m, DevStress{}, gr, a, dt, 0.0, 0.0);
+  EXPECT_NEAR(r.s.yy, 2 * m.G * a * dt / 3, 1e-15);
+  EXPECT_NEAR(r.s.zz, 2 * m.G * a * dt / 3, 1e-15);
+  EXPECT_NEAR(r.s.xx, -4 * m.G * a * dt / 3, 1e-15);
+  EXPECT_NEAR(r.s.xx + r.s.yy + r.s.zz, 0.0, 1e-18);
+  // planar (plane strain) would have closed s_zz = -(s_xx + s_yy) with no hoop rate: different
+  const ReturnResult p = strength_update(m, DevStress{}, gr, dt, 0.0, 0.0);
+  EXPECT_GT(std::fabs(p.s.zz - r.s.zz), 1e-5);
+  // the return acts on all four components: a large hoop-only rate yields to the von Mises surface
+  m.y0 = 1e-4;
+  const ReturnResult y = strength_update_rz(m, DevStress{}, VelGrad{0, 0, 0, 0}, 1.0, 1.0, 0.0, 0.0);
+  EXPECT_EQ(y.plastic, 1);
+  EXPECT_NEAR(von_mises(y.s), 1e-4, 1e-12);
+}
+
+TEST(RzVerification, SphericalSedovShockRadius) {
+  const double alpha = sedov_alpha(1.4, 3);
+  EXPECT_NEAR(alpha, 0.8511, 3e-4);  // the integrator itself, against Kamm & Timmes (2007)
+  const RunOut r = run_deck("verification/sedov_spherical.yaml");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const double R = std::pow(1.0 / alpha, 0.2);  // E = 1 (whole sphere), rho = 1, t = 1
+  std::vector<double> rad(r.zones.cx.size()), th(rad.size());
+  for (size_t z = 0; z < rad.size(); ++z)
+    rad[z] = std::hypot(r.zones.cx[z], r.zones.cy[z]), th[z] = std::atan2(r.zones.cy[z], r.zones.cx[z]);
+  const double peak = *std::max_element(r.zones.rho.begin(), r.zones.rho.end());
+  // the shock radius where the density falls through half the peak jump, over all zones and on
+  // each of six 15-degree sectors from the axis to the plane z = 0 (the symmetry of the blast)
+  const double lvl = 0.5 * (peak + 1.0);
+  auto front = [&](double lo, double hi) {
+    std::vector<double> x, f;
+    for (size_t z = 0; z < rad.size(); ++z)
+      if (th[z] >= lo && th[z] < hi) x.push_back(rad[z]), f.push_back(r.zones.rho[z]);
+    std::vector<size_t> o(x.size());
+    for (size_t i = 0; i < o.size(); ++i) o[i] = i;
+    std::sort(o.begin(), o.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
+    std::vector<double> xs, fs;
+    for (size_t i : o) xs.push_back(x[i]), fs.push_back(f[i]);
+    return falling_crossing(xs, fs, lvl);
+  };
+  const double rs = front(-1.0, 2.0);
+  RecordProperty("shock_radius", std::to_string(rs) + " exact " + std::to_string(R));
+  EXPECT_NEAR(rs, R, 0.01 * R);
+  for (int s = 0; s < 6; ++s) {
+    const double lo = s * M_PI / 12, hi = (s + 1) * M_PI / 12 + (s == 5 ? 1e-9 : 0.0);
+    EXPECT_NEAR(front(lo, hi), R, 0.01 * R) << "sector " << s;
+  }
+  EXPECT_GT(peak, 4.0);  // strong-shock limit 6; 60 zones smear it
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
+TEST(RzVerification, AxialShockTubeFarFromTheAxisEqualsPlanar) {
+  // Sod along the axis in a strip at r = 10 cm: flow along z has no geometric source, so rz gives
+  // the planar answer (the strip's radial extent 0.005 cm changes only the round-off)
+  const RunOut p = run_deck("verification/sod.yaml");
+  const RunOut r = run_deck("verification/sod.yaml", {"geometry=rz", "mesh.blocks.y0=10", "gauges.0.y=10.001",
+                                                        "gauges.1.y=10.001"});
+  ASSERT_EQ(p.result.exit_code, 0);
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  ASSERT_EQ(p.zones.rho.size(), r.zones.rho.size());
+  for (size_t z = 0; z < p.zones.rho.size(); ++z) {
+    EXPECT_NEAR(r.zones.rho[z], p.zones.rho[z], 1e-6) << z;
+    EXPECT_NEAR(r.zones.p[z], p.zones.p[z], 1e-6) << z;
+  }
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
+TEST(RzVerification, UniaxialElasticPlasticPistonOnTheAxisAgreesWithPlanar) {
+  // the two-wave elastic-plastic piston in a strip on the axis between a wall at r = h: uniaxial
+  // strain (u_r = 0), where s_tt = s_rr and rz must give the planar two-wave structure
+  const RunOut p = run_deck("verification/ep_piston.yaml");
+  const RunOut r = run_deck("verification/ep_piston.yaml", {"geometry=rz"});
+  ASSERT_EQ(p.result.exit_code, 0);
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  ASSERT_EQ(p.zones.u.size(), r.zones.u.size());
+  double du = 0, dp = 0, su = 0, sp = 0, mu = 0, up = 0;
+  for (size_t z = 0; z < p.zones.u.size(); ++z) {
+    du += std::fabs(r.zones.u[z] - p.zones.u[z]), su += std::fabs(p.zones.u[z]);
+    dp += std::fabs(r.zones.p[z] - p.zones.p[z]), sp += std::fabs(p.zones.p[z]);
+    mu = std::max(mu, std::fabs(r.zones.u[z] - p.zones.u[z]));
+    up = std::max(up, std::fabs(p.zones.u[z]));
+  }
+  RecordProperty("L1_rel_u_p", std::to_string(du / su) + " " + std::to_string(dp / sp));
+  EXPECT_LT(du / su, 0.005);
+  EXPECT_LT(dp / sp, 0.005);
+  EXPECT_LT(mu / up, 0.05);  // at the fronts only: a zone's shift
+  // the hoop stress equals the radial one in uniaxial strain: s_rr = s_tt = -s_zz / 2, except in
+  // the few zones of the fronts, where the two nodes of a column move apart and the centroid radius
+  // (so the hoop rate) moves with them
+  int off = 0;
+  for (size_t z = 0; z < r.zones.syy.size(); ++z) off += std::fabs(r.zones.syy[z] + 0.5 * r.zones.sxx[z]) > 2e-5;
+  EXPECT_LT(off, static_cast<int>(r.zones.syy.size()) / 50);
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
