@@ -42,7 +42,7 @@ PY
 # ---- 1. restart from several cycles ----
 for deck in verification/sod verification/saltzman verification/mk_piston \
             verification/palpha_piston verification/ep_piston verification/contact_impact \
-            verification/contact_grains sugar_continuum sugar_continuum_relaxed; do
+            verification/contact_grains verification/sedov_spherical sugar_continuum sugar_continuum_relaxed; do
   name=$(basename $deck)
   d="$src/inputs/$deck.yaml"
   OMP_NUM_THREADS=2 "$exe" run "$d" --out "$work/$name.full" --quiet >/dev/null || { bad "$name: full run"; continue; }
