@@ -392,6 +392,7 @@ HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::stri
       bs.length = s.real("length");
       bs.nx = s.integer("nx");
       bs.body = s.integer("body");
+      for (const auto& band : s.child("bands").list()) bs.bands.emplace_back(band.real("y_min"), region_index(P, band, "region"));
       blocks.push_back(bs);
     }
     if (blocks.empty()) b.fail("stack", "needs at least one block");

@@ -55,7 +55,11 @@ HostMesh generate_blocks(const std::vector<BlockSpec>& blocks, double height, in
       for (int i = 0; i < blocks[b].nx; ++i) {
         const int c = first_col[b] + i;
         m.zone_nodes.insert(m.zone_nodes.end(), {nid(c, j), nid(c + 1, j), nid(c + 1, j + 1), nid(c, j + 1)});
-        m.zone_region.push_back(blocks[b].region);
+        int region = blocks[b].region;
+        const double yc = y0 + height * (j + 0.5) / ny;
+        for (const auto& [ymin, r] : blocks[b].bands)
+          if (yc > ymin) region = r;
+        m.zone_region.push_back(region);
         m.zone_body.push_back(blocks[b].body);
       }
   // sets

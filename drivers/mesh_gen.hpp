@@ -13,6 +13,9 @@ struct BlockSpec {
   double length = 1.0;
   int nx = 1;
   int body = 0;
+  // bands: zones whose centre lies above y_min take that region instead (the last band that
+  // applies wins): e.g. an rz cell's wall around the specimen
+  std::vector<std::pair<double, int>> bands;
 };
 
 // Blocks stacked along x from x0, all of height `height` with ny zones across it. Neighbouring

@@ -235,6 +235,7 @@ void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Reg
   Kokkos::deep_copy(P.zs.zone_mat, hmat);
   Kokkos::deep_copy(P.zs.zone_rho, hrho);
   Kokkos::deep_copy(P.zs.zone_chi, hchi);
+  if (P.hp.geometry == kRz) make_rz_fields(P.mesh);
   initialize_masses(P.mesh, P.zs, P.hp.geometry);
 
   // energy deposits: into the zone whose centre is nearest the point
@@ -262,7 +263,20 @@ void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Reg
                     px, py, bd);
       d.fail("x", b);
     }
-    he(best) += d.real("energy") / hmass(best);
+    const double radius = d.real("radius");
+    if (radius <= 0.0) {
+      he(best) += d.real("energy") / hmass(best);
+    } else {  // every zone whose centre lies within the radius, at one specific energy
+      std::vector<int> in;
+      double m = 0.0;
+      for (int z = 0; z < nz; ++z) {
+        double cx = 0, cy = 0;
+        for (int k = 0; k < 4; ++k) cx += 0.25 * hm.x[hm.zone_nodes[4 * z + k]], cy += 0.25 * hm.y[hm.zone_nodes[4 * z + k]];
+        if (std::hypot(cx - px, cy - py) <= radius) in.push_back(z), m += hmass(z);
+      }
+      if (in.empty()) in.push_back(best), m = hmass(best);  // a radius smaller than the zone: its nearest
+      for (int z : in) he(z) += d.real("energy") / m;
+    }
   }
   Kokkos::deep_copy(P.zs.zone_e, he);
 }
@@ -328,11 +342,13 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
     }
   }
   if (P.hp.geometry == kRz) {  // the axis: its nodes move along it only (with any plane: fixed)
+    std::vector<int> axis;
     auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_y);
     double ymax = 0;
     for (int n = 0; n < nn; ++n) ymax = std::max(ymax, std::fabs(hy(n)));
     for (int n = 0; n < nn; ++n) {
       if (std::fabs(hy(n)) > 1e-12 * ymax) continue;
+      axis.push_back(n);
       if (bc[n] == kBcFree) {
         bc[n] = kBcSlide, ax[n] = 0.0, ay[n] = 1.0;
       } else if (bc[n] == kBcSlide) {
@@ -342,6 +358,33 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
                                     " on the axis (rz: nodes on y = 0 move along the axis only)");
       }
     }
+    // the axis carries no mass (the mass per radian near it vanishes like r): its nodes move with the
+    // area-weighted momentum (their area mass) but hold no kinetic energy and do no work, and every
+    // other node's work is weighted by its radius (geometry.hpp)
+    auto hm = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_mass);
+    for (int n : axis) hm(n) = 0.0;
+    Kokkos::deep_copy(P.mesh.node_mass, hm);
+    // where m_V / r is not the node's area mass: its control volume is not centred on its radius
+    // (the axis, a free surface, a wall along z); a symmetry plane z = const mirrors the control
+    // volume and keeps it centred. Such nodes accelerate with their area mass (node_update.cpp).
+    auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
+    std::map<std::pair<int, int>, int> edges;
+    for (int z = 0; z < P.mesh.num_zones; ++z)
+      for (int k = 0; k < 4; ++k) {
+        const int a = zn(z, k), b = zn(z, (k + 1) & 3);
+        if (a != b) ++edges[{std::min(a, b), std::max(a, b)}];
+      }
+    auto area = Kokkos::create_mirror_view(P.mesh.node_rz_area);
+    for (int n = 0; n < nn; ++n) area(n) = 0;
+    for (const auto& [e, count] : edges) {
+      if (count != 1) continue;
+      for (int n : {e.first, e.second}) {
+        const bool mirror_z = bc[n] == kBcSlide && std::fabs(ay[n]) < 1e-12;
+        if (!mirror_z) area(n) = 1;
+      }
+    }
+    for (int n : axis) area(n) = 1;
+    Kokkos::deep_copy(P.mesh.node_rz_area, area);
   }
   for (int n = 0; n < nn; ++n) {  // initial velocity consistent with the constraint
     if (bc[n] == kBcVelocity) hu[n] = ax[n], hv[n] = ay[n];

@@ -266,7 +266,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   SnapshotWriter snaps(opt.dir);
   GaugeRecorder gauges(P);
   HydroCycle hydro;  // the cycle and its node-force contributors, in order (integrator.hpp)
-  hydro.add(std::make_unique<BoundaryWork>(mesh));
+  hydro.add(std::make_unique<BoundaryWork>(mesh, P.hp.geometry == kRz));
   Contact* contact = nullptr;
   if (P.contact_on) {
     auto c = std::make_unique<Contact>(mesh, P.surface, P.contact);

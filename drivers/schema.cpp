@@ -82,6 +82,11 @@ std::vector<KeySpec> build() {
   k.push_back(integer("mesh.blocks.stack[].body", "0", 0, 1e6,
                       "body id: neighbouring blocks of the same body share their interface nodes; "
                       "different bodies get separate nodes (joined by the deck's `contact`, if any)"));
+  k.push_back(list("mesh.blocks.stack[].bands",
+                   "zones of the block whose centre lies above y_min take another region (the last band that applies "
+                   "wins): e.g. an rz cell's wall around the specimen"));
+  k.push_back(real("mesh.blocks.stack[].bands[].y_min", "cm", "", -inf, inf, "the band starts above this y", true));
+  k.push_back(text("mesh.blocks.stack[].bands[].region", "", "the band's region", true));
   k.push_back(choice("mesh.blocks.interfaces", "contact|glued", "contact",
                      "contact: blocks of different `body` are separate bodies (meeting through the deck's "
                      "`contact` section); glued: every block shares its interface nodes, body ids ignored "
@@ -264,6 +269,9 @@ std::vector<KeySpec> build() {
   k.push_back(list("initial.energy_deposits", "energy added to the zone whose centre is nearest a point"));
   k.push_back(real("initial.energy_deposits[].x", "cm", "", -inf, inf, "point x"));
   k.push_back(real("initial.energy_deposits[].y", "cm", "", -inf, inf, "point y"));
+  k.push_back(real("initial.energy_deposits[].radius", "cm", "0", 0, inf,
+                   "0: all into the zone whose centre is nearest the point; > 0: into every zone whose centre lies "
+                   "within this distance of it, at one specific energy (a blast source a few zones across)"));
   k.push_back(real("initial.energy_deposits[].energy", "Mbar*cm^3/cm", "", 0, inf,
                    "energy added to that zone: per cm of depth (planar), per radian (rz: x 2 pi for the whole body)"));
 

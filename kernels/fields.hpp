@@ -31,7 +31,16 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
   X(Real, node_ubar, Node, "nodes/ubar", "", "cm/us", kCkpt, 0, "step-averaged velocity x, (u_0 + u)/2")          \
   X(Real, node_vbar, Node, "nodes/vbar", "", "cm/us", kCkpt, 0, "step-averaged velocity y")                       \
   X(Real, node_mass, Node, "nodes/mass", "", "g/cm", kCkpt, 0,                                                   \
-    "mass per unit depth (planar) or per radian (rz): the sum of its corner masses")                               \
+    "mass per unit depth (planar) or per radian (rz): the sum of its corner masses (rz: 0 on the axis)")                               \
+  X(Real, node_mass_a, Node, "", "", "g/cm", kFieldNone, 0,                                                        \
+    "the mass the node accelerates with: node_mass itself (planar; the same View); rz: node_mass / r at the "     \
+    "half step, on the axis the area mass sum_c rho_z A_c (recomputed every step)")                                    \
+  X(int, node_rz_area, Node, "", "", "", kFieldNone, 0,                                                          \
+    "rz: 1 where the node accelerates with its area mass (the axis, a free surface, a wall along z: where its "   \
+    "control volume is not centred on its radius), 0 where with node_mass / r (set at setup)")                    \
+  X(Real, node_w, Node, "", "", "cm", kFieldNone, 0,                                                               \
+    "rz: node_mass / node_mass_a (the node's half-step radius, 0 on the axis): the weight of its work in the "    \
+    "energy update (unused in planar)")          \
   X(Real, node_fx, Node, "", "", "Mbar cm", kFieldNone, 0,                                                         \
     "force x of the node phase: corner sum plus contributors (recomputed every step)")                             \
   X(Real, node_fy, Node, "", "", "Mbar cm", kFieldNone, 0, "force y of the node phase")                           \
@@ -42,6 +51,8 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
 // The corner state (corner c = 4 z + k).
 #define CRUSH_CORNER_FIELDS(X)                                                                                    \
   X(Real, corner_mass, Corner, "corners/mass", "", "g/cm", kCkpt, 0, "fixed sub-zonal mass (hourglass control)")  \
+  X(Real, corner_mass_a, Corner, "", "", "g/cm^2", kFieldNone, 0,                                                  \
+    "rz: the corner's area-weighted mass rho_z A_c at the half step (unused in planar)")                           \
   X(Real, corner_fx, Corner, "corners/fx", "", "Mbar cm", kCkpt, 0, "force x of the zone on the corner's node")    \
   X(Real, corner_fy, Corner, "corners/fy", "", "Mbar cm", kCkpt, 0, "force y of the zone on the corner's node")
 

@@ -142,15 +142,18 @@ KOKKOS_INLINE_FUNCTION void rz_corner_volumes(const QuadT<T>& q, T c[4]) {
 
 // ---- the geometry policy ----
 // What the cycle's kernels call for a zone's volume (its density is mass / volume), its corner
-// volumes (the corner masses and the sub-zonal densities) and the gradient dV/dx that pressure
-// pushes nodes along.
-//  planar: per unit depth; volumes are the areas above.
-//  rz:     per radian; volumes are the first moments int r dA, and the scheme is the
-//          control-volume (volume-weighted) compatible one: true masses, forces p dV/dx, so each
-//          zone's work is exactly -p dV and the total energy closes to round-off with no
-//          correction. (The area-weighted form keeps spherical symmetry on polar meshes exactly but
-//          is compatible with -p dV only up to O(h / r): tried here, it drove Sedov's first zones to
-//          negative energy; README "RZ geometry".)
+// volumes (the corner masses and the sub-zonal densities) and the gradient that the stress pushes
+// nodes along.
+//  planar: per unit depth; volumes are the areas above, the force gradient is dA/dx.
+//  rz:     per radian; volumes are the first moments int r dA. Momentum is area-weighted
+//          (Wilkins; PENNANT's choice): the force gradient is still dA/dx, plus the hoop terms of
+//          the deviator, and a node off the axis accelerates by that planar force times its radius
+//          over its true mass (m_A = m_V / r, the area mass of the continuum), a node on the axis
+//          over its area mass sum_c rho_z A_c. Planar flow along the axis and spherical flow on an
+//          equiangular polar mesh are then kept exactly. The zone work of a node's force is
+//          weighted by its radius (0 on the axis, which carries no mass: node_mass 0 there), so the
+//          total energy (true masses) closes to round-off (README "RZ geometry", where the
+//          control-volume alternative and its failures are measured).
 enum GeometryKind : int { kPlanar = 0, kRz = 1 };
 template <int G>
 struct Geometry;
@@ -181,9 +184,10 @@ struct Geometry<kRz> {
   KOKKOS_INLINE_FUNCTION static void corner_volumes(const QuadT<T>& q, T c[4]) {
     rz_corner_volumes(q, c);
   }
+  // area-weighted momentum: the stress acts through the planar area gradient
   template <class T>
   KOKKOS_INLINE_FUNCTION static void force_gradient(const QuadT<T>& q, T gx[4], T gy[4]) {
-    quad_rz_volume_gradient(q, gx, gy);
+    quad_area_gradient(q, gx, gy);
   }
 };
 // The planar policy (host setup code and tests that are planar only).

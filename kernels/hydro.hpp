@@ -24,7 +24,9 @@ inline void require_geometry(const HydroParams& hp) {
 }
 
 void zone_forces(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp, Real dt);
-void gather_node_forces(const Mesh& mesh);
+// rz: also node_mass_a = sum of the corners' area masses and node_w = node_mass / node_mass_a
+// (the rz cycle always runs the gather and the advance split)
+void gather_node_forces(const Mesh& mesh, bool rz = false, Real dt = 0.0);
 void advance_nodes(const Mesh& mesh, Real dt);
 void gather_and_advance_nodes(const Mesh& mesh, Real dt);
 // The zones' dt vote (cause kDtCfl or kDtVolume, id the zone's global id), or a failure (dt < 0,

@@ -16,11 +16,12 @@ DtVote HydroCycle::step(const Mesh& mesh, const ZoneState& zs, const HydroParams
     require_geometry(hp);
     zone_forces(mesh, zs, hp, dt);
   }
-  bool split = always_split_;
+  const bool rz = hp.geometry == kRz;
+  bool split = always_split_ || rz;
   for (const auto& c : contributors_) split = split || c->adds_forces();
   {
     Region r("crush::nodes");
-    if (split) gather_node_forces(mesh);
+    if (split) gather_node_forces(mesh, rz, dt);
     for (const auto& c : contributors_) {
       Region rc(c->name());
       c->apply(mesh, zs, dt);

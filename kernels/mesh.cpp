@@ -92,6 +92,11 @@ Mesh make_device_mesh(const HostMesh& hm) {
   if (static_cast<int>(hm.y.size()) != nn) throw std::runtime_error("mesh: x and y differ in length");
   allocate_fields(static_cast<NodeState&>(m), nn, nz);
   allocate_fields(static_cast<CornerState&>(m), nn, nz);
+  // planar: a node accelerates with its own mass, and the rz-only fields hold nothing
+  m.node_mass_a = m.node_mass;
+  m.node_w = View1<Real>();
+  m.node_rz_area = View1<int>();
+  m.corner_mass_a = View1<Real>();
   {
     auto hx = Kokkos::create_mirror_view(m.node_x);
     auto hy = Kokkos::create_mirror_view(m.node_y);
@@ -122,6 +127,13 @@ Mesh make_device_mesh(const HostMesh& hm) {
   m.node_corner_offset = to_device("node_corner_offset", count);
   m.node_corner_list = to_device("node_corner_list", list);
   return m;
+}
+
+void make_rz_fields(Mesh& m) {
+  m.node_mass_a = make_field<Real>("node_mass_a", m.num_nodes, 0.0);
+  m.node_w = make_field<Real>("node_w", m.num_nodes, 0.0);
+  m.node_rz_area = make_field<int>("node_rz_area", m.num_nodes, 0);
+  m.corner_mass_a = make_field<Real>("corner_mass_a", 4 * static_cast<size_t>(m.num_zones), 0.0);
 }
 
 ZoneState make_zone_state(int nz) {

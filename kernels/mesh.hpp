@@ -91,7 +91,10 @@ struct HostMesh {
 
 // Allocate the device mesh and copy the host description (connectivity, coordinates,
 // CSR). The node and corner state is allocated from the field registry at its initial values.
+// The mesh is set up for planar geometry (node_mass_a is node_mass itself); make_rz_fields gives
+// it the fields of the area-weighted RZ momentum (node_mass_a, node_w, corner_mass_a).
 Mesh make_device_mesh(const HostMesh& hm);
+void make_rz_fields(Mesh& m);
 
 // A registry field allocated (first touch in parallel) and set to `init`: zone and node state,
 // and the per-field setup of any later state struct.

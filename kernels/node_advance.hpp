@@ -5,11 +5,11 @@
 
 namespace crush {
 
-// End-of-step velocity (u1, v1) of node n from its start velocity under force (fx, fy) over dt,
+// End-of-step velocity (u1, v1) of node n (inertia node_mass_a: node_mass in planar, rz: fields.hpp) from its start velocity under force (fx, fy) over dt,
 // after its boundary condition (slide: no velocity along the plane normal; fixed; prescribed).
 KOKKOS_INLINE_FUNCTION void node_end_velocity(const NodeState& s, int n, Real fx, Real fy, Real dt, Real& u1,
                                               Real& v1) {
-  const Real minv = 1.0 / s.node_mass(n);
+  const Real minv = 1.0 / s.node_mass_a(n);
   u1 = s.node_u(n) + dt * fx * minv;
   v1 = s.node_v(n) + dt * fy * minv;
   switch (s.node_bc(n)) {
@@ -28,7 +28,7 @@ KOKKOS_INLINE_FUNCTION void node_end_velocity(const NodeState& s, int n, Real fx
 // How node n's velocity responds to an impulse (px, py) under its boundary condition: the part its
 // constraint lets through, per unit mass (free: all; slide: the in-plane part; fixed, prescribed: none).
 KOKKOS_INLINE_FUNCTION void node_impulse_response(const NodeState& s, int n, Real px, Real py, Real& dx, Real& dy) {
-  const Real minv = 1.0 / s.node_mass(n);
+  const Real minv = 1.0 / s.node_mass_a(n);
   switch (s.node_bc(n)) {
     case kBcSlide: {
       const Real ax = s.node_bc_ax(n), ay = s.node_bc_ay(n);

@@ -40,10 +40,34 @@ KOKKOS_INLINE_FUNCTION void advance_node(const NodeState& s, int n, Real fx, Rea
 
 }  // namespace
 
-void gather_node_forces(const Mesh& mesh) {
+void gather_node_forces(const Mesh& mesh, bool rz, Real dt) {
   const auto off = mesh.node_corner_offset, list = mesh.node_corner_list;
   const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy;
   const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
+  if (rz) {  // and the mass the node accelerates with and its work weight (geometry.hpp, fields.hpp):
+             // off the axis m_V / r (r at the half step) and weight r; on it the area mass, weight 0
+    const auto cma = mesh.corner_mass_a, nm = mesh.node_mass, nma = mesh.node_mass_a, nw = mesh.node_w;
+    const auto ny = mesh.node_y, nv = mesh.node_v;
+    const auto area = mesh.node_rz_area;
+    const Real dth = 0.5 * dt;
+    Kokkos::parallel_for(
+        "crush::gather_node_forces_rz", RangePolicy(0, mesh.num_nodes), KOKKOS_LAMBDA(const int n) {
+          Real fx = 0.0, fy = 0.0, ma = 0.0;
+          for (int j = off(n); j < off(n + 1); ++j) {
+            const int c = list(j);
+            fx += cfx(c);
+            fy += cfy(c);
+            ma += cma(c);
+          }
+          nfx(n) = fx;
+          nfy(n) = fy;
+          const Real r = ny(n) + dth * nv(n);
+          const bool by_area = area(n) != 0 || !(nm(n) > 0.0) || !(r > 0.0);
+          nma(n) = by_area ? ma : nm(n) / r;
+          nw(n) = by_area ? (ma > 0.0 ? nm(n) / ma : 0.0) : r;
+        });
+    return;
+  }
   Kokkos::parallel_for(
       "crush::gather_node_forces", RangePolicy(0, mesh.num_nodes), KOKKOS_LAMBDA(const int n) {
         Real fx, fy;

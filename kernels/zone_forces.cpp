@@ -43,62 +43,44 @@ KOKKOS_INLINE_FUNCTION DevStressT<T> half_step_deviator(const StrengthParams& sp
 // Corner forces of a zone from the half-step geometry q, velocities u, v, density, pressure and
 // deviatoric stress: total stress -(p + q) I + s, f_k = -sigma . dA/dx_k, plus the sub-zonal
 // pressures (Caramana & Shashkov 1998) that resist hourglass motion and the viscosity.
-// RZ (control volume): pressure through dV/dx; the deviator through the forces whose power is
-// exactly -V s:D for the strain rate the strength update uses (the planar gradient D_in = (1/A)
-// sum u (x) dA/dx and the hoop rate D_tt = (dV/dt)/V - tr D_in):
-//   f_k = -(V/A) (s_in - s_tt I) . dA/dx_k - s_tt dV/dx_k;
-// the sub-zonal pressures and the viscosity act as in planar, scaled by the corner's or the
-// zone's mean radius V/A. Every force enters the compatible energy update, so energy closes.
-// (Known limit: at a node between zones of different mean radius the scaled viscous forces do
-// not cancel; next to the axis they squeeze the zones, and spherical Noh collapses them there.)
+// RZ (area-weighted): the planar forces, plus the hoop terms of the deviator's divergence,
+// sigma_rz / r (along z) and (s_rr - s_tt) / r (along r), integrated over each corner's area as
+// s A_c / r_c = s A_c^2 / V_c (no division by r); cma[k] = rho_h A_c, the corners' area masses.
 template <int G, class T>
 KOKKOS_INLINE_FUNCTION ViscosityOutT<T> corner_forces(const QuadT<T>& q, const T u[4], const T v[4], T rho_h,
                                                       T p_h, const DevStressT<T>& s, T cs, const T cmass[4],
-                                                      const HydroParams& h, T fx[4], T fy[4]) {
+                                                      const HydroParams& h, T fx[4], T fy[4], T cma[4]) {
   using Gm = Geometry<G>;
   T gx[4], gy[4];
   Gm::force_gradient(q, gx, gy);
-  T rbar = fill<T>(1.0);  // rz: the zone's mean radius V / A
+  for (int k = 0; k < 4; ++k) {
+    fx[k] = (p_h - s.xx) * gx[k] - s.xy * gy[k];
+    fy[k] = (p_h - s.yy) * gy[k] - s.xy * gx[k];
+  }
+  T vc[4];
   if constexpr (G == kRz) {
-    T ax[4], ay[4];
-    quad_area_gradient(q, ax, ay);
-    const T area = quad_area(q);
-    rbar = Gm::zone_volume(q) / area;
+    T aa[4];
+    corner_areas(q, aa);
+    Gm::corner_volumes(q, vc);
     for (int k = 0; k < 4; ++k) {
-      fx[k] = (p_h - s.zz) * gx[k] - rbar * ((s.xx - s.zz) * ax[k] + s.xy * ay[k]);
-      fy[k] = (p_h - s.zz) * gy[k] - rbar * (s.xy * ax[k] + (s.yy - s.zz) * ay[k]);
-    }
-  } else {
-    for (int k = 0; k < 4; ++k) {
-      fx[k] = (p_h - s.xx) * gx[k] - s.xy * gy[k];
-      fy[k] = (p_h - s.yy) * gy[k] - s.xy * gx[k];
+      cma[k] = rho_h * aa[k];
+      const T w = choose(vc[k] > 0.0, aa[k] * aa[k] / vc[k], 0.0);
+      fx[k] += s.xy * w;
+      fy[k] += (s.yy - s.zz) * w;
     }
   }
   if (h.hg_alpha > 0.0) {
-    T ac[4], dp[4];
-    Gm::corner_volumes(q, ac);
+    T dp[4];
+    if constexpr (G != kRz) Gm::corner_volumes(q, vc);
+    const T* ac = vc;
     const T csh = choose(cs > h.hg_cs_min, cs, h.hg_cs_min);
     const T coef = h.hg_alpha * csh * csh;
     for (int k = 0; k < 4; ++k)
       dp[k] = choose(mand(cmass[k] > 0.0, ac[k] > 0.0), coef * (cmass[k] / ac[k] - rho_h), 0.0);
-    if constexpr (G == kRz) {
-      T aa[4];
-      corner_areas(q, aa);
-      for (int k = 0; k < 4; ++k) dp[k] = choose(aa[k] > 0.0, dp[k] * (ac[k] / aa[k]), 0.0);
-    }
     add_corner_pressure_forces(q, dp, fx, fy);
   }
-  if constexpr (G == kRz) {  // the viscosity's forces, computed planar, times the zone's mean radius
-    T qx[4], qy[4];
-    for (int k = 0; k < 4; ++k) qx[k] = qy[k] = fill<T>(0.0);
-    const ViscosityOutT<T> vo = h.viscosity == 1 ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, qx, qy)
-                                                 : tensor_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, qx, qy);
-    for (int k = 0; k < 4; ++k) fx[k] += rbar * qx[k], fy[k] += rbar * qy[k];
-    return vo;
-  } else {
-    return h.viscosity == 1 ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy)
-                            : tensor_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy);
-  }
+  return h.viscosity == 1 ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy)
+                          : tensor_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy);
 }
 
 #if CRUSH_HOST_SIMD
@@ -134,7 +116,7 @@ void zone_forces_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp,
   const auto zn = mesh.zone_nodes;
   const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
   const auto cmass = mesh.corner_mass;
-  const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy;
+  const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy, cma_v = mesh.corner_mass_a;
   const auto zmass = zs.zone_mass, zrho = zs.zone_rho, zp = zs.zone_p, zcs = zs.zone_cs;
   const auto zdp = zs.zone_dpdrho, zq = zs.zone_q, zdu = zs.zone_du;
   const auto sxx = zs.zone_sxx, syy = zs.zone_syy, sxy = zs.zone_sxy, szz = zs.zone_szz, zeps = zs.zone_eps_p;
@@ -184,8 +166,9 @@ void zone_forces_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp,
         } else {
           mixed_block_deviator<G>(zs, z0, nz, q, u, v, dt, p_h, s);
         }
-        VReal fx[4], fy[4];
-        const ViscosityOutT<VReal> vo = corner_forces<G>(q, u, v, rho_h, p_h, s, load_lanes(zcs, z0, nz), cm, h, fx, fy);
+        VReal fx[4], fy[4], ma[4];
+        const ViscosityOutT<VReal> vo = corner_forces<G>(q, u, v, rho_h, p_h, s, load_lanes(zcs, z0, nz), cm, h, fx, fy, ma);
+        if constexpr (G == kRz) store_corner_lanes(cma_v, z0, nz, ma);
         store_lanes(zq, z0, nz, vo.q);
         store_lanes(zdu, z0, nz, vo.du);
         store_corner_lanes(cfx, z0, nz, fx);
@@ -208,13 +191,14 @@ void zone_forces_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp,
         const Real p_h = zp(z) + zdp(z) * (rho_h - zrho(z));
         const DevStress s0{sxx(z), syy(z), sxy(z), G == kRz ? szz(z) : 0.0};
         const DevStress s = half_step_deviator<G>(mats(zmat(z)).strength, q, u, v, dt, p_h, s0, zeps(z));
-        Real fx[4], fy[4];
-        const ViscosityOut vo = corner_forces<G>(q, u, v, rho_h, p_h, s, zcs(z), cm, h, fx, fy);
+        Real fx[4], fy[4], ma[4];
+        const ViscosityOut vo = corner_forces<G>(q, u, v, rho_h, p_h, s, zcs(z), cm, h, fx, fy, ma);
         zq(z) = vo.q;
         zdu(z) = vo.du;
         for (int k = 0; k < 4; ++k) {
           cfx(4 * z + k) = fx[k];
           cfy(4 * z + k) = fy[k];
+          if constexpr (G == kRz) cma_v(4 * z + k) = ma[k];
         }
       });
 #endif

@@ -21,7 +21,8 @@ KOKKOS_INLINE_FUNCTION bool min_loc_better(Real v, std::int64_t loc, Real best_v
   return v < best_v || (v == best_v && loc < best_loc);
 }
 
-// G: the geometry policy (geometry.hpp). RZ: the volumes are per radian, and the deviator's hoop
+// G: the geometry policy (geometry.hpp). RZ: the work of each node's force is weighted by the
+// node's node_w (its true over its area mass), the volumes are per radian, and the deviator's hoop
 // component is evolved from its own rate.
 template <int G>
 struct ZoneEnd {
@@ -41,10 +42,14 @@ struct ZoneEnd {
     T ub[4], vb[4], e, area, ac[4], dl, rho;
   };
   template <class T>
-  KOKKOS_INLINE_FUNCTION void geometry(Geometry<T>& g, T e0, T m, const T fx[4], const T fy[4]) const {
+  KOKKOS_INLINE_FUNCTION void geometry(Geometry<T>& g, T e0, T m, const T fx[4], const T fy[4], const T w[4]) const {
     T work = fill<T>(0.0);
-    if (do_work)
-      for (int k = 0; k < 4; ++k) work -= fx[k] * g.ub[k] + fy[k] * g.vb[k];
+    if (do_work) {
+      if constexpr (G == kRz)
+        for (int k = 0; k < 4; ++k) work -= w[k] * (fx[k] * g.ub[k] + fy[k] * g.vb[k]);
+      else
+        for (int k = 0; k < 4; ++k) work -= fx[k] * g.ub[k] + fy[k] * g.vb[k];
+    }
     g.e = e0;
     g.e += dt * work / m;
     g.area = Gm::zone_volume(g.q);
@@ -189,7 +194,7 @@ struct ZoneEnd {
     const int nz = mesh_zones();
     const int z0 = b * W;
     Geometry<VReal> g;
-    VReal fx[4], fy[4];
+    VReal fx[4], fy[4], w[4];
     // the fields this block reads, kPrefetchBlocks blocks ahead (simd.hpp)
     prefetch_block<4>(mesh.zone_nodes, z0);
     prefetch_block<4>(mesh.corner_fx, z0), prefetch_block<4>(mesh.corner_fy, z0);
@@ -202,12 +207,13 @@ struct ZoneEnd {
     gather_nodes(mesh.node_y, nodes, g.q.y);
     gather_nodes(mesh.node_ubar, nodes, g.ub);
     gather_nodes(mesh.node_vbar, nodes, g.vb);
-    for (int k = 0; k < 4; ++k) fx[k] = fy[k] = splat(0.0);
+    for (int k = 0; k < 4; ++k) fx[k] = fy[k] = w[k] = splat(0.0);
     if (do_work) {
       load_corner_lanes(mesh.corner_fx, z0, nz, fx);
       load_corner_lanes(mesh.corner_fy, z0, nz, fy);
+      if constexpr (G == kRz) gather_nodes(mesh.node_w, nodes, w);
     }
-    geometry(g, load_lanes(zs.zone_e, z0, nz), load_lanes(zs.zone_mass, z0, nz), fx, fy);
+    geometry(g, load_lanes(zs.zone_e, z0, nz), load_lanes(zs.zone_mass, z0, nz), fx, fy, w);
     // the material: in packs when the block is one material, else zone by zone
     ZoneEos<VReal> r;
     const int mat0 = block_material(zs.zone_mat, z0, nz);
@@ -234,7 +240,7 @@ struct ZoneEnd {
 #else
   KOKKOS_INLINE_FUNCTION void operator()(const int z, MinLocV& best) const {
     Geometry<Real> g;
-    Real fx[4], fy[4];
+    Real fx[4], fy[4], w[4];
     for (int k = 0; k < 4; ++k) {
       const int n = mesh.zone_nodes(z, k);
       g.q.x[k] = mesh.node_x(n);
@@ -243,8 +249,9 @@ struct ZoneEnd {
       g.vb[k] = mesh.node_vbar(n);
       fx[k] = do_work ? mesh.corner_fx(4 * z + k) : 0.0;
       fy[k] = do_work ? mesh.corner_fy(4 * z + k) : 0.0;
+      w[k] = (G == kRz && do_work) ? mesh.node_w(n) : 0.0;
     }
-    geometry(g, zs.zone_e(z), zs.zone_mass(z), fx, fy);
+    geometry(g, zs.zone_e(z), zs.zone_mass(z), fx, fy, w);
     const ZoneEos<Real> r = material(zs.materials(zs.zone_mat(z)), z, mesh_zones(), g);
     const Real cs = kmath::sqrt(r.cs2);
     const Real area_old = zs.zone_area(z);

@@ -48,8 +48,8 @@ endfunction()
 file(GLOB CRUSH_SHIPPED_DECKS ${PROJECT_SOURCE_DIR}/inputs/*.yaml ${PROJECT_SOURCE_DIR}/inputs/verification/*.yaml)
 # the mesoscale case (~90 s a run) has its own shortened check below
 list(FILTER CRUSH_SHIPPED_DECKS EXCLUDE REGEX "sugar_mesoscale")
-# spherical Noh in rz does not run to its end yet (issue 25: the zones next to the axis collapse)
-list(FILTER CRUSH_SHIPPED_DECKS EXCLUDE REGEX "noh_spherical")
+# the cylindrical cell (~45 s a run): its coarse version runs in RzCell.* (test_rz.cpp)
+list(FILTER CRUSH_SHIPPED_DECKS EXCLUDE REGEX "sugar_continuum_rz")
 add_test(NAME Determinism.OneVsTwoThreads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:crush>
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism ${CRUSH_SHIPPED_DECKS})

@@ -146,27 +146,125 @@ TEST(RzVerification, AxialShockTubeFarFromTheAxisEqualsPlanar) {
 TEST(RzVerification, UniaxialElasticPlasticPistonOnTheAxisAgreesWithPlanar) {
   // the two-wave elastic-plastic piston in a strip on the axis between a wall at r = h: uniaxial
   // strain (u_r = 0), where s_tt = s_rr and rz must give the planar two-wave structure
-  const RunOut p = run_deck("verification/ep_piston.yaml");
-  const RunOut r = run_deck("verification/ep_piston.yaml", {"geometry=rz"});
+  // four zones across (one zone across: the rows next to the axis and to the wall are the whole mesh,
+  // and their work weights are off by h / 4r: the plastic front lags 1.2 zones, L1 0.2%)
+  const RunOut p = run_deck("verification/ep_piston.yaml", {"mesh.blocks.ny=4"});
+  const RunOut r = run_deck("verification/ep_piston.yaml", {"geometry=rz", "mesh.blocks.ny=4"});
   ASSERT_EQ(p.result.exit_code, 0);
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
   ASSERT_EQ(p.zones.u.size(), r.zones.u.size());
-  double du = 0, dp = 0, su = 0, sp = 0, mu = 0, up = 0;
+  double du = 0, dp = 0, su = 0, sp = 0;
   for (size_t z = 0; z < p.zones.u.size(); ++z) {
     du += std::fabs(r.zones.u[z] - p.zones.u[z]), su += std::fabs(p.zones.u[z]);
     dp += std::fabs(r.zones.p[z] - p.zones.p[z]), sp += std::fabs(p.zones.p[z]);
-    mu = std::max(mu, std::fabs(r.zones.u[z] - p.zones.u[z]));
-    up = std::max(up, std::fabs(p.zones.u[z]));
   }
   RecordProperty("L1_rel_u_p", std::to_string(du / su) + " " + std::to_string(dp / sp));
-  EXPECT_LT(du / su, 0.005);
-  EXPECT_LT(dp / sp, 0.005);
-  EXPECT_LT(mu / up, 0.05);  // at the fronts only: a zone's shift
+  EXPECT_LT(du / su, 0.002);
+  EXPECT_LT(dp / sp, 0.002);
+  // both fronts (the elastic precursor at 10% of the piston speed, the plastic wave at 50%) within
+  // one zone (0.0025 cm) of the planar run's
+  for (double lvl : {0.001, 0.005}) {
+    const double xp = falling_crossing(p.zones.cx, p.zones.u, lvl), xr = falling_crossing(r.zones.cx, r.zones.u, lvl);
+    EXPECT_GT(xp, 0.0);
+    EXPECT_NEAR(xr, xp, 0.0025) << "front at u = " << lvl;
+  }
   // the hoop stress equals the radial one in uniaxial strain: s_rr = s_tt = -s_zz / 2, except in
   // the few zones of the fronts, where the two nodes of a column move apart and the centroid radius
   // (so the hoop rate) moves with them
   int off = 0;
   for (size_t z = 0; z < r.zones.syy.size(); ++z) off += std::fabs(r.zones.syy[z] + 0.5 * r.zones.sxx[z]) > 2e-5;
   EXPECT_LT(off, static_cast<int>(r.zones.syy.size()) / 50);
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
+TEST(RzCell, SugarCellOnTheAxisMatchesTheStripUntilTheEdgeReleaseArrives) {
+  // the cylindrical cell deck, coarsened to 0.5 mm zones across the radius and run to 3.5 us: on
+  // the axis the input wave is the planar strip's (same zone size along x) -- the cell's edges
+  // are 14 mm and more away; near the wall (r = 18 mm) the Kel-F wall's faster wave has arrived
+  const std::vector<std::string> coarse = {"mesh.blocks.ny=69", "time.end=3.5", "output.snapshot_times=[]"};
+  const RunOut c = run_deck("sugar_continuum_rz.yaml", coarse);
+  const RunOut s = run_deck("sugar_continuum.yaml",
+                            {"mesh.blocks.height=0.01", "mesh.blocks.stack.flyer.nx=150", "mesh.blocks.stack.face.nx=50",
+                             "mesh.blocks.stack.sugar.nx=40", "mesh.blocks.stack.backing.nx=100", "time.end=3.5",
+                             "output.snapshot_times=[]"});
+  ASSERT_EQ(c.result.exit_code, 0) << c.result.message;
+  ASSERT_EQ(s.result.exit_code, 0) << s.result.message;
+  EXPECT_LT(std::fabs(c.result.energy_rel_change), 1e-12);
+  auto gauge = [](const RunOut& r, const std::string& name) {
+    const auto it = std::find(r.gauge_names.begin(), r.gauge_names.end(), name);
+    return static_cast<size_t>(it - r.gauge_names.begin());
+  };
+  const size_t ia = gauge(c, "input"), i18 = gauge(c, "input_r18"), is = gauge(s, "input");
+  ASSERT_LT(ia, c.gauge_names.size());
+  auto at = [](const RunOut& r, size_t g, double t) {
+    const auto& T = r.gauges.t;
+    const size_t j = std::lower_bound(T.begin(), T.end(), t) - T.begin();
+    return r.gauges.u[g][std::min(j, T.size() - 1)];
+  };
+  for (double t : {3.0, 3.4}) {
+    EXPECT_NEAR(at(c, ia, t), at(s, is, t), 0.02 * at(s, is, t)) << "axis, t = " << t;  // the strip's plateau
+    EXPECT_GT(at(c, i18, 3.4), at(s, is, 3.4) * 1.0);  // next to the wall: the side loading has begun
+  }
+}
+
+TEST(RzVerification, SphericalNohLikePennant) {
+  // PENNANT's own test/noh deck (rz, 30 x 100 pie, q1 0.1, q2 1.0, t 0.6), measured with PENNANT:
+  // post-shock density 22 at the origin, 54 at half the shock radius, 55-58 just behind it.
+  // crush (this mesh and coefficients): 22.8, 53.3, 55.5-56.2. Exact: 64 behind the shock at
+  // r = t/3 = 0.2; (1 + t/r)^2 ahead of it.
+  const RunOut r = run_deck("verification/noh_spherical.yaml");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const size_t nz = r.zones.rho.size();
+  std::vector<double> rad(nz), th(nz);
+  for (size_t z = 0; z < nz; ++z)
+    rad[z] = std::hypot(r.zones.cx[z], r.zones.cy[z]), th[z] = std::atan2(r.zones.cy[z], r.zones.cx[z]);
+  auto shell = [&](double r0, double halfwidth) {
+    double s = 0;
+    int n = 0;
+    for (size_t z = 0; z < nz; ++z)
+      if (std::fabs(rad[z] - r0) < halfwidth) s += r.zones.rho[z], ++n;
+    return n ? s / n : NAN;
+  };
+  const double rs = 0.2;
+  RecordProperty("rho_origin_half_behind", std::to_string(shell(0.0, 0.005)) + " " + std::to_string(shell(0.1, 0.005)) +
+                                               " " + std::to_string(shell(0.18, 0.005)));
+  EXPECT_GT(shell(0.0, 0.005), 20.0);           // PENNANT 22 (wall heating)
+  EXPECT_GT(shell(0.5 * rs, 0.005), 0.98 * 54);  // PENNANT 54
+  for (double f : {0.8, 0.9}) EXPECT_GT(shell(f * rs, 0.005), 55.0) << f;  // PENNANT 55-58
+  for (double f : {0.3, 0.5, 0.7, 0.9}) EXPECT_LT(shell(f * rs, 0.005), 64.0) << f;
+  // ahead of the shock: the converging flow's exact compression (to the viscosity's pre-heating)
+  for (double x : {0.3, 0.35}) EXPECT_NEAR(shell(x, 0.005), std::pow(1 + 0.6 / x, 2), 0.03 * std::pow(1 + 0.6 / x, 2)) << x;
+  // the shock at r = t/3 (where rho falls through 40, halfway from 16 to 64, along the 45-degree
+  // ray), ahead by what the density deficit behind it needs: 0.2 (64 / 55)^(1/3) = 0.21
+  std::vector<double> x, f;
+  for (size_t z = 0; z < nz; ++z)
+    if (std::fabs(th[z] - M_PI / 4) < 0.03) x.push_back(rad[z]), f.push_back(r.zones.rho[z]);
+  std::vector<size_t> o(x.size());
+  for (size_t i = 0; i < o.size(); ++i) o[i] = i;
+  std::sort(o.begin(), o.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
+  std::vector<double> xs, fs;
+  for (size_t i : o) xs.push_back(x[i]), fs.push_back(f[i]);
+  const double front = falling_crossing(xs, fs, 40.0);
+  RecordProperty("shock_radius", std::to_string(front));
+  EXPECT_GT(front, rs);
+  EXPECT_LT(front, 0.2 * std::cbrt(64.0 / 55.0) + 0.005);
+  // spherical symmetry: the zones of one ring (the same radius on every ray) agree to 0.5% off the
+  // axis from r = 0.06 on (area-weighted momentum keeps it on an equiangular mesh); the ray along
+  // the axis, within 2%
+  for (double r0 : {0.06, 0.1, 0.14, 0.18, 0.3}) {
+    size_t mid = 0;  // the zone nearest r0 on the 45-degree ray: its ring's radius
+    double best = 1e300;
+    for (size_t z = 0; z < nz; ++z)
+      if (std::fabs(th[z] - M_PI / 4) < 0.03 && std::fabs(rad[z] - r0) < best) best = std::fabs(rad[z] - r0), mid = z;
+    const double ring = rad[mid];
+    double lo = 1e300, hi = -1e300, axis = NAN;
+    for (size_t z = 0; z < nz; ++z) {
+      if (std::fabs(rad[z] - ring) > 2e-3 * ring) continue;
+      if (th[z] > 0.06) lo = std::min(lo, r.zones.rho[z]), hi = std::max(hi, r.zones.rho[z]);
+      else axis = r.zones.rho[z];
+    }
+    EXPECT_LT((hi - lo) / lo, 0.005) << "ring r = " << ring;
+    if (!std::isnan(axis)) EXPECT_NEAR(axis, r.zones.rho[mid], 0.02 * r.zones.rho[mid]) << "axis ray, r = " << ring;
+  }
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }

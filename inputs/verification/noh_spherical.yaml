@@ -3,10 +3,8 @@
 # its theta_max edge the plane z = 0 (symmetry). Exact: shock at r = t/3, post-shock rho = 64,
 # pre-shock rho = (1 + t/r)^2; at t = 0.6 the shock is at r = 0.2.
 # The mesh and coefficients of LANL PENNANT's test/noh deck (30 x 100 pie, q1 0.1, q2 1.0).
-# OPEN (issue 25): with crush's control-volume rz scheme this run stops at t ~ 0.014 us (exit 3):
-# the zones next to the axis are squeezed onto it by the radius-scaled viscous forces. The
-# area-weighted variant ran it (53.9 at half the shock radius, PENNANT 54) but failed Sedov; see
-# README "RZ geometry". Kept as the reproducer; not in the determinism or nightly lists.
+# PENNANT's profile there: 22 at the origin, 54 at half the shock radius, 55-58 behind the shock;
+# crush's: 22.8, 53.3, 55.5-56.2 (RzVerification.SphericalNohLikePennant).
 title: noh_spherical
 geometry: rz
 mesh:

@@ -23,7 +23,9 @@ boundaries:
   - {nodes: xmin, type: symmetry}
   - {nodes: xmax, type: symmetry}
   - {nodes: ymax, type: symmetry}
-hydro: {cfl: 0.5, q1: 0.1, q2: 1.0}
+# cfl 0.4 (planar Sedov: 0.5): at 0.5 the point source's first zones, where the area-weighted
+# scheme's work weights are least consistent (r ~ h), tangle the origin zone's neighbour
+hydro: {cfl: 0.4, q1: 0.1, q2: 1.0}
 gauges:
   - {name: axis05, x: 0.5, y: 0.0}
   - {name: diag05, x: 0.36, y: 0.36}
