@@ -79,6 +79,7 @@ add_library(crush_kernels STATIC
   kernels/boundary_work.cpp
   kernels/contact_search.cpp
   kernels/contact.cpp
+  kernels/edge_limiter.cpp
   kernels/zone_forces.cpp
   kernels/node_update.cpp
   kernels/zone_update.cpp

@@ -19,3 +19,13 @@ static void BM_Cycle_SedovSplitNodes(benchmark::State& st) {
   crush_bench::time_cycles(st, P, 20, true);
 }
 BENCHMARK(BM_Cycle_SedovSplitNodes)->Arg(540)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The rz cycle on the same meshes (spherical Sedov): the rz volumes, the hoop-weighted work, the
+// split node phase (the rz gather sums the area masses too). Issue 25's target: within 25% of
+// BM_Cycle_Sedov's zone-cycles/s.
+static void BM_Cycle_SedovRZ(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  crush::Problem P = crush_bench::sedov_problem(n, true);
+  crush_bench::time_cycles(st, P, 20);
+}
+BENCHMARK(BM_Cycle_SedovRZ)->Arg(100)->Arg(316)->Arg(540)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -6,8 +6,8 @@
 
 namespace crush_bench {
 
-crush::Problem sedov_problem(int n) {
-  const std::string deck = R"(title: bench_sedov
+crush::Problem sedov_problem(int n, bool rz) {
+  const std::string deck = std::string(rz ? "geometry: rz\n" : "") + R"(title: bench_sedov
 mesh:
   blocks:
     height: 1.2
@@ -22,7 +22,7 @@ initial:
   energy_deposits: [{x: 0.0, y: 0.0, energy: 0.25}]
 boundaries:
   - {nodes: xmin, type: symmetry}
-  - {nodes: ymin, type: symmetry}
+  - {nodes: ymin, type: symmetry}   # rz: the axis (a slide line either way)
   - {nodes: xmax, type: symmetry}
   - {nodes: ymax, type: symmetry}
 time: {end: 1.0}

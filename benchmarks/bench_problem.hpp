@@ -6,7 +6,8 @@
 #include "problem.hpp"
 
 namespace crush_bench {
-crush::Problem sedov_problem(int n);
+// rz: the same mesh as an axisymmetric problem (spherical Sedov: y = r, the ymin edge the axis)
+crush::Problem sedov_problem(int n, bool rz = false);
 // advance a few cycles so the blast is developed (viscosity and hourglass forces are active)
 void warm_up(crush::Problem& P, int cycles, double& dt);
 // the timed loop of every whole-cycle benchmark: warm up, then cycles at half the stable dt, fenced;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "assembler.hpp"
+#include "edge_limiter.hpp"
 #include "mesh_deck.hpp"
 #include "overlap.hpp"
 #include "mesh_gen.hpp"
@@ -597,6 +598,25 @@ void read_controls(const DeckNode& root, Problem& P) {
   P.hp.q2 = h.real("q2");
   P.hp.q_gamma = h.real("q_gamma");
   P.hp.viscosity = h.str("viscosity") == "edge" ? 1 : 0;
+  P.hp.edge_limiter = P.hp.viscosity == 1 && h.boolean("edge_limiter");
+  if (P.hp.edge_limiter) {  // the edges' continuations through the neighbouring zones (edge_limiter.hpp)
+    auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
+    std::vector<int> flat(4 * static_cast<size_t>(P.mesh.num_zones));
+    for (int z = 0; z < P.mesh.num_zones; ++z)
+      for (int k = 0; k < 4; ++k) flat[4 * z + k] = zn(z, k);
+    const EdgeContinuation c = edge_continuations(P.mesh.num_zones, flat);
+    auto put = [&](const std::vector<int>& v, const char* name) {
+      ZoneNodes d(Kokkos::view_alloc(std::string(name), Kokkos::WithoutInitializing), P.mesh.num_zones);
+      auto hd = Kokkos::create_mirror_view(d);
+      for (int z = 0; z < P.mesh.num_zones; ++z)
+        for (int k = 0; k < 4; ++k) hd(z, k) = v[4 * z + k];
+      Kokkos::deep_copy(d, hd);
+      return d;
+    };
+    P.mesh.zone_edge_beyond = put(c.beyond, "zone_edge_beyond");
+    P.mesh.zone_edge_before = put(c.before, "zone_edge_before");
+    P.mesh.corner_psi = make_field<Real>("corner_psi", 4 * static_cast<size_t>(P.mesh.num_zones), 0.0);
+  }
   P.hp.hg_alpha = h.real("hourglass");
   P.hp.hg_cs_min = h.real("hourglass_cs_min");
   P.sc.growth = h.real("growth");

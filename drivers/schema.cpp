@@ -333,6 +333,9 @@ std::vector<KeySpec> build() {
   k.push_back(real("hydro.growth", "", "1.2", 1, 10, "largest dt growth factor per step"));
   k.push_back(choice("hydro.viscosity", "tensor|edge", "tensor",
                      "artificial viscosity: Campbell-Shashkov tensor or Caramana-Shashkov-Whalen edge"));
+  k.push_back(boolean("hydro.edge_limiter", "true",
+                      "edge viscosity: Caramana-Shashkov-Whalen's limiter (off where the velocity jump varies smoothly "
+                      "from edge to edge: uniform compression, ramps), so it acts on shocks only"));
   k.push_back(real("hydro.q1", "", "0.1", 0, 10, "linear viscosity coefficient"));
   k.push_back(real("hydro.q2", "", "1.0", 0, 10, "quadratic viscosity coefficient"));
   k.push_back(real("hydro.q_gamma", "", "1.6666666666666667", 1, 10,

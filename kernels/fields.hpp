@@ -53,6 +53,8 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
   X(Real, corner_mass, Corner, "corners/mass", "", "g/cm", kCkpt, 0, "fixed sub-zonal mass (hourglass control)")  \
   X(Real, corner_mass_a, Corner, "", "", "g/cm^2", kFieldNone, 0,                                                  \
     "rz: the corner's area-weighted mass rho_z A_c at the half step (unused in planar)")                           \
+  X(Real, corner_psi, Corner, "", "", "", kFieldNone, 0,                                                        \
+    "edge viscosity limiter psi of the zone's edge k (node k to k+1), 0 = full viscosity (edge limiter only)")     \
   X(Real, corner_fx, Corner, "corners/fx", "", "Mbar cm", kCkpt, 0, "force x of the zone on the corner's node")    \
   X(Real, corner_fy, Corner, "corners/fy", "", "Mbar cm", kCkpt, 0, "force y of the zone on the corner's node")
 

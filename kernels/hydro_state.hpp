@@ -24,6 +24,7 @@ struct HydroParams {
   Real q2 = 1.0;         // quadratic viscosity coefficient
   Real q_gamma = 5.0 / 3.0;  // gamma in the (gamma+1)/4 factor of the quadratic term
   int viscosity = 0;     // 0 tensor (Campbell-Shashkov), 1 edge
+  bool edge_limiter = false;  // edge viscosity: CSW's limiter (edge_limiter.hpp; needs mesh.corner_psi)
   int geometry = 0;      // GeometryKind (geometry.hpp): kPlanar or kRz (x = z, y = r)
   Real hg_alpha = 0.5;   // sub-zonal pressure (hourglass) coefficient
   Real hg_cs_min = 0.0;  // sound-speed floor in the hourglass pressure

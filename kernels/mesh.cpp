@@ -96,6 +96,7 @@ Mesh make_device_mesh(const HostMesh& hm) {
   m.node_mass_a = m.node_mass;
   m.node_w = View1<Real>();
   m.node_rz_area = View1<int>();
+  m.corner_psi = View1<Real>();
   m.corner_mass_a = View1<Real>();
   {
     auto hx = Kokkos::create_mirror_view(m.node_x);

@@ -46,6 +46,9 @@ struct Topology {
   View1<int> node_body;
   View1<int> node_corner_offset;       // size num_nodes + 1
   View1<int> node_corner_list;         // corner ids, sorted ascending per node
+  // the edge viscosity's limiter (edge_limiter.hpp; empty without it): per zone edge k, the node
+  // continuing it beyond node k+1 and the node before node k (-1: none)
+  ZoneNodes zone_edge_beyond, zone_edge_before;
 
   KOKKOS_INLINE_FUNCTION Gid zone_gid(int z) const { return zone_gid_offset + z; }
   KOKKOS_INLINE_FUNCTION Gid node_gid(int n) const { return node_gid_offset + n; }

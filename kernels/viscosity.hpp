@@ -1,7 +1,8 @@
 // crush: artificial viscosity forces on one quad, as pure device functions.
 //  - tensor viscosity of Campbell & Shashkov (JCP 172, 739, 2001), in the corner form that
 //    LANL's PENNANT uses (QCS), evaluated for the four corners of a zone in registers;
-//  - edge viscosity of Caramana, Shashkov & Whalen (JCP 144, 70, 1998), without limiter.
+//  - edge viscosity of Caramana, Shashkov & Whalen (JCP 144, 70, 1998), with their limiter psi per
+//    edge when given (edge_limiter.hpp: the force times 1 - psi).
 // Both add edge forces to the node forces of the zone (+ on the edge's first node, - on the
 // second), so they enter the compatible energy update like every other corner force.
 // Templates on the value type (Real, or a host SIMD pack of zones: simd.hpp): the skipped
@@ -122,9 +123,11 @@ CRUSH_UNROLL4
 // Edge viscosity: on each compressing edge (du.dx < 0), a force of magnitude
 // rho (q2 cf |du| + sqrt((q2 cf |du|)^2 + (q1 cs)^2)) |du| |S| along du, where S is the
 // median segment (zone centre to edge midpoint) that separates the edge's two corners.
+// qe / |du| is formed without dividing by |du| (a jump of ~1e-170 ahead of a wave squares to 0).
 template <class T>
 KOKKOS_INLINE_FUNCTION ViscosityOutT<T> edge_viscosity(const QuadT<T>& q, const T u[4], const T v[4], T rho, T cs,
-                                                       Real q1, Real q2, Real q_gamma, T fx[4], T fy[4]) {
+                                                       Real q1, Real q2, Real q_gamma, T fx[4], T fy[4],
+                                                       const T* psi = nullptr) {
   ViscosityOutT<T> out;
   const T zx = 0.25 * (q.x[0] + q.x[1] + q.x[2] + q.x[3]);
   const T zy = 0.25 * (q.y[0] + q.y[1] + q.y[2] + q.y[3]);
@@ -143,10 +146,12 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> edge_viscosity(const QuadT<T>& q, const 
     if (!any_of(comp)) continue;
     const T dmag = vsqrt(du * du + dv * dv);
     const T t = q2 * cf * dmag, l = q1 * cs;
-    const T qe = rho * (t + vsqrt(t * t + l * l)) * dmag;
+    const T lim = psi ? 1.0 - psi[k] : fill<T>(1.0);
+    const T qd = rho * (t + vsqrt(t * t + l * l)) * lim;  // qe / |du|
+    const T qe = qd * dmag;
     const T sxl = 0.5 * (q.x[k] + q.x[kp]) - zx, syl = 0.5 * (q.y[k] + q.y[kp]) - zy;
     const T slen = vsqrt(sxl * sxl + syl * syl);
-    const T f = qe * slen / dmag;
+    const T f = qd * slen;
     fx[k] = choose(comp, fx[k] + f * du, fx[k]);
     fy[k] = choose(comp, fy[k] + f * dv, fy[k]);
     fx[kp] = choose(comp, fx[kp] - f * du, fx[kp]);

@@ -49,7 +49,8 @@ KOKKOS_INLINE_FUNCTION DevStressT<T> half_step_deviator(const StrengthParams& sp
 template <int G, class T>
 KOKKOS_INLINE_FUNCTION ViscosityOutT<T> corner_forces(const QuadT<T>& q, const T u[4], const T v[4], T rho_h,
                                                       T p_h, const DevStressT<T>& s, T cs, const T cmass[4],
-                                                      const HydroParams& h, T fx[4], T fy[4], T cma[4]) {
+                                                      const HydroParams& h, T fx[4], T fy[4], T cma[4],
+                                                      const T* psi) {
   using Gm = Geometry<G>;
   T gx[4], gy[4];
   Gm::force_gradient(q, gx, gy);
@@ -79,7 +80,7 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> corner_forces(const QuadT<T>& q, const T
       dp[k] = choose(mand(cmass[k] > 0.0, ac[k] > 0.0), coef * (cmass[k] / ac[k] - rho_h), 0.0);
     add_corner_pressure_forces(q, dp, fx, fy);
   }
-  return h.viscosity == 1 ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy)
+  return h.viscosity == 1 ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy, psi)
                           : tensor_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy);
 }
 
@@ -116,7 +117,8 @@ void zone_forces_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp,
   const auto zn = mesh.zone_nodes;
   const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
   const auto cmass = mesh.corner_mass;
-  const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy, cma_v = mesh.corner_mass_a;
+  const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy, cma_v = mesh.corner_mass_a, cpsi = mesh.corner_psi;
+  const bool lim = hp.viscosity == 1 && hp.edge_limiter;
   const auto zmass = zs.zone_mass, zrho = zs.zone_rho, zp = zs.zone_p, zcs = zs.zone_cs;
   const auto zdp = zs.zone_dpdrho, zq = zs.zone_q, zdu = zs.zone_du;
   const auto sxx = zs.zone_sxx, syy = zs.zone_syy, sxy = zs.zone_sxy, szz = zs.zone_szz, zeps = zs.zone_eps_p;
@@ -166,8 +168,10 @@ void zone_forces_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp,
         } else {
           mixed_block_deviator<G>(zs, z0, nz, q, u, v, dt, p_h, s);
         }
-        VReal fx[4], fy[4], ma[4];
-        const ViscosityOutT<VReal> vo = corner_forces<G>(q, u, v, rho_h, p_h, s, load_lanes(zcs, z0, nz), cm, h, fx, fy, ma);
+        VReal fx[4], fy[4], ma[4], ps[4];
+        if (lim) load_corner_lanes(cpsi, z0, nz, ps);
+        const ViscosityOutT<VReal> vo = corner_forces<G>(q, u, v, rho_h, p_h, s, load_lanes(zcs, z0, nz), cm, h, fx,
+                                                         fy, ma, lim ? ps : nullptr);
         if constexpr (G == kRz) store_corner_lanes(cma_v, z0, nz, ma);
         store_lanes(zq, z0, nz, vo.q);
         store_lanes(zdu, z0, nz, vo.du);
@@ -191,14 +195,16 @@ void zone_forces_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp,
         const Real p_h = zp(z) + zdp(z) * (rho_h - zrho(z));
         const DevStress s0{sxx(z), syy(z), sxy(z), G == kRz ? szz(z) : 0.0};
         const DevStress s = half_step_deviator<G>(mats(zmat(z)).strength, q, u, v, dt, p_h, s0, zeps(z));
-        Real fx[4], fy[4], ma[4];
-        const ViscosityOut vo = corner_forces<G>(q, u, v, rho_h, p_h, s, zcs(z), cm, h, fx, fy, ma);
+        Real fx[4], fy[4], ma[4], ps[4];
+        if (lim)
+          for (int k = 0; k < 4; ++k) ps[k] = cpsi(4 * z + k);
+        const ViscosityOut vo = corner_forces<G>(q, u, v, rho_h, p_h, s, zcs(z), cm, h, fx, fy, ma, lim ? ps : nullptr);
         zq(z) = vo.q;
         zdu(z) = vo.du;
         for (int k = 0; k < 4; ++k) {
           cfx(4 * z + k) = fx[k];
           cfy(4 * z + k) = fy[k];
-          if constexpr (G == kRz) cma_v(4 * z + k) = ma[k];
+          if (G == kRz) cma_v(4 * z + k) = ma[k];  // (not constexpr-if: nvcc will not first-capture there)
         }
       });
 #endif

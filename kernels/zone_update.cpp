@@ -39,7 +39,7 @@ struct ZoneEnd {
   template <class T>
   struct Geometry {
     QuadT<T> q;
-    T ub[4], vb[4], e, area, ac[4], dl, rho;
+    T ub[4], vb[4], e, area, ac[4], dl, rho;  // ac: corner volumes (planar) or areas (rz)
   };
   template <class T>
   KOKKOS_INLINE_FUNCTION void geometry(Geometry<T>& g, T e0, T m, const T fx[4], const T fy[4], const T w[4]) const {
@@ -53,7 +53,10 @@ struct ZoneEnd {
     g.e = e0;
     g.e += dt * work / m;
     g.area = Gm::zone_volume(g.q);
-    Gm::corner_volumes(g.q, g.ac);
+    // the corners are only checked for a positive size: in rz their planar areas (with the volume
+    // checked > 0, r >= 0) tell the same, at a quarter of the cost of the four first moments
+    if constexpr (G == kRz) corner_areas(g.q, g.ac);
+    else Gm::corner_volumes(g.q, g.ac);
     g.dl = quad_char_length(g.q);
     g.rho = m / g.area;
   }

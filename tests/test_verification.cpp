@@ -74,14 +74,34 @@ TEST(Noh, CylindricalOnPolarMesh) {
   ASSERT_EQ(r.result.exit_code, 0);
   std::vector<double> rad(r.zones.cx.size());
   for (size_t z = 0; z < rad.size(); ++z) rad[z] = std::hypot(r.zones.cx[z], r.zones.cy[z]);
-  // post-shock density 16 (within 6%: the usual shortfall of staggered Lagrangian hydro on a
-  // 100-zone pie mesh), away from the origin's wall heating and the front
-  EXPECT_NEAR(mean_where(rad, r.zones.rho, 0.08, 0.18), 16.0, 0.06 * 16.0);
+  // post-shock density 16 on 0.05 < r < 0.17: the mean within 3% (edge viscosity with its limiter,
+  // the documented choice for convergent problems; the tensor form is 5% short), each zone within 6%
+  EXPECT_NEAR(mean_where(rad, r.zones.rho, 0.05, 0.17), 16.0, 0.03 * 16.0);
+  for (size_t z = 0; z < rad.size(); ++z)
+    if (rad[z] > 0.05 && rad[z] < 0.17) EXPECT_NEAR(r.zones.rho[z], 16.0, 0.06 * 16.0) << "r " << rad[z];
   // pre-shock compression 1 + t/r is exact
   // (the gas now at r came from r + t: look at r in [0.3, 0.32], from inside the mesh)
   EXPECT_NEAR(mean_where(rad, r.zones.rho, 0.30, 0.32), 1.0 + 0.6 / 0.31, 0.01 * 2.94);
   EXPECT_NEAR(crossing(rad, r.zones.rho, 9.0), 0.2, 0.01);
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
+TEST(EdgeViscosity, SugarContinuumRunsToTheEndAndMatchesTheTensorForm) {
+  // hydro.viscosity: edge stopped this deck with a NaN in the Kel-F at t = 0.35 us (0/0 ahead of
+  // the wave); now it runs, with the limiter, and gives the tensor form's wave arrivals
+  const RunOut t = run_deck("sugar_continuum.yaml", {"time.end=8", "output.snapshot_times=[]"});
+  const RunOut e = run_deck("sugar_continuum.yaml", {"time.end=8", "output.snapshot_times=[]", "hydro.viscosity=edge"});
+  ASSERT_EQ(t.result.exit_code, 0);
+  ASSERT_EQ(e.result.exit_code, 0) << e.result.message;
+  EXPECT_LT(std::fabs(e.result.energy_rel_change), 1e-12);
+  for (size_t g = 0; g < t.gauge_names.size(); ++g) {
+    auto arrival = [&](const RunOut& r) {
+      for (size_t i = 0; i < r.gauges.t.size(); ++i)
+        if (r.gauges.u[g][i] > 0.012) return r.gauges.t[i];  // 120 m/s, half the input plateau
+      return -1.0;
+    };
+    EXPECT_NEAR(arrival(e), arrival(t), 0.05) << t.gauge_names[g];
+  }
 }
 
 TEST(Sedov, CylindricalShockRadius) {

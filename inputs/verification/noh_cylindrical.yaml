@@ -12,7 +12,10 @@ regions:
 boundaries:
   - {nodes: theta_min, type: symmetry}
   - {nodes: theta_max, type: symmetry}
-hydro: {cfl: 0.5, q1: 0.0, q2: 1.0, hourglass_cs_min: 0.1}
+# the edge viscosity with its limiter: crush's choice for convergent problems (the limiter keeps it
+# off in the smooth converging flow ahead of the shock, where the tensor form pre-heats the gas:
+# 15.56 mean on 0.05 < r < 0.17 against the tensor's 15.21)
+hydro: {cfl: 0.5, viscosity: edge, q1: 0.0, q2: 1.0, hourglass_cs_min: 0.1}
 gauges:
   - {name: r03, x: 0.3, y: 0.0}
 time: {end: 0.6, dt_init: 1.0e-4}
