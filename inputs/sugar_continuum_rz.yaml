@@ -55,7 +55,10 @@ regions:
   wall: {material: kelf, rho: 2.02, p: 0.0}
   sugar: {material: sugar, p: 0.0}
   backing: {material: pmma, rho: 1.182, p: 0.0}
-contact: {}   # active with mesh.blocks.interfaces: contact (two bodies); inactive when glued
+# active with mesh.blocks.interfaces: contact (two bodies); inactive when glued. 24 Jacobi sweeps
+# (the default 12 leave the interface 5% soft here: the input plateau 229 m/s against the glued
+# 240.7; 24, 40 and 60 sweeps all give 240.6, overlap 1e-4 cm; measured with 0.5 mm radial zones)
+contact: {iterations: 24}
 gauges:
   - {name: input, x: 2.0, y: 0.0}
   - {name: transmitted, x: 2.4, y: 0.0}

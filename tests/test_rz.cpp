@@ -268,3 +268,23 @@ TEST(RzVerification, SphericalNohLikePennant) {
   }
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
+
+TEST(RzCell, FlyerInContactWithTheCellClosesEnergyAndMatchesTheGluedRun) {
+  // the flyer as its own body meeting the cell through contact (rz impulses act on the nodes' area
+  // masses; their work is charged with the nodes' radii): the energy closes, and on the axis the
+  // input wave is the glued run's while the interface is in compression
+  const std::vector<std::string> coarse = {"mesh.blocks.ny=69", "time.end=3.5", "output.snapshot_times=[]"};
+  std::vector<std::string> contact = coarse;
+  contact.push_back("mesh.blocks.interfaces=contact");
+  const RunOut g = run_deck("sugar_continuum_rz.yaml", coarse);
+  const RunOut c = run_deck("sugar_continuum_rz.yaml", contact);
+  ASSERT_EQ(c.result.exit_code, 0) << c.result.message;
+  EXPECT_LT(std::fabs(c.result.energy_rel_change), 1e-12);
+  const size_t ia = std::find(c.gauge_names.begin(), c.gauge_names.end(), "input") - c.gauge_names.begin();
+  ASSERT_LT(ia, c.gauge_names.size());
+  for (double t : {3.0, 3.4}) {
+    const size_t jc = std::lower_bound(c.gauges.t.begin(), c.gauges.t.end(), t) - c.gauges.t.begin();
+    const size_t jg = std::lower_bound(g.gauges.t.begin(), g.gauges.t.end(), t) - g.gauges.t.begin();
+    EXPECT_NEAR(c.gauges.u[ia][jc], g.gauges.u[ia][jg], 0.01 * g.gauges.u[ia][jg]) << "t = " << t;
+  }
+}
