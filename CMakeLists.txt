@@ -80,6 +80,7 @@ add_library(crush_kernels STATIC
   kernels/contact_search.cpp
   kernels/contact.cpp
   kernels/edge_limiter.cpp
+  kernels/pressure_boundary.cpp
   kernels/zone_forces.cpp
   kernels/node_update.cpp
   kernels/zone_update.cpp

@@ -407,10 +407,11 @@ HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::stri
                       {Placement{}}, true});
   } else if (gen == "polar") {
     const DeckNode p = mesh.child("polar");
+    if (p.real("r_inner") >= p.real("radius")) p.fail("r_inner", "the inner radius must be below the outer radius");
     mesh_budget(p, "ntheta", static_cast<double>(p.integer("nr")) * p.integer("ntheta"));
     pieces.push_back({"polar",
                       generate_polar(p.real("radius"), p.integer("nr"), p.integer("ntheta"), p.real("angle"),
-                                     region_index(P, p, "region")),
+                                     region_index(P, p, "region"), p.real("r_inner")),
                       {Placement{}}, true});
   } else if (gen == "assembly") {
     pieces = assembly_pieces(mesh.child("assembly"), P, deck_file);

@@ -88,9 +88,36 @@ HostMesh generate_blocks(const std::vector<BlockSpec>& blocks, double height, in
   return m;
 }
 
-HostMesh generate_polar(double radius, int nr, int ntheta, double angle_deg, int region) {
+HostMesh generate_polar(double radius, int nr, int ntheta, double angle_deg, int region, double r_inner) {
   HostMesh m;
   const double th = angle_deg * M_PI / 180.0;
+  if (r_inner > 0.0) {  // an annular sector: rings i = 0..nr from r_inner to radius, all quads
+    auto nid = [&](int i, int j) { return i * (ntheta + 1) + j; };
+    for (int i = 0; i <= nr; ++i)
+      for (int j = 0; j <= ntheta; ++j) {
+        const double r = r_inner + (radius - r_inner) * i / nr, a = th * j / ntheta;
+        m.x.push_back(r * std::cos(a));
+        m.y.push_back(r * std::sin(a));
+      }
+    m.node_body.assign(m.x.size(), 0);
+    for (int i = 0; i < nr; ++i)
+      for (int j = 0; j < ntheta; ++j) {
+        m.zone_nodes.insert(m.zone_nodes.end(), {nid(i, j), nid(i + 1, j), nid(i + 1, j + 1), nid(i, j + 1)});
+        m.zone_region.push_back(region);
+        m.zone_body.push_back(0);
+      }
+    std::vector<int> t0, t1, outer, inner;
+    for (int i = 0; i <= nr; ++i) t0.push_back(nid(i, 0)), t1.push_back(nid(i, ntheta));
+    for (int j = 0; j <= ntheta; ++j) outer.push_back(nid(nr, j)), inner.push_back(nid(0, j));
+    m.node_sets["theta_min"] = t0;
+    m.node_set_normal["theta_min"] = {0.0, -1.0};
+    m.node_sets["theta_max"] = t1;
+    m.node_set_normal["theta_max"] = {-std::sin(th), std::cos(th)};
+    m.node_sets["outer"] = outer;
+    m.node_sets["inner"] = inner;
+    m.body_names["polar"] = {0};
+    return m;
+  }
   // node 0 is the origin; ring i (1..nr), angle j (0..ntheta): 1 + (i-1)(ntheta+1) + j
   m.x.push_back(0.0);
   m.y.push_back(0.0);

@@ -29,6 +29,7 @@ HostMesh generate_blocks(const std::vector<BlockSpec>& blocks, double height, in
 // Polar mesh about the origin: nr zones along the radius, ntheta along the angle (degrees, from +x).
 // The innermost ring is made of degenerate quads whose first and last node is the origin.
 // Node sets: theta_min, theta_max (with their plane normals), outer, origin.
-HostMesh generate_polar(double radius, int nr, int ntheta, double angle_deg, int region);
+// r_inner > 0: an annular sector (node set "inner" too) instead of a pie to the origin
+HostMesh generate_polar(double radius, int nr, int ntheta, double angle_deg, int region, double r_inner = 0.0);
 
 }  // namespace crush

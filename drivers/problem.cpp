@@ -321,6 +321,26 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
     }
     const std::string type = b.str("type");
     if (type == "free") continue;
+    if (type == "pressure") {  // the set's boundary edges, each in its zone's ccw order
+      auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
+      std::set<int> in(it->second.begin(), it->second.end());
+      std::map<std::pair<int, int>, int> count;
+      for (int z = 0; z < P.mesh.num_zones; ++z)
+        for (int k = 0; k < 4; ++k) {
+          const int a = zn(z, k), c = zn(z, (k + 1) & 3);
+          if (a != c) ++count[{std::min(a, c), std::max(a, c)}];
+        }
+      Problem::PressureLoad L;
+      L.p = b.real("p"), L.ramp = b.real("ramp");
+      for (int z = 0; z < P.mesh.num_zones; ++z)
+        for (int k = 0; k < 4; ++k) {
+          const int a = zn(z, k), c = zn(z, (k + 1) & 3);
+          if (a != c && in.count(a) && in.count(c) && count[{std::min(a, c), std::max(a, c)}] == 1) L.edges.emplace_back(a, c);
+        }
+      if (L.edges.empty()) b.fail("nodes", "node set '" + set + "' holds no boundary edge for a pressure to act on");
+      P.pressure_loads.push_back(L);
+      continue;
+    }
     std::pair<double, double> nrm{0.0, 0.0};
     if (type == "symmetry") {
       auto jt = P.node_set_normal.find(set);

@@ -50,6 +50,11 @@ struct Problem {
   std::map<std::string, std::pair<double, double>> node_set_normal;
   std::map<std::string, std::vector<int>> surface_parts;
   std::map<std::string, std::vector<int>> body_names;  // bodies by name (contact pairs name them)
+  struct PressureLoad {
+    std::vector<std::pair<int, int>> edges;  // boundary edges (a, b) in their zone's ccw order
+    double p = 0.0, ramp = 0.0;
+  };
+  std::vector<PressureLoad> pressure_loads;  // boundaries[].type: pressure
   bool contact_on = false;                             // the deck has a `contact` section (and 2+ bodies)
   std::string contact_note;                            // why a `contact` section is inactive
   ContactParams contact;

@@ -18,6 +18,7 @@
 #include "h5io.hpp"
 #include "overlap.hpp"
 #include "metrics.hpp"
+#include "pressure_boundary.hpp"
 #include "output.hpp"
 
 namespace crush {
@@ -267,6 +268,8 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   GaugeRecorder gauges(P);
   HydroCycle hydro;  // the cycle and its node-force contributors, in order (integrator.hpp)
   hydro.add(std::make_unique<BoundaryWork>(mesh, P.hp.geometry == kRz));
+  for (const auto& L : P.pressure_loads)  // (a restart's start time: restart->t)
+    hydro.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart ? restart->t : 0.0, P.hp.geometry == kRz));
   Contact* contact = nullptr;
   if (P.contact_on) {
     auto c = std::make_unique<Contact>(mesh, P.surface, P.contact);

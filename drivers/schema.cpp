@@ -93,6 +93,9 @@ std::vector<KeySpec> build() {
                      "(the strip is one body; the earlier model of an impact)"));
   k.push_back(sec("mesh.polar", "polar (\"pie\") mesh about the origin: cylindrical problems in planar geometry, spherical ones in rz"));
   k.push_back(real("mesh.polar.radius", "cm", "", 0, inf, "outer radius", true));
+  k.push_back(real("mesh.polar.r_inner", "cm", "0", 0, inf,
+                   "inner radius: 0 = a pie to the origin; > 0 = an annular sector (a thick-walled cylinder in planar, "
+                   "a sphere in rz), with the node set inner"));
   k.push_back(integer("mesh.polar.nr", "", 1, 1e6, "zones along the radius"));
   k.push_back(integer("mesh.polar.ntheta", "", 1, 1e6, "zones along the angle"));
   k.push_back(real("mesh.polar.angle", "deg", "90", 0, 360, "opening angle of the pie, from the +x axis", true));
@@ -279,8 +282,12 @@ std::vector<KeySpec> build() {
   k.push_back(list("boundaries", "boundary conditions on named node sets (unlisted nodes are free surfaces)"));
   k.push_back(text("boundaries[].nodes", "", "node set: xmin xmax ymin ymax, <block>.xmin/.xmax, polar "
                    "theta_min theta_max outer origin, or an assembly piece's <piece>.xmin ... / <piece>[i].xmin ...", true));
-  k.push_back(choice("boundaries[].type", "symmetry|free|velocity|fixed", "",
-                     "symmetry: no normal velocity (reflecting plane); velocity: prescribed (piston); fixed: u = v = 0"));
+  k.push_back(choice("boundaries[].type", "symmetry|free|velocity|fixed|pressure", "",
+                     "symmetry: no normal velocity (reflecting plane); velocity: prescribed (piston); fixed: u = v = 0; "
+                     "pressure: a pressure p on the set's boundary edges (ramped over `ramp`)"));
+  k.push_back(real("boundaries[].p", "Mbar", "0", -inf, inf, "the pressure (type pressure; < 0: a tension)"));
+  k.push_back(real("boundaries[].ramp", "us", "0", 0, inf,
+                   "type pressure: the pressure rises linearly from 0 over this time (0: applied at once)"));
   k.push_back(real("boundaries[].u", "cm/us", "0", -inf, inf, "prescribed x velocity (type velocity)"));
   k.push_back(real("boundaries[].v", "cm/us", "0", -inf, inf, "prescribed y velocity (type velocity)"));
 

@@ -288,3 +288,71 @@ TEST(RzCell, FlyerInContactWithTheCellClosesEnergyAndMatchesTheGluedRun) {
     EXPECT_NEAR(c.gauges.u[ia][jc], g.gauges.u[ia][jg], 0.01 * g.gauges.u[ia][jg]) << "t = " << t;
   }
 }
+
+namespace {
+// Lame's thick-walled sphere (inputs/verification/lame_sphere.yaml): a = 0.5, b = 1.0 cm,
+// K = rho0 c0^2 = 0.675, G = 0.25 Mbar; radial displacement of an elastic shell [ri, ro] under
+// internal pressure pi (outer surface free) at radius r
+double lame_u(double pi, double ri, double ro, double r) {
+  const double K = 2.7 * 0.25, G = 0.25, d = ro * ro * ro - ri * ri * ri;
+  return pi * ri * ri * ri / (3 * K * d) * r + pi * ri * ri * ri * ro * ro * ro / (4 * G * d) / (r * r);
+}
+// the mean radial displacement of polar ring i (nodes i (nt + 1) .. + nt) and its spread over the angle
+void ring_u(const RunOut& r, int i, int nt, double r0, double& mean, double& spread) {
+  double s = 0, lo = 1e300, hi = -1e300;
+  for (int j = 0; j <= nt; ++j) {
+    const size_t n = static_cast<size_t>(i) * (nt + 1) + j;
+    const double u = std::hypot(r.node_x[n], r.node_y[n]) - r0;
+    s += u, lo = std::min(lo, u), hi = std::max(hi, u);
+  }
+  mean = s / (nt + 1);
+  spread = (hi - lo) / std::fabs(mean);
+}
+}  // namespace
+
+TEST(RzVerification, LameThickSphereElastic) {
+  // the pressure ramped over 80 us (~100 wall transits; the breathing mode's period is 3.5 us) so
+  // the shell is quasi-static: at 90 us the displacement is Lame's
+  const double p = 1e-4;
+  const RunOut r = run_deck("verification/lame_sphere.yaml", {"boundaries.1.ramp=80", "time.end=90"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  double m, spread;
+  for (int i : {0, 10, 20}) {
+    const double r0 = 0.5 + 0.5 * i / 20.0;
+    ring_u(r, i, 30, r0, m, spread);
+    EXPECT_NEAR(m, lame_u(p, 0.5, 1.0, r0), 0.02 * lame_u(p, 0.5, 1.0, r0)) << "r0 = " << r0;
+    EXPECT_LT(spread, 0.01) << "r0 = " << r0;  // spherical: the same on every ray (the axis ray's 0.8%)
+  }
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);  // the pressure's work included
+}
+
+TEST(RzVerification, LameThickSphereElasticPerfectlyPlastic) {
+  // Y0 = 1e-3 Mbar; p chosen so that Hill's plastic radius is c = 0.75 cm:
+  // p = 2 Y ln(c/a) + (2 Y / 3)(1 - c^3/b^3); 40 zones across (h = 0.0125 cm), ramp 160 us
+  const double Y = 1e-3, a = 0.5, b = 1.0, c = 0.75;
+  const double p = 2 * Y * std::log(c / a) + (2 * Y / 3) * (1 - c * c * c / (b * b * b));
+  const RunOut r = run_deck("verification/lame_sphere.yaml",
+                            {"mesh.polar.nr=40", "materials.solid.strength.yield.constant.Y0=1e-3",
+                             "boundaries.1.p=" + std::to_string(p), "boundaries.1.ramp=160", "time.end=170"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  // zones are numbered ring by ring (30 per ring): the plastic zone is whole rings from the inside
+  const int nt = 30, nr = 40;
+  int last = -1;
+  for (int i = 0; i < nr; ++i) {
+    int plastic = 0;
+    for (int j = 0; j < nt; ++j) plastic += r.zones.eps_p[static_cast<size_t>(i) * nt + j] > 0.0;
+    if (plastic == nt) last = i;
+    if (plastic > 0) EXPECT_EQ(plastic, nt) << "ring " << i << ": a partly plastic ring breaks the symmetry";
+  }
+  const double h = (b - a) / nr, c_num = a + (last + 0.5) * h;  // the last plastic ring's middle
+  RecordProperty("plastic_radius", std::to_string(c_num) + " exact " + std::to_string(c));
+  EXPECT_NEAR(c_num, c, 0.02 * c);
+  // the elastic shell outside the plastic zone carries p_c = (2Y/3)(1 - c^3/b^3): the outer surface
+  // moves as Lame's for that shell (u(b) is 3x as sensitive to c as c itself: it is taken at the
+  // computed c; at the exact c it is 3% lower)
+  double m, spread;
+  ring_u(r, nr, nt, b, m, spread);
+  const double pc = (2 * Y / 3) * (1 - c_num * c_num * c_num / (b * b * b));
+  EXPECT_NEAR(m, lame_u(pc, c_num, b, b), 0.02 * lame_u(pc, c_num, b, b));
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
