@@ -452,9 +452,10 @@ int main(int argc, char** argv) {
         if (keep_previous)
           std::fprintf(stderr, "crush: the previous completed run in %s is kept (this run did not complete)\n", dir.c_str());
         const fs::path& dir_out = written;
-        std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e (%.2e of %.2e Mbar cm^3/cm)\n",
+        std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e (%.2e of %.2e %s)\n",
                     P.title.empty() ? deck_file.c_str() : P.title.c_str(), R.status.c_str(), R.cycles, R.t, R.wall,
-                    R.zone_cycles_per_s, R.energy_rel_change, R.energy_change, R.energy_scale);
+                    R.zone_cycles_per_s, R.energy_rel_change, R.energy_change, R.energy_scale,
+                    P.hp.geometry == kRz ? "Mbar cm^3 per radian" : "Mbar cm^3/cm");
         std::printf("crush: output in %s\n", dir_out.c_str());
         rc = R.exit_code;
       }

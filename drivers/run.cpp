@@ -492,6 +492,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   s["restarts"] = rs.segment;
   if (restart) s["restarted_at_cycle"] = cycle_start;
   if (!R.last_checkpoint.empty()) s["last_checkpoint"] = R.last_checkpoint.substr(opt.dir.size() + 1);
+  s["geometry"] = P.hp.geometry == kRz ? "rz" : "planar";  // rz: energies and masses per radian
   s["zones"] = mesh.num_zones;
   s["nodes"] = mesh.num_nodes;
   s["zone_cycles_per_second"] = R.zone_cycles_per_s;
