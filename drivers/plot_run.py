@@ -41,7 +41,8 @@ def summary(run):
     return json.load(open(p)) if os.path.exists(p) else {}
 
 
-def plot_gauges(runs, labels, out):
+def plot_gauges(runs, labels, out, gauges=None):
+    """gauges: the names to draw (None: every gauge of the run)"""
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
     styles = ["-", "--", ":", "-."]
     colors = {"input": "tab:blue", "transmitted": "tab:red"}
@@ -49,7 +50,7 @@ def plot_gauges(runs, labels, out):
         t, g = read_gauges(run)
         s = summary(run)
         t0 = s.get("analysis_time_zero", 0.0)
-        for j, (name, u) in enumerate(g.items()):
+        for j, (name, u) in enumerate((k, v) for k, v in g.items() if gauges is None or k in gauges):
             if len(runs) == 1:
                 ax.plot(t - t0, u * 1e4, "-", color=colors.get(name, f"C{j}"), label=name, lw=1.6)
             else:  # overlay: colour per run, line style per gauge

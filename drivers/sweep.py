@@ -358,7 +358,7 @@ def main():
         ok = [t for t in tasks if t["sweep"] == s["name"] and t["rc"] == 0]
         if ok:
             png = plot_run.plot_gauges([t["dir"] for t in ok], [t["label"] for t in ok],
-                                       os.path.join(out, f"{s['name']}_overlay.png"))
+                                       os.path.join(out, f"{s['name']}_overlay.png"), spec.get("gauges"))
             print(f"crush sweep: {png}")
     print(f"crush sweep: {os.path.join(out, 'sweep_metrics.csv')}")
     return 0 if all(t["rc"] == 0 for t in tasks) else 1
