@@ -1,5 +1,7 @@
 #include "h5io.hpp"
 
+#include "io_error.hpp"
+
 #include <cstdlib>
 #include <cstring>
 
@@ -13,14 +15,20 @@ namespace crush {
 
 namespace {
 struct Quiet {  // HDF5 prints its own error stack by default; we report errors ourselves
-  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  // and no exit handler: after a write that failed on a full disk, HDF5 1.10's own handler retries
+  // closing the broken file at exit and crashes (the OS frees what is left)
+  Quiet() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const Quiet quiet_hdf5;
 }  // namespace
 
 H5Out::H5Out(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+  errno = 0;
   file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("HDF5: cannot create " + tmp_);
+  if (file_ < 0) throw output_error("cannot create", tmp_, errno);
 }
 
 H5Out::~H5Out() {
@@ -55,7 +63,7 @@ void H5Out::write(const std::string& name, hid_t type, const void* data, size_t 
   if (ds >= 0) st = (n0 == 0) ? 0 : H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
   if (ds >= 0) H5Dclose(ds);
   H5Sclose(space);
-  if (ds < 0 || st < 0) throw std::runtime_error("HDF5: cannot write dataset '" + name + "' to " + tmp_);
+  if (ds < 0 || st < 0) throw output_error("cannot write dataset '" + name + "' to", tmp_, errno);
   const char c = type_code(type);
   char b[64];
   std::snprintf(b, sizeof b, " %c %016llx\n", c, h5_checksum(data, n0 * (n1 ? n1 : 1) * type_size(c)));
@@ -71,7 +79,7 @@ void H5Out::text(const std::string& name, const std::string& s) { write(name, H5
 
 void H5Out::group(const std::string& name) {
   const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (g < 0) throw std::runtime_error("HDF5: cannot create group '" + name + "' in " + tmp_);
+  if (g < 0) throw output_error("cannot create group '" + name + "' in", tmp_, errno);
   H5Gclose(g);
 }
 
@@ -84,20 +92,29 @@ void H5Out::commit() {
     const herr_t st = ds >= 0 && n > 0 ? H5Dwrite(ds, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, sums.data()) : (ds >= 0 ? 0 : -1);
     if (ds >= 0) H5Dclose(ds);
     H5Sclose(space);
-    if (st < 0) throw std::runtime_error("HDF5: cannot write the checksums to " + tmp_);
+    if (st < 0) throw output_error("cannot write the checksums to", tmp_, errno);
   }
-  const bool ok = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0 && H5Fclose(file_) >= 0;
+  errno = 0;
+  const bool flushed = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+  const int err = errno;
+  // closed even when the flush failed (a full disk): an id left open makes HDF5's own exit handler
+  // retry the write and crash
+  const bool ok = H5Fclose(file_) >= 0 && flushed;
   file_ = -1;
   if (!ok) {
     std::remove(tmp_.c_str());
-    throw std::runtime_error("HDF5: cannot finish " + tmp_);
+    throw output_error("cannot finish", tmp_, err);
   }
   const int fd = ::open(tmp_.c_str(), O_RDONLY);  // the data must be on disk before the rename
   if (fd >= 0) {
     ::fsync(fd);
     ::close(fd);
   }
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp_ + " to " + path_);
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp_.c_str());
+    throw output_error("cannot rename to " + path_ + ":", tmp_, err);
+  }
 }
 
 H5In::H5In(std::string path) : path_(std::move(path)) {

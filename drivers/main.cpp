@@ -27,6 +27,7 @@
 #include "problem.hpp"
 #include "checkpoint.hpp"
 #include "h5io.hpp"
+#include "io_error.hpp"
 #include "run.hpp"
 
 namespace fs = std::filesystem;
@@ -47,7 +48,8 @@ int usage(const char* msg = nullptr) {
                "       crush calibrate SPEC [--jobs N] [--out DIR]   (see inputs/calibrate/)\n"
                "       crush extract MESO_RUN [--ensemble RUN ...] [--out DIR]   (continuum parameters from a mesoscale run)\n"
                "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped), 4 internal error (a bug),\n"
-               "             5 out of memory, 130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
+               "             5 out of memory, 6 output could not be written (disk full, read-only, no permission),\n"
+               "             130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
   return 2;
 }
 
@@ -462,6 +464,13 @@ int main(int argc, char** argv) {
     } catch (const DeckError& e) {
       std::fprintf(stderr, "crush: error: %s\n", e.what());
       rc = 2;
+    } catch (const OutputError& e) {
+      std::fprintf(stderr,
+                   "crush: error: %s\ncrush: the run stopped there; what it had written is kept (an earlier "
+                   "completed run in --out is untouched); free space or choose another --out, then rerun or "
+                   "continue with --restart from the last checkpoint\n",
+                   e.what());
+      rc = 6;
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "crush: error: out of memory: the problem needs more memory than this machine has "
                            "(make the mesh smaller, or see CRUSH_MAX_MEMORY_GB in the README)\n");

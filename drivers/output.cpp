@@ -1,6 +1,7 @@
 #include "output.hpp"
 
 #include "h5io.hpp"
+#include "io_error.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -12,13 +13,23 @@ namespace crush {
 void write_file_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
+    errno = 0;
     std::ofstream o(tmp, std::ios::binary);
-    if (!o) throw std::runtime_error("cannot write " + tmp);
+    if (!o) throw output_error("cannot create", tmp, errno);
     o << text;
     o.flush();
-    if (!o) throw std::runtime_error("write failed: " + tmp);
+    if (!o) {
+      const int err = errno;
+      o.close();
+      std::remove(tmp.c_str());
+      throw output_error("cannot write", tmp, err);
+    }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw output_error("cannot rename to " + path + ":", tmp, err);
+  }
 }
 
 ZoneFields gather_zone_fields(const Problem& P) {

@@ -57,6 +57,8 @@ add_test(NAME Determinism.OneVsTwoThreads
 crush_script_test(Mesoscale.DeterminismRestartConservation check_meso.sh meso)
 # Run directories: never replace what crush did not write, keep a completed run, lock (issue 29).
 crush_script_test(Cli.RunDirectoryNeverLosesUserData check_rundir.sh rundir)
+# A full disk and a read-only filesystem: exit 6 / 2 with the file and reason, the completed run kept
+crush_script_test(Cli.OutputErrorsAreTheirOwnExitNeverACrash check_output_errors.sh output_errors SKIP_RETURN_CODE 77)
 # Crafted checkpoints are refused before any value in them is used (issue 29).
 crush_script_test(Restart.UntrustedCheckpointIsRefused check_untrusted_ckpt.sh untrusted)
 # The README's deck reference is generated from the schema and must match it.
