@@ -356,3 +356,25 @@ TEST(RzVerification, LameThickSphereElasticPerfectlyPlastic) {
   EXPECT_NEAR(m, lame_u(pc, c_num, b, b), 0.02 * lame_u(pc, c_num, b, b));
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
+
+TEST(RzDeck, EnergyDepositOverARadiusIsOneSpecificEnergy) {
+  // initial.energy_deposits[].radius: every zone whose centre lies within it gets the same
+  // specific energy, and they sum to the deposit (per radian in rz); 0 keeps the single zone
+  const double E = 0.07957747154594767;
+  for (const double radius : {0.0, 0.05}) {
+    const RunOut r = run_deck("verification/sedov_spherical.yaml",
+                              {"initial.energy_deposits.0.radius=" + std::to_string(radius), "time.end=1e-9",
+                               "time.dt_init=1e-10", "output.snapshot_times=[]"});
+    ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+    std::vector<double> hot;
+    for (double e : r.zones.e)
+      if (e > 1e-3) hot.push_back(e);
+    if (radius == 0.0) {
+      EXPECT_EQ(hot.size(), 1u);
+    } else {
+      EXPECT_EQ(hot.size(), 4u);  // centres (0.01 | 0.03, 0.01 | 0.03): within 0.05 (the next, 0.051, not)
+      for (double e : hot) EXPECT_NEAR(e, hot[0], 1e-6 * hot[0]);
+    }
+    EXPECT_NEAR(r.result.energy_scale, E, 1e-6 * E);  // the deposit (the gas's own 1e-10 aside)
+  }
+}
