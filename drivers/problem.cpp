@@ -241,14 +241,15 @@ void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Reg
 
   // energy deposits: into the zone whose centre is nearest the point
   auto hmass = Kokkos::create_mirror_view_and_copy(HostSpace(), P.zs.zone_mass);
+  std::vector<double> zcx(nz, 0.0), zcy(nz, 0.0);  // zone centres (node averages)
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) zcx[z] += 0.25 * hm.x[hm.zone_nodes[4 * z + k]], zcy[z] += 0.25 * hm.y[hm.zone_nodes[4 * z + k]];
   for (const auto& d : root.child("initial").child("energy_deposits").list()) {
     const double px = d.real("x"), py = d.real("y");
     int best = -1;
     double bd = 1e300;
     for (int z = 0; z < nz; ++z) {
-      double cx = 0, cy = 0;
-      for (int k = 0; k < 4; ++k) cx += 0.25 * hm.x[hm.zone_nodes[4 * z + k]], cy += 0.25 * hm.y[hm.zone_nodes[4 * z + k]];
-      const double dd = std::hypot(cx - px, cy - py);
+      const double dd = std::hypot(zcx[z] - px, zcy[z] - py);
       if (dd < bd) bd = dd, best = z;
     }
     // the point must lie in the mesh (on a boundary counts: Sedov's origin is a mesh corner)
@@ -270,11 +271,8 @@ void build_state(const DeckNode& root, Problem& P, const HostMesh& hm, const Reg
     } else {  // every zone whose centre lies within the radius, at one specific energy
       std::vector<int> in;
       double m = 0.0;
-      for (int z = 0; z < nz; ++z) {
-        double cx = 0, cy = 0;
-        for (int k = 0; k < 4; ++k) cx += 0.25 * hm.x[hm.zone_nodes[4 * z + k]], cy += 0.25 * hm.y[hm.zone_nodes[4 * z + k]];
-        if (std::hypot(cx - px, cy - py) <= radius) in.push_back(z), m += hmass(z);
-      }
+      for (int z = 0; z < nz; ++z)
+        if (std::hypot(zcx[z] - px, zcy[z] - py) <= radius) in.push_back(z), m += hmass(z);
       if (in.empty()) in.push_back(best), m = hmass(best);  // a radius smaller than the zone: its nearest
       for (int z : in) he(z) += d.real("energy") / m;
     }
@@ -309,6 +307,9 @@ void initial_velocities(Problem& P, const HostMesh& hm, const Regions& R, std::v
 void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& hu, std::vector<double>& hv) {
   const int nn = P.mesh.num_nodes;
   std::vector<int> bc(nn, kBcFree);
+  // the surface's segments (build_surfaces ran first): pressure loads and rz's area masses use them
+  auto seg0 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node0);
+  auto seg1 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node1);
   std::vector<double> ax(nn, 0.0), ay(nn, 0.0);
   for (const auto& b : root.child("boundaries").list()) {
     const std::string set = b.str("nodes");
@@ -321,22 +322,10 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
     }
     const std::string type = b.str("type");
     if (type == "free") continue;
-    if (type == "pressure") {  // the set's boundary edges, each in its zone's ccw order
-      auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
-      std::set<int> in(it->second.begin(), it->second.end());
-      std::map<std::pair<int, int>, int> count;
-      for (int z = 0; z < P.mesh.num_zones; ++z)
-        for (int k = 0; k < 4; ++k) {
-          const int a = zn(z, k), c = zn(z, (k + 1) & 3);
-          if (a != c) ++count[{std::min(a, c), std::max(a, c)}];
-        }
+    if (type == "pressure") {  // the set's surface segments (build_surfaces), each in its zone's ccw order
       Problem::PressureLoad L;
       L.p = b.real("p"), L.ramp = b.real("ramp");
-      for (int z = 0; z < P.mesh.num_zones; ++z)
-        for (int k = 0; k < 4; ++k) {
-          const int a = zn(z, k), c = zn(z, (k + 1) & 3);
-          if (a != c && in.count(a) && in.count(c) && count[{std::min(a, c), std::max(a, c)}] == 1) L.edges.emplace_back(a, c);
-        }
+      for (int g : P.surface_parts[set]) L.edges.emplace_back(seg0(g), seg1(g));
       if (L.edges.empty()) b.fail("nodes", "node set '" + set + "' holds no boundary edge for a pressure to act on");
       P.pressure_loads.push_back(L);
       continue;
@@ -388,22 +377,13 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
     // where m_V / r is not the node's area mass: its control volume is not centred on its radius
     // (the axis, a free surface, a wall along z); a symmetry plane z = const mirrors the control
     // volume and keeps it centred. Such nodes accelerate with their area mass (node_update.cpp).
-    auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
-    std::map<std::pair<int, int>, int> edges;
-    for (int z = 0; z < P.mesh.num_zones; ++z)
-      for (int k = 0; k < 4; ++k) {
-        const int a = zn(z, k), b = zn(z, (k + 1) & 3);
-        if (a != b) ++edges[{std::min(a, b), std::max(a, b)}];
-      }
     auto area = Kokkos::create_mirror_view(P.mesh.node_rz_area);
     for (int n = 0; n < nn; ++n) area(n) = 0;
-    for (const auto& [e, count] : edges) {
-      if (count != 1) continue;
-      for (int n : {e.first, e.second}) {
+    for (int g = 0; g < P.surface.num_segments; ++g)
+      for (int n : {seg0(g), seg1(g)}) {
         const bool mirror_z = bc[n] == kBcSlide && std::fabs(ay[n]) < 1e-12;
         if (!mirror_z) area(n) = 1;
       }
-    }
     for (int n : axis) area(n) = 1;
     Kokkos::deep_copy(P.mesh.node_rz_area, area);
   }
@@ -697,6 +677,7 @@ Problem build_problem(const Deck& deck) {
   build_state(root, P, hm, R);
   std::vector<double> u, v;
   initial_velocities(P, hm, R, u, v);
+  build_surfaces(root, P);  // before the boundary conditions: pressure loads and rz use its segments
   boundary_conditions(root, P, u, v);
   {  // the initial momentum (per unit depth), for the summary's balance (a restart rebuilds the same)
     auto m = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_mass);
@@ -704,7 +685,6 @@ Problem build_problem(const Deck& deck) {
     auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_v);
     for (size_t n = 0; n < m.extent(0); ++n) P.momentum0[0] += m(n) * hu(n), P.momentum0[1] += m(n) * hv(n);
   }
-  build_surfaces(root, P);
   check_no_overlap(root, P, hm);
   place_gauges(root, P, hm);
   read_contact(root, P);

@@ -267,9 +267,9 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   SnapshotWriter snaps(opt.dir);
   GaugeRecorder gauges(P);
   HydroCycle hydro;  // the cycle and its node-force contributors, in order (integrator.hpp)
-  hydro.add(std::make_unique<BoundaryWork>(mesh, P.hp.geometry == kRz));
+  hydro.add(std::make_unique<BoundaryWork>(mesh));
   for (const auto& L : P.pressure_loads)  // (a restart's start time: restart->t)
-    hydro.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart ? restart->t : 0.0, P.hp.geometry == kRz));
+    hydro.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart ? restart->t : 0.0));
   Contact* contact = nullptr;
   if (P.contact_on) {
     auto c = std::make_unique<Contact>(mesh, P.surface, P.contact);

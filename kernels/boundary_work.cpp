@@ -2,9 +2,11 @@
 
 #include <vector>
 
+#include "node_advance.hpp"
+
 namespace crush {
 
-BoundaryWork::BoundaryWork(const Mesh& m, bool rz) : rz_(rz) {
+BoundaryWork::BoundaryWork(const Mesh& m) {
   auto bc = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_bc);
   std::vector<int> ids;
   for (int n = 0; n < m.num_nodes; ++n)
@@ -22,8 +24,8 @@ void BoundaryWork::apply(const Mesh& m, const ZoneState&, Real dt) {
   const auto nodes = nodes_;
   const auto off = m.node_corner_offset, list = m.node_corner_list;
   const auto cfx = m.corner_fx, cfy = m.corner_fy, nu = m.node_u, nv = m.node_v;
-  const auto bax = m.node_bc_ax, bay = m.node_bc_ay, nw = m.node_w;
-  const bool rz = rz_;
+  const auto bax = m.node_bc_ax, bay = m.node_bc_ay;
+  const NodeState st = m;
   Real w = 0.0;
   Kokkos::parallel_reduce(
       "crush::boundary_work", RangePolicy(0, n_),
@@ -32,8 +34,7 @@ void BoundaryWork::apply(const Mesh& m, const ZoneState&, Real dt) {
         Real fx = 0, fy = 0;
         for (int j = off(n); j < off(n + 1); ++j) fx += cfx(list(j)), fy += cfy(list(j));
         const Real ub = 0.5 * (nu(n) + bax(n)), vb = 0.5 * (nv(n) + bay(n));  // the advance's ubar
-        const Real wn = rz ? nw(n) : 1.0;
-        s -= wn * (dt * (fx * ub + fy * vb));
+        s -= node_work_weight(st, n) * (dt * (fx * ub + fy * vb));
       },
       w);
   work_ = w;

@@ -8,9 +8,9 @@ namespace crush {
 
 class BoundaryWork : public NodeForceContributor {
  public:
-  // the mesh's kBcVelocity nodes; rz: each node's work weighted by node_w (the rz cycle gathers
-  // node_w before the contributors act)
-  explicit BoundaryWork(const Mesh& mesh, bool rz = false);
+  // the mesh's kBcVelocity nodes; rz: each node's work weighted by node_work_weight (the rz cycle
+  // gathers node_w before the contributors act)
+  explicit BoundaryWork(const Mesh& mesh);
   const char* name() const override { return "boundary_work"; }
   bool adds_forces() const override { return false; }
   // W = -dt sum f . ubar over the piston nodes, ubar = (u_0 + u_prescribed)/2, f the corner sum
@@ -20,7 +20,6 @@ class BoundaryWork : public NodeForceContributor {
 
  private:
   int n_ = 0;
-  bool rz_ = false;
   View1<int> nodes_;
   Real work_ = 0.0;
 };

@@ -314,16 +314,13 @@ void Contact::after_advance(const Mesh& mesh, Real) {
   const Real omega = p_.relaxation;
   // 1. the work of the contact forces with the step's final ubar: dt sum (2P/dt) . ubar (exact: the
   //    compatible update charges it to the kinetic energy)
-  //    In rz each node's share is weighted by node_w (its kinetic energy moves by m_V / m_A of it).
+  //    In rz each node's share is weighted by node_work_weight (its kinetic energy moves by that).
   Real work = 0.0;
-  const bool rz = mesh.node_w.extent(0) > 0;
-  const auto nw = mesh.node_w;
   Kokkos::parallel_reduce(
       "crush::contact_work", RangePolicy(0, nb),
       KOKKOS_LAMBDA(const int i, Real& sum) {
         const int n = bnodes(i);
-        const Real wn = rz ? nw(n) : 1.0;
-        sum += wn * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
+        sum += node_work_weight(st, n) * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
         dux(i) = duy(i) = 0.0;
       },
       work);

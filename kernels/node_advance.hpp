@@ -25,6 +25,13 @@ KOKKOS_INLINE_FUNCTION void node_end_velocity(const NodeState& s, int n, Real fx
   }
 }
 
+// The weight of node n's share of a force's work in the energy balance: 1 in planar; in rz node_w
+// (m_V over the mass it accelerates with: its radius, 0 on the axis; node_w exists only in rz).
+// Every node-force contributor charges its work through this, as zone_update charges the zones'.
+KOKKOS_INLINE_FUNCTION Real node_work_weight(const NodeState& s, int n) {
+  return s.node_w.extent(0) > 0 ? s.node_w(n) : 1.0;
+}
+
 // How node n's velocity responds to an impulse (px, py) under its boundary condition: the part its
 // constraint lets through, per unit mass (free: all; slide: the in-plane part; fixed, prescribed: none).
 KOKKOS_INLINE_FUNCTION void node_impulse_response(const NodeState& s, int n, Real px, Real py, Real& dx, Real& dy) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "node_advance.hpp"
+
 namespace crush {
 
 namespace {
@@ -15,8 +17,8 @@ View1<int> to_view(const std::vector<int>& v, const char* name) {
 }
 }  // namespace
 
-PressureBoundary::PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0, bool rz)
-    : p_(p), ramp_(ramp), t_(t0), rz_(rz) {
+PressureBoundary::PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0)
+    : p_(p), ramp_(ramp), t_(t0) {
   ne_ = static_cast<int>(edges.size());
   std::vector<int> a(ne_), b(ne_);
   std::map<int, std::vector<int>> by_node;
@@ -67,15 +69,13 @@ void PressureBoundary::apply(const Mesh& mesh, const ZoneState&, Real dt) {
 void PressureBoundary::after_advance(const Mesh& mesh, Real dt) {
   const auto nodes = nodes_;
   const auto fx = fx_, fy = fy_;
-  const auto ub = mesh.node_ubar, vb = mesh.node_vbar, nw = mesh.node_w;
-  const bool rz = rz_;
+  const NodeState st = mesh;
   Real w = 0.0;
   Kokkos::parallel_reduce(
       "crush::pressure_work", RangePolicy(0, nn_),
       KOKKOS_LAMBDA(const int i, Real& s) {
         const int n = nodes(i);
-        const Real wn = rz ? nw(n) : 1.0;
-        s += wn * (dt * (fx(i) * ub(n) + fy(i) * vb(n)));
+        s += node_work_weight(st, n) * (dt * (fx(i) * st.node_ubar(n) + fy(i) * st.node_vbar(n)));
       },
       w);
   work_ = w;

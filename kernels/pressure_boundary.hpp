@@ -3,7 +3,7 @@
 // outward normal is (dy, -dx)) pushes on the material with p(t) |edge|, half on each node, along
 // the inward normal, at the step's half-step positions; p(t) = p min(1, t / ramp) (ramp 0: p from
 // the start). Nodes gather their edges through a CSR in edge order (no atomics). Its work, with the
-// step's final ubar, enters the energy balance (rz: each node's share weighted by node_w).
+// step's final ubar, enters the energy balance (each node's share weighted by node_work_weight).
 #pragma once
 #include <vector>
 
@@ -14,7 +14,7 @@ namespace crush {
 class PressureBoundary : public NodeForceContributor {
  public:
   // edges: (a, b) pairs; t0: the time the run starts at (a restart's)
-  PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0, bool rz);
+  PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0);
   const char* name() const override { return "pressure_work"; }
   bool adds_forces() const override { return true; }
   void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
@@ -29,7 +29,6 @@ class PressureBoundary : public NodeForceContributor {
   View1<int> nodes_, off_, list_;  // the loaded nodes, and each node's edges (CSR, ascending)
   View1<Real> fx_, fy_;            // each loaded node's force this step
   Real p_ = 0.0, ramp_ = 0.0, t_ = 0.0, work_ = 0.0;
-  bool rz_ = false;
 };
 
 }  // namespace crush
