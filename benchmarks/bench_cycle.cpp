@@ -28,4 +28,12 @@ static void BM_Cycle_SedovRZ(benchmark::State& st) {
   crush::Problem P = crush_bench::sedov_problem(n, true);
   crush_bench::time_cycles(st, P, 20);
 }
+// The planar cycle with the edge viscosity and its limiter (the limiter's own pass over the zone
+// edges, then the edge forces), against BM_Cycle_Sedov's tensor viscosity.
+static void BM_Cycle_SedovEdgeLimited(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  crush::Problem P = crush_bench::sedov_problem(n, false, "viscosity: edge, edge_limiter: true");
+  crush_bench::time_cycles(st, P, 20);
+}
+BENCHMARK(BM_Cycle_SedovEdgeLimited)->Arg(316)->Arg(540)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Cycle_SedovRZ)->Arg(100)->Arg(316)->Arg(540)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -6,7 +6,7 @@
 
 namespace crush_bench {
 
-crush::Problem sedov_problem(int n, bool rz) {
+crush::Problem sedov_problem(int n, bool rz, const std::string& hydro) {
   const std::string deck = std::string(rz ? "geometry: rz\n" : "") + R"(title: bench_sedov
 mesh:
   blocks:
@@ -26,7 +26,7 @@ boundaries:
   - {nodes: xmax, type: symmetry}
   - {nodes: ymax, type: symmetry}
 time: {end: 1.0}
-)";
+)" + (hydro.empty() ? std::string() : "hydro: {" + hydro + "}\n");
   crush::Problem P = crush::build_problem(crush::Deck::from_string(deck, "bench_sedov"));
   crush::zone_init(P.mesh, P.zs, P.hp);
   return P;

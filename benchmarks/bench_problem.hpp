@@ -7,7 +7,8 @@
 
 namespace crush_bench {
 // rz: the same mesh as an axisymmetric problem (spherical Sedov: y = r, the ymin edge the axis)
-crush::Problem sedov_problem(int n, bool rz = false);
+// hydro: extra hydro keys (e.g. "viscosity: edge")
+crush::Problem sedov_problem(int n, bool rz = false, const std::string& hydro = "");
 // advance a few cycles so the blast is developed (viscosity and hourglass forces are active)
 void warm_up(crush::Problem& P, int cycles, double& dt);
 // the timed loop of every whole-cycle benchmark: warm up, then cycles at half the stable dt, fenced;
