@@ -114,6 +114,16 @@ add_executable(crush drivers/main.cpp)
 target_link_libraries(crush PRIVATE crush_drivers)
 target_compile_definitions(crush PRIVATE CRUSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+# The checkpoint fuzzer (ci/fuzz_checkpoint.sh configures a clang build with this on, the
+# sanitizers and libFuzzer's coverage in CMAKE_CXX_FLAGS); a replayer of its inputs for ctest is
+# built by tests/CMakeLists.txt in every build.
+option(CRUSH_FUZZ "Build the libFuzzer checkpoint target (clang, -fsanitize=fuzzer-no-link in the flags)" OFF)
+if(CRUSH_FUZZ)
+  add_executable(fuzz_checkpoint tests/fuzz/fuzz_checkpoint.cpp)
+  target_link_libraries(fuzz_checkpoint PRIVATE crush_drivers)
+  target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
+endif()
+
 if(CRUSH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # crush: install everything crush needs on a fresh Debian 12 machine. Idempotent: a second run costs seconds.
-# usage: bash ci/setup.sh [openmp] [debug] [serial]   (default: openmp)
+# usage: bash ci/setup.sh [openmp] [debug] [serial] [clang-serial]   (default: openmp)
 #  - Debian packages (compilers, clang for the fuzzer, Eigen, HDF5, yaml-cpp, GoogleTest, Google Benchmark, python plotting)
 #  - Kokkos 3.4.01 with OpenMP+Serial backends, built from Debian's trilinos source package
 #    into a cached prefix (default: <repo>/.deps/kokkos-openmp, ignored by git).
@@ -71,7 +71,9 @@ for v in "${variants[@]}"; do
     debug)  build_kokkos "$DEPS/kokkos-openmp-debug" -DKokkos_ENABLE_OPENMP=ON -DKokkos_ENABLE_DEBUG=ON \
                          -DKokkos_ENABLE_DEBUG_BOUNDS_CHECK=ON -DCMAKE_BUILD_TYPE=Debug ;;
     serial) build_kokkos "$DEPS/kokkos-serial" ;;
-    *) log "unknown variant '$v' (openmp, debug, serial)"; exit 2 ;;
+    # the checkpoint fuzzer (ci/fuzz_checkpoint.sh): Serial only, compiled by the fuzzer's clang
+    clang-serial) build_kokkos "$DEPS/kokkos-serial-clang" -DCMAKE_CXX_COMPILER=clang++ ;;
+    *) log "unknown variant '$v' (openmp, debug, serial, clang-serial)"; exit 2 ;;
   esac
   log "ready: Kokkos ($v)"
 done

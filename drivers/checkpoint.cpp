@@ -214,6 +214,12 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
     m.run_id = h.has("meta/run_id") ? h.text("meta/run_id") : "";
     m.cycle = h.integer("run/cycle");
     m.t = h.real("run/t");
+    // texts that reach the console, summary.json and the next checkpoint: UTF-8 (the deck's own
+    // text is checked by the deck loader, with its line)
+    for (const auto& [what, text] : {std::pair<const char*, const std::string*>{"meta/deck_file", &m.deck_file},
+                                     {"meta/reason", &m.reason}, {"meta/run_id", &m.run_id},
+                                     {"meta/git_hash", &m.git_hash}})
+      if (utf8_invalid_at(*text) != std::string::npos) refuse(path, std::string(what) + " is not UTF-8 text");
   } catch (const DeckError&) {
     throw;
   } catch (const std::exception& e) {
@@ -243,6 +249,20 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
       using T = typename std::decay_t<decltype(v)>::non_const_value_type;
       auto m = Kokkos::create_mirror_view(v);
       const auto d = take<T>(h, fi.ckpt, m.extent(0));
+      if constexpr (std::is_same_v<T, Real>) {
+        // every value in range before it is used: finite everywhere; a density, a volume and a solid
+        // fraction that a run can reach (a run stops at the first zone that leaves them)
+        const std::string name = fi.ckpt;
+        const bool positive = name == "zones/rho" || name == "zones/area";
+        for (size_t i = 0; i < d.size(); ++i) {
+          if (!std::isfinite(d[i]))
+            refuse(path, "'" + name + "' holds a value that is not finite (entry " + std::to_string(i) + ")");
+          if (positive && !(d[i] > 0.0))
+            refuse(path, "'" + name + "' holds a value that is not positive (entry " + std::to_string(i) + ")");
+          if (name == "zones/chi" && !(d[i] > 0.0 && d[i] <= 1.0))
+            refuse(path, "'" + name + "' holds a solid fraction outside (0, 1] (entry " + std::to_string(i) + ")");
+        }
+      }
       std::copy(d.begin(), d.end(), m.data());
       Kokkos::deep_copy(v, m);
     });
@@ -282,9 +302,18 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
       if (lz[i] < 0 || lc[i] < 0) refuse(path, "run/limit_zone_ids or _counts has a negative entry");
       rs.limit_zone[lz[i]] = lc[i];
     }
+    for (const auto& [name, w] : rs.work)
+      if (!std::isfinite(w)) refuse(path, "run/work of '" + name + "' is not finite");
+    if (!std::isfinite(rs.e_start)) refuse(path, "run/e_start is not finite");
+    for (const auto& [name, w] : rs.work)
+      if (utf8_invalid_at(name) != std::string::npos) refuse(path, "run/work_names is not UTF-8 text");
     rs.dt_log = h.text("run/dt_log");
+    if (utf8_invalid_at(rs.dt_log) != std::string::npos) refuse(path, "run/dt_log is not UTF-8 text");
     rs.wall_before = h.real("run/wall_before");
-    rs.segment = static_cast<int>(h.integer("run/segment"));
+    if (!(rs.wall_before >= 0.0) || !std::isfinite(rs.wall_before)) refuse(path, "run/wall_before is not a duration");
+    const long long segment = h.integer("run/segment");
+    if (segment < 0 || segment > 1000000) refuse(path, "run/segment " + std::to_string(segment) + " is not a segment count");
+    rs.segment = static_cast<int>(segment);
 
     const size_t ng = static_cast<size_t>(h.integer("gauges/count"));
     if (ng != P.gauges.size())
@@ -294,6 +323,10 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
     const auto gu = h.reals("gauges/u", ng * ns), gv = h.reals("gauges/v", ng * ns);
     rs.gauges.u.assign(ng, {});
     rs.gauges.v.assign(ng, {});
+    for (const double x : rs.gauges.t)
+      if (!std::isfinite(x) || x < 0.0) refuse(path, "gauges/t holds a time that is negative or not finite");
+    for (size_t i = 0; i < gu.size(); ++i)
+      if (!std::isfinite(gu[i]) || !std::isfinite(gv[i])) refuse(path, "gauges/u or gauges/v holds a value that is not finite");
     for (size_t g = 0; g < ng; ++g) {
       rs.gauges.u[g].assign(gu.begin() + g * ns, gu.begin() + (g + 1) * ns);
       rs.gauges.v[g].assign(gv.begin() + g * ns, gv.begin() + (g + 1) * ns);

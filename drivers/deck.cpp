@@ -2,6 +2,7 @@
 #include "deck.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -132,8 +133,46 @@ Deck Deck::load(const std::string& file, const std::vector<std::string>& overrid
   return from_string(text, file, overrides);
 }
 
+size_t utf8_invalid_at(const std::string& s) {
+  size_t i = 0;
+  const size_t n = s.size();
+  while (i < n) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || i + len > n) return i;
+    unsigned cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
+    for (size_t k = 1; k < len; ++k) {
+      const unsigned char t = static_cast<unsigned char>(s[i + k]);
+      if ((t >> 6) != 0x2) return i;
+      cp = (cp << 6) | (t & 0x3F);
+    }
+    // overlong forms, surrogates and code points past U+10FFFF are not UTF-8 either
+    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
+        (cp >= 0xD800 && cp <= 0xDFFF))
+      return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+namespace {
+// a deck is UTF-8 text: anything else would reach summary.json and the CSVs as bytes no reader takes
+void require_utf8(const std::string& text, const std::string& where) {
+  const size_t at = utf8_invalid_at(text);
+  if (at == std::string::npos) return;
+  size_t line = 1, col = 1;
+  for (size_t i = 0; i < at; ++i) text[i] == '\n' ? (++line, col = 1) : ++col;
+  char b[8];
+  std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(text[at]));
+  throw DeckError(where + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed text: byte " + b +
+                  " is not UTF-8 (a deck is UTF-8 text: save it so, or write the character in ASCII)");
+}
+}  // namespace
+
 Deck Deck::from_string(const std::string& text, const std::string& name,
                        const std::vector<std::string>& overrides) {
+  require_utf8(text, name);
+  for (const auto& o : overrides) require_utf8(o, "--set " + o.substr(0, o.find('=')));
   Deck d;
   d.file_ = name;
   d.text_ = text;

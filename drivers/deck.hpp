@@ -40,6 +40,9 @@ class DeckError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The offset of the first byte that is not part of valid UTF-8 in s, or std::string::npos.
+size_t utf8_invalid_at(const std::string& s);
+
 class Deck;
 
 // A position in a loaded deck: the YAML node, its schema path and its display path.

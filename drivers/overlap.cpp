@@ -21,7 +21,8 @@ OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<do
   // a point inside a quad is within two edges of its centre along each axis: cells of 2 hmax, 3 x 3
   const double h = 2.0 * hmax;
   auto cell = [&](double px, double py) {
-    return (static_cast<long long>(std::floor(py / h)) << 32) + static_cast<long long>(std::floor(px / h));
+    // row * 2^32 + column as a multiplication: a negative row shifted left is undefined in C++17
+    return static_cast<long long>(std::floor(py / h)) * 4294967296LL + static_cast<long long>(std::floor(px / h));
   };
   std::unordered_map<long long, std::vector<int>> bins;
   for (int z = 0; z < nz; ++z) {
@@ -36,7 +37,7 @@ OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<do
     int zd = -1;
     for (long long dy = -1; dy <= 1; ++dy)
       for (long long dx = -1; dx <= 1; ++dx) {
-        auto it = bins.find(c0 + (dy << 32) + dx);
+        auto it = bins.find(c0 + dy * 4294967296LL + dx);
         if (it == bins.end()) continue;
         for (int z : it->second) {
           if (zone_body[z] == node_body[n]) continue;

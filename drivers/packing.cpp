@@ -364,7 +364,7 @@ void write_packing(const PackResult& r, const PackSpec& s, const std::string& di
   j["box2d_steps"] = r.steps;
   j["separation_shift_cm"] = r.separation_shift;
   j["wall_seconds"] = r.wall_seconds;
-  write_file_atomic(dir + "/packing.json", j.dump(2) + "\n");
+  write_file_atomic(dir + "/packing.json", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace crush

@@ -545,7 +545,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     for (size_t z = 0; z < im.extent(0); ++z) mx = std::max(mx, im(z));
     s["porous_max_iterations"] = mx;
   }
-  write_file_atomic(opt.dir + "/summary.json", s.dump(2) + "\n");
+  write_file_atomic(opt.dir + "/summary.json", s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return R;
 }
 

@@ -30,7 +30,7 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
   X(Real, node_v, Node, "nodes/v", "node_v", "cm/us", kCkpt, 0, "velocity y (end of step)")                       \
   X(Real, node_ubar, Node, "nodes/ubar", "", "cm/us", kCkpt, 0, "step-averaged velocity x, (u_0 + u)/2")          \
   X(Real, node_vbar, Node, "nodes/vbar", "", "cm/us", kCkpt, 0, "step-averaged velocity y")                       \
-  X(Real, node_mass, Node, "nodes/mass", "", "g/cm", kCkpt, 0,                                                   \
+  X(Real, node_mass, Node, "nodes/mass", "", "g/cm", kCompare, 0,                                                   \
     "mass per unit depth (planar) or per radian (rz): the sum of its corner masses (rz: 0 on the axis)")                               \
   X(Real, node_mass_a, Node, "", "", "g/cm", kFieldNone, 0,                                                        \
     "the mass the node accelerates with: node_mass itself (planar; the same View); rz: node_mass / r at the "     \
@@ -50,7 +50,7 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
 
 // The corner state (corner c = 4 z + k).
 #define CRUSH_CORNER_FIELDS(X)                                                                                    \
-  X(Real, corner_mass, Corner, "corners/mass", "", "g/cm", kCkpt, 0, "fixed sub-zonal mass (hourglass control)")  \
+  X(Real, corner_mass, Corner, "corners/mass", "", "g/cm", kCompare, 0, "fixed sub-zonal mass (hourglass control)")  \
   X(Real, corner_mass_a, Corner, "", "", "g/cm^2", kFieldNone, 0,                                                  \
     "rz: the corner's area-weighted mass rho_z A_c at the half step (unused in planar)")                           \
   X(Real, corner_psi, Corner, "", "", "", kFieldNone, 0,                                                        \
@@ -61,7 +61,7 @@ enum class Entity : int { Node = 0, Zone = 1, Corner = 2 };
 // The zone state: hydro, porous and strength state.
 #define CRUSH_ZONE_FIELDS(X)                                                                                      \
   X(int, zone_mat, Zone, "mesh/zone_material", "", "", kCompare, 0, "material index")                             \
-  X(Real, zone_mass, Zone, "zones/mass", "", "g/cm", kCkpt, 0, "mass per unit depth (planar) or per radian (rz), fixed")                     \
+  X(Real, zone_mass, Zone, "zones/mass", "", "g/cm", kCompare, 0, "mass per unit depth (planar) or per radian (rz), fixed")                     \
   X(Real, zone_area, Zone, "zones/area", "", "cm^2", kCkpt, 0, "volume per unit depth (planar) or per radian (rz), end of step")              \
   X(Real, zone_rho, Zone, "zones/rho", "rho", "g/cm^3", kCkpt, 0, "density")                                      \
   X(Real, zone_e, Zone, "zones/e", "e", "Mbar cm^3/g", kCkpt, 0, "specific internal energy")                      \

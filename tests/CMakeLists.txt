@@ -61,6 +61,19 @@ crush_script_test(Cli.RunDirectoryNeverLosesUserData check_rundir.sh rundir)
 crush_script_test(Cli.OutputErrorsAreTheirOwnExitNeverACrash check_output_errors.sh output_errors SKIP_RETURN_CODE 77)
 # Crafted checkpoints are refused before any value in them is used (issue 29).
 crush_script_test(Restart.UntrustedCheckpointIsRefused check_untrusted_ckpt.sh untrusted)
+# The checkpoint fuzz target (tests/fuzz/fuzz_checkpoint.cpp) without libFuzzer, in this build:
+# seed checkpoints written by this crush, the crash regressions replayed, then 400 fixed
+# pseudo-random spoilings (raw and crafted with fresh checksums): each must be refused (exit 2) or
+# restart cleanly, never crash or escape as another exception. The coverage-guided run under ASan
+# and UBSan is `bash ci/fuzz_checkpoint.sh 600` (clang build; README "Reliability").
+add_executable(fuzz_checkpoint_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_checkpoint.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_link_libraries(fuzz_checkpoint_replay PRIVATE crush_drivers)
+add_test(NAME Fuzz.CheckpointReaderReplay
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fuzz_ckpt_replay.sh $<TARGET_FILE:crush>
+                 $<TARGET_FILE:fuzz_checkpoint_replay> ${CMAKE_CURRENT_BINARY_DIR}/scratch/fuzz_ckpt)
+set_tests_properties(Fuzz.CheckpointReaderReplay PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
 # The README's deck reference is generated from the schema and must match it.
 add_test(NAME Docs.DeckReferenceMatchesSchema
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)

@@ -58,6 +58,11 @@ craft negative_count 'put("run/limit_count", [1, -5, 0, 0, 0, 0])' "negative cou
 craft snapshot_path_escape 'text("snapshots/files", "../../escape.h5\nsnap_00001.h5\n")' "is not a snapshot file name" resum
 craft snapshot_other_mesh 'put("snapshots/nz", [7, 7])' "of another mesh" resum
 craft time_not_finite 'put("run/t", [float("nan")])' "is not a time" resum
+craft velocity_not_finite 'v = f["nodes/u"][()]; v[3] = float("inf"); put("nodes/u", v)' "'nodes/u' holds a value that is not finite" resum
+craft density_negative 'v = f["zones/rho"][()]; v[5] = -v[5]; put("zones/rho", v)' "'zones/rho' holds a value that is not positive" resum
+craft zone_mass_altered 'v = f["zones/mass"][()]; v[2] = 2 * v[2]; put("zones/mass", v)' "'zones/mass' differs from the mesh the deck builds" resum
+craft gauge_history_not_finite 'v = f["gauges/u"][()]; v.flat[1] = float("nan"); put("gauges/u", v)' "gauges/u or gauges/v holds a value that is not finite" resum
+craft segment_huge 'put("run/segment", [2**40])' "is not a segment count" resum
 craft flipped_value 'v = f["nodes/x"][()]; v[7] = v[7] * (1 + 2**-40); f["nodes/x"][...] = v' "fails its checksum"
 craft checksum_list_removed 'del f["checksums"]' "has no checksums"
 # a truncated newest checkpoint: --restart DIR falls back to the one before, says so, and completes
