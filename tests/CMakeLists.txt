@@ -59,6 +59,8 @@ crush_script_test(Mesoscale.DeterminismRestartConservation check_meso.sh meso)
 crush_script_test(Cli.RunDirectoryNeverLosesUserData check_rundir.sh rundir)
 # A full disk and a read-only filesystem: exit 6 / 2 with the file and reason, the completed run kept
 crush_script_test(Cli.OutputErrorsAreTheirOwnExitNeverACrash check_output_errors.sh output_errors SKIP_RETURN_CODE 77)
+# Permission denied: exit 2 before the run, 6 mid-run, naming the path; run as nobody under root
+crush_script_test(Cli.PermissionDeniedIsNamedNeverInternal check_permissions.sh permissions SKIP_RETURN_CODE 77)
 # Crafted checkpoints are refused before any value in them is used (issue 29).
 crush_script_test(Restart.UntrustedCheckpointIsRefused check_untrusted_ckpt.sh untrusted)
 # The checkpoint fuzz target (tests/fuzz/fuzz_checkpoint.cpp) without libFuzzer, in this build:
