@@ -133,6 +133,12 @@ Deck Deck::load(const std::string& file, const std::vector<std::string>& overrid
   return from_string(text, file, overrides);
 }
 
+namespace {
+const char* const kPlainNameRule =
+    " (letters, digits, '_' and '-', starting with a letter or '_', at most 64: names become CSV columns, file "
+    "names and node-set prefixes)";
+}  // namespace
+
 size_t utf8_invalid_at(const std::string& s) {
   size_t i = 0;
   const size_t n = s.size();
@@ -168,6 +174,15 @@ void require_utf8(const std::string& text, const std::string& where) {
                   " is not UTF-8 (a deck is UTF-8 text: save it so, or write the character in ASCII)");
 }
 }  // namespace
+
+bool plain_name(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (!alpha(s[0])) return false;
+  for (char c : s)
+    if (!alpha(c) && !(c >= '0' && c <= '9') && c != '-') return false;
+  return true;
+}
 
 Deck Deck::from_string(const std::string& text, const std::string& name,
                        const std::vector<std::string>& overrides) {
@@ -375,6 +390,7 @@ void Deck::validate_node(const YAML::Node& n, const std::string& spath, const st
     for (auto it = n.begin(); it != n.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (!seen.insert(k).second) err(it->first, join(dpath, k), "duplicate name");
+      if (!plain_name(k)) err(it->first, join(dpath, k), "'" + k + "' is not a plain name" + kPlainNameRule);
       validate_node(it->second, spath + ".*", join(dpath, k));
     }
     if (spec->required && n.size() == 0) err(n, dpath, "must name at least one entry");
@@ -425,6 +441,9 @@ void Deck::validate_node(const YAML::Node& n, const std::string& spath, const st
     } break;
     case KeyType::String:
       if (s.empty()) err(n, dpath, "must not be empty");
+      // names become CSV columns, file names and node-set prefixes
+      if (spath.size() > 7 && spath.compare(spath.size() - 7, 7, "[].name") == 0 && !plain_name(s))
+        err(n, dpath, "'" + s + "' is not a plain name" + kPlainNameRule);
       break;
     default: break;
   }

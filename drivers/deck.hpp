@@ -42,6 +42,8 @@ class DeckError : public std::runtime_error {
 
 // The offset of the first byte that is not part of valid UTF-8 in s, or std::string::npos.
 size_t utf8_invalid_at(const std::string& s);
+// A name a deck gives (region, material, gauge, block, piece): [A-Za-z_][A-Za-z0-9_-]*, <= 64 chars.
+bool plain_name(const std::string& s);
 
 class Deck;
 

@@ -35,6 +35,7 @@ import json
 import math
 import operator
 import os
+import re
 import subprocess
 import sys
 
@@ -87,6 +88,9 @@ def fail(spec, msg):
     sys.exit(2)
 
 
+PLAIN_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_-]{0,63}")
+
+
 def load_spec(path):
     try:
         spec = yaml.safe_load(open(path))
@@ -103,8 +107,18 @@ def load_spec(path):
     if not os.path.exists(base):
         fail(path, f"base deck {base} does not exist")
     sweeps = []
+    names = set()
     for i, s in enumerate(spec["sweeps"]):
         where = f"sweeps[{i}]"
+        # a sweep's name is a file and directory name under --out: a plain identifier, never a path
+        if isinstance(s, dict) and "name" in s:
+            nm = s["name"]
+            if not isinstance(nm, str) or not PLAIN_NAME.fullmatch(nm):
+                fail(path, f"{where}.name: {nm!r} is not a plain name (letters, digits, '_' and '-', starting "
+                           "with a letter or '_', at most 64): it names files and directories under --out")
+            if nm in names:
+                fail(path, f"{where}.name: duplicate sweep name {nm!r}")
+            names.add(nm)
         if isinstance(s, dict) and "cases" in s:  # named cases, each a map of deck keys set verbatim
             bad = set(s) - {"name", "label", "cases"}
             if bad:
