@@ -71,6 +71,23 @@ KOKKOS_INLINE_FUNCTION void pair_impulse_sum(int i, const View1<int>& first, con
   }
 }
 
+// The same sum over the node's compact incidences (build_pairs): the selected pairs only, in the
+// same order, so the same bits.
+KOKKOS_INLINE_FUNCTION void incidence_impulse_sum(int i, const View1<int>& ioff, const View1<int>& inc,
+                                                  const View1<Real>& xi, const View1<Real>& nx,
+                                                  const View1<Real>& ny, const View1<Real>& p, Real& sx, Real& sy) {
+  sx = 0.0, sy = 0.0;
+  for (int q = ioff(i); q < ioff(i + 1); ++q) {
+    const int slot = inc(q) >> 2, role = inc(q) & 3;
+    if (role == 0) {
+      sx += p(slot) * nx(slot), sy += p(slot) * ny(slot);
+    } else {
+      const Real wt = role == 2 ? xi(slot) : 1.0 - xi(slot);
+      sx -= wt * p(slot) * nx(slot), sy -= wt * p(slot) * ny(slot);
+    }
+  }
+}
+
 // node -> its index in the surface's boundary-node list (-1: not on a surface)
 View1<int> boundary_index(int num_nodes, const Surface& s) {
   View1<int> bidx("contact_node_bidx", num_nodes);
@@ -142,6 +159,11 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   predy_ = zeros<Real>("contact_pred_y", nb_);
   mi_off_ = zeros<int>("contact_mi_off", nb_ + 1);
   mi_list_ = zeros<int>("contact_mi_list", 0);
+  pair_first_ = zeros<int>("contact_pair_first", nb_ + 1);
+  inc_off_ = zeros<int>("contact_inc_off", nb_ + 1);
+  act_ = zeros<int>("contact_active_nodes", nb_ + 1);
+  pcount_ = zeros<int>("contact_pair_count", nb_);
+  icount_ = zeros<int>("contact_inc_count", nb_);
 }
 
 void Contact::reserve_candidates(int n) {
@@ -158,6 +180,52 @@ void Contact::reserve_candidates(int n) {
   imp_ = zeros<Real>("contact_impulse", c);
   kimp_ = zeros<Real>("contact_rebound_impulse", c);
   sel_ = zeros<int>("contact_selected", c);
+  pair_slot_ = zeros<int>("contact_pair_slot", c);
+  pair_slave_ = zeros<int>("contact_pair_slave", c);
+  inc_ = zeros<int>("contact_incidences", 3 * c);
+}
+
+void Contact::build_pairs() {
+  const auto first = cand_first_, moff = mi_off_, mlist = mi_list_, sel = sel_;
+  const auto pc = pcount_, ic = icount_, pfirst = pair_first_, ioff = inc_off_, act = act_;
+  const auto pslot = pair_slot_, pslave = pair_slave_, inc = inc_;
+  const int nb = nb_;
+  Kokkos::parallel_for(
+      "crush::contact_pair_counts", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        int ns = 0, nm = 0;
+        for (int slot = first(i); slot < first(i + 1); ++slot) ns += sel(slot) ? 1 : 0;
+        for (int q = moff(i); q < moff(i + 1); ++q) nm += sel(mlist(q) >> 1) ? 1 : 0;
+        pc(i) = ns, ic(i) = ns + nm;
+      });
+  Kokkos::parallel_scan(
+      "crush::contact_pair_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final) pfirst(i) = acc;
+        if (i < nb) acc += pc(i);
+      });
+  Kokkos::parallel_scan(
+      "crush::contact_inc_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final) ioff(i) = acc;
+        if (i < nb) acc += ic(i);
+      });
+  Kokkos::parallel_scan(
+      "crush::contact_active_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final && i < nb && ic(i) > 0) act(acc) = i;
+        if (final && i == nb) act(nb) = acc;  // the count, read back below
+        if (i < nb) acc += ic(i) > 0 ? 1 : 0;
+      });
+  Kokkos::parallel_for(
+      "crush::contact_pair_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        int p = pfirst(i), q = ioff(i);
+        for (int slot = first(i); slot < first(i + 1); ++slot)
+          if (sel(slot)) pslot(p) = slot, pslave(p) = i, ++p, inc(q++) = slot << 2;
+        for (int m = moff(i); m < moff(i + 1); ++m) {
+          const int slot = mlist(m) >> 1;
+          if (sel(slot)) inc(q++) = (slot << 2) | (1 + (mlist(m) & 1));
+        }
+      });
+  auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(pfirst, std::make_pair(nb, nb + 1)));
+  auto h2 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(act, std::make_pair(nb, nb + 1)));
+  npair_ = h1(0), nact_ = h2(0);
 }
 
 void Contact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
@@ -237,25 +305,28 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
       Kokkos::Sum<int>(pushing));
   // 3. relaxed Jacobi sweeps: every pair from the same iterate, then every node's sum, in order.
   //    None when no pair would push: every impulse would stay 0 (the same bits, no sweeps).
+  //    The sweeps stream the selected pairs and the nodes in them alone (build_pairs); a node in no
+  //    selected pair keeps the zero impulse it was given in 1.
   const int sweeps = pushing > 0 ? p_.iterations : 0;
+  if (sweeps > 0) build_pairs();
+  const auto pslot = pair_slot_, pslave = pair_slave_, ioff = inc_off_, inc = inc_, act = act_;
   for (int it = 0; it < sweeps; ++it) {
     Kokkos::parallel_for(
-        "crush::contact_impulses", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-          for (int slot = first(i); slot < first(i + 1); ++slot) {
-            if (!sel(slot)) continue;
-            const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
-            const Real e = xi(slot);
-            const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * nx(slot) +
-                              (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * ny(slot);
-            const Real gap = gstar(slot) + dt * drel;
-            const Real p = imp(slot) + omega * (gt(slot) - gap) / (dt * w(slot));
-            imp(slot) = p > 0.0 ? p : 0.0;
-          }
+        "crush::contact_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) {
+          const int slot = pslot(k), i = pslave(k);
+          const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
+          const Real e = xi(slot);
+          const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * nx(slot) +
+                            (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * ny(slot);
+          const Real gap = gstar(slot) + dt * drel;
+          const Real p = imp(slot) + omega * (gt(slot) - gap) / (dt * w(slot));
+          imp(slot) = p > 0.0 ? p : 0.0;
         });
     Kokkos::parallel_for(
-        "crush::contact_node_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        "crush::contact_node_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
+          const int i = act(j);
           Real sx, sy;
-          pair_impulse_sum(i, first, moff, mlist, sel, xi, nx, ny, imp, sx, sy);
+          incidence_impulse_sum(i, ioff, inc, xi, nx, ny, imp, sx, sy);
           px(i) = sx, py(i) = sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
@@ -336,12 +407,14 @@ void Contact::after_advance(const Mesh& mesh, Real) {
   }
   Kokkos::parallel_for(
       "crush::contact_k_init", RangePolicy(0, ncand_), KOKKOS_LAMBDA(const int slot) { kimp(slot) = 0.0; });
+  const auto pslot = pair_slot_, pslave = pair_slave_, ioff = inc_off_, inc = inc_, act = act_;
   for (int it = 0; it < p_.iterations; ++it) {
     Kokkos::parallel_for(
-        "crush::contact_rebound_impulses", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-          const int s = bnodes(i);
-          for (int slot = first(i); slot < first(i + 1); ++slot) {
-            if (!sel(slot) || !(imp(slot) > 0.0)) continue;
+        "crush::contact_rebound_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) {
+          const int i = pslave(k), s = bnodes(i);
+          {
+            const int slot = pslot(k);
+            if (!(imp(slot) > 0.0)) return;
             const int g = cand(slot), a = n0(g), b = n1(g), ia = bidx(a), ib = bidx(b);
             const Real e = xi(slot);
             // only a pair that was closing at the step start bounces (u_0 = 2 ubar - u); one that
@@ -350,29 +423,30 @@ void Contact::after_advance(const Mesh& mesh, Real) {
                             (st.node_u(s) - (1.0 - e) * st.node_u(a) - e * st.node_u(b));
             const Real oy = 2.0 * (st.node_vbar(s) - (1.0 - e) * st.node_vbar(a) - e * st.node_vbar(b)) -
                             (st.node_v(s) - (1.0 - e) * st.node_v(a) - e * st.node_v(b));
-            if (!(ox * nx(slot) + oy * ny(slot) < 0.0)) continue;
+            if (!(ox * nx(slot) + oy * ny(slot) < 0.0)) return;
             const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
             const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
-            const Real k = kimp(slot) + omega * (vx * nx(slot) + vy * ny(slot)) / w(slot);
+            const Real kn = kimp(slot) + omega * (vx * nx(slot) + vy * ny(slot)) / w(slot);
             const Real cap = 2.0 * imp(slot);
-            kimp(slot) = k < 0.0 ? 0.0 : (k > cap ? cap : k);
+            kimp(slot) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
           }
         });
     Kokkos::parallel_for(
-        "crush::contact_rebound_sums", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        "crush::contact_rebound_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
+          const int i = act(j);
           Real sx, sy;  // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
-          pair_impulse_sum(i, first, moff, mlist, sel, xi, nx, ny, kimp, sx, sy);
+          incidence_impulse_sum(i, ioff, inc, xi, nx, ny, kimp, sx, sy);
           sx = -sx, sy = -sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
           dux(i) = rx, duy(i) = ry;
         });
   }
-  Real dke = 0.0;
+  Real dke = 0.0;  // (a node in no pair has no rebound: its velocity stays as it is)
   Kokkos::parallel_reduce(
-      "crush::contact_rebound_apply", RangePolicy(0, nb),
-      KOKKOS_LAMBDA(const int i, Real& sum) {
-        const int n = bnodes(i);
+      "crush::contact_rebound_apply", RangePolicy(0, nact_),
+      KOKKOS_LAMBDA(const int j, Real& sum) {
+        const int i = act(j), n = bnodes(i);
         const Real u0 = st.node_u(n), v0 = st.node_v(n), u1 = u0 + dux(i), v1 = v0 + duy(i);
         sum += 0.5 * st.node_mass(n) * ((u1 * u1 - u0 * u0) + (v1 * v1 - v0 * v0));
         st.node_u(n) = u1;

@@ -104,6 +104,12 @@ class Contact : public NodeForceContributor {
   // per slot
   View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_, kimp_;
   View1<int> sel_;
+  // the selected pairs of this step, compact (build_pairs): per pair its slot and slave; per
+  // boundary node its incidences (slot << 2 | role: 0 slave, 1 segment start, 2 segment end) in
+  // the order the sums add them; the nodes that have any
+  View1<int> pair_first_, pair_slot_, pair_slave_, inc_off_, inc_, act_, pcount_, icount_;
+  int npair_ = 0, nact_ = 0;
+  void build_pairs();
   // per boundary node
   View1<Real> dux_, duy_, px_, py_, predx_, predy_;
   DtVote vote_;

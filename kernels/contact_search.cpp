@@ -32,21 +32,28 @@ void Contact::search(const Mesh& mesh, Real dt) {
   const auto bnodes = s_.boundary_nodes;
   const int nseg = nseg_, nb = nb_, K = K_;
 
-  // extent of the surfaces, the longest segment and the fastest node
-  Real xmin, xmax, ymin, ymax, lmax, vmax;
+  // extent of the surfaces, the longest segment and the nodes' velocity box
+  Real xmin, xmax, ymin, ymax, lmax, umin, umax, vmin, vmax;
   Kokkos::parallel_reduce(
       "crush::contact_extent", RangePolicy(0, nb),
-      KOKKOS_LAMBDA(const int i, Real& a, Real& b, Real& c, Real& d, Real& v) {
+      KOKKOS_LAMBDA(const int i, Real& a, Real& b, Real& c, Real& d, Real& e, Real& f, Real& g, Real& h) {
         const int n = bnodes(i);
         a = nx(n) < a ? nx(n) : a;
         b = nx(n) > b ? nx(n) : b;
         c = ny(n) < c ? ny(n) : c;
         d = ny(n) > d ? ny(n) : d;
-        const Real s = kmath::sqrt(nu(n) * nu(n) + nv(n) * nv(n));
-        v = s > v ? s : v;
+        e = nu(n) < e ? nu(n) : e;
+        f = nu(n) > f ? nu(n) : f;
+        g = nv(n) < g ? nv(n) : g;
+        h = nv(n) > h ? nv(n) : h;
       },
       Kokkos::Min<Real>(xmin), Kokkos::Max<Real>(xmax), Kokkos::Min<Real>(ymin), Kokkos::Max<Real>(ymax),
-      Kokkos::Max<Real>(vmax));
+      Kokkos::Min<Real>(umin), Kokkos::Max<Real>(umax), Kokkos::Min<Real>(vmin), Kokkos::Max<Real>(vmax));
+  // Two nodes' relative velocity is at most twice the largest |v - c| for any fixed c; with c the
+  // centre of the velocity box that is half the box's diagonal (a flyer and the plate it pushes,
+  // moving together, need no margin for their common speed)
+  const Real du = 0.5 * (umax - umin), dv = 0.5 * (vmax - vmin);
+  const Real vrel = std::sqrt(du * du + dv * dv);
   Kokkos::parallel_reduce(
       "crush::contact_longest_segment", RangePolicy(0, nseg),
       KOKKOS_LAMBDA(const int g, Real& m) {
@@ -58,16 +65,19 @@ void Contact::search(const Mesh& mesh, Real dt) {
   // The margin covers the relative motion of two nodes until the next search (dt growing at most
   // 1.2 per step), so a pair that closes in between is already a candidate.
   const int k = p_.search_every;
-  const Real reach = capture_ + 2.0 * vmax * dt * k * std::pow(1.2, k);
+  const Real reach = capture_ + 2.0 * vrel * dt * k * std::pow(1.2, k);
   // a cell holds a segment's midpoint; a node within `reach` of a segment is within L/2 + reach of
-  // its midpoint, so its 3 x 3 cells see it when the cell is at least that
-  Real h = lmax + reach;
+  // its midpoint, so the cells within R = ceil((L/2 + reach) / h) of the node's see it. Cells of
+  // half the longest segment (the (2R+1)^2 stencil then covers ~2x the disc it must, where 3 x 3
+  // cells of L + reach covered ~6x), and never more cells than O(segments)
+  Real h = 0.5 * lmax > reach ? 0.5 * lmax : reach;
   I64 gx = static_cast<I64>((xmax - xmin) / h) + 1, gy = static_cast<I64>((ymax - ymin) / h) + 1;
-  const I64 cap = 4 * static_cast<I64>(nseg) + 64;  // memory O(segments) whatever the extent
+  const I64 cap = 16 * static_cast<I64>(nseg) + 1024;  // memory O(segments) whatever the extent
   while (gx * gy > cap) {
     h *= 1.5;
     gx = static_cast<I64>((xmax - xmin) / h) + 1, gy = static_cast<I64>((ymax - ymin) / h) + 1;
   }
+  const I64 R = static_cast<I64>(std::ceil((0.5 * lmax + reach) / h));
   const int ncells = static_cast<int>(gx * gy);
   const Real inv_h = 1.0 / h;
   const I64 GX = gx, GY = gy;
@@ -109,9 +119,9 @@ void Contact::search(const Mesh& mesh, Real dt) {
         cx = cx < 0 ? 0 : (cx >= GX ? GX - 1 : cx);
         cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
         int c = 0;
-        for (I64 jy = cy - 1; jy <= cy + 1; ++jy) {
+        for (I64 jy = cy - R; jy <= cy + R; ++jy) {
           if (jy < 0 || jy >= GY) continue;
-          for (I64 jx = cx - 1; jx <= cx + 1; ++jx) {
+          for (I64 jx = cx - R; jx <= cx + R; ++jx) {
             if (jx < 0 || jx >= GX) continue;
             const int cell = static_cast<int>(jy * GX + jx);
             for (int q = cell_start(cell); q < cell_start(cell + 1); ++q) {
@@ -121,10 +131,15 @@ void Contact::search(const Mesh& mesh, Real dt) {
               if (ng > 0 && !gmask(bgroup(body) * ng + bgroup(b))) continue;
               const int a0 = n0(g), a1 = n1(g);
               const Real ax = nx(a0), ay = ny(a0), tx = nx(a1) - ax, ty = ny(a1) - ay;
-              Real xi = ((px - ax) * tx + (py - ay) * ty) / (tx * tx + ty * ty);
-              xi = xi < 0.0 ? 0.0 : (xi > 1.0 ? 1.0 : xi);
-              const Real dx = px - ax - xi * tx, dy = py - ay - xi * ty;
-              if (dx * dx + dy * dy > reach2) continue;
+              // the distance to the segment, compared without a division: before its start, the
+              // start's; past its end, the end's; else the perpendicular one (cross^2 / L^2)
+              const Real rx = px - ax, ry = py - ay;
+              const Real t = rx * tx + ry * ty, l2 = tx * tx + ty * ty;
+              bool near;
+              if (t <= 0.0) near = rx * rx + ry * ry <= reach2;
+              else if (t >= l2) near = (rx - tx) * (rx - tx) + (ry - ty) * (ry - ty) <= reach2;
+              else near = (rx * ty - ry * tx) * (rx * ty - ry * tx) <= reach2 * l2;
+              if (!near) continue;
               if (c < K) cand(i * K + c) = g;
               ++c;
             }
