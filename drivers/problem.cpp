@@ -534,6 +534,8 @@ void read_contact(const DeckNode& root, Problem& P) {
   P.contact_on = true;
   ContactParams& cp = P.contact;
   cp.capture = c.real("capture");
+  // the default from the mesh at t = 0 (this mesh, before a restart's state is read into it)
+  if (!(cp.capture > 0.0)) cp.capture = 0.5 * shortest_surface_segment(P.mesh, P.surface);
   cp.search_every = c.integer("search_every");
   cp.iterations = c.integer("iterations");
   cp.relaxation = c.real("relaxation");

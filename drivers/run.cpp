@@ -530,6 +530,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     Json cj;
     cj["capture_cm"] = contact->capture();
     cj["searches"] = cs.searches;
+    cj["searches_triggered"] = cs.searches_triggered;
     cj["candidate_pairs_last_search"] = cs.candidates;
     cj["active_pairs_last_step"] = cs.active;
     cj["max_active_pairs"] = cs.max_active;

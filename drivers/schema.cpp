@@ -304,8 +304,10 @@ std::vector<KeySpec> build() {
                    "capture distance: node-segment pairs closer than this are enforced; 0 = half the shortest "
                    "segment at setup"));
   k.push_back(integer("contact.search_every", "4", 1, 1000,
-                      "cycles between candidate searches; the search margin grows with it (2 v_max k dt 1.2^k). "
-                      "Default 4: bit-identical results to every cycle on the grain compaction, 3.3x less search time"));
+                      "cycles between candidate searches; the search margin covers them (2 v_rel k dt 1.2^k, v_rel half "
+                      "the diagonal of the nodes' velocity box), and a search also runs at once when a node has moved "
+                      "half the margin since the last (a Verlet skin: no contact is missed). Default 4: bit-identical "
+                      "results to every cycle on the grain compaction, 3.3x less search time"));
   k.push_back(integer("contact.iterations", "12", 1, 1000, "relaxed Jacobi sweeps over the pairs per cycle"));
   k.push_back(real("contact.relaxation", "", "0.5", 0, 1,
                    "Jacobi relaxation (0.5 splits a contact seen from both bodies exactly in one sweep)", true));

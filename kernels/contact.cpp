@@ -98,8 +98,10 @@ View1<int> boundary_index(int num_nodes, const Surface& s) {
   return bidx;
 }
 
+}  // namespace
+
 // the shortest surface segment (the default capture distance is half of it)
-Real shortest_segment(const Mesh& mesh, const Surface& s) {
+Real shortest_surface_segment(const Mesh& mesh, const Surface& s) {
   const auto nx = mesh.node_x, ny = mesh.node_y;
   const auto n0 = s.seg_node0, n1 = s.seg_node1;
   Real lmin = 1.0e300;
@@ -113,7 +115,6 @@ Real shortest_segment(const Mesh& mesh, const Surface& s) {
       Kokkos::Min<Real>(lmin));
   return lmin;
 }
-}  // namespace
 
 Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& p) : p_(p), s_(surface) {
   if (p_.search_every < 1 || p_.iterations < 1 || p_.max_candidates < 1)
@@ -123,7 +124,7 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   nseg_ = s_.num_segments;
   cause_ = register_dt_cause("contact");
   node_bidx_ = boundary_index(mesh.num_nodes, s_);
-  min_seg_ = shortest_segment(mesh, s_);
+  min_seg_ = shortest_surface_segment(mesh, s_);
   const Real lmin = min_seg_;
   capture_ = p_.capture > 0.0 ? p_.capture : 0.5 * lmin;
   if (p_.num_groups > 0) {
@@ -159,6 +160,14 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   predy_ = zeros<Real>("contact_pred_y", nb_);
   mi_off_ = zeros<int>("contact_mi_off", nb_ + 1);
   mi_list_ = zeros<int>("contact_mi_list", 0);
+  ss_g_ = zeros<int>("contact_sorted_seg", nseg_);
+  ss_body_ = zeros<int>("contact_sorted_seg_body", nseg_);
+  ss_ax_ = zeros<Real>("contact_sorted_seg_ax", nseg_);
+  ss_ay_ = zeros<Real>("contact_sorted_seg_ay", nseg_);
+  ss_tx_ = zeros<Real>("contact_sorted_seg_tx", nseg_);
+  ss_ty_ = zeros<Real>("contact_sorted_seg_ty", nseg_);
+  xs_ = zeros<Real>("contact_search_x", nb_);
+  ys_ = zeros<Real>("contact_search_y", nb_);
   pair_first_ = zeros<int>("contact_pair_first", nb_ + 1);
   inc_off_ = zeros<int>("contact_inc_off", nb_ + 1);
   act_ = zeros<int>("contact_active_nodes", nb_ + 1);
@@ -237,7 +246,41 @@ void Contact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
 }
 
 void Contact::enforce(const Mesh& mesh, Real dt) {
-  const auto t0 = std::chrono::steady_clock::now();
+  {
+    const NodeState st = mesh;
+    const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
+    const auto bnodes = s_.boundary_nodes;
+    const auto dux = dux_, duy = duy_, px = px_, py = py_, predx = predx_, predy = predy_;
+    const int nb = nb_;
+    // 1. where each boundary node would be at the end of the step without contact, and how far that
+    //    is from where the last search saw it (squared; and from where it is now)
+    const auto xs = xs_, ys = ys_;
+    Real from_search = 0.0, this_step = 0.0;
+    Kokkos::parallel_reduce(
+        "crush::contact_predict", RangePolicy(0, nb),
+        KOKKOS_LAMBDA(const int i, Real& d2s, Real& d2n) {
+          const int n = bnodes(i);
+          Real u1, v1;
+          node_end_velocity(st, n, nfx(n), nfy(n), dt, u1, v1);
+          predx(i) = st.node_x(n) + dt * (0.5 * (st.node_u(n) + u1));
+          predy(i) = st.node_y(n) + dt * (0.5 * (st.node_v(n) + v1));
+          dux(i) = duy(i) = px(i) = py(i) = 0.0;
+          const Real ax = predx(i) - xs(i), ay = predy(i) - ys(i);
+          const Real bx = predx(i) - st.node_x(n), by = predy(i) - st.node_y(n);
+          d2s = ax * ax + ay * ay > d2s ? ax * ax + ay * ay : d2s;
+          d2n = bx * bx + by * by > d2n ? bx * bx + by * by : d2n;
+        },
+        Kokkos::Max<Real>(from_search), Kokkos::Max<Real>(this_step));
+    // a node (and so any point of a segment) that has moved more than half the margin since the
+    // search could close a pair the search did not list: search again, from here, with a margin
+    // that covers at least this step's motion (the max is exact: the same decision on any threads)
+    if (4.0 * from_search > skin_ * skin_) {
+      search(mesh, dt, 2.5 * std::sqrt(this_step));
+      ++stats_.searches_triggered;
+    }
+  }
+  if (!failure_.empty()) return;
+  const auto t0 = std::chrono::steady_clock::now();  // (a search it ran counts as search time)
   const NodeState st = mesh;
   const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
   const auto bnodes = s_.boundary_nodes;
@@ -250,16 +293,6 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const int nb = nb_;
   const Real capture = capture_, omega = p_.relaxation, back = p_.recovery_speed * dt;
 
-  // 1. where each boundary node would be at the end of the step without contact
-  Kokkos::parallel_for(
-      "crush::contact_predict", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-        const int n = bnodes(i);
-        Real u1, v1;
-        node_end_velocity(st, n, nfx(n), nfy(n), dt, u1, v1);
-        predx(i) = st.node_x(n) + dt * (0.5 * (st.node_u(n) + u1));
-        predy(i) = st.node_y(n) + dt * (0.5 * (st.node_v(n) + v1));
-        dux(i) = duy(i) = px(i) = py(i) = 0.0;
-      });
   // 2. project each candidate; per master body keep the nearest (ties: the lower segment id)
   int pushing = 0;  // selected pairs whose predicted gap is below their target: the only ones that push
   Kokkos::parallel_reduce(
@@ -291,7 +324,11 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
         }
         for (int slot = first(i); slot < first(i + 1); ++slot) {
           const int g = cand(slot);
-          bool best = w(slot) > 0.0 && gstar(slot) < capture;
+          // within the capture distance on either side: a pair the search always lists, whatever
+          // its margin (a deeper "overlap" -- in practice a node level with a crushed grain's
+          // vertex, whose sign is the one segment's -- was kept only when the margin was wide
+          // enough to list it, so the results depended on how often the search ran)
+          bool best = w(slot) > 0.0 && gstar(slot) < capture && gstar(slot) > -capture;
           for (int o = first(i); o < first(i + 1) && best; ++o) {
             const int h = cand(o);
             if (o == slot || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;

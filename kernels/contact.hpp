@@ -1,6 +1,9 @@
 // crush: frictionless node-to-segment contact between bodies, a node-force contributor.
 //
-// Search (contact_search.cpp): every `search_every` cycles, the surface segments are binned on a
+// Search (contact_search.cpp): every `search_every` cycles -- and at once whenever a boundary node's
+// predicted position has moved more than half the search margin since the last search (a Verlet
+// skin: no pair can then have closed more than the margin, so no contact is ever missed, whatever
+// the accelerations) -- the surface segments are binned on a
 // uniform grid whose cell is one longest segment plus the search margin (never a fraction of the
 // domain), by a sort of (cell, segment) keys and a scan; each boundary node (every one a slave)
 // collects the segments of other bodies within the capture distance plus the margin in its 3 x 3
@@ -40,8 +43,15 @@
 
 namespace crush {
 
+// The shortest segment of the surfaces in the mesh's present configuration.
+Real shortest_surface_segment(const Mesh& mesh, const Surface& s);
+
 struct ContactParams {
-  Real capture = 0.0;       // cm: pairs within this distance are candidates; 0 = 0.5 x the shortest segment
+  // cm: pairs within this distance are candidates; 0 = 0.5 x the shortest segment of the mesh the
+  // Contact is built on. A run resolves it from the mesh at t = 0 (drivers/problem.cpp), so a restart,
+  // built on a deformed mesh, captures at the same distance (it did not: a restart late in a dense
+  // packing selected other pairs)
+  Real capture = 0.0;
   int search_every = 4;     // cycles between searches (the margin covers the motion in between)
   int iterations = 12;      // Jacobi sweeps per cycle
   Real relaxation = 0.5;    // Jacobi relaxation factor
@@ -56,6 +66,7 @@ struct ContactParams {
 
 struct ContactStats {
   long long searches = 0;
+  long long searches_triggered = 0;  // of those, run because a node had moved half the margin (Verlet skin)
   int candidates = 0;        // candidate pairs of the last search
   int active = 0;            // pairs that pushed in the last step
   int max_active = 0;        // most pairs that pushed in one step
@@ -81,7 +92,9 @@ class Contact : public NodeForceContributor {
   void set_cycle(long long c) { cycle_ = c; }
 
   // The phases, public for tests and benchmarks.
-  void search(const Mesh& mesh, Real dt);   // rebuild the candidate pairs
+  // rebuild the candidate pairs; the margin covers search_every steps at the current relative
+  // speeds, and at least min_skin
+  void search(const Mesh& mesh, Real dt, Real min_skin = 0.0);
   void enforce(const Mesh& mesh, Real dt);  // the impulses of this step, added to node_fx/fy
 
  private:
@@ -89,6 +102,8 @@ class Contact : public NodeForceContributor {
   Surface s_;
   int nb_ = 0, K_ = 0, nseg_ = 0;
   Real capture_ = 0, min_seg_ = 0;
+  Real skin_ = 0;                  // the last search's margin (its reach less the capture distance)
+  View1<Real> xs_, ys_;            // each boundary node where the last search saw it
   long long cycle_ = 0;
   bool searched_ = false;
   View1<int> node_bidx_;           // node -> boundary index (-1: not on a surface)
@@ -97,6 +112,8 @@ class Contact : public NodeForceContributor {
   View1<char> group_mask_;
   // search
   View1<int> tmp_seg_, tmp_count_;     // the search's nb x K slots and counts
+  View1<int> ss_g_, ss_body_;          // the segments in cell order: id, body, start and tangent
+  View1<Real> ss_ax_, ss_ay_, ss_tx_, ss_ty_;
   View1<int> cand_first_, cand_seg_;   // the candidates, compact: those of boundary node i at [first(i), first(i+1))
   int ncand_ = 0, cap_ = 0;
   void reserve_candidates(int n);

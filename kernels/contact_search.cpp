@@ -25,7 +25,7 @@ void bin_starts(const View1<I64>& keys, I64 stride, int nbins, const View1<int>&
 }
 }  // namespace
 
-void Contact::search(const Mesh& mesh, Real dt) {
+void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
   const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
@@ -65,7 +65,16 @@ void Contact::search(const Mesh& mesh, Real dt) {
   // The margin covers the relative motion of two nodes until the next search (dt growing at most
   // 1.2 per step), so a pair that closes in between is already a candidate.
   const int k = p_.search_every;
-  const Real reach = capture_ + 2.0 * vrel * dt * k * std::pow(1.2, k);
+  const Real motion = 2.0 * vrel * dt * k * std::pow(1.2, k);
+  const Real reach = capture_ + (motion > min_skin ? motion : min_skin);
+  skin_ = reach - capture_;
+  {  // where each node is now: enforce() searches again once one has moved half the skin from here
+    const auto xs = xs_, ys = ys_;
+    Kokkos::parallel_for(
+        "crush::contact_search_positions", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+          xs(i) = nx(bnodes(i)), ys(i) = ny(bnodes(i));
+        });
+  }
   // a cell holds a segment's midpoint; a node within `reach` of a segment is within L/2 + reach of
   // its midpoint, so the cells within R = ceil((L/2 + reach) / h) of the node's see it. Cells of
   // half the longest segment (the (2R+1)^2 stencil then covers ~2x the disc it must, where 3 x 3
@@ -95,6 +104,17 @@ void Contact::search(const Mesh& mesh, Real dt) {
   Kokkos::sort(keys);
   View1<int> cell_start(Kokkos::view_alloc("contact_cell_start", Kokkos::WithoutInitializing), ncells + 1);
   bin_starts(keys, nseg, ncells, cell_start);
+  // the segments in that order, with what the candidate test reads (id, body, start, tangent):
+  // each cell's segments are then contiguous in memory instead of scattered over the node arrays
+  const auto sg = ss_g_, sb = ss_body_;
+  const auto sax = ss_ax_, say = ss_ay_, stx = ss_tx_, sty = ss_ty_;
+  Kokkos::parallel_for(
+      "crush::contact_sorted_segments", RangePolicy(0, nseg), KOKKOS_LAMBDA(const int q) {
+        const int g = static_cast<int>(keys(q) % nseg);
+        sg(q) = g, sb(q) = sbody(g);
+        const int a0 = n0(g), a1 = n1(g);
+        sax(q) = nx(a0), say(q) = ny(a0), stx(q) = nx(a1) - nx(a0), sty(q) = ny(a1) - ny(a0);
+      });
 
   // candidates per boundary node: segments of other (allowed) bodies within reach, in cell order
   const auto cand = tmp_seg_, count = tmp_count_;
@@ -119,21 +139,21 @@ void Contact::search(const Mesh& mesh, Real dt) {
         cx = cx < 0 ? 0 : (cx >= GX ? GX - 1 : cx);
         cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
         int c = 0;
+        const I64 jx0 = cx - R < 0 ? 0 : cx - R, jx1 = cx + R >= GX ? GX - 1 : cx + R;
         for (I64 jy = cy - R; jy <= cy + R; ++jy) {
           if (jy < 0 || jy >= GY) continue;
-          for (I64 jx = cx - R; jx <= cx + R; ++jx) {
-            if (jx < 0 || jx >= GX) continue;
-            const int cell = static_cast<int>(jy * GX + jx);
-            for (int q = cell_start(cell); q < cell_start(cell + 1); ++q) {
-              const int g = static_cast<int>(keys(q) % nseg);
-              const int b = sbody(g);
+          {  // the row's cells jx0..jx1 hold one contiguous run of the sorted segments
+            const int q0 = cell_start(static_cast<int>(jy * GX + jx0));
+            const int q1 = cell_start(static_cast<int>(jy * GX + jx1) + 1);
+            for (int q = q0; q < q1; ++q) {
+              const int b = sb(q);
               if (b == body) continue;  // no self-contact
               if (ng > 0 && !gmask(bgroup(body) * ng + bgroup(b))) continue;
-              const int a0 = n0(g), a1 = n1(g);
-              const Real ax = nx(a0), ay = ny(a0), tx = nx(a1) - ax, ty = ny(a1) - ay;
+              const int g = sg(q);
+              const Real tx = stx(q), ty = sty(q);
               // the distance to the segment, compared without a division: before its start, the
               // start's; past its end, the end's; else the perpendicular one (cross^2 / L^2)
-              const Real rx = px - ax, ry = py - ay;
+              const Real rx = px - sax(q), ry = py - say(q);
               const Real t = rx * tx + ry * ty, l2 = tx * tx + ty * ty;
               bool near;
               if (t <= 0.0) near = rx * rx + ry * ry <= reach2;
