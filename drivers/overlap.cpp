@@ -1,6 +1,8 @@
 #include "overlap.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdlib>
 #include <cmath>
 #include <unordered_map>
 
@@ -30,6 +32,45 @@ OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<do
     for (int k = 0; k < 4; ++k) cx += 0.25 * x[zn[4 * z + k]], cy += 0.25 * y[zn[4 * z + k]];
     bins[cell(cx, cy)].push_back(z);
   }
+  // each body's surface: the zone edges no other zone of it shares (bodies share no nodes), binned
+  // by midpoint: a node found inside another body is as deep as its distance to that body's surface
+  // (the zone it is in gives only a lower bound: its edges inside the body are not surface)
+  std::unordered_map<long long, int> edge_uses;
+  auto edge_key = [](int a, int b) { return static_cast<long long>(std::min(a, b)) * 4294967296LL + std::max(a, b); };
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) {
+      const int a = zn[4 * z + k], b = zn[4 * z + ((k + 1) & 3)];
+      if (a != b) ++edge_uses[edge_key(a, b)];
+    }
+  std::unordered_map<long long, std::vector<std::array<int, 3>>> sbins;  // (a, b, body) per cell
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) {
+      const int a = zn[4 * z + k], b = zn[4 * z + ((k + 1) & 3)];
+      if (a == b || edge_uses[edge_key(a, b)] != 1) continue;
+      sbins[cell(0.5 * (x[a] + x[b]), 0.5 * (y[a] + y[b]))].push_back({a, b, zone_body[z]});
+    }
+  auto surface_distance = [&](int n, int body, double lower) {
+    double best = 1e300;
+    for (long long R = 1; R <= 16; ++R) {
+      for (long long dy = -R; dy <= R; ++dy)
+        for (long long dx = -R; dx <= R; ++dx) {
+          if (std::max(std::llabs(dx), std::llabs(dy)) != R && R > 1) continue;  // the new ring only
+          auto it = sbins.find(cell(x[n], y[n]) + dy * 4294967296LL + dx);
+          if (it == sbins.end()) continue;
+          for (const auto& e : it->second) {
+            if (e[2] != body) continue;
+            const double ex = x[e[1]] - x[e[0]], ey = y[e[1]] - y[e[0]];
+            const double rx = x[n] - x[e[0]], ry = y[n] - y[e[0]];
+            double t = (rx * ex + ry * ey) / (ex * ex + ey * ey);
+            t = t < 0 ? 0 : (t > 1 ? 1 : t);
+            best = std::min(best, std::hypot(rx - t * ex, ry - t * ey));
+          }
+        }
+      // an edge whose midpoint lies beyond this square is at least R h - hmax / 2 away
+      if (best <= static_cast<double>(R) * h - 0.5 * hmax) break;
+    }
+    return best < 1e300 ? std::max(best, lower) : lower;
+  };
   const int nn = static_cast<int>(x.size());
   for (int n = 0; n < nn; ++n) {
     const long long c0 = cell(x[n], y[n]);
@@ -53,6 +94,7 @@ OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<do
       }
     if (zd >= 0) {
       ++r.nodes_inside;
+      deepest = surface_distance(n, zone_body[zd], deepest);
       if (deepest > r.max_depth) r.max_depth = deepest, r.worst_node = n, r.worst_zone = zd;
     }
   }

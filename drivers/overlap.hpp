@@ -8,7 +8,7 @@ namespace crush {
 
 struct OverlapReport {
   int nodes_inside = 0;    // nodes strictly inside a zone of another body
-  double max_depth = 0.0;  // cm: the deepest such node's distance to that zone's boundary
+  double max_depth = 0.0;  // cm: the deepest such node's distance to that body's surface
   int worst_node = -1, worst_zone = -1;
 };
 

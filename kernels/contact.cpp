@@ -124,6 +124,37 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   nseg_ = s_.num_segments;
   cause_ = register_dt_cause("contact");
   node_bidx_ = boundary_index(mesh.num_nodes, s_);
+  {  // each segment's neighbours along its body's boundary loop: the vertex's angle decides which
+     // side of it is inside (project_on_segment). Of two candidates (a node where the body pinches),
+     // the lower segment id.
+    auto h0 = Kokkos::create_mirror_view_and_copy(HostSpace(), s_.seg_node0);
+    auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), s_.seg_node1);
+    auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), s_.seg_body);
+    auto off = Kokkos::create_mirror_view_and_copy(HostSpace(), s_.node_seg_offset);
+    auto lst = Kokkos::create_mirror_view_and_copy(HostSpace(), s_.node_seg_list);
+    auto bi = Kokkos::create_mirror_view_and_copy(HostSpace(), node_bidx_);
+    seg_q_ = View1<int>("contact_seg_prev_node", nseg_);
+    seg_c_ = View1<int>("contact_seg_next_node", nseg_);
+    auto hq = Kokkos::create_mirror_view(seg_q_);
+    auto hc = Kokkos::create_mirror_view(seg_c_);
+    for (int g = 0; g < nseg_; ++g) {
+      int q = -1, c = -1;
+      const int a = h0(g), b = h1(g);
+      for (int k = off(a); k < off(a + 1) && q < 0; ++k) {
+        const int h = lst(k);
+        if (h != g && h1(h) == a && hb(h) == hb(g)) q = h0(h);
+      }
+      for (int k = off(b); k < off(b + 1) && c < 0; ++k) {
+        const int h = lst(k);
+        if (h != g && h0(h) == b && hb(h) == hb(g)) c = h1(h);
+      }
+      // (an open end cannot happen on closed loops; it would count as straight on)
+      hq(g) = q >= 0 ? bi(q) : -1;
+      hc(g) = c >= 0 ? bi(c) : -1;
+    }
+    Kokkos::deep_copy(seg_q_, hq);
+    Kokkos::deep_copy(seg_c_, hc);
+  }
   min_seg_ = shortest_surface_segment(mesh, s_);
   const Real lmin = min_seg_;
   capture_ = p_.capture > 0.0 ? p_.capture : 0.5 * lmin;
@@ -285,7 +316,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
   const auto bnodes = s_.boundary_nodes;
   const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
-  const auto cand = cand_seg_, first = cand_first_, bidx = node_bidx_;
+  const auto cand = cand_seg_, first = cand_first_, bidx = node_bidx_, segq = seg_q_, segc = seg_c_;
   const auto xi = xi_, nx = nx_, ny = ny_, gstar = gstar_, gt = gt_, w = w_, imp = imp_;
   const auto sel = sel_;
   const auto dux = dux_, duy = duy_, px = px_, py = py_, predx = predx_, predy = predy_;
@@ -300,9 +331,12 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
         const int s = bnodes(i);
         for (int slot = first(i); slot < first(i + 1); ++slot) {
           const int g = cand(slot);
-          const int ia = bidx(n0(g)), ib = bidx(n1(g));
+          const int ia = bidx(n0(g)), ib = bidx(n1(g)), iq = segq(g), ic = segc(g);
+          const Real ax = predx(ia), ay = predy(ia), bx = predx(ib), by = predy(ib);
           const SegmentProjection pr =
-              project_on_segment(predx(i), predy(i), predx(ia), predy(ia), predx(ib), predy(ib));
+              project_on_segment(predx(i), predy(i), iq >= 0 ? predx(iq) : 2.0 * ax - bx,
+                                 iq >= 0 ? predy(iq) : 2.0 * ay - by, ax, ay, bx, by,
+                                 ic >= 0 ? predx(ic) : 2.0 * bx - ax, ic >= 0 ? predy(ic) : 2.0 * by - ay);
           xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
           // the gap at the start of the step, at the same point and along the same normal
           const int a = n0(g), b = n1(g);

@@ -13,8 +13,8 @@
 //
 // Enforcement (contact.cpp), every cycle after the node forces are gathered: each node's end-of-step
 // position is predicted from its force (node_advance.hpp); per slave and master body the nearest
-// candidate segment is projected (closest point on the segment, or its vertex with the normal from
-// the vertex to the node); a normal impulse P >= 0 per pair closes the predicted gap down to
+// candidate segment is projected (closest point on the segment, or its vertex, inside or outside by
+// the vertex's angle, project_on_segment); a normal impulse P >= 0 per pair closes the predicted gap down to
 // min(gap at the step start + recovery_speed dt, 0) -- a pair never pushes apart what was already
 // apart, and never pulls (tension releases). With recovery_speed > 0 an overlap the Jacobi sweeps
 // left behind is taken out at that speed (a speed, not a fraction: a fraction per step would fling
@@ -107,6 +107,7 @@ class Contact : public NodeForceContributor {
   long long cycle_ = 0;
   bool searched_ = false;
   View1<int> node_bidx_;           // node -> boundary index (-1: not on a surface)
+  View1<int> seg_q_, seg_c_;       // per segment a -> b: boundary index of q (q -> a before it) and c (b -> c after)
   View1<int> body_group_;          // body -> group (empty: all against all)
   View1<char> rigid_;              // body -> every node fixed (a rigid obstacle: master only)
   View1<char> group_mask_;
@@ -138,12 +139,20 @@ class Contact : public NodeForceContributor {
 
 // The closest point of a segment (a -> b, its body on the left) to a point p: xi in [0, 1], the
 // direction n that pushes p out and the signed gap along it. Inside the span: the segment's outward
-// normal and the signed distance to it; beyond an end (xi clamped): the normal from the vertex to p
-// and the distance to the vertex (the segment's normal where that is ~0).
+// normal and the signed distance to it. Beyond an end (xi clamped) the nearest point is that vertex,
+// and whether p is inside the body there depends on the vertex's angle, so the neighbouring segment
+// is needed: q is the start of the segment before a (q -> a), c the end of the one after b (b -> c).
+// At a convex vertex (a left turn) p is inside only behind both segments' lines, at a reflex one
+// (a right turn: a crushed grain's pore corner) behind either. Outside: the normal from the vertex
+// to p and gap = +distance; inside: the normal from p to the vertex (the way out) and gap =
+// -distance. (Before the neighbours were used, every vertex counted as convex: a node that slid into
+// a grain past a reflex vertex, where it projects onto neither segment's span, read as outside at
+// +distance and was never pushed back: the mesoscale case's deepest overlap, 25 um.)
 struct SegmentProjection {
   Real xi, nx, ny, gap;
 };
-KOKKOS_INLINE_FUNCTION SegmentProjection project_on_segment(Real px, Real py, Real ax, Real ay, Real bx, Real by) {
+KOKKOS_INLINE_FUNCTION SegmentProjection project_on_segment(Real px, Real py, Real qx, Real qy, Real ax, Real ay,
+                                                            Real bx, Real by, Real cx, Real cy) {
   SegmentProjection r;
   const Real tx = bx - ax, ty = by - ay, l2 = tx * tx + ty * ty;
   const Real l = kmath::sqrt(l2);
@@ -154,20 +163,40 @@ KOKKOS_INLINE_FUNCTION SegmentProjection project_on_segment(Real px, Real py, Re
   const bool span = xr >= -1.0e-9 && xr <= 1.0 + 1.0e-9;
   const Real xi = xr < 0.0 ? 0.0 : (xr > 1.0 ? 1.0 : xr);
   r.xi = xi;
-  const Real cx = ax + xi * tx, cy = ay + xi * ty;
-  const Real dx = px - cx, dy = py - cy;
+  const Real vx = ax + xi * tx, vy = ay + xi * ty;  // the closest point (a vertex when clamped)
+  const Real dx = px - vx, dy = py - vy;
   const Real side = dx * snx + dy * sny;
   const Real d = kmath::sqrt(dx * dx + dy * dy);
   if (span || !(d > 1.0e-12 * l)) {
     r.nx = snx, r.ny = sny, r.gap = side;  // inside the span: the signed distance to the segment
+    return r;
+  }
+  // beyond an end: the other segment at that vertex (o: its far node), and which side of its line
+  // p is on (its outward normal, unnormalised: only the sign matters)
+  const bool at_end = xr > 1.0;
+  Real side2, turn;
+  if (at_end) {  // b -> c
+    const Real ux = cx - bx, uy = cy - by;
+    side2 = dx * uy - dy * ux;
+    turn = tx * uy - ty * ux;
+  } else {  // q -> a
+    const Real ux = ax - qx, uy = ay - qy;
+    side2 = dx * uy - dy * ux;
+    turn = ux * ty - uy * tx;
+  }
+  const bool convex = turn >= 0.0;  // a left turn (or straight): the body's angle there is <= 180
+  const bool inside = convex ? (side < 0.0 && side2 < 0.0) : (side < 0.0 || side2 < 0.0);
+  if (inside) {
+    r.nx = -dx / d, r.ny = -dy / d, r.gap = -d;
   } else {
-    // beyond an end: the distance to the vertex, along the normal from the vertex to p. Always
-    // positive: a point past a convex corner and behind this segment's line is still outside the
-    // body (in front of the adjacent segment); one truly inside lies in the adjacent segment's span
-    // with a negative gap no larger in size than this distance, so that segment is the one chosen.
     r.nx = dx / d, r.ny = dy / d, r.gap = d;
   }
   return r;
+}
+// A segment on its own, as the side of a square: both vertices convex right angles.
+KOKKOS_INLINE_FUNCTION SegmentProjection project_on_segment(Real px, Real py, Real ax, Real ay, Real bx, Real by) {
+  const Real tx = bx - ax, ty = by - ay;
+  return project_on_segment(px, py, ax - ty, ay + tx, ax, ay, bx, by, bx - ty, by + tx);
 }
 
 }  // namespace crush

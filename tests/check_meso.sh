@@ -6,7 +6,11 @@
 #  3. conservation: total energy (boundary and contact work included) to 1e-10 of the total, x
 #     momentum to 1e-10 (nothing but contact acts along x), no overlap at any snapshot beyond the
 #     deck's contact tolerance (summary.json "overlap", checked geometrically from the snapshots);
-#  4. the wave has reached the grains: the input gauge has arrived and moves at 100-400 m/s.
+#  4. the wave has reached the grains: the input gauge has arrived and moves at 100-400 m/s;
+#  5. to 6 us (the wave half across the specimen, grains crushed into pores, reflex corners), every
+#     0.5 us: no node deeper than a tenth of the contact tolerance in another grain (0.8 um; the
+#     deepest is ~0.1 um). Before the projection knew a vertex's angle, a node past a crushed
+#     grain's reflex corner read as outside: 1.0-1.8 um from 4 us, 9-25 um after 9 us.
 set -uo pipefail
 exe=$1; src=$2; work=$3
 export OMP_PROC_BIND=false
@@ -33,6 +37,18 @@ if [ "$n" -ge 2 ]; then
 else
   bad "only $n checkpoints"
 fi
+OMP_NUM_THREADS=2 "$exe" run "$deck" --out "$work/long" --quiet --set time.end=6.0 \
+  --set "output.snapshot_times=[0.5,1,1.5,2,2.5,3,3.5,4,4.5,5,5.5,6]" >/dev/null || bad "6 us run"
+/usr/bin/python3 - "$work/long/summary.json" <<'PY' || fail=1
+import json, sys
+o = json.load(open(sys.argv[1]))["overlap"]
+worst = max(o["snapshots"], key=lambda s: s["max_depth_cm"])
+ok = len(o["snapshots"]) >= 12 and o["max_depth_cm"] <= 0.1 * o["tolerance_cm"]
+print(("ok   " if ok else "FAIL ") + f"to 6 us, {len(o['snapshots'])} snapshots: deepest overlap {o['max_depth_cm'] * 1e4:.3f} um "
+      f"(t = {worst['t']}, node {worst['deepest']['node']} of body {worst['deepest']['body']} in body "
+      f"{worst['deepest']['of_body']}) <= 0.1 x tolerance = {0.1 * o['tolerance_cm'] * 1e4:.3f} um")
+sys.exit(0 if ok else 1)
+PY
 /usr/bin/python3 - "$work/t2/summary.json" <<'PY' || fail=1
 import json, sys
 s = json.load(open(sys.argv[1]))

@@ -11,6 +11,7 @@
 #include "contact.hpp"
 #include "deck.hpp"
 #include "helpers.hpp"
+#include "overlap.hpp"
 #include "problem.hpp"
 
 using namespace crush;
@@ -72,6 +73,62 @@ TEST(ContactProjection, SpanVertexAndSide) {
   p = project_on_segment(1.0, 0.0, 0.0, 0.0, 1.0, 0.0);  // on the vertex: no NaN normal
   EXPECT_TRUE(std::isfinite(p.nx) && std::isfinite(p.ny));
   EXPECT_DOUBLE_EQ(p.gap, 0.0);
+}
+
+TEST(ContactProjection, ReflexVertexInsideConvexVertexOutside) {
+  // the segment (0,0) -> (1,0), body on the left (y > 0). At its end b = (1,0) the boundary goes on
+  // to c. A right turn (c = (1,-1)): a reflex vertex, the body fills three quadrants around b
+  const double px = 1.05, py = -0.1;  // past the end, in front of the segment's line, behind b -> c's
+  SegmentProjection r = project_on_segment(px, py, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, -1.0);
+  EXPECT_DOUBLE_EQ(r.xi, 1.0);
+  EXPECT_NEAR(r.gap, -std::hypot(0.05, 0.1), 1e-15);  // inside, by its distance to the vertex
+  EXPECT_NEAR(r.nx, -0.05 / std::hypot(0.05, 0.1), 1e-15);  // the way out: towards the vertex
+  EXPECT_NEAR(r.ny, 0.1 / std::hypot(0.05, 0.1), 1e-15);
+  // the wedge where neither segment's span reaches (the case a node slid into unpushed)
+  r = project_on_segment(1.05, 0.05, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, -1.0);
+  EXPECT_NEAR(r.gap, -std::hypot(0.05, 0.05), 1e-15);
+  // the same point seen from b -> c (vertex at its start): the same answer
+  r = project_on_segment(1.05, 0.05, 0.0, 0.0, 1.0, 0.0, 1.0, -1.0, 0.0, -1.0);
+  EXPECT_DOUBLE_EQ(r.xi, 0.0);
+  EXPECT_NEAR(r.gap, -std::hypot(0.05, 0.05), 1e-15);
+  // the body's outside at a reflex vertex: in front of both lines
+  r = project_on_segment(1.05, -0.1, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0);  // convex: c = (1, 1)
+  EXPECT_NEAR(r.gap, std::hypot(0.05, 0.1), 1e-15);
+  r = project_on_segment(1.05, 0.05, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0);  // convex, behind one line only
+  EXPECT_GT(r.gap, 0.0);
+  r = project_on_segment(1.2, -0.3, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, -0.5);  // reflex, in front of both
+  EXPECT_NEAR(r.gap, std::hypot(0.2, 0.3), 1e-15);
+  EXPECT_NEAR(r.nx, 0.2 / std::hypot(0.2, 0.3), 1e-15);
+}
+
+TEST(OverlapCheck, DepthIsTheDistanceToTheOtherBodysSurfaceNotToItsZone) {
+  // body 0: 3 x 3 unit zones on [0,3]^2; body 1: one small zone whose corner node sits at
+  // (1.5, 1.5), the middle of body 0: 0.5 from its zone's edges, 1.5 from body 0's surface
+  std::vector<double> x, y;
+  std::vector<int> zn, zb, nb;
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 0; i <= 3; ++i) x.push_back(i), y.push_back(j), nb.push_back(0);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const int a = j * 4 + i;
+      zn.insert(zn.end(), {a, a + 1, a + 5, a + 4});
+      zb.push_back(0);
+    }
+  const int b0 = static_cast<int>(x.size());
+  const double cx[4] = {1.4, 1.5, 1.5, 1.4}, cy[4] = {1.3, 1.3, 1.5, 1.5};
+  for (int k = 0; k < 4; ++k) x.push_back(cx[k]), y.push_back(cy[k]), nb.push_back(1);
+  zn.insert(zn.end(), {b0, b0 + 1, b0 + 2, b0 + 3});
+  zb.push_back(1);
+  const OverlapReport r = measure_overlap(x, y, zn, zb, nb, 1e-12);
+  EXPECT_EQ(r.nodes_inside, 4);  // every node of the small body is inside body 0
+  EXPECT_NEAR(r.max_depth, 1.5, 1e-12);  // the node at (1.5, 1.5) (the zone test alone said 0.5)
+  EXPECT_EQ(r.worst_node, b0 + 2);
+  // a node inside the body near its surface: its depth is the distance to that surface
+  x[b0 + 3] = 2.9, y[b0 + 3] = 2.8, x[b0 + 2] = 2.95, y[b0 + 2] = 2.75;
+  x[b0] = 3.5, y[b0] = 2.7, x[b0 + 1] = 3.6, y[b0 + 1] = 2.7;
+  const OverlapReport s = measure_overlap(x, y, zn, zb, nb, 1e-12);
+  EXPECT_EQ(s.nodes_inside, 2);
+  EXPECT_NEAR(s.max_depth, 0.1, 1e-12);
 }
 
 TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities) {
