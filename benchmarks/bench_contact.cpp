@@ -1,10 +1,16 @@
-// Contact: the search and the enforcement alone, and the whole cycle with contact, on n x n square
-// sugar grains of 10 x 10 zones packed edge to edge (a 1e-4 gap) and pressurised so that every
-// neighbour pair pushes: 10^2, ~10^3 (32^2) and 10^4 grains. Rates in zone-cycles/s (the grains'
-// zones), so they compare with the hydro benchmarks; the fraction the contact takes of the cycle is
-// BM_Contact_Search + BM_Contact_Enforce over BM_Cycle_ContactGrains.
+// Contact: the search and the enforcement alone, and the whole cycle with contact, on a dense
+// packing: n x n square sugar grains of 10 x 10 zones packed edge to edge (a 1e-9 relative gap),
+// pressurised (1 kbar) and confined by four rigid walls (every node fixed: master only), so that
+// every neighbour pair and every grain on a wall pushes, in static equilibrium -- the same state per
+// grain whatever n, so that the rates compare across 10^2, ~10^3 (32^2) and 10^4 grains. (The pack
+// used to be free: it expanded after its warm-up, and the 10^2 pack had 1 pushing pair per grain
+// where the 10^4 one had 8.) Rates in zone-cycles/s (the grains' zones), so they compare with the
+// hydro benchmarks; the fraction the contact takes of the cycle is the contact's own timers over
+// the cycle's (counters contact_share, search_s, enforce_s per cycle of BM_Cycle_ContactGrains).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -28,6 +34,13 @@ GrainPack& grains(int n) {
   auto& g = (*cache)[n];
   if (g) return *g;
   const double side = 0.012, pitch = side * (1.0 + 1e-9);  // touching: every neighbour pair pushes
+  const double span = pitch * n, wall = 0.1 * side;  // the pack's extent; the walls: one grain zone thick
+  auto num = [](double v) {  // every digit (std::to_string keeps 6 decimals: the gaps would vanish)
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return std::string(b);
+  };
+  const std::string S = num(span), W = num(wall), ny = std::to_string(10 * n);
   std::string d = R"(title: bench_contact_grains
 mesh:
   assembly:
@@ -39,13 +52,37 @@ mesh:
 )";
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
-      d += "          - {x: " + std::to_string(pitch * i) + ", y: " + std::to_string(pitch * j) + "}\n";
+      d += "          - {x: " + num(pitch * i) + ", y: " + num(pitch * j) + "}\n";
+  // four walls one zone thick, each just outside the pack (1e-9 side), long enough to close the corners
+  const double c = 0.5 * (n - 1) * pitch, reach = 0.5 * span + wall + 1e-9 * side;  // pack centre, wall centre offset
+  const std::string L = num(span + 2.0 * wall + 4e-9 * side);
+  d += "      - {name: left, region: wall, rectangle: {length: " + W + ", height: " + L + ", nx: 1, ny: " + ny +
+       "}, placements: [{x: " + num(c - reach + 0.5 * wall) + ", y: " + num(c) + "}]}\n";
+  d += "      - {name: right, region: wall, rectangle: {length: " + W + ", height: " + L + ", nx: 1, ny: " + ny +
+       "}, placements: [{x: " + num(c + reach - 0.5 * wall) + ", y: " + num(c) + "}]}\n";
+  d += "      - {name: floor, region: wall, rectangle: {length: " + S + ", height: " + W + ", nx: " + ny +
+       ", ny: 1}, placements: [{x: " + num(c) + ", y: " + num(c - reach + 0.5 * wall) + "}]}\n";
+  d += "      - {name: lid, region: wall, rectangle: {length: " + S + ", height: " + W + ", nx: " + ny +
+       ", ny: 1}, placements: [{x: " + num(c) + ", y: " + num(c + reach - 0.5 * wall) + "}]}\n";
+  d += R"(boundaries:
+  - {nodes: left.xmin, type: fixed}
+  - {nodes: left.xmax, type: fixed}
+  - {nodes: right.xmin, type: fixed}
+  - {nodes: right.xmax, type: fixed}
+  - {nodes: floor.ymin, type: fixed}
+  - {nodes: floor.ymax, type: fixed}
+  - {nodes: lid.ymin, type: fixed}
+  - {nodes: lid.ymax, type: fixed}
+)";
   d += R"(materials:
   sugar:
     eos: {mie_gruneisen: {rho0: 1.5805, c0: 0.304, s: 2.0, gamma0: 1.04}}
     strength: {shear_modulus: 0.1, yield: {constant: {Y0: 1.1e-3}}}
+  kelf:
+    eos: {mie_gruneisen: {rho0: 2.02, c0: 0.1772, s: 1.763, gamma0: 0.4}}
 regions:
   grains: {material: sugar, rho: 1.5805, p: 1.0e-3}
+  wall: {material: kelf, rho: 2.02, p: 0.0}
 contact: {}
 time: {end: 1.0}
 )";
@@ -70,6 +107,7 @@ void rate(benchmark::State& st, const GrainPack& g) {
   st.counters["grains"] = static_cast<double>(g.P.mesh.num_bodies);
   st.counters["zones"] = g.P.mesh.num_zones;
   st.counters["active_pairs"] = g.contact->stats().active;
+  st.counters["candidates"] = g.contact->stats().candidates;
   st.counters["zone_cycles_per_s"] =
       benchmark::Counter(static_cast<double>(g.P.mesh.num_zones) * st.iterations(), benchmark::Counter::kIsRate);
 }
@@ -88,10 +126,21 @@ void BM_Contact_Enforce(benchmark::State& st) {
   crush::zone_forces(g.P.mesh, g.P.zs, g.P.hp, g.dt);
   crush::gather_node_forces(g.P.mesh);
   g.contact->search(g.P.mesh, g.dt);
+  // enforce adds to node_fx/fy and after_advance changes u: both restored (untimed) every iteration,
+  // so each iteration enforces the same step (else the second would find every pair resolved)
+  const auto& m = g.P.mesh;
+  crush::View1<crush::Real> fx("fx0", m.num_nodes), fy("fy0", m.num_nodes), u("u0", m.num_nodes), v("v0", m.num_nodes);
+  Kokkos::deep_copy(fx, m.node_fx), Kokkos::deep_copy(fy, m.node_fy);
+  Kokkos::deep_copy(u, m.node_u), Kokkos::deep_copy(v, m.node_v);
   for (auto _ : st) {
-    g.contact->enforce(g.P.mesh, g.dt);  // adds to node_fx/fy: the same work every iteration
-    g.contact->after_advance(g.P.mesh, g.dt);
+    g.contact->enforce(m, g.dt);
+    g.contact->after_advance(m, g.dt);
     Kokkos::fence();
+    st.PauseTiming();
+    Kokkos::deep_copy(m.node_fx, fx), Kokkos::deep_copy(m.node_fy, fy);
+    Kokkos::deep_copy(m.node_u, u), Kokkos::deep_copy(m.node_v, v);
+    Kokkos::fence();
+    st.ResumeTiming();
   }
   rate(st, g);
 }
@@ -100,17 +149,28 @@ void BM_Contact_Enforce(benchmark::State& st) {
 void BM_Cycle_ContactGrains(benchmark::State& st) {
   GrainPack& g = grains(static_cast<int>(st.range(0)));
   crush::HydroCycle cycle;
-  cycle.add(std::make_unique<crush::Contact>(g.P.mesh, g.P.surface, g.P.contact));
+  auto owned = std::make_unique<crush::Contact>(g.P.mesh, g.P.surface, g.P.contact);
+  const crush::Contact* contact = owned.get();
+  cycle.add(std::move(owned));
   const double dt = 0.5 * g.dt;
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
     benchmark::DoNotOptimize(cycle.step(g.P.mesh, g.P.zs, g.P.hp, dt).dt);
     Kokkos::fence();
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rate(st, g);
+  const auto& cs = contact->stats();
+  const double n = static_cast<double>(st.iterations());
+  st.counters["contact_share"] = (cs.search_seconds + cs.enforce_seconds) / wall;
+  st.counters["search_ms_per_cycle"] = 1e3 * cs.search_seconds / n;
+  st.counters["enforce_ms_per_cycle"] = 1e3 * cs.enforce_seconds / n;
+  st.counters["pairs_per_grain"] = cs.active / static_cast<double>(g.P.mesh.num_bodies - 4);
 }
 
 }  // namespace
 
 BENCHMARK(BM_Contact_Search)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Contact_Enforce)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Cycle_ContactGrains)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+// at least 3 s: the 10^4-grain cycle takes ~1 s, and a search falls on every 4th
+BENCHMARK(BM_Cycle_ContactGrains)->Arg(10)->Arg(32)->Arg(100)->MinTime(3.0)->Unit(benchmark::kMillisecond)->UseRealTime();

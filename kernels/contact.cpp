@@ -54,25 +54,9 @@ struct VoteMin {
     }
   }
 };
-// The impulse boundary node i receives from the pairs it is in, p one per candidate along the
-// pair's normal: +p as the slave, -(1 - xi) p and -xi p as the segment's start and end node.
-KOKKOS_INLINE_FUNCTION void pair_impulse_sum(int i, const View1<int>& first, const View1<int>& moff,
-                                             const View1<int>& mlist, const View1<int>& sel, const View1<Real>& xi,
-                                             const View1<Real>& nx, const View1<Real>& ny, const View1<Real>& p,
-                                             Real& sx, Real& sy) {
-  sx = 0.0, sy = 0.0;
-  for (int slot = first(i); slot < first(i + 1); ++slot)  // as the slave
-    if (sel(slot)) sx += p(slot) * nx(slot), sy += p(slot) * ny(slot);
-  for (int q = moff(i); q < moff(i + 1); ++q) {  // as a master segment's node
-    const int slot = mlist(q) >> 1, role = mlist(q) & 1;
-    if (!sel(slot)) continue;
-    const Real wt = role ? xi(slot) : 1.0 - xi(slot);
-    sx -= wt * p(slot) * nx(slot), sy -= wt * p(slot) * ny(slot);
-  }
-}
-
-// The same sum over the node's compact incidences (build_pairs): the selected pairs only, in the
-// same order, so the same bits.
+// The impulse boundary node i receives from the selected pairs it is in (its compact incidences,
+// build_pairs), p one per pair along the pair's normal: +p as the slave, -(1 - xi) p and -xi p as
+// the segment's start and end node.
 KOKKOS_INLINE_FUNCTION void incidence_impulse_sum(int i, const View1<int>& ioff, const View1<int>& inc,
                                                   const View1<Real>& xi, const View1<Real>& nx,
                                                   const View1<Real>& ny, const View1<Real>& p, Real& sx, Real& sy) {
@@ -218,11 +202,22 @@ void Contact::reserve_candidates(int n) {
   gt_ = zeros<Real>("contact_gt", c);
   w_ = zeros<Real>("contact_w", c);
   imp_ = zeros<Real>("contact_impulse", c);
-  kimp_ = zeros<Real>("contact_rebound_impulse", c);
+  pos_ = zeros<int>("contact_pair_of_slot", c);
+  p_ia_ = zeros<int>("contact_pair_seg_start", c);
+  p_ib_ = zeros<int>("contact_pair_seg_end", c);
+  p_xi_ = zeros<Real>("contact_pair_xi", c);
+  p_nx_ = zeros<Real>("contact_pair_nx", c);
+  p_ny_ = zeros<Real>("contact_pair_ny", c);
+  p_gs_ = zeros<Real>("contact_pair_gstar", c);
+  p_gt_ = zeros<Real>("contact_pair_gt", c);
+  p_w_ = zeros<Real>("contact_pair_w", c);
+  p_imp_ = zeros<Real>("contact_pair_impulse", c);
+  p_kimp_ = zeros<Real>("contact_pair_rebound_impulse", c);
   sel_ = zeros<int>("contact_selected", c);
   pair_slot_ = zeros<int>("contact_pair_slot", c);
   pair_slave_ = zeros<int>("contact_pair_slave", c);
   inc_ = zeros<int>("contact_incidences", 3 * c);
+  rebound_ = zeros<int>("contact_rebound_pairs", c + 1);
 }
 
 void Contact::build_pairs() {
@@ -253,19 +248,41 @@ void Contact::build_pairs() {
         if (final && i == nb) act(nb) = acc;  // the count, read back below
         if (i < nb) acc += ic(i) > 0 ? 1 : 0;
       });
+  const auto pos = pos_;
   Kokkos::parallel_for(
       "crush::contact_pair_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-        int p = pfirst(i), q = ioff(i);
+        int p = pfirst(i);
         for (int slot = first(i); slot < first(i + 1); ++slot)
-          if (sel(slot)) pslot(p) = slot, pslave(p) = i, ++p, inc(q++) = slot << 2;
+          if (sel(slot)) pslot(p) = slot, pslave(p) = i, pos(slot) = p, ++p;
+      });
+  Kokkos::parallel_for(
+      "crush::contact_incidence_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        int q = ioff(i);
+        for (int slot = first(i); slot < first(i + 1); ++slot)
+          if (sel(slot)) inc(q++) = pos(slot) << 2;
         for (int m = moff(i); m < moff(i + 1); ++m) {
           const int slot = mlist(m) >> 1;
-          if (sel(slot)) inc(q++) = (slot << 2) | (1 + (mlist(m) & 1));
+          if (sel(slot)) inc(q++) = (pos(slot) << 2) | (1 + (mlist(m) & 1));
         }
       });
   auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(pfirst, std::make_pair(nb, nb + 1)));
   auto h2 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(act, std::make_pair(nb, nb + 1)));
   npair_ = h1(0), nact_ = h2(0);
+  // the pairs' data in pair order
+  const auto cand = cand_seg_, bidx = node_bidx_;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
+  const auto xi = xi_, nx = nx_, ny = ny_, gstar = gstar_, gt = gt_, w = w_;
+  const auto pia = p_ia_, pib = p_ib_;
+  const auto pxi = p_xi_, pnx = p_nx_, pny = p_ny_, pgs = p_gs_, pgt = p_gt_, pw = p_w_;
+  const auto pimp = p_imp_;
+  Kokkos::parallel_for(
+      "crush::contact_pair_pack", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) {
+        const int slot = pslot(k), g = cand(slot);
+        pia(k) = bidx(n0(g)), pib(k) = bidx(n1(g));
+        pxi(k) = xi(slot), pnx(k) = nx(slot), pny(k) = ny(slot);
+        pgs(k) = gstar(slot), pgt(k) = gt(slot), pw(k) = w(slot);
+        pimp(k) = 0.0;
+      });
 }
 
 void Contact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
@@ -381,29 +398,34 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const int sweeps = pushing > 0 ? p_.iterations : 0;
   if (sweeps > 0) build_pairs();
   const auto pslot = pair_slot_, pslave = pair_slave_, ioff = inc_off_, inc = inc_, act = act_;
+  const auto pia = p_ia_, pib = p_ib_;
+  const auto pxi = p_xi_, pnx = p_nx_, pny = p_ny_, pgs = p_gs_, pgt = p_gt_, pw = p_w_;
+  const auto pimp = p_imp_;
   for (int it = 0; it < sweeps; ++it) {
     Kokkos::parallel_for(
         "crush::contact_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) {
-          const int slot = pslot(k), i = pslave(k);
-          const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
-          const Real e = xi(slot);
-          const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * nx(slot) +
-                            (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * ny(slot);
-          const Real gap = gstar(slot) + dt * drel;
-          const Real p = imp(slot) + omega * (gt(slot) - gap) / (dt * w(slot));
-          imp(slot) = p > 0.0 ? p : 0.0;
+          const int i = pslave(k), ia = pia(k), ib = pib(k);
+          const Real e = pxi(k);
+          const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
+                            (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
+          const Real gap = pgs(k) + dt * drel;
+          const Real p = pimp(k) + omega * (pgt(k) - gap) / (dt * pw(k));
+          pimp(k) = p > 0.0 ? p : 0.0;
         });
     Kokkos::parallel_for(
         "crush::contact_node_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
           const int i = act(j);
           Real sx, sy;
-          incidence_impulse_sum(i, ioff, inc, xi, nx, ny, imp, sx, sy);
+          incidence_impulse_sum(i, ioff, inc, pxi, pnx, pny, pimp, sx, sy);
           px(i) = sx, py(i) = sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
           dux(i) = rx, duy(i) = ry;
         });
   }
+  if (sweeps > 0)  // the pairs' impulses back to their slots (the statistics, the rebound read them)
+    Kokkos::parallel_for(
+        "crush::contact_impulse_slots", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) { imp(pslot(k)) = pimp(k); });
   // 4. the impulses as node forces: u changes by 2P/m over the step, the positions' ubar by P/m
   const Real two_over_dt = 2.0 / dt;
   Kokkos::parallel_for(
@@ -444,11 +466,12 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
 }
 
 void Contact::after_advance(const Mesh& mesh, Real) {
+  const auto t0 = std::chrono::steady_clock::now();  // counts as enforcement time
   const NodeState st = mesh;
   const auto bnodes = s_.boundary_nodes;
   const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
   const auto cand = cand_seg_, first = cand_first_, bidx = node_bidx_;
-  const auto xi = xi_, nx = nx_, ny = ny_, w = w_, imp = imp_, kimp = kimp_;
+  const auto xi = xi_, nx = nx_, ny = ny_, imp = imp_;
   const auto sel = sel_;
   const auto dux = dux_, duy = duy_, px = px_, py = py_;
   const auto moff = mi_off_, mlist = mi_list_;
@@ -474,39 +497,54 @@ void Contact::after_advance(const Mesh& mesh, Real) {
   //    1/2 mu s^2 per pair, is contact dissipation.
   if (stats_.active == 0) {  // no pair pushed: no rebound to take out
     work_ = work;
+    stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return;
   }
-  Kokkos::parallel_for(
-      "crush::contact_k_init", RangePolicy(0, ncand_), KOKKOS_LAMBDA(const int slot) { kimp(slot) = 0.0; });
   const auto pslot = pair_slot_, pslave = pair_slave_, ioff = inc_off_, inc = inc_, act = act_;
+  const auto pia = p_ia_, pib = p_ib_;
+  const auto pxi = p_xi_, pnx = p_nx_, pny = p_ny_, pw = p_w_, pimp = p_imp_, kimp = p_kimp_;
+  Kokkos::parallel_for(
+      "crush::contact_k_init", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) { kimp(k) = 0.0; });
+  // the pairs that bounce, once (the sweeps used to test every pair every sweep): a pair that
+  // pushed and was closing at the step start (u_0 = 2 ubar - u); one that was at rest or opening is
+  // released by its own stress (the release wave), never held. In pair order: the same sweeps.
+  const auto reb = rebound_;
+  const int np = npair_;
+  int nreb = 0;
+  Kokkos::parallel_scan(
+      "crush::contact_rebound_pairs", RangePolicy(0, np), KOKKOS_LAMBDA(const int k, int& acc, const bool final) {
+        const int i = pslave(k), s = bnodes(i);
+        bool yes = pimp(k) > 0.0;
+        if (yes) {
+          const int a = bnodes(pia(k)), b = bnodes(pib(k));
+          const Real e = pxi(k);
+          const Real ox = 2.0 * (st.node_ubar(s) - (1.0 - e) * st.node_ubar(a) - e * st.node_ubar(b)) -
+                          (st.node_u(s) - (1.0 - e) * st.node_u(a) - e * st.node_u(b));
+          const Real oy = 2.0 * (st.node_vbar(s) - (1.0 - e) * st.node_vbar(a) - e * st.node_vbar(b)) -
+                          (st.node_v(s) - (1.0 - e) * st.node_v(a) - e * st.node_v(b));
+          yes = ox * pnx(k) + oy * pny(k) < 0.0;
+        }
+        if (final && yes) reb(acc) = k;
+        acc += yes ? 1 : 0;
+      },
+      nreb);
   for (int it = 0; it < p_.iterations; ++it) {
     Kokkos::parallel_for(
-        "crush::contact_rebound_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) {
-          const int i = pslave(k), s = bnodes(i);
-          {
-            const int slot = pslot(k);
-            if (!(imp(slot) > 0.0)) return;
-            const int g = cand(slot), a = n0(g), b = n1(g), ia = bidx(a), ib = bidx(b);
-            const Real e = xi(slot);
-            // only a pair that was closing at the step start bounces (u_0 = 2 ubar - u); one that
-            // was at rest or opening is released by its own stress (the release wave), never held
-            const Real ox = 2.0 * (st.node_ubar(s) - (1.0 - e) * st.node_ubar(a) - e * st.node_ubar(b)) -
-                            (st.node_u(s) - (1.0 - e) * st.node_u(a) - e * st.node_u(b));
-            const Real oy = 2.0 * (st.node_vbar(s) - (1.0 - e) * st.node_vbar(a) - e * st.node_vbar(b)) -
-                            (st.node_v(s) - (1.0 - e) * st.node_v(a) - e * st.node_v(b));
-            if (!(ox * nx(slot) + oy * ny(slot) < 0.0)) return;
-            const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
-            const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
-            const Real kn = kimp(slot) + omega * (vx * nx(slot) + vy * ny(slot)) / w(slot);
-            const Real cap = 2.0 * imp(slot);
-            kimp(slot) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
-          }
+        "crush::contact_rebound_impulses", RangePolicy(0, nreb), KOKKOS_LAMBDA(const int j) {
+          const int k = reb(j), i = pslave(k), s = bnodes(i);
+          const int ia = pia(k), ib = pib(k), a = bnodes(ia), b = bnodes(ib);
+          const Real e = pxi(k);
+          const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
+          const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
+          const Real kn = kimp(k) + omega * (vx * pnx(k) + vy * pny(k)) / pw(k);
+          const Real cap = 2.0 * pimp(k);
+          kimp(k) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
         });
     Kokkos::parallel_for(
         "crush::contact_rebound_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
           const int i = act(j);
           Real sx, sy;  // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
-          incidence_impulse_sum(i, ioff, inc, xi, nx, ny, kimp, sx, sy);
+          incidence_impulse_sum(i, ioff, inc, pxi, pnx, pny, kimp, sx, sy);
           sx = -sx, sy = -sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
@@ -525,6 +563,7 @@ void Contact::after_advance(const Mesh& mesh, Real) {
       },
       dke);
   work_ = work + dke;
+  stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace crush

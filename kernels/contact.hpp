@@ -96,6 +96,9 @@ class Contact : public NodeForceContributor {
   // speeds, and at least min_skin
   void search(const Mesh& mesh, Real dt, Real min_skin = 0.0);
   void enforce(const Mesh& mesh, Real dt);  // the impulses of this step, added to node_fx/fy
+  // the selected pairs compacted (enforce calls it; public only because CUDA's extended lambdas
+  // cannot live in a private member function)
+  void build_pairs();
 
  private:
   ContactParams p_;
@@ -120,14 +123,19 @@ class Contact : public NodeForceContributor {
   void reserve_candidates(int n);
   View1<int> mi_off_, mi_list_;       // boundary node -> its master incidences (2 slot + role)
   // per slot
-  View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_, kimp_;
+  View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_;
   View1<int> sel_;
   // the selected pairs of this step, compact (build_pairs): per pair its slot and slave; per
   // boundary node its incidences (slot << 2 | role: 0 slave, 1 segment start, 2 segment end) in
   // the order the sums add them; the nodes that have any
   View1<int> pair_first_, pair_slot_, pair_slave_, inc_off_, inc_, act_, pcount_, icount_;
+  View1<int> rebound_;             // the pairs that pushed and were closing at the step start (after_advance)
+  // what the sweeps read, copied in pair order (contiguous: the slot arrays are gathered once, not
+  // every sweep): the segment's boundary nodes, xi, normal, predicted and target gaps, inverse mass,
+  // the impulse and the rebound impulse; slot -> pair
+  View1<int> pos_, p_ia_, p_ib_;
+  View1<Real> p_xi_, p_nx_, p_ny_, p_gs_, p_gt_, p_w_, p_imp_, p_kimp_;
   int npair_ = 0, nact_ = 0;
-  void build_pairs();
   // per boundary node
   View1<Real> dux_, duy_, px_, py_, predx_, predy_;
   DtVote vote_;

@@ -23,6 +23,27 @@ void bin_starts(const View1<I64>& keys, I64 stride, int nbins, const View1<int>&
         for (I64 c = prev + 1; c <= cur; ++c) start(static_cast<int>(c)) = i;
       });
 }
+
+// Sort unique keys ascending, in parallel: Kokkos's bin sort (bins of equal key range, the entries of
+// each bin then sorted by key, so the order is the keys' whatever the threads did). Kokkos::sort on a
+// host View calls std::sort, serial: 60% of the search at 10^4 grains (its 1.9 M master keys).
+void sort_unique_keys(const View1<I64>& keys) {
+  const int n = static_cast<int>(keys.extent(0));
+  if (n < 2) return;
+  I64 lo = 0, hi = 0;
+  Kokkos::parallel_reduce(
+      "crush::contact_key_extent", RangePolicy(0, n),
+      KOKKOS_LAMBDA(const int i, I64& a, I64& b) {
+        a = keys(i) < a ? keys(i) : a;
+        b = keys(i) > b ? keys(i) : b;
+      },
+      Kokkos::Min<I64>(lo), Kokkos::Max<I64>(hi));
+  if (lo == hi) return;
+  using Op = Kokkos::BinOp1D<View1<I64>>;
+  Kokkos::BinSort<View1<I64>, Op> bs(keys, Op(n / 2, lo, hi), true);
+  bs.create_permute_vector();
+  bs.sort(keys);
+}
 }  // namespace
 
 void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
@@ -101,7 +122,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
         cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
         keys(g) = (cy * GX + cx) * nseg + g;
       });
-  Kokkos::sort(keys);
+  sort_unique_keys(keys);
   View1<int> cell_start(Kokkos::view_alloc("contact_cell_start", Kokkos::WithoutInitializing), ncells + 1);
   bin_starts(keys, nseg, ncells, cell_start);
   // the segments in that order, with what the candidate test reads (id, body, start, tangent):
@@ -215,7 +236,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
           mkeys(e + 1) = bidx(n1(g)) * stride + 2 * slot + 1;
         }
       });
-  Kokkos::sort(mkeys);
+  sort_unique_keys(mkeys);
   mi_off_ = View1<int>(Kokkos::view_alloc("contact_mi_off", Kokkos::WithoutInitializing), nb + 1);
   mi_list_ = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing), 2 * ncand);
   bin_starts(mkeys, stride, nb, mi_off_);
