@@ -216,10 +216,12 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
     m.t = h.real("run/t");
     // texts that reach the console, summary.json and the next checkpoint: UTF-8 (the deck's own
     // text is checked by the deck loader, with its line)
-    for (const auto& [what, text] : {std::pair<const char*, const std::string*>{"meta/deck_file", &m.deck_file},
-                                     {"meta/reason", &m.reason}, {"meta/run_id", &m.run_id},
-                                     {"meta/git_hash", &m.git_hash}})
-      if (utf8_invalid_at(*text) != std::string::npos) refuse(path, std::string(what) + " is not UTF-8 text");
+    // (an explicit array: nvcc cannot deduce a braced list of pairs in a range-for)
+    const std::pair<const char*, const std::string*> texts[] = {
+        {"meta/deck_file", &m.deck_file}, {"meta/reason", &m.reason}, {"meta/run_id", &m.run_id},
+        {"meta/git_hash", &m.git_hash}};
+    for (const auto& wt : texts)
+      if (utf8_invalid_at(*wt.second) != std::string::npos) refuse(path, std::string(wt.first) + " is not UTF-8 text");
   } catch (const DeckError&) {
     throw;
   } catch (const std::exception& e) {

@@ -538,6 +538,7 @@ void read_contact(const DeckNode& root, Problem& P) {
   if (!(cp.capture > 0.0)) cp.capture = 0.5 * shortest_surface_segment(P.mesh, P.surface);
   cp.search_every = c.integer("search_every");
   cp.iterations = c.integer("iterations");
+  cp.sweep_tolerance = c.real("sweep_tolerance");
   cp.relaxation = c.real("relaxation");
   cp.recovery_speed = c.real("recovery_speed");
   cp.max_candidates = c.integer("max_candidates");

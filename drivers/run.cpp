@@ -535,6 +535,9 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
     cj["active_pairs_last_step"] = cs.active;
     cj["max_active_pairs"] = cs.max_active;
     cj["max_penetration_cm"] = cs.max_penetration;
+    cj["sweeps_mean"] = cs.sweep_steps > 0 ? static_cast<double>(cs.sweeps) / cs.sweep_steps : 0.0;
+    cj["sweeps_max"] = cs.max_sweeps;
+    cj["rebound_sweeps_mean"] = cs.rebound_steps > 0 ? static_cast<double>(cs.rebound_sweeps) / cs.rebound_steps : 0.0;
     cj["search_seconds"] = cs.search_seconds;
     cj["enforce_seconds"] = cs.enforce_seconds;
     cj["work"] = json_num(rs.work["contact_work"]);

@@ -401,17 +401,29 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const auto pia = p_ia_, pib = p_ib_;
   const auto pxi = p_xi_, pnx = p_nx_, pny = p_ny_, pgs = p_gs_, pgt = p_gt_, pw = p_w_;
   const auto pimp = p_imp_;
+  // converged: every pair within tol of what it asks (a pushing pair at its target gap, an idle one
+  // not short of it), at the iterate the sweep started from (that sweep's small update is kept; the
+  // max is exact, so the number of sweeps is the same on any number of threads)
+  const Real tol = p_.sweep_tolerance * capture_;
+  int swept = 0;
   for (int it = 0; it < sweeps; ++it) {
-    Kokkos::parallel_for(
-        "crush::contact_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) {
+    Real moved = 0.0;
+    Kokkos::parallel_reduce(
+        "crush::contact_impulses", RangePolicy(0, npair_),
+        KOKKOS_LAMBDA(const int k, Real& m) {
           const int i = pslave(k), ia = pia(k), ib = pib(k);
           const Real e = pxi(k);
           const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
                             (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
           const Real gap = pgs(k) + dt * drel;
+          // the iterate's residual: a pushing pair off its target, or an idle one short of it
+          const Real r = pimp(k) > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
+          m = r > m ? r : m;
           const Real p = pimp(k) + omega * (pgt(k) - gap) / (dt * pw(k));
           pimp(k) = p > 0.0 ? p : 0.0;
-        });
+        },
+        Kokkos::Max<Real>(moved));
+    ++swept;
     Kokkos::parallel_for(
         "crush::contact_node_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
           const int i = act(j);
@@ -422,6 +434,11 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
           dux(i) = rx, duy(i) = ry;
         });
+    if (tol > 0.0 && moved <= tol) break;
+  }
+  if (swept > 0) {
+    stats_.sweeps += swept, ++stats_.sweep_steps;
+    stats_.max_sweeps = swept > stats_.max_sweeps ? swept : stats_.max_sweeps;
   }
   if (sweeps > 0)  // the pairs' impulses back to their slots (the statistics, the rebound read them)
     Kokkos::parallel_for(
@@ -465,7 +482,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void Contact::after_advance(const Mesh& mesh, Real) {
+void Contact::after_advance(const Mesh& mesh, Real dt) {
   const auto t0 = std::chrono::steady_clock::now();  // counts as enforcement time
   const NodeState st = mesh;
   const auto bnodes = s_.boundary_nodes;
@@ -528,18 +545,30 @@ void Contact::after_advance(const Mesh& mesh, Real) {
         acc += yes ? 1 : 0;
       },
       nreb);
+  // converged as the main sweeps: no pair's residual normal velocity would move its gap by more
+  // than tol in a step
+  const Real tol = p_.sweep_tolerance * capture_;
+  int swept = 0;
   for (int it = 0; it < p_.iterations; ++it) {
-    Kokkos::parallel_for(
-        "crush::contact_rebound_impulses", RangePolicy(0, nreb), KOKKOS_LAMBDA(const int j) {
+    Real moved = 0.0;
+    Kokkos::parallel_reduce(
+        "crush::contact_rebound_impulses", RangePolicy(0, nreb),
+        KOKKOS_LAMBDA(const int j, Real& m) {
           const int k = reb(j), i = pslave(k), s = bnodes(i);
           const int ia = pia(k), ib = pib(k), a = bnodes(ia), b = bnodes(ib);
           const Real e = pxi(k);
           const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
           const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
-          const Real kn = kimp(k) + omega * (vx * pnx(k) + vy * pny(k)) / pw(k);
+          const Real vn = vx * pnx(k) + vy * pny(k), k0 = kimp(k);
           const Real cap = 2.0 * pimp(k);
+          // the residual: a separating pair not yet at its cap, or one held back that is closing
+          const Real r = dt * (vn > 0.0 ? (k0 < cap ? vn : 0.0) : (k0 > 0.0 ? -vn : 0.0));
+          m = r > m ? r : m;
+          const Real kn = k0 + omega * vn / pw(k);
           kimp(k) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
-        });
+        },
+        Kokkos::Max<Real>(moved));
+    ++swept;
     Kokkos::parallel_for(
         "crush::contact_rebound_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
           const int i = act(j);
@@ -550,7 +579,9 @@ void Contact::after_advance(const Mesh& mesh, Real) {
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
           dux(i) = rx, duy(i) = ry;
         });
+    if (tol > 0.0 && moved <= tol) break;
   }
+  stats_.rebound_sweeps += swept, ++stats_.rebound_steps;
   Real dke = 0.0;  // (a node in no pair has no rebound: its velocity stays as it is)
   Kokkos::parallel_reduce(
       "crush::contact_rebound_apply", RangePolicy(0, nact_),

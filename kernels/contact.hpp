@@ -53,7 +53,8 @@ struct ContactParams {
   // packing selected other pairs)
   Real capture = 0.0;
   int search_every = 4;     // cycles between searches (the margin covers the motion in between)
-  int iterations = 12;      // Jacobi sweeps per cycle
+  int iterations = 12;      // Jacobi sweeps per cycle, at most
+  Real sweep_tolerance = 0.0;  // sweeps stop once every pair is within this x capture of its target (0: never early)
   Real relaxation = 0.5;    // Jacobi relaxation factor
   Real recovery_speed = 0.0;  // cm/us: how fast an overlap left at a step's start is taken out
   int max_candidates = 8;   // candidate segments per node
@@ -71,6 +72,9 @@ struct ContactStats {
   int active = 0;            // pairs that pushed in the last step
   int max_active = 0;        // most pairs that pushed in one step
   Real max_penetration = 0;  // deepest remaining overlap after enforcement, over the run (cm)
+  long long sweeps = 0, sweep_steps = 0;            // Jacobi sweeps run, over the steps that swept
+  long long rebound_sweeps = 0, rebound_steps = 0;  // the rebound's likewise
+  int max_sweeps = 0;
   double search_seconds = 0, enforce_seconds = 0;
 };
 

@@ -201,6 +201,21 @@ TEST(ContactProblems, FlyerPlateGivesTheImpedanceMatchThenSeparates) {
   EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
 }
 
+TEST(ContactProblems, SweepToleranceStopsEarlyWithTheSameImpedanceMatch) {
+  // contact.sweep_tolerance > 0: the Jacobi sweeps stop once every pair is at its target; a planar
+  // impact seen from both sides converges in one or two sweeps, not the 12 of iterations
+  double u_m, p_m;
+  kelf_on_pmma(u_m, p_m);
+  const RunOut r = run_deck("verification/contact_impact.yaml", {"time.end=1.5", "contact.sweep_tolerance=1e-3"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
+  const std::string dir = run_dir("verification/contact_impact.yaml");
+  EXPECT_LT(contact_number(dir, "sweeps_mean"), 4.0);
+  EXPECT_GE(contact_number(dir, "sweeps_mean"), 1.0);
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
 TEST(ContactProblems, GrainsCompactedBetweenPlatesFasterThanTheSnowplowBound) {
   const RunOut r = run_deck("verification/contact_grains.yaml");
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
