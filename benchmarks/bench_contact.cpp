@@ -166,6 +166,8 @@ void BM_Cycle_ContactGrains(benchmark::State& st) {
   st.counters["search_ms_per_cycle"] = 1e3 * cs.search_seconds / n;
   st.counters["enforce_ms_per_cycle"] = 1e3 * cs.enforce_seconds / n;
   st.counters["pairs_per_grain"] = cs.active / static_cast<double>(g.P.mesh.num_bodies - 4);
+  st.counters["searches_per_cycle"] = static_cast<double>(cs.searches) / n;
+  st.counters["triggered_per_cycle"] = static_cast<double>(cs.searches_triggered) / n;
 }
 
 }  // namespace
