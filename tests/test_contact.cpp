@@ -11,6 +11,7 @@
 #include "contact.hpp"
 #include "deck.hpp"
 #include "helpers.hpp"
+#include "hydro.hpp"
 #include "overlap.hpp"
 #include "problem.hpp"
 
@@ -129,6 +130,59 @@ TEST(OverlapCheck, DepthIsTheDistanceToTheOtherBodysSurfaceNotToItsZone) {
   const OverlapReport s = measure_overlap(x, y, zn, zb, nb, 1e-12);
   EXPECT_EQ(s.nodes_inside, 2);
   EXPECT_NEAR(s.max_depth, 0.1, 1e-12);
+}
+
+TEST(ContactKernel, RecoverySpeedTakesAnOverlapOutAtThatSpeedNeverBeyondTouching) {
+  // Two blocks at rest, the second's face moved into the first by d0, one step with no force but the
+  // contact's: the pair's target is min(g0 + recovery_speed dt, 0), so the overlap left after the
+  // step is d0 - recovery_speed dt (0: kept as it was, never grown), and never a gap (a node is not
+  // pushed apart from what it overlapped). Seen from both bodies (the symmetric two-pass, relaxation
+  // 0.5), the Jacobi sweeps meet the target exactly; momentum stays zero.
+  const std::string deck = R"(title: recovery
+mesh:
+  blocks:
+    height: 0.01
+    ny: 4
+    stack:
+      - {name: a, region: r, length: 0.01, nx: 2, body: 0}
+      - {name: b, region: r, length: 0.01, nx: 2, body: 1}
+materials:
+  m: {eos: {mie_gruneisen: {rho0: 2.0, c0: 0.2, s: 1.5, gamma0: 1.0}}}
+regions:
+  r: {material: m, rho: 2.0, p: 0.0}
+contact: {}
+time: {end: 1.0}
+)";
+  const double d0 = 1.0e-4, dt = 1.0e-3;
+  for (const double ratio : {0.0, 0.25, 0.5, 2.0}) {  // recovery_speed dt / d0
+    Problem P = build_problem(Deck::from_string(deck, "recovery"));
+    ContactParams cp = P.contact;
+    cp.recovery_speed = ratio * d0 / dt;
+    auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.mesh.node_x);
+    const std::vector<int> fa = P.node_sets.at("a.xmax"), fb = P.node_sets.at("b.xmin");
+    ASSERT_EQ(fa.size(), 5u);
+    ASSERT_EQ(fb.size(), 5u);
+    for (int n : fb) hx(n) -= d0;
+    Kokkos::deep_copy(P.mesh.node_x, hx);
+    Contact c(P.mesh, P.surface, cp);
+    Kokkos::deep_copy(P.mesh.node_fx, 0.0);
+    Kokkos::deep_copy(P.mesh.node_fy, 0.0);
+    c.apply(P.mesh, P.zs, dt);
+    advance_nodes(P.mesh, dt);
+    c.after_advance(P.mesh, dt);
+    Kokkos::deep_copy(hx, P.mesh.node_x);
+    auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.mesh.node_u);
+    auto hm = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.mesh.node_mass);
+    const double want = -d0 * (1.0 - std::min(ratio, 1.0));
+    // the face's inner nodes (a corner node of b lies on the line of a's bottom or top face, where
+    // its nearest segment is that face at gap 0: a corner level with a face is ambiguous)
+    for (size_t j = 1; j + 1 < fa.size(); ++j)
+      EXPECT_NEAR(hx(fb[j]) - hx(fa[j]), want, 1e-9 * d0) << "recovery dt / d0 = " << ratio << ", row " << j;
+    double mom = 0.0, scale = 0.0;
+    for (size_t n = 0; n < hu.extent(0); ++n) mom += hm(n) * hu(n), scale += hm(n) * std::fabs(hu(n));
+    EXPECT_LE(std::fabs(mom), 1e-14 * scale + 1e-300) << ratio;
+    if (ratio > 0.0) EXPECT_GT(scale, 0.0);
+  }
 }
 
 TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities) {
