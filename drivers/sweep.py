@@ -197,11 +197,24 @@ METRIC_COLUMNS = ["input_arrival_us", "input_onset_us", "input_plateau_m_per_s",
                   "mean_final_porosity", "wall_seconds", "cycles"]
 
 
-def run_one(exe, base, outdir, sets):
+def run_threads(jobs):
+    """OpenMP threads per run: the cores shared among the runs at a time (OMP_NUM_THREADS, if the user
+    set it, wins). Every run taking every core oversubscribed the machine: two runs of 2 threads on
+    2 cores spun in each other's barriers, ~6x slower (the mesoscale case at 2 x 2 zones per grain
+    to 9.5 us: 214 s, and 32 s with 1 thread each)."""
+    if os.environ.get("OMP_NUM_THREADS"):
+        return None
+    return max(1, (os.cpu_count() or 1) // max(1, jobs))
+
+
+def run_one(exe, base, outdir, sets, threads=None):
     cmd = [exe, "run", base, "--out", outdir, "--quiet", "--force"]
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
-    p = subprocess.run(cmd, capture_output=True, text=True)
+    env = dict(os.environ)
+    if threads:
+        env["OMP_NUM_THREADS"] = str(threads)
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     err = ""
     if p.returncode != 0:
         lines = [l for l in p.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
@@ -325,8 +338,10 @@ def main():
                     st[spec["ensemble"]["key"]] = seed
                     d += f"_seed{seed}"
                 tasks.append(dict(sweep=s["name"], index=i, value=v, label=label, sets=st, seed=seed, dir=d))
+    threads = run_threads(jobs)
     print(f"crush sweep: {len(tasks)} runs of {base}"
-          + (f" ({len(seeds)} packings per point)" if seeds else "") + f", {jobs} at a time, into {out}", flush=True)
+          + (f" ({len(seeds)} packings per point)" if seeds else "") + f", {jobs} at a time"
+          + (f", {threads} thread{'s' if threads > 1 else ''} each" if threads else "") + f", into {out}", flush=True)
     def existing(t):
         try:
             st = json.load(open(os.path.join(t["dir"], "summary.json"))).get("status")
@@ -334,7 +349,7 @@ def main():
             return 1, "no run"
         return {"completed": (0, ""), "failed": (3, "failed")}.get(st, (1, st or "?"))
     with cf.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futs = {(pool.submit(existing, t) if a.no_run else pool.submit(run_one, a.crush, base, t["dir"], t["sets"])): t
+        futs = {(pool.submit(existing, t) if a.no_run else pool.submit(run_one, a.crush, base, t["dir"], t["sets"], threads)): t
                 for t in tasks}
         for f in cf.as_completed(futs):
             t = futs[f]
