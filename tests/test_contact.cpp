@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "contact.hpp"
@@ -260,10 +261,12 @@ TEST(ContactProblems, SweepToleranceStopsEarlyWithTheSameImpedanceMatch) {
   // impact seen from both sides converges in one or two sweeps, not the 12 of iterations
   double u_m, p_m;
   kelf_on_pmma(u_m, p_m);
-  const RunOut r = run_deck("verification/contact_impact.yaml", {"time.end=1.5", "contact.sweep_tolerance=1e-3"});
+  const std::vector<std::string> sets = {"time.end=1.5", "contact.sweep_tolerance=1e-3"};
+  const RunOut r = run_deck("verification/contact_impact.yaml", sets);
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
   EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
-  const std::string dir = run_dir("verification/contact_impact.yaml");
+  std::string dir = run_dir("verification/contact_impact.yaml");  // and the overrides' tags (helpers.cpp)
+  for (const auto& o : sets) dir += "_" + std::to_string(std::hash<std::string>{}(o) % 100000);
   EXPECT_LT(contact_number(dir, "sweeps_mean"), 4.0);
   EXPECT_GE(contact_number(dir, "sweeps_mean"), 1.0);
   EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
