@@ -5,7 +5,8 @@
 # Assumed (the paper does not give them), each a deck value:
 #  - the flyer: Kel-F, 68.6 mm in diameter (the cell's), 15 mm thick (the planar deck's 1.5 cm),
 #    glued to the face (the planar deck's default; `mesh.blocks.interfaces: contact` lets it
-#    separate through the contact section);
+#    separate through the contact section: since session 17 its gauges follow the glued run's,
+#    transmitted on the axis 168.4 vs 169.8 m/s at 7.8 us; README "RZ geometry");
 #  - the impact face 5 mm of Kel-F over the whole cell; the cell wall (Kel-F, r 20.3-34.3 mm)
 #    runs along the sugar and the 10 mm PMMA plug; the plug's rear and the cell's outer
 #    surface are free;
