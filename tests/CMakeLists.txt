@@ -55,6 +55,8 @@ add_test(NAME Determinism.OneVsTwoThreads
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism ${CRUSH_SHIPPED_DECKS})
 # The sugar mesoscale case over its first 3 us: 1 vs 2 threads, restart, energy, momentum, overlap.
 crush_script_test(Mesoscale.DeterminismRestartConservation check_meso.sh meso)
+# An rz snapshot revolved about the axis into hexahedra for ParaView (drivers/revolve.py, issue 25).
+crush_script_test(Rz.RevolvedViewForParaView check_revolve.sh revolve)
 # Run directories: never replace what crush did not write, keep a completed run, lock (issue 29).
 crush_script_test(Cli.RunDirectoryNeverLosesUserData check_rundir.sh rundir)
 # A full disk and a read-only filesystem: exit 6 / 2 with the file and reason, the completed run kept
