@@ -51,11 +51,12 @@ OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<do
     }
   auto surface_distance = [&](int n, int body, double lower) {
     double best = 1e300;
+    const long long c0 = cell(x[n], y[n]);
     for (long long R = 1; R <= 16; ++R) {
       for (long long dy = -R; dy <= R; ++dy)
         for (long long dx = -R; dx <= R; ++dx) {
           if (std::max(std::llabs(dx), std::llabs(dy)) != R && R > 1) continue;  // the new ring only
-          auto it = sbins.find(cell(x[n], y[n]) + dy * 4294967296LL + dx);
+          auto it = sbins.find(c0 + dy * 4294967296LL + dx);
           if (it == sbins.end()) continue;
           for (const auto& e : it->second) {
             if (e[2] != body) continue;

@@ -132,9 +132,10 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
         const int h = lst(k);
         if (h != g && h0(h) == b && hb(h) == hb(g)) c = h1(h);
       }
-      // (an open end cannot happen on closed loops; it would count as straight on)
-      hq(g) = q >= 0 ? bi(q) : -1;
-      hc(g) = c >= 0 ? bi(c) : -1;
+      // (an open end cannot happen on closed loops; were one there, the segment folded back on
+      // itself stands in: that vertex then reads as convex, the projection's old rule)
+      hq(g) = bi(q >= 0 ? q : b);
+      hc(g) = bi(c >= 0 ? c : a);
     }
     Kokkos::deep_copy(seg_q_, hq);
     Kokkos::deep_copy(seg_c_, hc);
@@ -349,11 +350,8 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
         for (int slot = first(i); slot < first(i + 1); ++slot) {
           const int g = cand(slot);
           const int ia = bidx(n0(g)), ib = bidx(n1(g)), iq = segq(g), ic = segc(g);
-          const Real ax = predx(ia), ay = predy(ia), bx = predx(ib), by = predy(ib);
-          const SegmentProjection pr =
-              project_on_segment(predx(i), predy(i), iq >= 0 ? predx(iq) : 2.0 * ax - bx,
-                                 iq >= 0 ? predy(iq) : 2.0 * ay - by, ax, ay, bx, by,
-                                 ic >= 0 ? predx(ic) : 2.0 * bx - ax, ic >= 0 ? predy(ic) : 2.0 * by - ay);
+          const SegmentProjection pr = project_on_segment(predx(i), predy(i), predx(iq), predy(iq), predx(ia),
+                                                          predy(ia), predx(ib), predy(ib), predx(ic), predy(ic));
           xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
           // the gap at the start of the step, at the same point and along the same normal
           const int a = n0(g), b = n1(g);
@@ -406,23 +404,32 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   // max is exact, so the number of sweeps is the same on any number of threads)
   const Real tol = p_.sweep_tolerance * capture_;
   int swept = 0;
+  // one pair's update; returns the iterate's residual (a pushing pair off its target, or an idle
+  // one short of it)
+  const auto pair_update = KOKKOS_LAMBDA(const int k)->Real {
+    const int i = pslave(k), ia = pia(k), ib = pib(k);
+    const Real e = pxi(k);
+    const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
+                      (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
+    const Real gap = pgs(k) + dt * drel;
+    const Real r = pimp(k) > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
+    const Real p = pimp(k) + omega * (pgt(k) - gap) / (dt * pw(k));
+    pimp(k) = p > 0.0 ? p : 0.0;
+    return r;
+  };
   for (int it = 0; it < sweeps; ++it) {
-    Real moved = 0.0;
-    Kokkos::parallel_reduce(
-        "crush::contact_impulses", RangePolicy(0, npair_),
-        KOKKOS_LAMBDA(const int k, Real& m) {
-          const int i = pslave(k), ia = pia(k), ib = pib(k);
-          const Real e = pxi(k);
-          const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
-                            (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
-          const Real gap = pgs(k) + dt * drel;
-          // the iterate's residual: a pushing pair off its target, or an idle one short of it
-          const Real r = pimp(k) > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
-          m = r > m ? r : m;
-          const Real p = pimp(k) + omega * (pgt(k) - gap) / (dt * pw(k));
-          pimp(k) = p > 0.0 ? p : 0.0;
-        },
-        Kokkos::Max<Real>(moved));
+    Real moved = 0.0;  // the residual's max only when a tolerance asks (on a GPU a reduction is a sync)
+    if (tol > 0.0)
+      Kokkos::parallel_reduce(
+          "crush::contact_impulses", RangePolicy(0, npair_),
+          KOKKOS_LAMBDA(const int k, Real& m) {
+            const Real r = pair_update(k);
+            m = r > m ? r : m;
+          },
+          Kokkos::Max<Real>(moved));
+    else
+      Kokkos::parallel_for(
+          "crush::contact_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) { pair_update(k); });
     ++swept;
     Kokkos::parallel_for(
         "crush::contact_node_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
@@ -486,12 +493,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   const auto t0 = std::chrono::steady_clock::now();  // counts as enforcement time
   const NodeState st = mesh;
   const auto bnodes = s_.boundary_nodes;
-  const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
-  const auto cand = cand_seg_, first = cand_first_, bidx = node_bidx_;
-  const auto xi = xi_, nx = nx_, ny = ny_, imp = imp_;
-  const auto sel = sel_;
   const auto dux = dux_, duy = duy_, px = px_, py = py_;
-  const auto moff = mi_off_, mlist = mi_list_;
   const int nb = nb_;
   const Real omega = p_.relaxation;
   // 1. the work of the contact forces with the step's final ubar: dt sum (2P/dt) . ubar (exact: the
@@ -549,25 +551,34 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // than tol in a step
   const Real tol = p_.sweep_tolerance * capture_;
   int swept = 0;
+  // one bouncing pair's update; returns its residual (a separating pair not yet at its cap, or one
+  // held back that is closing)
+  const auto rebound_update = KOKKOS_LAMBDA(const int j)->Real {
+    const int k = reb(j), i = pslave(k), s = bnodes(i);
+    const int ia = pia(k), ib = pib(k), a = bnodes(ia), b = bnodes(ib);
+    const Real e = pxi(k);
+    const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
+    const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
+    const Real vn = vx * pnx(k) + vy * pny(k), k0 = kimp(k);
+    const Real cap = 2.0 * pimp(k);
+    const Real r = dt * (vn > 0.0 ? (k0 < cap ? vn : 0.0) : (k0 > 0.0 ? -vn : 0.0));
+    const Real kn = k0 + omega * vn / pw(k);
+    kimp(k) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
+    return r;
+  };
   for (int it = 0; it < p_.iterations; ++it) {
     Real moved = 0.0;
-    Kokkos::parallel_reduce(
-        "crush::contact_rebound_impulses", RangePolicy(0, nreb),
-        KOKKOS_LAMBDA(const int j, Real& m) {
-          const int k = reb(j), i = pslave(k), s = bnodes(i);
-          const int ia = pia(k), ib = pib(k), a = bnodes(ia), b = bnodes(ib);
-          const Real e = pxi(k);
-          const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
-          const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
-          const Real vn = vx * pnx(k) + vy * pny(k), k0 = kimp(k);
-          const Real cap = 2.0 * pimp(k);
-          // the residual: a separating pair not yet at its cap, or one held back that is closing
-          const Real r = dt * (vn > 0.0 ? (k0 < cap ? vn : 0.0) : (k0 > 0.0 ? -vn : 0.0));
-          m = r > m ? r : m;
-          const Real kn = k0 + omega * vn / pw(k);
-          kimp(k) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
-        },
-        Kokkos::Max<Real>(moved));
+    if (tol > 0.0)
+      Kokkos::parallel_reduce(
+          "crush::contact_rebound_impulses", RangePolicy(0, nreb),
+          KOKKOS_LAMBDA(const int j, Real& m) {
+            const Real r = rebound_update(j);
+            m = r > m ? r : m;
+          },
+          Kokkos::Max<Real>(moved));
+    else
+      Kokkos::parallel_for(
+          "crush::contact_rebound_impulses", RangePolicy(0, nreb), KOKKOS_LAMBDA(const int j) { rebound_update(j); });
     ++swept;
     Kokkos::parallel_for(
         "crush::contact_rebound_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
