@@ -16,6 +16,7 @@ import argparse
 import math
 import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -76,7 +77,9 @@ def main(argv=None):
     xyz, hexes, th = revolve(coords, conn, a.segments, a.angle)
     t = float(src["time"][0]) if "time" in src else 0.0
     zone_fields = [k for k in src.keys() if isinstance(src[k], h5py.Dataset) and src[k].shape == (z,)]
-    tmp = h5 + ".tmp"
+    # written under a fresh temporary name beside the output, then renamed: nothing else is touched
+    fd, tmp = tempfile.mkstemp(prefix=".revolve_", suffix=".h5", dir=os.path.dirname(os.path.abspath(h5)))
+    os.close(fd)
     with h5py.File(tmp, "w") as out:
         out["coordinates"] = xyz
         out["connectivity"] = hexes
@@ -89,6 +92,7 @@ def main(argv=None):
             vel[:, :, 1] = v[None, :] * np.cos(th)[:, None]
             vel[:, :, 2] = v[None, :] * np.sin(th)[:, None]
             out["velocity"] = vel.reshape(-1, 3)
+    os.chmod(tmp, 0o644)
     os.replace(tmp, h5)
     base = os.path.basename(h5)
     nn, nz = xyz.shape[0], hexes.shape[0]
@@ -108,9 +112,11 @@ def main(argv=None):
                   f'    <DataItem Dimensions="{nn} 3" NumberType="Float" Precision="8" Format="HDF">{base}:/velocity</DataItem>',
                   "   </Attribute>"]
     lines += ["  </Grid>", " </Domain>", "</Xdmf>"]
-    with open(xdmf + ".tmp", "w") as f:
+    fd, tmp = tempfile.mkstemp(prefix=".revolve_", suffix=".xdmf", dir=os.path.dirname(os.path.abspath(xdmf)))
+    with os.fdopen(fd, "w") as f:
         f.write("\n".join(lines) + "\n")
-    os.replace(xdmf + ".tmp", xdmf)
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, xdmf)
     print(f"crush revolve: {z} zones x {a.segments} steps over {a.angle:g} deg -> {nz} hexahedra: {xdmf}")
     return 0
 
