@@ -56,19 +56,16 @@ struct VoteMin {
 };
 // The impulse boundary node i receives from the selected pairs it is in (its compact incidences,
 // build_pairs), p one per pair along the pair's normal: +p as the slave, -(1 - xi) p and -xi p as
-// the segment's start and end node.
+// the segment's start and end node. Each incidence carries its pair, its signed weight (1, -(1 - xi)
+// or -xi) and the pair's normal, in the node's order: the sweeps stream them and gather only p.
+// (w p n with w negated is the same bits as the subtraction it replaced: negation is exact.)
 KOKKOS_INLINE_FUNCTION void incidence_impulse_sum(int i, const View1<int>& ioff, const View1<int>& inc,
-                                                  const View1<Real>& xi, const View1<Real>& nx,
-                                                  const View1<Real>& ny, const View1<Real>& p, Real& sx, Real& sy) {
+                                                  const View1<Real>& iw, const View1<Real>& inx,
+                                                  const View1<Real>& iny, const View1<Real>& p, Real& sx, Real& sy) {
   sx = 0.0, sy = 0.0;
   for (int q = ioff(i); q < ioff(i + 1); ++q) {
-    const int slot = inc(q) >> 2, role = inc(q) & 3;
-    if (role == 0) {
-      sx += p(slot) * nx(slot), sy += p(slot) * ny(slot);
-    } else {
-      const Real wt = role == 2 ? xi(slot) : 1.0 - xi(slot);
-      sx -= wt * p(slot) * nx(slot), sy -= wt * p(slot) * ny(slot);
-    }
+    const Real wp = iw(q) * p(inc(q));
+    sx += wp * inx(q), sy += wp * iny(q);
   }
 }
 
@@ -189,6 +186,7 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   act_ = zeros<int>("contact_active_nodes", nb_ + 1);
   pcount_ = zeros<int>("contact_pair_count", nb_);
   icount_ = zeros<int>("contact_inc_count", nb_);
+  rnodes_ = zeros<int>("contact_rebound_nodes", nb_);
 }
 
 void Contact::reserve_candidates(int n) {
@@ -218,7 +216,11 @@ void Contact::reserve_candidates(int n) {
   pair_slot_ = zeros<int>("contact_pair_slot", c);
   pair_slave_ = zeros<int>("contact_pair_slave", c);
   inc_ = zeros<int>("contact_incidences", 3 * c);
+  inc_w_ = zeros<Real>("contact_incidence_weight", 3 * c);
+  inc_nx_ = zeros<Real>("contact_incidence_nx", 3 * c);
+  inc_ny_ = zeros<Real>("contact_incidence_ny", 3 * c);
   rebound_ = zeros<int>("contact_rebound_pairs", c + 1);
+  bounce_ = zeros<int>("contact_pair_bounces", c);
 }
 
 void Contact::build_pairs() {
@@ -256,14 +258,19 @@ void Contact::build_pairs() {
         for (int slot = first(i); slot < first(i + 1); ++slot)
           if (sel(slot)) pslot(p) = slot, pslave(p) = i, pos(slot) = p, ++p;
       });
+  const auto iw = inc_w_, inx = inc_nx_, iny = inc_ny_;
+  const auto xi = xi_, nx = nx_, ny = ny_;
   Kokkos::parallel_for(
       "crush::contact_incidence_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
         int q = ioff(i);
         for (int slot = first(i); slot < first(i + 1); ++slot)
-          if (sel(slot)) inc(q++) = pos(slot) << 2;
+          if (sel(slot)) inc(q) = pos(slot), iw(q) = 1.0, inx(q) = nx(slot), iny(q) = ny(slot), ++q;
         for (int m = moff(i); m < moff(i + 1); ++m) {
           const int slot = mlist(m) >> 1;
-          if (sel(slot)) inc(q++) = (pos(slot) << 2) | (1 + (mlist(m) & 1));
+          if (sel(slot)) {
+            inc(q) = pos(slot), iw(q) = (mlist(m) & 1) ? -xi(slot) : -(1.0 - xi(slot));
+            inx(q) = nx(slot), iny(q) = ny(slot), ++q;
+          }
         }
       });
   auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(pfirst, std::make_pair(nb, nb + 1)));
@@ -272,7 +279,7 @@ void Contact::build_pairs() {
   // the pairs' data in pair order
   const auto cand = cand_seg_, bidx = node_bidx_;
   const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
-  const auto xi = xi_, nx = nx_, ny = ny_, gstar = gstar_, gt = gt_, w = w_;
+  const auto gstar = gstar_, gt = gt_, w = w_;
   const auto pia = p_ia_, pib = p_ib_;
   const auto pxi = p_xi_, pnx = p_nx_, pny = p_ny_, pgs = p_gs_, pgt = p_gt_, pw = p_w_;
   const auto pimp = p_imp_;
@@ -345,7 +352,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   // 2. project each candidate; per master body keep the nearest (ties: the lower segment id)
   int pushing = 0;  // selected pairs whose predicted gap is below their target: the only ones that push
   Kokkos::parallel_reduce(
-      "crush::contact_project", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i, int& need) {
+      "crush::contact_project", zone_policy(nb), KOKKOS_LAMBDA(const int i, int& need) {
         const int s = bnodes(i);
         for (int slot = first(i); slot < first(i + 1); ++slot) {
           const int g = cand(slot);
@@ -353,6 +360,13 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           const SegmentProjection pr = project_on_segment(predx(i), predy(i), predx(iq), predy(iq), predx(ia),
                                                           predy(ia), predx(ib), predy(ib), predx(ic), predy(ic));
           xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
+          imp(slot) = 0.0;
+          // beyond the capture distance a candidate is never selected, nor compared with one that
+          // is (below): its target and inverse mass are not needed (the mesoscale case: 2/3 of them)
+          if (!(pr.gap < capture && pr.gap > -capture)) {
+            w(slot) = 0.0, gt(slot) = 0.0;
+            continue;
+          }
           // the gap at the start of the step, at the same point and along the same normal
           const int a = n0(g), b = n1(g);
           const Real cx = st.node_x(a) + pr.xi * (st.node_x(b) - st.node_x(a));
@@ -369,7 +383,6 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           node_impulse_response(st, b, pr.nx, pr.ny, rx, ry);
           wb = rx * pr.nx + ry * pr.ny;
           w(slot) = ws + (1.0 - pr.xi) * (1.0 - pr.xi) * wa + pr.xi * pr.xi * wb;
-          imp(slot) = 0.0;
         }
         for (int slot = first(i); slot < first(i + 1); ++slot) {
           const int g = cand(slot);
@@ -396,6 +409,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const int sweeps = pushing > 0 ? p_.iterations : 0;
   if (sweeps > 0) build_pairs();
   const auto pslot = pair_slot_, pslave = pair_slave_, ioff = inc_off_, inc = inc_, act = act_;
+  const auto iw = inc_w_, inx = inc_nx_, iny = inc_ny_;
   const auto pia = p_ia_, pib = p_ib_;
   const auto pxi = p_xi_, pnx = p_nx_, pny = p_ny_, pgs = p_gs_, pgt = p_gt_, pw = p_w_;
   const auto pimp = p_imp_;
@@ -432,10 +446,10 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           "crush::contact_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) { pair_update(k); });
     ++swept;
     Kokkos::parallel_for(
-        "crush::contact_node_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
+        "crush::contact_node_sums", zone_policy(nact_), KOKKOS_LAMBDA(const int j) {
           const int i = act(j);
           Real sx, sy;
-          incidence_impulse_sum(i, ioff, inc, pxi, pnx, pny, pimp, sx, sy);
+          incidence_impulse_sum(i, ioff, inc, iw, inx, iny, pimp, sx, sy);
           px(i) = sx, py(i) = sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
@@ -520,6 +534,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
     return;
   }
   const auto pslot = pair_slot_, pslave = pair_slave_, ioff = inc_off_, inc = inc_, act = act_;
+  const auto iw = inc_w_, inx = inc_nx_, iny = inc_ny_;
   const auto pia = p_ia_, pib = p_ib_;
   const auto pxi = p_xi_, pnx = p_nx_, pny = p_ny_, pw = p_w_, pimp = p_imp_, kimp = p_kimp_;
   Kokkos::parallel_for(
@@ -527,7 +542,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // the pairs that bounce, once (the sweeps used to test every pair every sweep): a pair that
   // pushed and was closing at the step start (u_0 = 2 ubar - u); one that was at rest or opening is
   // released by its own stress (the release wave), never held. In pair order: the same sweeps.
-  const auto reb = rebound_;
+  const auto reb = rebound_, bounce = bounce_;
   const int np = npair_;
   int nreb = 0;
   Kokkos::parallel_scan(
@@ -544,9 +559,23 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
           yes = ox * pnx(k) + oy * pny(k) < 0.0;
         }
         if (final && yes) reb(acc) = k;
+        if (final) bounce(k) = yes ? 1 : 0;
         acc += yes ? 1 : 0;
       },
       nreb);
+  // the nodes with an incidence on a bouncing pair: the only ones whose rebound sums can be nonzero
+  // (every other node's change stays the 0 it was given in 1)
+  const auto rnodes = rnodes_;
+  int nrn = 0;
+  Kokkos::parallel_scan(
+      "crush::contact_rebound_nodes", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j, int& acc, const bool final) {
+        const int i = act(j);
+        bool any = false;
+        for (int q = ioff(i); q < ioff(i + 1) && !any; ++q) any = bounce(inc(q)) != 0;
+        if (final && any) rnodes(acc) = i;
+        acc += any ? 1 : 0;
+      },
+      nrn);
   // converged as the main sweeps: no pair's residual normal velocity would move its gap by more
   // than tol in a step
   const Real tol = p_.sweep_tolerance * capture_;
@@ -581,10 +610,10 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
           "crush::contact_rebound_impulses", RangePolicy(0, nreb), KOKKOS_LAMBDA(const int j) { rebound_update(j); });
     ++swept;
     Kokkos::parallel_for(
-        "crush::contact_rebound_sums", RangePolicy(0, nact_), KOKKOS_LAMBDA(const int j) {
-          const int i = act(j);
+        "crush::contact_rebound_sums", RangePolicy(0, nrn), KOKKOS_LAMBDA(const int j) {
+          const int i = rnodes(j);
           Real sx, sy;  // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
-          incidence_impulse_sum(i, ioff, inc, pxi, pnx, pny, kimp, sx, sy);
+          incidence_impulse_sum(i, ioff, inc, iw, inx, iny, kimp, sx, sy);
           sx = -sx, sy = -sy;
           Real rx, ry;
           node_impulse_response(st, bnodes(i), sx, sy, rx, ry);

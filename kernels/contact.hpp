@@ -130,10 +130,12 @@ class Contact : public NodeForceContributor {
   View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_;
   View1<int> sel_;
   // the selected pairs of this step, compact (build_pairs): per pair its slot and slave; per
-  // boundary node its incidences (slot << 2 | role: 0 slave, 1 segment start, 2 segment end) in
-  // the order the sums add them; the nodes that have any
+  // boundary node its incidences (the pair, its weight: 1 as the slave, -(1 - xi) the segment's start,
+  // -xi its end; the normal) in the order the sums add them; the nodes that have any
   View1<int> pair_first_, pair_slot_, pair_slave_, inc_off_, inc_, act_, pcount_, icount_;
+  View1<Real> inc_w_, inc_nx_, inc_ny_;  // per incidence: signed shape weight and the pair's normal
   View1<int> rebound_;             // the pairs that pushed and were closing at the step start (after_advance)
+  View1<int> bounce_, rnodes_;     // per pair: does it bounce; the boundary nodes of the bouncing pairs
   // what the sweeps read, copied in pair order (contiguous: the slot arrays are gathered once, not
   // every sweep): the segment's boundary nodes, xi, normal, predicted and target gaps, inverse mass,
   // the impulse and the rebound impulse; slot -> pair

@@ -147,7 +147,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
   const Real reach2 = reach * reach;
   int overflow = 0;
   Kokkos::parallel_reduce(
-      "crush::contact_candidates", RangePolicy(0, nb),
+      "crush::contact_candidates", zone_policy(nb),
       KOKKOS_LAMBDA(const int i, int& over) {
         const int s = bnodes(i);
         const Real px = nx(s), py = ny(s);
