@@ -11,7 +11,7 @@
 # key; README "Mesoscale case" says why and shows the studies they come from):
 #  - specimen width 2.4 mm (mesh.layers.width: 20 grains across; the width study 1.2 / 2.4 / 4.8 mm,
 #    inputs/sweeps/meso_width.yaml);
-#  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 to 6, meso_resolution.yaml: the
+#  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 to 8, meso_resolution.yaml: the
 #    transmitted onset converges at 5-6, 0.45 us earlier; 3 x 3 keeps the 12 us case within 60 s);
 #  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones (the
 #    grains' zone size where they touch it), flyer and backing in 50 um zones (they carry the wave);
