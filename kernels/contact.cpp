@@ -69,6 +69,26 @@ KOKKOS_INLINE_FUNCTION void incidence_impulse_sum(int i, const View1<int>& ioff,
   }
 }
 
+// One Jacobi sweep of n independent updates, f(k) returning update k's residual (at the iterate it
+// started from): the residuals' max when a tolerance asks for it (a reduction, exact, so the same on
+// any number of threads; on a GPU a host sync), else a plain launch and 0. The impulse sweeps and the
+// rebound's share it.
+template <class F>
+Real jacobi_sweep(const char* name, int n, bool want_max, const F& f) {
+  Real m = 0.0;
+  if (want_max)
+    Kokkos::parallel_reduce(
+        name, RangePolicy(0, n),
+        KOKKOS_LAMBDA(const int k, Real& mm) {
+          const Real r = f(k);
+          mm = r > mm ? r : mm;
+        },
+        Kokkos::Max<Real>(m));
+  else
+    Kokkos::parallel_for(name, RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { f(k); });
+  return m;
+}
+
 // node -> its index in the surface's boundary-node list (-1: not on a surface)
 View1<int> boundary_index(int num_nodes, const Surface& s) {
   View1<int> bidx("contact_node_bidx", num_nodes);
@@ -432,18 +452,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
     return r;
   };
   for (int it = 0; it < sweeps; ++it) {
-    Real moved = 0.0;  // the residual's max only when a tolerance asks (on a GPU a reduction is a sync)
-    if (tol > 0.0)
-      Kokkos::parallel_reduce(
-          "crush::contact_impulses", RangePolicy(0, npair_),
-          KOKKOS_LAMBDA(const int k, Real& m) {
-            const Real r = pair_update(k);
-            m = r > m ? r : m;
-          },
-          Kokkos::Max<Real>(moved));
-    else
-      Kokkos::parallel_for(
-          "crush::contact_impulses", RangePolicy(0, npair_), KOKKOS_LAMBDA(const int k) { pair_update(k); });
+    const Real moved = jacobi_sweep("crush::contact_impulses", npair_, tol > 0.0, pair_update);
     ++swept;
     Kokkos::parallel_for(
         "crush::contact_node_sums", zone_policy(nact_), KOKKOS_LAMBDA(const int j) {
@@ -596,18 +605,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
     return r;
   };
   for (int it = 0; it < p_.iterations; ++it) {
-    Real moved = 0.0;
-    if (tol > 0.0)
-      Kokkos::parallel_reduce(
-          "crush::contact_rebound_impulses", RangePolicy(0, nreb),
-          KOKKOS_LAMBDA(const int j, Real& m) {
-            const Real r = rebound_update(j);
-            m = r > m ? r : m;
-          },
-          Kokkos::Max<Real>(moved));
-    else
-      Kokkos::parallel_for(
-          "crush::contact_rebound_impulses", RangePolicy(0, nreb), KOKKOS_LAMBDA(const int j) { rebound_update(j); });
+    const Real moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
     ++swept;
     Kokkos::parallel_for(
         "crush::contact_rebound_sums", RangePolicy(0, nrn), KOKKOS_LAMBDA(const int j) {
