@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "deck.hpp"
 #include "packing.hpp"
 #include "problem.hpp"
@@ -92,6 +94,18 @@ std::vector<std::string> foreign_entries(const fs::path& d) {
 bool is_crush_run_dir(const fs::path& d) {
   if (fs::is_regular_file(d / kRunMarker)) return true;
   return fs::is_regular_file(d / "summary.json") && foreign_entries(d).empty();
+}
+
+// How the run in a directory ended, from its summary.json ("status": completed, failed, interrupted,
+// max_cycles), for messages; "status unknown" if it cannot be read.
+std::string run_status_of(const fs::path& d) {
+  try {
+    std::ifstream in(d / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.contains("status") && j["status"].is_string()) return j["status"].get<std::string>();
+  } catch (const std::exception&) {
+  }
+  return "status unknown";
 }
 
 // The identity in a run directory's marker ("" if none).
@@ -451,8 +465,11 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "crush: %s; outputs so far in %s\ncrush: continue with: crush run --restart %s\n",
                        R.message.c_str(), written.c_str(), written.c_str());
         }
-        if (keep_previous)
-          std::fprintf(stderr, "crush: the previous completed run in %s is kept (this run did not complete)\n", dir.c_str());
+        if (keep_previous) {
+          const std::string was = run_status_of(dir);
+          std::fprintf(stderr, "crush: the previous run in %s (%s) is kept (this run did not complete)\n", dir.c_str(),
+                       was.c_str());
+        }
         const fs::path& dir_out = written;
         std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e (%.2e of %.2e %s)\n",
                     P.title.empty() ? deck_file.c_str() : P.title.c_str(), R.status.c_str(), R.cycles, R.t, R.wall,

@@ -385,6 +385,11 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
         if (!mirror_z) area(n) = 1;
       }
     for (int n : axis) area(n) = 1;
+    // hydro.rz_mass: area: every node by its area mass (LANL PENNANT's area-weighted scheme whole):
+    // spherical symmetry on an equal-angle polar mesh for any viscosity, but a point blast at the
+    // origin tangles (README, rz geometry)
+    if (root.child("hydro").str("rz_mass") == "area")
+      for (int n = 0; n < nn; ++n) area(n) = 1;
     Kokkos::deep_copy(P.mesh.node_rz_area, area);
   }
   for (int n = 0; n < nn; ++n) {  // initial velocity consistent with the constraint

@@ -354,6 +354,10 @@ std::vector<KeySpec> build() {
   k.push_back(boolean("hydro.edge_limiter", "true",
                       "edge viscosity: Caramana-Shashkov-Whalen's limiter (off where the velocity jump varies smoothly "
                       "from edge to edge: uniform compression, ramps), so it acts on shocks only"));
+  k.push_back(choice("hydro.rz_mass", "radius|area", "radius",
+                     "rz only: the mass a node off the axis accelerates with: radius = m_V / r (its true mass over "
+                     "its radius; robust for point blasts on the axis), area = its area mass sum rho A_c (PENNANT's; "
+                     "keeps spherical symmetry on polar meshes for either viscosity, fails a point blast at the origin)"));
   k.push_back(real("hydro.q1", "", "0.1", 0, 10, "linear viscosity coefficient"));
   k.push_back(real("hydro.q2", "", "1.0", 0, 10, "quadratic viscosity coefficient"));
   k.push_back(real("hydro.q_gamma", "", "1.6666666666666667", 1, 10,

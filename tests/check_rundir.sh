@@ -38,7 +38,7 @@ cp "$work/run/summary.json" "$work/summary.before"
   >/dev/null 2>"$work/e3"; rc=$?
 [ $rc -eq 3 ] || bad "the failing rerun exited $rc, not 3"
 cmp -s "$work/summary.before" "$work/run/summary.json" && grep -q '"completed"' "$work/run/summary.json" \
-  && [ -f "$work/run.partial/summary.json" ] && grep -q "previous completed run" "$work/e3" \
+  && [ -f "$work/run.partial/summary.json" ] && grep -q "previous run in .*(completed) is kept" "$work/e3" \
   && ok "a failed rerun keeps the completed run; the failure is in run.partial" || bad "completed run lost: $(cat "$work/e3")"
 # ... and a rerun that completes replaces it
 "$exe" run "$deck" --out "$work/run" --quiet --set time.end=0.1 >/dev/null 2>&1 || bad "completing rerun"

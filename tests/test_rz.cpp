@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "exact/lagrange1d.hpp"
 #include "exact/sedov.hpp"
 #include "geometry.hpp"
 #include "helpers.hpp"
@@ -266,6 +267,98 @@ TEST(RzVerification, SphericalNohLikePennant) {
     EXPECT_LT((hi - lo) / lo, 0.005) << "ring r = " << ring;
     if (!std::isnan(axis)) EXPECT_NEAR(axis, r.zones.rho[mid], 0.02 * r.zones.rho[mid]) << "axis ray, r = " << ring;
   }
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
+namespace {
+// Spherical Noh's final zones by shells about the origin, and the spread of one ring's densities
+// off the axis ray (the ring through the zone nearest r0 on the 45-degree ray).
+struct NohShells {
+  const RunOut& r;
+  std::vector<double> rad, th;
+  explicit NohShells(const RunOut& run) : r(run) {
+    for (size_t z = 0; z < r.zones.rho.size(); ++z)
+      rad.push_back(std::hypot(r.zones.cx[z], r.zones.cy[z])), th.push_back(std::atan2(r.zones.cy[z], r.zones.cx[z]));
+  }
+  double shell(double r0, double halfwidth = 0.005) const {
+    double s = 0;
+    int n = 0;
+    for (size_t z = 0; z < rad.size(); ++z)
+      if (std::fabs(rad[z] - r0) < halfwidth) s += r.zones.rho[z], ++n;
+    return n ? s / n : NAN;
+  }
+  double ring_spread(double r0, double theta_min) const {
+    size_t mid = 0;
+    double best = 1e300;
+    for (size_t z = 0; z < rad.size(); ++z)
+      if (std::fabs(th[z] - M_PI / 4) < 0.03 && std::fabs(rad[z] - r0) < best) best = std::fabs(rad[z] - r0), mid = z;
+    double lo = 1e300, hi = -1e300;
+    for (size_t z = 0; z < rad.size(); ++z)
+      if (std::fabs(rad[z] - rad[mid]) < 2e-3 * rad[mid] && th[z] > theta_min)
+        lo = std::min(lo, r.zones.rho[z]), hi = std::max(hi, r.zones.rho[z]);
+    return (hi - lo) / lo;
+  }
+};
+}  // namespace
+
+TEST(RzVerification, SphericalNohDeficitIsTheOneDimensionalSchemes) {
+  // What a viscosity of PENNANT's form (q1 0.1, q2 1.0) does on 100 radial zones of a 1D spherical
+  // Noh problem, computed by an independent 1D Lagrangian code (exact/lagrange1d.hpp): the smeared
+  // shock in converging flow leaves 47.8 / 51.7 / 53.4 / 54.8 at 0.3 / 0.5 / 0.7 / 0.9 of the shock
+  // radius (exact 64), converging at first order (200 zones: 55.1 / 57.3 / 58.4 / 58.9). crush's rz
+  // run on PENNANT's 30 x 100 pie must give the 1D answer (measured 1.0-1.9 above it): its deficit
+  // is the viscosity's on that radial zoning, not the rz scheme's; a 2D rz error (a wrong hoop
+  // weighting, a broken axis) would move it by far more.
+  const double rs = 0.2;
+  const Lagrange1D d100 = noh_1d(2, 100, 0.6), d200 = noh_1d(2, 200, 0.6), d400 = noh_1d(2, 400, 0.6);
+  auto at = [](const Lagrange1D& d, double x) { return profile_at(d.rc, d.rho, x); };
+  // the reference converges to Noh's exact 64 at first order: the deficit halves with dr
+  for (double f : {0.5, 0.7, 0.9}) {
+    const double e1 = 64 - at(d100, f * rs), e2 = 64 - at(d200, f * rs), e4 = 64 - at(d400, f * rs);
+    EXPECT_NEAR(e1 / e2, 2.0, 0.5) << f;
+    EXPECT_NEAR(e2 / e4, 2.0, 0.5) << f;
+  }
+  const RunOut r = run_deck("verification/noh_spherical.yaml");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const NohShells s(r);
+  std::string rec;
+  for (double f : {0.3, 0.5, 0.7, 0.9}) {
+    const double ref = at(d100, f * rs), got = s.shell(f * rs);
+    rec += std::to_string(got) + "/" + std::to_string(ref) + " ";
+    EXPECT_GT(got - ref, -1.0) << f;
+    EXPECT_LT(got - ref, 3.0) << f;
+  }
+  RecordProperty("crush_vs_1d_at_0.3_0.5_0.7_0.9", rec);
+}
+
+TEST(RzVerification, SphericalNohEdgeViscosityWithAreaMasses) {
+  // hydro.rz_mass: area (every node by its area mass, PENNANT's scheme whole) keeps spherical
+  // symmetry for the edge viscosity too, which tangles the axis row with the default radius masses
+  // (README): on PENNANT's mesh and coefficients 55.1 at half the shock radius (PENNANT 54) and
+  // 56.5-57.2 behind the shock (PENNANT 55-58); the origin's wall heating is deeper (11.4, PENNANT 22).
+  const RunOut r = run_deck("verification/noh_spherical.yaml", {"hydro.viscosity=edge", "hydro.rz_mass=area"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const NohShells s(r);
+  const double rs = 0.2;
+  RecordProperty("rho_0.3_0.5_0.7_0.9", std::to_string(s.shell(0.3 * rs)) + " " + std::to_string(s.shell(0.5 * rs)) +
+                                             " " + std::to_string(s.shell(0.7 * rs)) + " " + std::to_string(s.shell(0.9 * rs)));
+  EXPECT_GE(s.shell(0.5 * rs), 54.0);                                     // PENNANT 54
+  for (double f : {0.7, 0.9}) EXPECT_GT(s.shell(f * rs), 56.0) << f;      // PENNANT 55-58
+  for (double f : {0.3, 0.5, 0.7, 0.9}) EXPECT_LT(s.shell(f * rs), 64.0) << f;
+  for (double r0 : {0.1, 0.14, 0.18}) EXPECT_LT(s.ring_spread(r0, -1.0), 0.01) << r0;  // the axis ray included
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
+TEST(RzVerification, SphericalNohOnSixtyWedgesRunsWithAreaMasses) {
+  // 60 wedges (1.5 degrees) tangle the axis row at the origin at t = 0.033 with the default radius
+  // masses (README); with hydro.rz_mass: area they run, symmetric, to t = 0.3 (shock at r = 0.1;
+  // measured 47.7 at half its radius, the ring there within 1%)
+  const RunOut r = run_deck("verification/noh_spherical.yaml",
+                            {"hydro.rz_mass=area", "mesh.polar.ntheta=60", "time.end=0.3"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const NohShells s(r);
+  for (double r0 : {0.05, 0.07}) EXPECT_LT(s.ring_spread(r0, -1.0), 0.02) << r0;
+  EXPECT_GT(s.shell(0.05), 45.0);
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
 
