@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "exact/lagrange1d.hpp"
 #include "exact/riemann.hpp"
 #include "exact/sedov.hpp"
 #include "helpers.hpp"
@@ -84,6 +85,17 @@ TEST(Noh, CylindricalOnPolarMesh) {
   EXPECT_NEAR(mean_where(rad, r.zones.rho, 0.30, 0.32), 1.0 + 0.6 / 0.31, 0.01 * 2.94);
   EXPECT_NEAR(crossing(rad, r.zones.rho, 9.0), 0.2, 0.01);
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+  // every zone within 3% (15.52) is out of reach of a shock viscosity on 100 radial zones: an
+  // independent 1D cylindrical Lagrangian code with the same q2 1.0, q1 0 (exact/lagrange1d.hpp)
+  // leaves 14.2-15.3 between r 0.05 and 0.17 (the smeared shock's first-order deficit in converging
+  // flow; 200 zones 15.1-15.6). crush's shells (edge viscosity and limiter) lie at or above it at
+  // every radius (measured 15.2-15.7: the limiter keeps the pre-shock flow cold)
+  const Lagrange1D d = noh_1d(1, 100, 0.6, 5.0 / 3.0, 0.0, 1.0);
+  for (double x : {0.05, 0.07, 0.1, 0.13, 0.15, 0.17}) {
+    const double ref = profile_at(d.rc, d.rho, x), got = mean_where(rad, r.zones.rho, x - 0.005, x + 0.005);
+    EXPECT_GT(got, ref - 0.05) << x;
+    EXPECT_LT(ref, 0.97 * 16.0) << x;  // the premise: on 100 zones the 1D scheme itself is short of 3%
+  }
 }
 
 TEST(EdgeViscosity, SugarContinuumRunsToTheEndAndMatchesTheTensorForm) {
