@@ -5,6 +5,7 @@ tests/exact/lagrange1d.hpp, written again here for the picture).
 
   /usr/bin/python3 drivers/plot_noh.py RUN_DIR[=LABEL] [RUN_DIR[=LABEL] ...] --out FILE.png
       [--geometry spherical|cylindrical] [--t 0.6] [--nr 100] [--q1 0.1] [--q2 1.0]
+      [--band 0.10] (the shaded band below the exact density)
       [--pennant]   (mark LANL PENNANT's measured profile: 22 / 54 / 55-58, spherical only)
 
 Each RUN_DIR is a crush run directory (its final_zones.csv: zone centres x, y and rho). Never
@@ -83,6 +84,7 @@ def main():
     ap.add_argument("--nr", type=int, default=100)
     ap.add_argument("--q1", type=float, default=0.1)
     ap.add_argument("--q2", type=float, default=1.0)
+    ap.add_argument("--band", type=float, default=0.10, help="the shaded band below exact (0.10: 10%%)")
     ap.add_argument("--pennant", action="store_true")
     ap.add_argument("--force", action="store_true")
     a = ap.parse_args()
@@ -101,7 +103,7 @@ def main():
     rr = np.linspace(1e-4, 2.0 * rs, 400)
     exact = np.where(rr < rs, post, (1.0 + a.t / rr) ** geom)
     ax.plot(rr, exact, "k-", lw=1.2, label=f"exact ({post:g} behind the shock)")
-    ax.axhspan(0.9 * post, post, color="0.9", zorder=0, label="within 10% of exact")
+    ax.axhspan((1.0 - a.band) * post, post, color="0.9", zorder=0, label=f"within {100 * a.band:g}% of exact")
     for nr in (a.nr, 2 * a.nr):
         rc, rho = lagrange_1d(geom, nr, a.t, q1=a.q1, q2=a.q2)
         ax.plot(rc, rho, "--", lw=1.2, label=f"1D Lagrangian code, {nr} zones, q1 {a.q1:g} q2 {a.q2:g}")
