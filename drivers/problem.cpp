@@ -674,6 +674,8 @@ Problem build_problem(const Deck& deck) {
   const DeckNode root = deck.root();
   P.title = root.str("title");
   P.hp.geometry = root.str("geometry") == "rz" ? kRz : kPlanar;
+  if (P.hp.geometry != kRz && root.child("hydro").has("rz_mass"))
+    root.child("hydro").fail("rz_mass", "applies to geometry: rz only (this deck is planar): remove it or set geometry: rz");
   read_materials(root, P);
   const Regions R = read_regions(root, P);
   const HostMesh hm = build_host_mesh(root, P, deck.file());
