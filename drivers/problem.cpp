@@ -145,6 +145,7 @@ struct RegionInit {
   double rho, e;
   bool has_e;
   double p, u, v, vr, chi;
+  double alpha;  // homologous expansion rate: u += alpha (x, y)
 };
 struct Regions {
   std::vector<RegionInit> init;
@@ -176,7 +177,7 @@ Regions read_regions(const DeckNode& root, Problem& P) {
     if (M.eos.type == kEosMieGruneisen && M.eos.s > 0.0 && 1.0 - M.eos.s * (1.0 - M.eos.rho0 / rhos) <= 1.0e-3)
       node.fail("rho", "initial density is beyond the Mie-Grueneisen Hugoniot limit rho0 s/(s-1)");
     R.init.push_back({rho0, node.has("e") ? node.real("e") : 0.0, node.has("e"), node.has("p") ? node.real("p") : 0.0,
-                      vel[0], vel[1], node.real("radial_velocity"), chi});
+                      vel[0], vel[1], node.real("radial_velocity"), chi, node.real("expansion_rate")});
     R.node.push_back(node);
     P.region_names.push_back(name);
     P.region_material.push_back(mi);
@@ -294,6 +295,7 @@ void initial_velocities(Problem& P, const HostMesh& hm, const Regions& R, std::v
       const double r = std::hypot(hm.x[n], hm.y[n]);
       double uu = ri.u, vv = ri.v;
       if (ri.vr != 0.0 && r > 0.0) uu += ri.vr * hm.x[n] / r, vv += ri.vr * hm.y[n] / r;
+      if (ri.alpha != 0.0) uu += ri.alpha * hm.x[n], vv += ri.alpha * hm.y[n];
       const double c = std::max(hcm(4 * z + k), 1e-300);
       mu[n] += c * uu, mv[n] += c * vv, mm[n] += c;
     }

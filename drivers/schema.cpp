@@ -266,6 +266,9 @@ std::vector<KeySpec> build() {
   k.push_back(reals("regions.*.velocity", "cm/us", "0,0", -inf, inf, "initial velocity [u, v]"));
   k.push_back(real("regions.*.radial_velocity", "cm/us", "0", -inf, inf,
                    "added initial velocity along the unit vector from the origin (negative = inward)"));
+  k.push_back(real("regions.*.expansion_rate", "1/us", "0", -inf, inf,
+                   "added homologous initial velocity alpha (x, y) about the origin: a uniform expansion (> 0) or "
+                   "compression (< 0); in rz the spherical one (u_z = alpha z, u_r = alpha r)"));
 
   // ---- initial conditions ----
   k.push_back(sec("initial", "extra initial conditions"));

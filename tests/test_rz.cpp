@@ -362,6 +362,38 @@ TEST(RzVerification, SphericalNohOnSixtyWedgesRunsWithAreaMasses) {
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
 
+TEST(RzVerification, UniformExpansionKeepsSphericalSymmetry) {
+  // inputs/verification/expansion_spherical.yaml: a gas ball (gamma 5/3, rho 1, p 0.1, radius 1)
+  // given u = alpha (z, r), alpha 1, to t = 1 on a 30 x 50 pie. The core, not yet reached by the
+  // rarefaction from the free surface (r < 1.2 at t = 1), expands homologously: rho = 1 / (1 + t)^3 = 1/8 exactly
+  // (uniform pressure: no net force; no compression: no viscosity) and p = 0.1 rho^(5/3); the
+  // rarefaction and the surface against an independent 1D spherical Lagrangian code on the same
+  // 50 radial zones; every ring of zones the same on every ray.
+  const RunOut r = run_deck("verification/expansion_spherical.yaml");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const NohShells s(r);
+  const double rho_c = 1.0 / 8.0, p_c = 0.1 * std::pow(rho_c, 5.0 / 3.0);
+  int core = 0;
+  for (size_t z = 0; z < s.rad.size(); ++z)
+    if (s.rad[z] < 1.2) {
+      ++core;
+      EXPECT_NEAR(r.zones.rho[z], rho_c, 1e-9 * rho_c) << "zone " << z << " r " << s.rad[z];
+      // the adiabat p dV with the half-step pressure: the integrator's second-order error, 2.2e-6
+      EXPECT_NEAR(r.zones.p[z], p_c, 2e-5 * p_c) << "zone " << z;
+    }
+  EXPECT_GT(core, 600);
+  const Lagrange1D d = lagrange_1d(2, 50, 1.0, 1.0, 0.1 / (2.0 / 3.0), [](double x) { return x; }, true);
+  double surf = 0.0;
+  for (size_t n = 0; n < r.node_x.size(); ++n) surf = std::max(surf, std::hypot(r.node_x[n], r.node_y[n]));
+  RecordProperty("surface_crush_1d", std::to_string(surf) + " " + std::to_string(d.rn.back()));
+  EXPECT_NEAR(surf, d.rn.back(), 0.005 * d.rn.back());
+  for (double x : {1.5, 1.7, 1.9}) {
+    EXPECT_NEAR(s.shell(x, 0.02), profile_at(d.rc, d.rho, x), 0.05 * profile_at(d.rc, d.rho, x)) << x;
+    EXPECT_LT(s.ring_spread(x, -1.0), 1e-3) << x;
+  }
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+}
+
 TEST(RzCell, FlyerInContactWithTheCellClosesEnergyAndMatchesTheGluedRun) {
   // the flyer as its own body meeting the cell through contact (rz impulses act on the nodes' area
   // masses; their work is charged with the nodes' radii): the energy closes, and on the axis the

@@ -14,18 +14,22 @@ namespace crush_test {
 
 struct Lagrange1D {
   std::vector<double> rc, rho, e;  // zone centres, densities, specific energies at the end
+  std::vector<double> rn;          // node radii at the end
 };
 
-// Noh's problem: rho 1, e 0, u = -u0 toward r = 0 on [0, 1] with nr zones; inflow held at r = 1.
-inline Lagrange1D noh_1d(int geom, int nr, double t_end, double gamma = 5.0 / 3.0, double q1 = 0.1,
-                         double q2 = 1.0, double q_gamma = 5.0 / 3.0, double cfl = 0.5, double u0 = 1.0) {
+// A uniform gas ball (rho0, e0) on [0, 1] with nr zones and initial node velocity u(r) = u_of(r),
+// the outer node either free (the pressure outside is 0) or held at its initial velocity.
+template <class U>
+inline Lagrange1D lagrange_1d(int geom, int nr, double t_end, double rho0, double e0, const U& u_of, bool free_outer,
+                              double gamma = 5.0 / 3.0, double q1 = 0.1, double q2 = 1.0,
+                              double q_gamma = 5.0 / 3.0, double cfl = 0.5) {
   const double cf = 0.25 * (q_gamma + 1.0);
   auto vol = [&](double r) { return std::pow(r, geom + 1) / (geom + 1); };
-  std::vector<double> r(nr + 1), u(nr + 1, -u0), m(nr), e(nr, 0.0), mn(nr + 1, 0.0);
-  for (int i = 0; i <= nr; ++i) r[i] = double(i) / nr;
+  std::vector<double> r(nr + 1), u(nr + 1), m(nr), e(nr, e0), mn(nr + 1, 0.0);
+  for (int i = 0; i <= nr; ++i) r[i] = double(i) / nr, u[i] = u_of(r[i]);
   u[0] = 0.0;
   for (int i = 0; i < nr; ++i) {
-    m[i] = vol(r[i + 1]) - vol(r[i]);
+    m[i] = rho0 * (vol(r[i + 1]) - vol(r[i]));
     mn[i] += 0.5 * m[i], mn[i + 1] += 0.5 * m[i];
   }
   std::vector<double> rh(nr + 1), P(nr), un(nr + 1), ub(nr + 1);
@@ -50,6 +54,7 @@ inline Lagrange1D noh_1d(int geom, int nr, double t_end, double gamma = 5.0 / 3.
     }
     un = u;
     for (int i = 1; i < nr; ++i) un[i] = u[i] + dt * std::pow(rh[i], geom) * (P[i - 1] - P[i]) / mn[i];
+    if (free_outer) un[nr] = u[nr] + dt * std::pow(rh[nr], geom) * P[nr - 1] / mn[nr];
     for (int i = 0; i <= nr; ++i) ub[i] = 0.5 * (u[i] + un[i]);
     for (int i = 0; i < nr; ++i)
       e[i] -= P[i] * (std::pow(rh[i + 1], geom) * ub[i + 1] - std::pow(rh[i], geom) * ub[i]) * dt / m[i];
@@ -58,12 +63,19 @@ inline Lagrange1D noh_1d(int geom, int nr, double t_end, double gamma = 5.0 / 3.
     t += dt;
   }
   Lagrange1D out;
+  out.rn = r;
   for (int i = 0; i < nr; ++i) {
     out.rc.push_back(0.5 * (r[i] + r[i + 1]));
     out.rho.push_back(m[i] / (vol(r[i + 1]) - vol(r[i])));
     out.e.push_back(e[i]);
   }
   return out;
+}
+
+// Noh's problem: rho 1, e 0, u = -u0 toward r = 0 on [0, 1] with nr zones; inflow held at r = 1.
+inline Lagrange1D noh_1d(int geom, int nr, double t_end, double gamma = 5.0 / 3.0, double q1 = 0.1,
+                         double q2 = 1.0, double q_gamma = 5.0 / 3.0, double cfl = 0.5, double u0 = 1.0) {
+  return lagrange_1d(geom, nr, t_end, 1.0, 0.0, [u0](double) { return -u0; }, false, gamma, q1, q2, q_gamma, cfl);
 }
 
 // Linear interpolation of a profile (rc increasing) at x.
