@@ -213,7 +213,8 @@ TEST(RzVerification, SphericalNohLikePennant) {
   // post-shock density 22 at the origin, 54 at half the shock radius, 55-58 just behind it.
   // crush (this mesh and coefficients): 22.8, 53.3, 55.5-56.2. Exact: 64 behind the shock at
   // r = t/3 = 0.2; (1 + t/r)^2 ahead of it.
-  const RunOut r = run_deck("verification/noh_spherical.yaml");
+  // (the tensor form and the default radius masses; the deck itself runs the edge form, below)
+  const RunOut r = run_deck("verification/noh_spherical.yaml", {"hydro.viscosity=tensor", "hydro.rz_mass=radius"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
   const size_t nz = r.zones.rho.size();
   std::vector<double> rad(nz), th(nz);
@@ -318,7 +319,7 @@ TEST(RzVerification, SphericalNohDeficitIsTheOneDimensionalSchemes) {
     EXPECT_NEAR(e1 / e2, 2.0, 0.5) << f;
     EXPECT_NEAR(e2 / e4, 2.0, 0.5) << f;
   }
-  const RunOut r = run_deck("verification/noh_spherical.yaml");
+  const RunOut r = run_deck("verification/noh_spherical.yaml", {"hydro.viscosity=tensor", "hydro.rz_mass=radius"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
   const NohShells s(r);
   std::string rec;
@@ -354,7 +355,7 @@ TEST(RzVerification, SphericalNohOnSixtyWedgesRunsWithAreaMasses) {
   // masses (README); with hydro.rz_mass: area they run, symmetric, to t = 0.3 (shock at r = 0.1;
   // measured 47.7 at half its radius, the ring there within 1%)
   const RunOut r = run_deck("verification/noh_spherical.yaml",
-                            {"hydro.rz_mass=area", "mesh.polar.ntheta=60", "time.end=0.3"});
+                            {"hydro.viscosity=tensor", "hydro.rz_mass=area", "mesh.polar.ntheta=60", "time.end=0.3"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
   const NohShells s(r);
   for (double r0 : {0.05, 0.07}) EXPECT_LT(s.ring_spread(r0, -1.0), 0.02) << r0;
