@@ -292,14 +292,16 @@ int main(int argc, char** argv) {
   if (cmd != "run" && cmd != "check") return usage(("unknown command '" + cmd + "'").c_str());
   std::string deck_file, out, restart_arg;
   std::vector<std::string> sets;
-  bool force = false, quiet = false;
+  bool quiet = false;
   for (size_t i = 1; i < own.size(); ++i) {
     const std::string& a = own[i];
     if (a == "--out" && i + 1 < own.size()) out = own[++i];
     else if (a == "--set" && i + 1 < own.size()) sets.push_back(own[++i]);
     else if (a.rfind("--set=", 0) == 0) sets.push_back(a.substr(6));
     else if (a == "--restart" && i + 1 < own.size() && cmd == "run") restart_arg = own[++i];
-    else if (a == "--force") force = true;
+    else if (a == "--force") {
+      // accepted for old scripts; it never lets crush delete what it did not write
+    }
     else if (a == "--quiet") quiet = true;
     else if (a == "--out" || a == "--set" || (a == "--restart" && cmd == "run"))
       return usage(("option '" + a + "' needs a value").c_str());
@@ -364,7 +366,6 @@ int main(int argc, char** argv) {
         if (out.empty()) out = "runs/" + fs::path(deck_file).stem().string();
         const fs::path dir = fs::absolute(out);
         if (fs::exists(dir) && !fs::is_directory(dir)) throw DeckError("--out " + out + ": exists and is not a directory");
-        (void)force;  // accepted for old scripts; it never lets crush delete what it did not write
         if (fs::exists(dir) && !fs::is_empty(dir) && !is_crush_run_dir(dir))
           throw DeckError("--out " + out + ": exists, is not empty and is not a crush run directory (no " + kRunMarker +
                           "): crush will not replace it; choose another directory");
