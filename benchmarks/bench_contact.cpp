@@ -153,6 +153,12 @@ void BM_Cycle_ContactGrains(benchmark::State& st) {
   const crush::Contact* contact = owned.get();
   cycle.add(std::move(owned));
   const double dt = 0.5 * g.dt;
+  // warm-up, untimed: the contact's first search allocates and first-touches its candidate arrays
+  // (at 10^4 grains ~3x a steady search), which a run of ~14 timed cycles would otherwise carry
+  for (int c = 0; c < 4; ++c) cycle.step(g.P.mesh, g.P.zs, g.P.hp, dt);
+  Kokkos::fence();
+  const double s0 = contact->stats().search_seconds, e0 = contact->stats().enforce_seconds;
+  const auto q0 = contact->stats().searches, r0 = contact->stats().searches_triggered;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
     benchmark::DoNotOptimize(cycle.step(g.P.mesh, g.P.zs, g.P.hp, dt).dt);
@@ -162,12 +168,13 @@ void BM_Cycle_ContactGrains(benchmark::State& st) {
   rate(st, g);
   const auto& cs = contact->stats();
   const double n = static_cast<double>(st.iterations());
-  st.counters["contact_share"] = (cs.search_seconds + cs.enforce_seconds) / wall;
-  st.counters["search_ms_per_cycle"] = 1e3 * cs.search_seconds / n;
-  st.counters["enforce_ms_per_cycle"] = 1e3 * cs.enforce_seconds / n;
+  const double ss = cs.search_seconds - s0, es = cs.enforce_seconds - e0;
+  st.counters["contact_share"] = (ss + es) / wall;
+  st.counters["search_ms_per_cycle"] = 1e3 * ss / n;
+  st.counters["enforce_ms_per_cycle"] = 1e3 * es / n;
   st.counters["pairs_per_grain"] = cs.active / static_cast<double>(g.P.mesh.num_bodies - 4);
-  st.counters["searches_per_cycle"] = static_cast<double>(cs.searches) / n;
-  st.counters["triggered_per_cycle"] = static_cast<double>(cs.searches_triggered) / n;
+  st.counters["searches_per_cycle"] = static_cast<double>(cs.searches - q0) / n;
+  st.counters["triggered_per_cycle"] = static_cast<double>(cs.searches_triggered - r0) / n;
 }
 
 }  // namespace
