@@ -188,7 +188,16 @@ def main():
     ap.add_argument("--plots", action=argparse.BooleanOptionalAction, default=True)
     ap.add_argument("--set", action="append", default=[], help="deck override for every run (to check the check)")
     ap.add_argument("--deck", action="append", default=[], help="only this deck (its name; repeatable)")
+    ap.add_argument("--check-references", action="store_true",
+                    help="run nothing: exit 1 naming every deck of the nightly without a stored reference")
     a = ap.parse_args()
+    if a.check_references:
+        missing = [name_of(d) for d in DECKS
+                   if not all(os.path.isfile(os.path.join(REF, f"{name_of(d)}.{x}")) for x in ("gauges.csv", "metrics.json"))]
+        for m in missing:
+            print(f"nightly: {m}: no reference in tests/reference/ (ci/nightly --deck {m} --update-reference --reason ...)")
+        print(f"nightly: {len(DECKS) - len(missing)} of {len(DECKS)} decks have references")
+        return 1 if missing else 0
     if a.update_reference and not a.reason.strip():
         print("nightly: --update-reference needs --reason \"why the gauges changed\"", file=sys.stderr)
         return 2
