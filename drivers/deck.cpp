@@ -342,6 +342,29 @@ void Deck::validate_node(const YAML::Node& n, const std::string& spath, const st
   auto err = [&](const YAML::Node& at, const std::string& key, const std::string& msg) {
     throw DeckError(location(at, key) + ": key '" + key + "': " + msg);
   };
+  // a key or value holding a control character (a raw NUL, or an escape such as "\x07" or "\0")
+  // would not survive the deck's own dump into the run directory (deck_effective.yaml), nor the
+  // CSVs and summary.json: refused, as bytes that are not UTF-8 are
+  auto refuse_control = [&](const YAML::Node& at, const std::string& key) {
+    if (!at.IsScalar()) return;
+    // (YAML's own escapes, or a raw NUL that yaml-cpp reads as one, can make bytes that are not UTF-8)
+    const size_t bad = utf8_invalid_at(at.Scalar());
+    if (bad != std::string::npos) {
+      char b[8];
+      std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(at.Scalar()[bad]));
+      err(at, key.empty() ? "<deck>" : key, std::string("holds the byte ") + b + ", which is not UTF-8 text (remove it)");
+    }
+    for (const char ch : at.Scalar()) {
+      const unsigned char c = static_cast<unsigned char>(ch);
+      if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7F) {
+        char b[8];
+        std::snprintf(b, sizeof b, "0x%02X", c);
+        err(at, key.empty() ? "<deck>" : key,
+            std::string("holds the control character ") + b + " (a deck is plain text: remove it)");
+      }
+    }
+  };
+  refuse_control(n, dpath);
   KeyType t = KeyType::Section;
   if (spec) t = spec->type;
   if (t == KeyType::Section || is_list_elem || is_named_elem) {
@@ -351,6 +374,7 @@ void Deck::validate_node(const YAML::Node& n, const std::string& spath, const st
     for (auto it = n.begin(); it != n.end(); ++it) {
       const std::string k = it->first.Scalar();
       const std::string kd = join(dpath, k);
+      refuse_control(it->first, kd);
       if (!seen.insert(k).second) err(it->first, kd, "duplicate key");
       const std::string ks = join(spath, k);
       const KeySpec* cs = find_spec(ks);
