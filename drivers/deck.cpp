@@ -162,16 +162,21 @@ size_t utf8_invalid_at(const std::string& s) {
 }
 
 namespace {
+// a byte as the messages name it: 0x0A
+std::string hex_byte(char c) {
+  char b[8];
+  std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(c));
+  return b;
+}
+
 // a deck is UTF-8 text: anything else would reach summary.json and the CSVs as bytes no reader takes
 void require_utf8(const std::string& text, const std::string& where) {
   const size_t at = utf8_invalid_at(text);
   if (at == std::string::npos) return;
   size_t line = 1, col = 1;
   for (size_t i = 0; i < at; ++i) text[i] == '\n' ? (++line, col = 1) : ++col;
-  char b[8];
-  std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(text[at]));
-  throw DeckError(where + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed text: byte " + b +
-                  " is not UTF-8 (a deck is UTF-8 text: save it so, or write the character in ASCII)");
+  throw DeckError(where + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed text: byte " +
+                  hex_byte(text[at]) + " is not UTF-8 (a deck is UTF-8 text: save it so, or write the character in ASCII)");
 }
 }  // namespace
 
@@ -348,20 +353,14 @@ void Deck::validate_node(const YAML::Node& n, const std::string& spath, const st
   auto refuse_control = [&](const YAML::Node& at, const std::string& key) {
     if (!at.IsScalar()) return;
     // (YAML's own escapes, or a raw NUL that yaml-cpp reads as one, can make bytes that are not UTF-8)
-    const size_t bad = utf8_invalid_at(at.Scalar());
-    if (bad != std::string::npos) {
-      char b[8];
-      std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned char>(at.Scalar()[bad]));
-      err(at, key.empty() ? "<deck>" : key, std::string("holds the byte ") + b + ", which is not UTF-8 text (remove it)");
-    }
-    for (const char ch : at.Scalar()) {
+    const std::string& v = at.Scalar();
+    const std::string& name = key.empty() ? std::string("<deck>") : key;
+    const size_t bad = utf8_invalid_at(v);
+    if (bad != std::string::npos) err(at, name, "holds the byte " + hex_byte(v[bad]) + ", which is not UTF-8 text (remove it)");
+    for (const char ch : v) {
       const unsigned char c = static_cast<unsigned char>(ch);
-      if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7F) {
-        char b[8];
-        std::snprintf(b, sizeof b, "0x%02X", c);
-        err(at, key.empty() ? "<deck>" : key,
-            std::string("holds the control character ") + b + " (a deck is plain text: remove it)");
-      }
+      if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7F)
+        err(at, name, "holds the control character " + hex_byte(ch) + " (a deck is plain text: remove it)");
     }
   };
   refuse_control(n, dpath);

@@ -95,14 +95,14 @@ add_test(NAME Nightly.QuickGaugeRegression
 crush_script_test(Nightly.DetectsAChangedGaugeHistory check_nightly_detects.sh nightly_perturbed)
 # ... and that a round-off-level change is not a regression: one ulp of the flyer velocity (not the
 # hydro.cfl ulps the references' round-off spread was measured with) in both sugar decks.
-# every deck the nightly runs has a stored reference (a deck added without one made it report
-# REGRESSIONS for three contact decks until session 19)
-add_test(NAME Nightly.EveryDeckHasAReference
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --check-references)
 add_test(NAME Nightly.RoundOffIsNotARegression
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --deck sugar_continuum --deck sugar_continuum_classic
                  --no-plots --crush $<TARGET_FILE:crush> --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_roundoff
                  --set "regions.flyer.velocity=[0.029500000000000002, 0.0]")
+# Every deck the nightly runs has a stored reference (a deck added without one made it report
+# REGRESSIONS for three contact decks until session 19).
+add_test(NAME Nightly.EveryDeckHasAReference
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --check-references)
 set_tests_properties(Nightly.QuickGaugeRegression Nightly.DetectsAChangedGaugeHistory Nightly.RoundOffIsNotARegression
                      PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 crush_script_test(Sweep.FailedRunIsReportedOthersContinue check_sweep.sh sweep)

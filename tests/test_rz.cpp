@@ -208,6 +208,45 @@ TEST(RzCell, SugarCellOnTheAxisMatchesTheStripUntilTheEdgeReleaseArrives) {
   }
 }
 
+namespace {
+// Spherical Noh's final zones by shells about the origin, and the rings of zones at one radius.
+struct NohShells {
+  const RunOut& r;
+  std::vector<double> rad, th;
+  explicit NohShells(const RunOut& run) : r(run) {
+    for (size_t z = 0; z < r.zones.rho.size(); ++z)
+      rad.push_back(std::hypot(r.zones.cx[z], r.zones.cy[z])), th.push_back(std::atan2(r.zones.cy[z], r.zones.cx[z]));
+  }
+  double shell(double r0, double halfwidth = 0.005) const {
+    double s = 0;
+    int n = 0;
+    for (size_t z = 0; z < rad.size(); ++z)
+      if (std::fabs(rad[z] - r0) < halfwidth) s += r.zones.rho[z], ++n;
+    return n ? s / n : NAN;
+  }
+  // the ring of zones at the radius of the zone nearest r0 on the 45-degree ray: that zone's density,
+  // the spread (max - min) / min of the ring's zones at angles above theta_min, and the density of
+  // its zone on the axis ray (theta <= 0.06; NAN if none)
+  struct Ring {
+    double radius, mid, spread, axis;
+  };
+  Ring ring(double r0, double theta_min) const {
+    size_t mid = 0;
+    double best = 1e300;
+    for (size_t z = 0; z < rad.size(); ++z)
+      if (std::fabs(th[z] - M_PI / 4) < 0.03 && std::fabs(rad[z] - r0) < best) best = std::fabs(rad[z] - r0), mid = z;
+    double lo = 1e300, hi = -1e300, axis = NAN;
+    for (size_t z = 0; z < rad.size(); ++z) {
+      if (std::fabs(rad[z] - rad[mid]) >= 2e-3 * rad[mid]) continue;
+      if (th[z] > theta_min) lo = std::min(lo, r.zones.rho[z]), hi = std::max(hi, r.zones.rho[z]);
+      if (th[z] <= 0.06) axis = r.zones.rho[z];
+    }
+    return {rad[mid], r.zones.rho[mid], (hi - lo) / lo, axis};
+  }
+  double ring_spread(double r0, double theta_min) const { return ring(r0, theta_min).spread; }
+};
+}  // namespace
+
 TEST(RzVerification, SphericalNohLikePennant) {
   // PENNANT's own test/noh deck (rz, 30 x 100 pie, q1 0.1, q2 1.0, t 0.6), measured with PENNANT:
   // post-shock density 22 at the origin, 54 at half the shock radius, 55-58 just behind it.
@@ -216,17 +255,10 @@ TEST(RzVerification, SphericalNohLikePennant) {
   // (the tensor form and the default radius masses; the deck itself runs the edge form, below)
   const RunOut r = run_deck("verification/noh_spherical.yaml", {"hydro.viscosity=tensor", "hydro.rz_mass=radius"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const NohShells sh(r);
   const size_t nz = r.zones.rho.size();
-  std::vector<double> rad(nz), th(nz);
-  for (size_t z = 0; z < nz; ++z)
-    rad[z] = std::hypot(r.zones.cx[z], r.zones.cy[z]), th[z] = std::atan2(r.zones.cy[z], r.zones.cx[z]);
-  auto shell = [&](double r0, double halfwidth) {
-    double s = 0;
-    int n = 0;
-    for (size_t z = 0; z < nz; ++z)
-      if (std::fabs(rad[z] - r0) < halfwidth) s += r.zones.rho[z], ++n;
-    return n ? s / n : NAN;
-  };
+  const std::vector<double>&rad = sh.rad, &th = sh.th;
+  auto shell = [&](double r0, double halfwidth) { return sh.shell(r0, halfwidth); };
   const double rs = 0.2;
   RecordProperty("rho_origin_half_behind", std::to_string(shell(0.0, 0.005)) + " " + std::to_string(shell(0.1, 0.005)) +
                                                " " + std::to_string(shell(0.18, 0.005)));
@@ -254,53 +286,13 @@ TEST(RzVerification, SphericalNohLikePennant) {
   // axis from r = 0.06 on (area-weighted momentum keeps it on an equiangular mesh); the ray along
   // the axis, within 2%
   for (double r0 : {0.06, 0.1, 0.14, 0.18, 0.3}) {
-    size_t mid = 0;  // the zone nearest r0 on the 45-degree ray: its ring's radius
-    double best = 1e300;
-    for (size_t z = 0; z < nz; ++z)
-      if (std::fabs(th[z] - M_PI / 4) < 0.03 && std::fabs(rad[z] - r0) < best) best = std::fabs(rad[z] - r0), mid = z;
-    const double ring = rad[mid];
-    double lo = 1e300, hi = -1e300, axis = NAN;
-    for (size_t z = 0; z < nz; ++z) {
-      if (std::fabs(rad[z] - ring) > 2e-3 * ring) continue;
-      if (th[z] > 0.06) lo = std::min(lo, r.zones.rho[z]), hi = std::max(hi, r.zones.rho[z]);
-      else axis = r.zones.rho[z];
-    }
-    EXPECT_LT((hi - lo) / lo, 0.005) << "ring r = " << ring;
-    if (!std::isnan(axis)) EXPECT_NEAR(axis, r.zones.rho[mid], 0.02 * r.zones.rho[mid]) << "axis ray, r = " << ring;
+    const NohShells::Ring g = sh.ring(r0, 0.06);
+    EXPECT_LT(g.spread, 0.005) << "ring r = " << g.radius;
+    if (!std::isnan(g.axis)) EXPECT_NEAR(g.axis, g.mid, 0.02 * g.mid) << "axis ray, r = " << g.radius;
   }
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
 
-namespace {
-// Spherical Noh's final zones by shells about the origin, and the spread of one ring's densities
-// off the axis ray (the ring through the zone nearest r0 on the 45-degree ray).
-struct NohShells {
-  const RunOut& r;
-  std::vector<double> rad, th;
-  explicit NohShells(const RunOut& run) : r(run) {
-    for (size_t z = 0; z < r.zones.rho.size(); ++z)
-      rad.push_back(std::hypot(r.zones.cx[z], r.zones.cy[z])), th.push_back(std::atan2(r.zones.cy[z], r.zones.cx[z]));
-  }
-  double shell(double r0, double halfwidth = 0.005) const {
-    double s = 0;
-    int n = 0;
-    for (size_t z = 0; z < rad.size(); ++z)
-      if (std::fabs(rad[z] - r0) < halfwidth) s += r.zones.rho[z], ++n;
-    return n ? s / n : NAN;
-  }
-  double ring_spread(double r0, double theta_min) const {
-    size_t mid = 0;
-    double best = 1e300;
-    for (size_t z = 0; z < rad.size(); ++z)
-      if (std::fabs(th[z] - M_PI / 4) < 0.03 && std::fabs(rad[z] - r0) < best) best = std::fabs(rad[z] - r0), mid = z;
-    double lo = 1e300, hi = -1e300;
-    for (size_t z = 0; z < rad.size(); ++z)
-      if (std::fabs(rad[z] - rad[mid]) < 2e-3 * rad[mid] && th[z] > theta_min)
-        lo = std::min(lo, r.zones.rho[z]), hi = std::max(hi, r.zones.rho[z]);
-    return (hi - lo) / lo;
-  }
-};
-}  // namespace
 
 TEST(RzVerification, SphericalNohDeficitIsTheOneDimensionalSchemes) {
   // What a viscosity of PENNANT's form (q1 0.1, q2 1.0) does on 100 radial zones of a 1D spherical
