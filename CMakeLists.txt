@@ -59,7 +59,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   if(CRUSH_NATIVE)
     # 512-bit moves too where the CPU has them: GCC's Intel tunings prefer 256-bit, and then
     # copies whole AVX-512 packs (structs of them, spills) in 32-byte halves that read back through
-    # a store-forwarding stall (benchmarks/README "Session 11"). No effect on the arithmetic's bits.
+    # a store-forwarding stall (docs/performance.md, the Intel Xeon class). No effect on the arithmetic's bits.
     add_compile_options(-march=native -mprefer-vector-width=512)
   endif()
   # GCC 12's SLP vectoriser still fuses alternating a*b - c / a*b + c (the Jaumann rotation's

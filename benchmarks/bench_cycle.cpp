@@ -21,7 +21,7 @@ static void BM_Cycle_SedovSplitNodes(benchmark::State& st) {
 BENCHMARK(BM_Cycle_SedovSplitNodes)->Arg(540)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The rz cycle on the same meshes (spherical Sedov): the rz volumes, the hoop-weighted work, the
-// split node phase (the rz gather sums the area masses too). Issue 25's target: within 25% of
+// split node phase (the rz gather sums the area masses too). The rz milestone's target: within 25% of
 // BM_Cycle_Sedov's zone-cycles/s.
 static void BM_Cycle_SedovRZ(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));

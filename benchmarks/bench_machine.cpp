@@ -1,5 +1,5 @@
 // The machine's per-core vector arithmetic throughput, for the compute floor next to the
-// bandwidth floor (benchmarks/README.md "Compute floor"): independent chains of the host pack
+// bandwidth floor (docs/performance.md "Compute floor"): independent chains of the host pack
 // type (8 doubles on AVX-512), one thread. Counters: pack operations per second (a pack op is
 // kSimdWidth lane ops); divide by the clock for ops per cycle.
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
 // The sugar continuum case end to end (deck to files, snapshots included): its wall time is the
-// number the README promises (< 5 s on 2 threads).
+// number docs/performance.md records (< 5 s on 2 threads).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

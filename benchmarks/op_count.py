@@ -9,10 +9,10 @@ moves, shuffles, loads/stores). The counts are static (every instruction of the 
 block whose viscosity corners or MK iterations are skipped runs fewer, a block whose MK solve
 iterates runs the residual once per iteration. They bound what the full cycle must compute, and
 with the machine's FP throughput they give a compute floor next to the bandwidth floor of
-benchmarks/README.md ("Compute floor").
+docs/performance.md ("Compute floor").
 
 Throughput assumed (this machine's AMD Zen 5, CPU family 1Ah, measured by the micro-benchmarks in
-benchmarks/README.md "Compute floor"): two zmm multiplies and two zmm adds per cycle (full-width
+docs/performance.md "Compute floor"): two zmm multiplies and two zmm adds per cycle (full-width
 512-bit pipes), a zmm divide every 4.2 cycles and a zmm square root every 8 on the divider.
 """
 import re

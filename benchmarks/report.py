@@ -14,7 +14,7 @@ def load(path):
     return d["context"], rows
 
 
-# Bytes a cycle must move per zone (fields read + written per phase; benchmarks/README.md has the
+# Bytes a cycle must move per zone (fields read + written per phase; docs/performance.md has the
 # table). The floor is the 2-thread STREAM triad bandwidth of the same run divided by these.
 CYCLE_BYTES = {
     "BM_Cycle_Sedov": 652,          # ideal gas, tensor Q, sub-zonal pressures
@@ -61,7 +61,7 @@ def main(p1, p2):
                   f"{r2[name]['bytes_per_s']/1e9:.1f} GB/s (2 threads)")
     pack = {n.split("/")[0][len("BM_Machine_Pack"):]: b["pack_ops_per_s"] for n, b in r1.items()
             if n.startswith("BM_Machine_Pack") and "pack_ops_per_s" in b}
-    if pack:  # one core's arithmetic: the compute floor (benchmarks/README.md)
+    if pack:  # one core's arithmetic: the compute floor (docs/performance.md)
         print("one core, packs of %d doubles: " % int(next(b["lanes"] for n, b in r1.items() if n.startswith("BM_Machine")))
               + ", ".join(f"{k} {v/1e9:.2f} G/s" for k, v in pack.items()))
 

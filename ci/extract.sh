@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # crush: install what is missing, build, and extract continuum parameters from the mesoscale case
-# (issue 26 part 2): the mesoscale deck (seed 1) to 9.5 us with a snapshot every 0.1 us from 2.4 us
+#: the mesoscale deck (seed 1) to 9.5 us with a snapshot every 0.1 us from 2.4 us
 # (~90 s on 2 cores; kept in runs/extract_meso), then `crush extract` against the ensemble of
 # packings of inputs/sweeps/meso_porosity.yaml's 0.27 point when those runs exist (else seed 1 alone).
 # usage: bash ci/extract.sh [--out DIR]   (default DIR: runs/extract)

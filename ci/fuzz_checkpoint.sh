@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # crush: fuzz the checkpoint reader and the restart that follows it, with libFuzzer + ASan + UBSan.
-#   bash ci/fuzz_checkpoint.sh [SECONDS]        (default 60; the issue-29 record is a 600 s run)
+#   bash ci/fuzz_checkpoint.sh [SECONDS]        (default 60; the recorded run is a 600 s run)
 # Builds all of crush with clang on a Serial Kokkos (ci/setup.sh clang-serial, ~3 min once) into
 # build/fuzz-ckpt, writes seed checkpoints with that crush (a many-body contact case with strength
 # and snapshots, a porous MK piston, an rz Sedov), replays tests/fuzz/ckpt_regressions/, then

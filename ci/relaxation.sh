@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # crush: install what is missing, build, and run the rate-dependent compaction study of the sugar
-# continuum case (issue 27): the sweep over the MK relaxation time (inputs/sweeps/sugar_relaxation.yaml,
-# 8 runs, ~40 s on 2 cores), then the transmitted gauges by tau and the README's table.
+# continuum case: the sweep over the MK relaxation time (inputs/sweeps/sugar_relaxation.yaml,
+# 8 runs, ~40 s on 2 cores), then the transmitted gauges by tau and the table of docs/models.md.
 # usage: bash ci/relaxation.sh [--out DIR]   (default DIR: runs/sweeps/sugar_relaxation)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

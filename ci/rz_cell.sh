@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The sugar continuum case in its cylindrical cell (inputs/sugar_continuum_rz.yaml, rz) beside the
-# planar strip at the same zone size along x, and the comparison picture (README "RZ geometry").
+# planar strip at the same zone size along x, and the comparison picture (docs/models.md "RZ geometry").
 # usage: bash ci/rz_cell.sh [OUT_DIR]   (default: runs/rz_cell; ~50 s on 2 threads)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -26,7 +26,7 @@ SPEC (YAML; every key checked, errors name file:line and the key, exit 2):
       units: cm/us                       # cm/us (default) | m/s
   priors:                                # optional: (value - mean) / sigma, in the key's units
     - {key: materials.sugar.strength.shear_modulus, mean: 0.1, sigma: 0.05}
-  fd_step: 0.01                          # finite-difference step in the scaled parameter (README)
+  fd_step: 0.01                          # finite-difference step in the scaled parameter (docs/user-guide.md)
   max_iterations: 30
   jobs: 2                                # runs at a time
   profiles: true                         # 1-D profiles of the objective and the 2-D contour

@@ -99,7 +99,7 @@ class Deck {
   std::set<std::string> overridden_;
 };
 
-// The schema as text: `crush keys` (plain) and the README's deck reference (markdown).
+// The schema as text: `crush keys` (plain) and the deck reference (docs/deck-reference.md) (markdown).
 std::string schema_text(bool markdown);
 
 }  // namespace crush

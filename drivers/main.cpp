@@ -3,8 +3,7 @@
 //   crush run --restart FILE|DIR [--out DIR] [--set time.end=... ...]   continue from a checkpoint
 //   crush check DECK [--set ...]        validate a deck, write nothing
 //   crush keys [--markdown]             every deck key: type, units, default, range, meaning
-// Exit status: 0 ok, 2 bad input (nothing written), 3 the run failed (a dump was written),
-// 128+signal interrupted by SIGINT/SIGTERM (a checkpoint and the outputs so far were written).
+// Exit status: drivers/exit_codes.hpp (`crush exit-codes`).
 #include <Kokkos_Core.hpp>
 #include <cstdio>
 #include <new>
@@ -31,6 +30,8 @@
 #include "h5io.hpp"
 #include "io_error.hpp"
 #include "run.hpp"
+#include "exit_codes.hpp"
+#include "zone_columns.hpp"
 
 namespace fs = std::filesystem;
 using namespace crush;
@@ -49,13 +50,17 @@ int usage(const char* msg = nullptr) {
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
                "       crush calibrate SPEC [--jobs N] [--out DIR]   (see inputs/calibrate/)\n"
                "       crush extract MESO_RUN [--ensemble RUN ...] [--out DIR]   (continuum parameters from a mesoscale run)\n"
-               "exit status: 0 ok, 2 bad input (nothing written), 3 run failed (fields dumped), 4 internal error (a bug),\n"
-               "             5 out of memory, 6 output could not be written (disk full, read-only, no permission),\n"
-               "             130/143 interrupted by SIGINT/SIGTERM (checkpoint written)\n");
-  return 2;
+               "       crush columns                            (the columns of final_zones.csv)\n"
+               "       crush exit-codes                         (what each exit status means)\n");
+  std::fprintf(stderr, "exit status:");
+  int n = 0;
+  const ExitCodeInfo* t = exit_code_table(&n);
+  for (int i = 0; i < n; ++i) std::fprintf(stderr, "%s %d %s", i ? "," : "", t[i].code, t[i].name);
+  std::fprintf(stderr, " (crush exit-codes)\n");
+  return kExitBadInput;
 }
 
-// ---- run directories (README "Reliability"): crush only ever replaces a directory it wrote, marked by
+// ---- run directories (docs/reliability.md): crush only ever replaces a directory it wrote, marked by
 // kRunMarker (the run's identity), and in it only what it wrote; the previous completed run stays
 // until a new one completes; one process at a time holds DIR.lock.
 const char* const kRunMarker = ".crush_run";
@@ -217,7 +222,7 @@ int pack_command(const std::vector<std::string>& own) {
     const PackSpec spec = read_pack_spec(spec_file);
     if (fs::exists(out) && !fs::is_empty(out) && !fs::exists(fs::path(out) / "packing.json")) {
       std::fprintf(stderr, "crush: error: --out %s exists and is not a packing crush wrote; nothing was written\n", out.c_str());
-      return 2;
+      return kExitBadInput;
     }
     std::fprintf(stderr, "[crush] packing %s: %.3g x %.3g cm, grains %.3g cm, target porosity %.4f (seed %u)\n",
                  spec_file.c_str(), spec.length, spec.width, spec.grain, spec.porosity, spec.seed);
@@ -226,7 +231,7 @@ int pack_command(const std::vector<std::string>& own) {
       r = pack_grains(spec);
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "crush: error: %s: key '%s\n", spec_file.c_str(), e.what());
-      return 2;
+      return kExitBadInput;
     }
     fs::create_directories(out);
     write_packing(r, spec, out);
@@ -240,7 +245,7 @@ int pack_command(const std::vector<std::string>& own) {
     return 0;
   } catch (const DeckError& e) {
     std::fprintf(stderr, "crush: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
 }
 
@@ -274,6 +279,18 @@ int main(int argc, char** argv) {
                   (f.flags & kCompare) ? "compared" : ((f.flags & kCkpt) ? f.ckpt : "no"), f.snap[0] ? f.snap : "no", f.doc);
     return 0;
   }
+  if (cmd == "columns") {  // final_zones.csv's columns (drivers/zone_columns.hpp) as a markdown table
+    std::printf("| column | units | meaning |\n|---|---|---|\n");
+    for (const ZoneColumn& c : zone_columns()) std::printf("| `%s` | %s | %s |\n", c.name, c.units, c.meaning);
+    return 0;
+  }
+  if (cmd == "exit-codes") {  // the exit statuses (drivers/exit_codes.hpp) as a markdown table
+    int n = 0;
+    const ExitCodeInfo* t = exit_code_table(&n);
+    std::printf("| status | name | meaning |\n|---|---|---|\n");
+    for (int i = 0; i < n; ++i) std::printf("| %d | %s | %s |\n", t[i].code, t[i].name, t[i].meaning);
+    return 0;
+  }
   if (cmd == "sweep" || cmd == "calibrate" || cmd == "extract") {  // Python drivers next to this source (drivers/<cmd>.py)
     const std::string script = std::string(CRUSH_SOURCE_DIR) + "/drivers/" + cmd + ".py";
     std::vector<std::string> a{"/usr/bin/python3", script, "--crush", fs::absolute(fs::path("/proc/self/exe")).string()};
@@ -286,7 +303,7 @@ int main(int argc, char** argv) {
     av.push_back(nullptr);
     execv(av[0], av.data());
     std::perror(("crush " + cmd + ": cannot start /usr/bin/python3").c_str());
-    return 2;
+    return kExitBadInput;
   }
   if (cmd == "pack") return pack_command(own);
   if (cmd != "run" && cmd != "check") return usage(("unknown command '" + cmd + "'").c_str());
@@ -459,7 +476,7 @@ int main(int argc, char** argv) {
           fs::create_directories(dir.parent_path());
           fs::rename(stage, dir);
         }
-        if (R.exit_code == 3) {
+        if (R.exit_code == kExitRunFailed) {
           std::fprintf(stderr, "crush: run FAILED: %s\ncrush: state at failure written to %s\n", R.message.c_str(),
                        written.c_str());
         } else if (R.exit_code > 128) {
@@ -481,21 +498,21 @@ int main(int argc, char** argv) {
       }
     } catch (const DeckError& e) {
       std::fprintf(stderr, "crush: error: %s\n", e.what());
-      rc = 2;
+      rc = kExitBadInput;
     } catch (const OutputError& e) {
       std::fprintf(stderr,
                    "crush: error: %s\ncrush: the run stopped there; what it had written is kept (an earlier "
                    "completed run in --out is untouched); free space or choose another --out, then rerun or "
                    "continue with --restart from the last checkpoint\n",
                    e.what());
-      rc = 6;
+      rc = kExitOutput;
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "crush: error: out of memory: the problem needs more memory than this machine has "
-                           "(make the mesh smaller, or see CRUSH_MAX_MEMORY_GB in the README)\n");
-      rc = 5;
+                           "(make the mesh smaller, or see CRUSH_MAX_MEMORY_GB in docs/reliability.md)\n");
+      rc = kExitOutOfMemory;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "crush: internal error (a bug: please report the deck and this message): %s\n", e.what());
-      rc = 4;
+      rc = kExitInternal;
     }
   }
   Kokkos::finalize();

@@ -1,4 +1,5 @@
 #include "output.hpp"
+#include "zone_columns.hpp"
 
 #include "h5io.hpp"
 #include "io_error.hpp"
@@ -83,14 +84,23 @@ ZoneFields gather_zone_fields(const Problem& P) {
 
 void write_final_zones_csv(const std::string& path, const Problem& P) {
   const ZoneFields f = gather_zone_fields(P);
-  std::string s = "zone,region,x,y,rho,p,e,u,v,cs,q,chi,iters,cs_eq,s_xx,s_yy,s_xy,eps_p,sigma_xx,chi_lag\n";
-  char b[1024];
+  const std::vector<ZoneColumn>& cols = zone_columns();
+  std::string s;
+  for (size_t c = 0; c < cols.size(); ++c) s += (c ? "," : "") + std::string(cols[c].name);
+  s += "\n";
+  char b[64];
   for (size_t z = 0; z < f.rho.size(); ++z) {
-    std::snprintf(b, sizeof b, "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", z,
-                  P.region_names[f.region[z]].c_str(), f.cx[z], f.cy[z], f.rho[z], f.p[z], f.e[z], f.u[z],
-                  f.v[z], f.cs[z], f.q[z], f.chi[z], f.iters[z], f.cs_eq[z], f.sxx[z], f.syy[z], f.sxy[z],
-                  f.eps_p[z], f.sigma_xx[z], f.chi_lag[z]);
-    s += b;
+    for (size_t c = 0; c < cols.size(); ++c) {
+      if (c) s += ',';
+      const ZoneColumn& k = cols[c];
+      switch (k.kind) {
+        case ZoneColumn::kIndex: std::snprintf(b, sizeof b, "%zu", z); s += b; break;
+        case ZoneColumn::kRegionName: s += P.region_names[f.region[z]]; break;
+        case ZoneColumn::kReal: std::snprintf(b, sizeof b, "%.17g", (f.*k.real)[z]); s += b; break;
+        case ZoneColumn::kInt: std::snprintf(b, sizeof b, "%d", (f.*k.integer)[z]); s += b; break;
+      }
+    }
+    s += '\n';
   }
   write_file_atomic(path, s);
 }

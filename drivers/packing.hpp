@@ -1,4 +1,4 @@
-// crush: grain packing for the mesoscale specimen (issue 23) -- simulated dry pluviation of square
+// crush: grain packing for the mesoscale specimen -- simulated dry pluviation of square
 // grains with Box2D (Debian's libbox2d 2.4.1), a light compression, and thinning of the grains with
 // the highest coordination numbers until the 2D porosity of the specimen box reaches its target.
 // Host code only; deterministic for a given spec, seed and binary (Box2D is single-threaded).

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Rate-dependent compaction in the sugar continuum case: the transmitted gauge for each tau of a
-sugar_relaxation sweep, and a table of what the README reports.
+sugar_relaxation sweep, and a table of what docs/models.md reports.
 
 usage: plot_relaxation.py SWEEP_DIR [--png PATH]
 Reads SWEEP_DIR/sweep_metrics.csv and each run's gauges.csv. Per tau: the 10-90% rise time and

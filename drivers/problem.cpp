@@ -389,7 +389,7 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
     for (int n : axis) area(n) = 1;
     // hydro.rz_mass: area: every node by its area mass (LANL PENNANT's area-weighted scheme whole):
     // spherical symmetry on an equal-angle polar mesh for any viscosity, but a point blast at the
-    // origin tangles (README, rz geometry)
+    // origin tangles (docs/models.md, rz geometry)
     if (root.child("hydro").str("rz_mass") == "area")
       for (int n = 0; n < nn; ++n) area(n) = 1;
     Kokkos::deep_copy(P.mesh.node_rz_area, area);

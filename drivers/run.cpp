@@ -1,4 +1,5 @@
 #include "run.hpp"
+#include "exit_codes.hpp"
 
 #include <unistd.h>
 
@@ -441,7 +442,7 @@ RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunSt
   // failure report
   Json fj;
   if (fail_code != 0 || !fail_msg.empty()) {
-    R.exit_code = 3;
+    R.exit_code = kExitRunFailed;
     R.status = "failed";
     if (fail_msg.empty()) fail_msg = failure_name(fail_code);
     const ZoneFields f = gather_zone_fields(P);

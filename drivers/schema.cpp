@@ -1,5 +1,5 @@
 // crush: the deck schema -- every key with its type, units, default, range and meaning.
-// `crush keys` prints it and the README's deck reference is generated from it.
+// `crush keys` prints it and the deck reference (docs/deck-reference.md) is generated from it.
 // Units: cm, g, us; pressure Mbar, velocity cm/us, specific energy Mbar*cm^3/g.
 #include "deck.hpp"
 
@@ -220,7 +220,7 @@ std::vector<KeySpec> build() {
                    "rate-dependent compaction: chi relaxes toward its equilibrium, dchi/dt = (chi_eq - chi)/tau, "
                    "integrated exactly over each step (stable for any dt/tau); 0 = rate independent "
                    "(equilibrium every step, bit for bit the model without the key). The non-equilibrium "
-                   "response is MK's frozen one (the solid at fixed chi): see the README on the precursor"));
+                   "response is MK's frozen one (the solid at fixed chi): see docs/models.md on the precursor"));
   k.push_back(sec("materials.*.porous.p_alpha",
                   "classical P-alpha (Herrmann, Carroll-Holt): P = P_s(alpha rho, e)/alpha, alpha on a crush curve"));
   k.push_back(real("materials.*.porous.p_alpha.alpha0", "", "", 1, inf, "initial distension rho_s/rho", true));
@@ -405,7 +405,7 @@ std::vector<KeySpec> build() {
   k.push_back(choice("debug.inject_nan_field", "node_u|node_x|zone_e|zone_s_xx", "node_u", "the field that gets the NaN"));
   k.push_back(integer("debug.inject_nan_index", "0", 0, 2e9, "the node or zone that gets the NaN"));
   // ---- analysis ----
-  k.push_back(sec("analysis", "how summary.json derives the gauge metrics (see README 'Run metrics')"));
+  k.push_back(sec("analysis", "how summary.json derives the gauge metrics (see docs/validation.md, 'Run metrics')"));
   k.push_back(real("analysis.time_zero", "us", "0", -inf, inf,
                    "simulation time reported as t = 0 in metrics and plots (the run starts at impact, "
                    "simulation time 0)"));

@@ -6,7 +6,7 @@
 # velocity where the wave enters the sugar (Kel-F/sugar, "input") and where it leaves
 # (sugar/PMMA, "transmitted"), as Lagrangian gauge nodes, like the experiment's magnetic gauges.
 #
-# Choices the paper leaves open (each a deck key; the README says why):
+# Choices the paper leaves open (each a deck key; docs/validation.md says why):
 #  - flyer 15 mm: its back-face release reaches the input gauge after ~16 us, outside the
 #    12 us record;
 #  - impact face 5 mm: with time zero at impact it puts the input gauge's plateau onset at
@@ -15,13 +15,13 @@
 #  - Hugoniot slopes: Kel-F 1.763 (Sheffield & Alcon 1991), PMMA 2.088 (Steinberg), sugar 2.0
 #    (not published; 1.5-2.5 changes the input velocity < 0.3%);
 #  - Y(P) transition c = 1.9e-3 Mbar (the paper's text; its supplementary table says 1.9e-6, see
-#    inputs/sweeps/sugar_yield_c.yaml and the README's validation section);
+#    inputs/sweeps/sugar_yield_c.yaml and the docs/validation.md);
 #  - the flyer/face interface: mesh.blocks.interfaces glued (flyer and cell share their interface
 #    nodes) by default; `--set mesh.blocks.interfaces=contact` makes the flyer a body of its own in
 #    frictionless contact (the `contact` section below). Contact is not the default because it
 #    changes the transmitted plateau by 1.1% (170.6 vs 168.8 m/s, beyond the nightly's 1%) and costs
-#    ~5x the run time today; the input gauge is the same to 6e-5 (README "Contact").
-# Zones: 20 um everywhere (converged to < 0.05 us in arrival and onset times, see README).
+#    ~5x the run time today; the input gauge is the same to 6e-5 (docs/contact.md).
+# Zones: 20 um everywhere (converged to < 0.05 us in arrival and onset times, see docs/contact.md).
 title: sugar_continuum_classic
 mesh:
   blocks:

@@ -5,15 +5,15 @@
 # Assumed (the paper does not give them), each a deck value:
 #  - the flyer: Kel-F, 68.6 mm in diameter (the cell's), 15 mm thick (the planar deck's 1.5 cm),
 #    glued to the face (the planar deck's default; `mesh.blocks.interfaces: contact` lets it
-#    separate through the contact section: since session 17 its gauges follow the glued run's,
-#    transmitted on the axis 168.4 vs 169.8 m/s at 7.8 us; README "RZ geometry");
+#    separate through the contact section: since 2026-12-21 its gauges follow the glued run's,
+#    transmitted on the axis 168.4 vs 169.8 m/s at 7.8 us; docs/models.md "RZ geometry");
 #  - the impact face 5 mm of Kel-F over the whole cell; the cell wall (Kel-F, r 20.3-34.3 mm)
 #    runs along the sugar and the 10 mm PMMA plug; the plug's rear and the cell's outer
 #    surface are free;
 #  - zones 0.1 mm (the planar deck's are 0.02 mm): 340 x 343 = 116,620 zones.
 # Gauges on the axis (the experiment's line of sight) and at r = 10 and 18 mm, on the sugar's
 # front (input) and rear (transmitted) faces. `bash ci/rz_cell.sh` runs it beside the planar strip
-# at the same zone size and draws the comparison (README "RZ geometry").
+# at the same zone size and draws the comparison (docs/models.md "RZ geometry").
 title: sugar_continuum_rz
 geometry: rz
 mesh:

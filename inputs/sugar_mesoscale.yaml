@@ -8,7 +8,7 @@
 # specimen width (a magnetic gauge averages over its length), on the Kel-F face and on the PMMA face.
 #
 # `bash ci/meso.sh` packs (once, cached), runs and draws. Choices the paper leaves open (each a deck
-# key; README "Mesoscale case" says why and shows the studies they come from):
+# key; docs/validation.md "The sugar mesoscale case" says why and shows the studies they come from):
 #  - specimen width 2.4 mm (mesh.layers.width: 20 grains across; the width study 1.2 / 2.4 / 4.8 mm,
 #    inputs/sweeps/meso_width.yaml);
 #  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 to 8, meso_resolution.yaml: the

@@ -2,7 +2,7 @@
 // its member name, entity, checkpoint name, snapshot name, units, flags, initial value and meaning.
 // The state structs (mesh.hpp, hydro_state.hpp) generate their members from these lists, their
 // allocation iterates over them, and so do the checkpoint (drivers/checkpoint.cpp), the snapshot
-// writer and its XDMF index (drivers/output.cpp) and the field table in the README
+// writer and its XDMF index (drivers/output.cpp) and the field table in docs/deck-reference.md
 // (`crush fields`). A new field is one new line here, nothing else.
 //
 // X(type, member, entity, checkpoint_name, snapshot_name, units, flags, init, doc)

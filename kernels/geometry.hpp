@@ -152,7 +152,7 @@ KOKKOS_INLINE_FUNCTION void rz_corner_volumes(const QuadT<T>& q, T c[4]) {
 //          over its area mass sum_c rho_z A_c. Planar flow along the axis and spherical flow on an
 //          equiangular polar mesh are then kept exactly. The zone work of a node's force is
 //          weighted by its radius (0 on the axis, which carries no mass: node_mass 0 there), so the
-//          total energy (true masses) closes to round-off (README "RZ geometry", where the
+//          total energy (true masses) closes to round-off (docs/models.md "RZ geometry", where the
 //          control-volume alternative and its failures are measured).
 enum GeometryKind : int { kPlanar = 0, kRz = 1 };
 template <int G>

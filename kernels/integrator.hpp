@@ -2,11 +2,14 @@
 // node-force seam, and the choice of the next dt. It knows nothing of decks or files; models are
 // reached only through material_update, and new node forces only through contributors.
 //
-// How a cycle runs (HydroCycle::step):
+// How a cycle runs (HydroCycle::step; this list is the one copy in the code, and
+// docs/architecture.md "How a cycle runs" says what each phase reads and writes):
+//   0. edge_limiter         the edge viscosity's limiter psi per zone edge (edge viscosity only)
 //   1. zone_forces          corner forces at the half step (pressure, deviator, hourglass, Q)
 //   2. gather_node_forces   node_fx/fy = sum of the node's corner forces (CSR, no atomics)
-//   3. contributors, in the order added: boundary work, contact (next), the MPI shared-node sum
-//      (later); each may read and add to node_fx/fy, vote on dt and report energy it put in
+//   3. contributors, in the order added: boundary work, pressure loads, contact, then the MPI
+//      shared-node sum (later); each may read and add to node_fx/fy, vote on dt and report the
+//      energy it put in
 //   4. advance_nodes        boundary conditions, velocity, position (then each contributor's
 //                           after_advance, e.g. the contact work with the final ubar)
 //   5. zone_update          compatible energy, geometry, EOS and strength, the zones' dt vote

@@ -2,7 +2,7 @@
 // node force fields; the node-force contributors (integrator.hpp) act on those; then the nodes
 // apply their boundary conditions and advance velocity and position. When no contributor adds a
 // force, the gather and the advance run as one launch (gather_and_advance_nodes): the node forces
-// then never go through memory (benchmarks/README, session 12: the split costs the gas cycle ~x%).
+// then never go through memory (docs/performance.md, 2026-12-16: the split costs the gas cycle ~x%).
 #include "hydro.hpp"
 #include "node_advance.hpp"
 
@@ -63,8 +63,8 @@ void gather_node_forces(const Mesh& mesh, bool rz, Real dt) {
           nfy(n) = fy;
           const Real r = ny(n) + dth * nv(n);
           const bool by_area = area(n) != 0 || !(nm(n) > 0.0) || !(r > 0.0);
-          nma(n) = by_area ? ma : nm(n) / r;
-          nw(n) = by_area ? (ma > 0.0 ? nm(n) / ma : 0.0) : r;
+          nma(n) = by_area ? ma: nm(n) / r;
+          nw(n) = by_area ? (ma > 0.0 ? nm(n) / ma: 0.0): r;
         });
     return;
   }

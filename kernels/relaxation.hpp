@@ -1,6 +1,6 @@
 // crush: rate-dependent compaction -- the solid fraction relaxes toward its equilibrium value,
 //   d chi / dt = (chi_eq(V, e) - chi) / tau,
-// for either porous model (issue 27; the paper's proposed fix for P-alpha's too-rapid collapse).
+// for either porous model (the paper's proposed fix for P-alpha's too-rapid collapse).
 //
 // The step: the rate-independent solve (mk_eval / palpha_eval) gives chi_eq at the end-of-step
 // (V, e), with the irreversibility bound chi_eq >= chi_old as before; then over the step chi_eq is
@@ -81,8 +81,8 @@ KOKKOS_INLINE_FUNCTION PorousResult palpha_relax(const EosParams& solid, const P
   out.cs2_eq = palpha_cs2_eq(s, rho, p, alpha, dadp);
   out.cs2_path = s.cs2 + w * (eq.cs2_path - s.cs2);
   out.chi_lag = chi - eq.chi;
-  out.compacting = chi > chi_old ? 1 : 0;
-  out.status = eq.status != 0 ? eq.status : s.status;
+  out.compacting = chi > chi_old ? 1: 0;
+  out.status = eq.status != 0 ? eq.status: s.status;
   return out;
 }
 

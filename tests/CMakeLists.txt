@@ -55,21 +55,21 @@ add_test(NAME Determinism.OneVsTwoThreads
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism ${CRUSH_SHIPPED_DECKS})
 # The sugar mesoscale case over its first 3 us: 1 vs 2 threads, restart, energy, momentum, overlap.
 crush_script_test(Mesoscale.DeterminismRestartConservation check_meso.sh meso)
-# An rz snapshot revolved about the axis into hexahedra for ParaView (drivers/revolve.py, issue 25).
+# An rz snapshot revolved about the axis into hexahedra for ParaView (drivers/revolve.py).
 crush_script_test(Rz.RevolvedViewForParaView check_revolve.sh revolve)
-# Run directories: never replace what crush did not write, keep a completed run, lock (issue 29).
+# Run directories: never replace what crush did not write, keep a completed run, lock.
 crush_script_test(Cli.RunDirectoryNeverLosesUserData check_rundir.sh rundir)
 # A full disk and a read-only filesystem: exit 6 / 2 with the file and reason, the completed run kept
 crush_script_test(Cli.OutputErrorsAreTheirOwnExitNeverACrash check_output_errors.sh output_errors SKIP_RETURN_CODE 77)
 # Permission denied: exit 2 before the run, 6 mid-run, naming the path; run as nobody under root
 crush_script_test(Cli.PermissionDeniedIsNamedNeverInternal check_permissions.sh permissions SKIP_RETURN_CODE 77)
-# Crafted checkpoints are refused before any value in them is used (issue 29).
+# Crafted checkpoints are refused before any value in them is used.
 crush_script_test(Restart.UntrustedCheckpointIsRefused check_untrusted_ckpt.sh untrusted)
 # The checkpoint fuzz target (tests/fuzz/fuzz_checkpoint.cpp) without libFuzzer, in this build:
 # seed checkpoints written by this crush, the crash regressions replayed, then 400 fixed
 # pseudo-random spoilings (raw and crafted with fresh checksums): each must be refused (exit 2) or
 # restart cleanly, never crash or escape as another exception. The coverage-guided run under ASan
-# and UBSan is `bash ci/fuzz_checkpoint.sh 600` (clang build; README "Reliability").
+# and UBSan is `bash ci/fuzz_checkpoint.sh 600` (clang build; docs/reliability.md).
 add_executable(fuzz_checkpoint_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_checkpoint.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp)
 target_link_libraries(fuzz_checkpoint_replay PRIVATE crush_drivers)
@@ -78,9 +78,9 @@ add_test(NAME Fuzz.CheckpointReaderReplay
                  $<TARGET_FILE:fuzz_checkpoint_replay> ${CMAKE_CURRENT_BINARY_DIR}/scratch/fuzz_ckpt)
 set_tests_properties(Fuzz.CheckpointReaderReplay PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
-# The README's deck reference is generated from the schema and must match it.
-add_test(NAME Docs.DeckReferenceMatchesSchema
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/README.md)
+# The deck reference (docs/deck-reference.md) is generated from the schema and must match it.
+add_test(NAME Docs.GeneratedReferenceMatchesCode
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deck_docs.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}/docs/deck-reference.md)
 # The XDMF/HDF5 output opens as a ParaView time series (relative paths, Time per snapshot).
 add_test(NAME Output.XdmfTimeSeries
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py $<TARGET_FILE:crush>
@@ -91,16 +91,16 @@ add_test(NAME Cli.BadDeckExitsTwoAndWritesNothing
 # The short version of the nightly gauge regression, and a check that it catches a change.
 add_test(NAME Nightly.QuickGaugeRegression
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --quick --no-plots --crush $<TARGET_FILE:crush>
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly)
+                --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly)
 crush_script_test(Nightly.DetectsAChangedGaugeHistory check_nightly_detects.sh nightly_perturbed)
 # ... and that a round-off-level change is not a regression: one ulp of the flyer velocity (not the
 # hydro.cfl ulps the references' round-off spread was measured with) in both sugar decks.
 add_test(NAME Nightly.RoundOffIsNotARegression
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --deck sugar_continuum --deck sugar_continuum_classic
-                 --no-plots --crush $<TARGET_FILE:crush> --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_roundoff
-                 --set "regions.flyer.velocity=[0.029500000000000002, 0.0]")
+                --no-plots --crush $<TARGET_FILE:crush> --out ${CMAKE_CURRENT_BINARY_DIR}/scratch/nightly_roundoff
+                --set "regions.flyer.velocity=[0.029500000000000002, 0.0]")
 # Every deck the nightly runs has a stored reference (a deck added without one made it report
-# REGRESSIONS for three contact decks until session 19).
+# REGRESSIONS for three contact decks until 2026-12-21).
 add_test(NAME Nightly.EveryDeckHasAReference
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ci/nightly.py --check-references)
 set_tests_properties(Nightly.QuickGaugeRegression Nightly.DetectsAChangedGaugeHistory Nightly.RoundOffIsNotARegression
@@ -130,14 +130,16 @@ set_tests_properties(Build.FmaFreeBinaries PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME Bench.TrackFlagsDropsBelowTheStoredBest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_track.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/bench_track)
-# relaxation_time = 0 is the rate-independent model bit for bit (every porous deck, issue 27)
+# relaxation_time = 0 is the rate-independent model bit for bit (every porous deck)
 crush_script_test(Relaxation.ZeroTauIsBitForBitRateIndependent check_rate_independent.sh rate_independent SKIP_RETURN_CODE 77)
-# crush calibrate: recovery from synthetic targets, honest sigma, a degenerate pair, bad specs (issue 26)
+# crush calibrate: recovery from synthetic targets, honest sigma, a degenerate pair, bad specs
 crush_script_test(Calibrate.RecoversKnownParametersWithHonestUncertainty check_calibrate.sh calibrate)
-# Reliability II (issue 29): resource bounds (a device, a directory, a 70 MB deck, a mesh larger
+# Reliability II: resource bounds (a device, a directory, a 70 MB deck, a mesh larger
 # than the machine, 10001 snapshots) and options without values: exit 2 naming what and why
 crush_script_test(Cli.ResourceBoundsAndMessages check_resource_bounds.sh resource_bounds)
-# Reliability II (issue 29): bounded sweep arithmetic, sweep spec mistakes as exit-2 messages
+# Reliability II: bounded sweep arithmetic, sweep spec mistakes as exit-2 messages
 crush_script_test(Sweep.SpecErrorsExitTwoNeverHang check_sweep_spec.sh sweep_spec)
-# crush extract on a synthetic mesoscale run with a known compaction law and yield (issue 26)
+# crush extract on a synthetic mesoscale run with a known compaction law and yield
 crush_script_test(Extract.RecoversAKnownCompactionLaw check_extract.py extract)
+# Every relative link and image in README.md and docs/ exists (and every page#heading it names).
+add_test(NAME Docs.RelativeLinksResolve COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# crush calibrate (issue 26): recovery of known parameters from synthetic targets made by crush
+# crush calibrate: recovery of known parameters from synthetic targets made by crush
 # itself, honest uncertainties, a degenerate pair reported as undetermined, bad specs refused.
 #   check_calibrate.sh CRUSH SOURCE_DIR SCRATCH
 # The model: inputs/verification/mk_piston.yaml (400 zones, 4.5 us; ~0.06 s a run). Truth: MK

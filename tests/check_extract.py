@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""crush extract against a synthetic 'mesoscale run' whose answer is known (issue 26 part 2).
+"""crush extract against a synthetic 'mesoscale run' whose answer is known.
 
 A lattice of square grains (one zone each, 1.58 g/cc) is compacted uniformly in x snapshot by
 snapshot; each grain's pressure follows the MK law with P_c = 1.5e-3 Mbar from the lattice's own

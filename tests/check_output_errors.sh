@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Output that cannot be written (issue 29): a full disk and a read-only filesystem are their own
+# Output that cannot be written: a full disk and a read-only filesystem are their own
 # errors naming the file and the system's reason -- exit 6 (or 2 when nothing could be started) --
 # never "internal error" or a crash, and a completed run already in --out survives the failed rerun.
 # Needs a small tmpfs (mount; run as root): skipped (77) where mounting is not allowed.

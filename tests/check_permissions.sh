@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Permission denied (issue 29): EACCES is its own clear message naming the path and the reason --
+# Permission denied: EACCES is its own clear message naming the path and the reason --
 # exit 2 when it is found before the run starts, exit 6 when a write fails mid-run -- never
 # "internal error", and what was there survives. As root (the CI machines) the cases run as the
 # unprivileged user nobody (setpriv), since root passes every permission check; skipped (77) only

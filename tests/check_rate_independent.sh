@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# relaxation_time = 0 gives the rate-independent model's results bit for bit (issue 27): every
+# relaxation_time = 0 gives the rate-independent model's results bit for bit: every
 # shipped deck with a porous material is run with the key set to 0 explicitly, and the SHA-256 of
 # its gauges.csv, dt_history.csv and final_zones.csv (the columns that existed before relaxation,
 # i.e. without chi_lag) must equal those recorded in tests/reference/rate_independent.sha256 by

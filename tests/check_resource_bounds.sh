@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reliability II (issue 29), resource bounds and misleading messages: a typo must not take the
+# Reliability II, resource bounds and misleading messages: a typo must not take the
 # machine, and each refusal says what and why (exit 2, nothing written).
 #   check_resource_bounds.sh CRUSH SOURCE_DIR SCRATCH
 set -uo pipefail

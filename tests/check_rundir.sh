@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Run directories never lose a user's data (issue 29, "data loss"):
+# Run directories never lose a user's data ("data loss"):
 #  1. a directory crush did not write (no .crush_run marker) is never replaced, --force or not,
 #     even when it holds a deck.yaml;
 #  2. in a run directory of its own crush replaces only what it wrote: a user's file in it is refused;

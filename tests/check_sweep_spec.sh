@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reliability II (issue 29): a sweep spec's arithmetic is bounded and its mistakes are exit-2
+# Reliability II: a sweep spec's arithmetic is bounded and its mistakes are exit-2
 # messages naming the key, never a hang or a Python traceback; nothing is run.
 #   check_sweep_spec.sh CRUSH SOURCE_DIR SCRATCH
 set -uo pipefail

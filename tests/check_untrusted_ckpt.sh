@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A checkpoint can come from anywhere (issue 29, "untrusted files"): values crafted into one must be
+# A checkpoint can come from anywhere ("untrusted files"): values crafted into one must be
 # refused (exit 2, naming the problem) before they are used -- a dt-cause code used as an index, a
 # negative count, a snapshot "name" that is a path out of the run directory, a snapshot of another
 # mesh, a flipped bit (every dataset has a checksum) -- and nothing is written outside the run
@@ -10,7 +10,7 @@ export OMP_PROC_BIND=false OMP_NUM_THREADS=1
 rm -rf "$work"; mkdir -p "$work"
 fail=0
 "$exe" run "$src/inputs/verification/sod.yaml" --out "$work/run" --quiet --set checkpoint.every_cycles=50 \
-  --set "output.snapshot_times=[0.05,0.1]" >/dev/null 2>&1 || { echo "FAIL base run"; exit 1; }
+ --set "output.snapshot_times=[0.05,0.1]" >/dev/null 2>&1 || { echo "FAIL base run"; exit 1; }
 ck=$(ls "$work/run/checkpoints/" | sort | tail -1)
 craft() {  # name, python statement on h5py File f, expected message[, "resum": recompute the checksums
           # as someone who knows the format would, so that the value checks themselves are tested]

@@ -95,30 +95,30 @@ TEST(Deck, OverridesApplyAndAreNamedInErrors) {
 // a list element by index: `gauges.0.x` and `gauges[0].x` (as the error messages write paths)
 // set the same key; a malformed bracket is an error that names the argument
 TEST(Deck, OverridesTakeListIndexInBrackets) {
-  for (const char* set : {"gauges.0.x=0.25", "gauges[0].x=0.25", "mesh.blocks.stack[0].nx=20"}) {
+  for (const char* set: {"gauges.0.x=0.25", "gauges[0].x=0.25", "mesh.blocks.stack[0].nx=20"}) {
     const Deck d = Deck::from_string(kGood, "good.yaml", {set});
     const auto g = d.root().child("gauges").list()[0];
     const auto b = d.root().child("mesh").child("blocks").child("stack").list()[0];
-    EXPECT_EQ(std::string(set).find("gauges") == 0 ? 0.25 : 0.5, g.real("x")) << set;
-    EXPECT_EQ(std::string(set).find("stack") != std::string::npos ? 20 : 10, b.integer("nx")) << set;
+    EXPECT_EQ(std::string(set).find("gauges") == 0 ? 0.25: 0.5, g.real("x")) << set;
+    EXPECT_EQ(std::string(set).find("stack") != std::string::npos ? 20: 10, b.integer("nx")) << set;
   }
   EXPECT_NE(error_of(kGood, {"gauges[3].x=0.2"}).find("'gauges' has no element '3'"), std::string::npos)
       << error_of(kGood, {"gauges[3].x=0.2"});
-  for (const char* bad : {"gauges[0.x=0.2", "gauges[].x=0.2", "[0].x=0.2", "gauges]0[.x=0.2", "gauges[0]x.y=1"})
+  for (const char* bad: {"gauges[0.x=0.2", "gauges[].x=0.2", "[0].x=0.2", "gauges]0[.x=0.2", "gauges[0]x.y=1"})
     EXPECT_NE(error_of(kGood, {bad}).find(std::string("--set ") + bad), std::string::npos) << bad << ": "
                                                                                            << error_of(kGood, {bad});
 }
 
 TEST(Deck, SchemaDocumentsEveryKey) {
-  for (const auto& s : deck_schema()) EXPECT_FALSE(s.doc.empty()) << s.path;
+  for (const auto& s: deck_schema()) EXPECT_FALSE(s.doc.empty()) << s.path;
   const std::string md = schema_text(true);
   EXPECT_NE(md.find("`hydro.cfl`"), std::string::npos);
 }
 
-// issue 29: a list index is range-checked as the whole number (4294967296 used to wrap to element
+// a list index is range-checked as the whole number (4294967296 used to wrap to element
 // 0), and an override that reaches through a YAML alias is refused (it would edit every copy)
 TEST(Deck, OverrideIndexIsRangeCheckedNotWrapped) {
-  for (const char* bad : {"gauges.4294967296.x=0.2", "gauges[4294967296].x=0.2", "gauges.18446744073709551617.x=0.2",
+  for (const char* bad: {"gauges.4294967296.x=0.2", "gauges[4294967296].x=0.2", "gauges.18446744073709551617.x=0.2",
                           "gauges.-1.x=0.2", "gauges.1.x=0.2"}) {
     const std::string e = error_of(kGood, {bad});
     EXPECT_NE(e.find("'gauges' has no element"), std::string::npos) << bad << ": " << e;
@@ -131,7 +131,7 @@ TEST(Deck, OverrideThroughAnAliasIsRefused) {
   const std::string text = replace(kGood, "  air:\n    eos: {ideal_gas: {gamma: 1.4}}\n",
                                    "  air: &gas\n    eos: {ideal_gas: {gamma: 1.4}}\n  air2: *gas\n");
   ASSERT_EQ(error_of(text), "");  // the aliased deck itself is fine
-  for (const char* set : {"materials.air2.eos.ideal_gas.gamma=1.6", "materials.air.eos.ideal_gas.gamma=1.6",
+  for (const char* set: {"materials.air2.eos.ideal_gas.gamma=1.6", "materials.air.eos.ideal_gas.gamma=1.6",
                           "materials.air2={eos: {ideal_gas: {gamma: 1.3}}}"}) {
     const std::string e = error_of(text, {set});
     EXPECT_NE(e.find("is a YAML anchor shared with its aliases (bad.yaml:"), std::string::npos) << set << ": " << e;

@@ -327,7 +327,7 @@ TEST(RzVerification, SphericalNohDeficitIsTheOneDimensionalSchemes) {
 TEST(RzVerification, SphericalNohEdgeViscosityWithAreaMasses) {
   // hydro.rz_mass: area (every node by its area mass, PENNANT's scheme whole) keeps spherical
   // symmetry for the edge viscosity too, which tangles the axis row with the default radius masses
-  // (README): on PENNANT's mesh and coefficients 55.1 at half the shock radius (PENNANT 54) and
+  // (docs/models.md): on PENNANT's mesh and coefficients 55.1 at half the shock radius (PENNANT 54) and
   // 56.5-57.2 behind the shock (PENNANT 55-58); the origin's wall heating is deeper (11.4, PENNANT 22).
   const RunOut r = run_deck("verification/noh_spherical.yaml", {"hydro.viscosity=edge", "hydro.rz_mass=area"});
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
@@ -344,7 +344,7 @@ TEST(RzVerification, SphericalNohEdgeViscosityWithAreaMasses) {
 
 TEST(RzVerification, SphericalNohOnSixtyWedgesRunsWithAreaMasses) {
   // 60 wedges (1.5 degrees) tangle the axis row at the origin at t = 0.033 with the default radius
-  // masses (README); with hydro.rz_mass: area they run, symmetric, to t = 0.3 (shock at r = 0.1;
+  // masses (docs/models.md); with hydro.rz_mass: area they run, symmetric, to t = 0.3 (shock at r = 0.1;
   // measured 47.7 at half its radius, the ring there within 1%)
   const RunOut r = run_deck("verification/noh_spherical.yaml",
                             {"hydro.viscosity=tensor", "hydro.rz_mass=area", "mesh.polar.ntheta=60", "time.end=0.3"});

@@ -1,6 +1,6 @@
 # Figs. 5e, 5f: elastic-plastic grains with linear hardening, the paper's two fits (G 0.1 Mbar;
 # "flow strength" 0.004 / 0.005 Mbar, "yield strength" 0.005 / 0.01 Mbar). The paper does not define
-# them; crush maps them two ways (README "Mesoscale case"): (A, the default) flow strength = the
+# them; crush maps them two ways (docs/validation.md "The sugar mesoscale case"): (A, the default) flow strength = the
 # initial yield Y0, yield strength = the hardening modulus H (Y = Y0 + H eps_p); (B) flow strength =
 # Y0 and yield strength = the cap Y_max that hardening saturates at, with H = 0.1 Mbar (= G, fast
 # hardening). One packing (seed 1; EPP, Table II, is the yield sweep's 1.1e-3 point).

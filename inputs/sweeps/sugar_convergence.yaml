@@ -1,4 +1,4 @@
-# Convergence of the calibration's target metrics (issue 26: "calibrate only what is converged"):
+# Convergence of the calibration's target metrics ("calibrate only what is converged"):
 # the input-to-transmitted onset interval, the onsets and the input plateau of the sugar continuum
 # case, in time step (CFL 0.6 default .. 0.15) and in zone size (20 um default, 10 um, 5 um).
 base: ../sugar_continuum.yaml

@@ -1,4 +1,4 @@
-# Rate-dependent compaction (issue 27): the MK solid fraction relaxes toward equilibrium with a
+# Rate-dependent compaction: the MK solid fraction relaxes toward equilibrium with a
 # time tau (materials.sugar.porous.menikoff_kober.relaxation_time, us). 0 is the rate-independent
 # model (today's calibration); the paper attributes the continuum model's early transmitted peak to
 # the missing micro-inertia of rate-independent compaction. Metrics to read: the transmitted rise

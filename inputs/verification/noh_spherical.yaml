@@ -10,7 +10,7 @@
 # 56.5-57.2 behind it (RzVerification.SphericalNohEdgeViscosityWithAreaMasses). With the tensor form
 # and the default masses (--set hydro.viscosity=tensor --set hydro.rz_mass=radius): 22.8, 53.3,
 # 55.5-56.2 (RzVerification.SphericalNohLikePennant). Within 10% of 64 from 0.3 of the shock radius
-# is beyond a shock viscosity on these 100 radial zones (README, rz: an independent 1D code).
+# is beyond a shock viscosity on these 100 radial zones (docs/models.md, rz: an independent 1D code).
 title: noh_spherical
 geometry: rz
 mesh:
