@@ -35,7 +35,7 @@ message(STATUS "crush: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, devices: ${K
 crush_require(Eigen3 3.3 NO_MODULE)
 crush_require(yaml-cpp)
 crush_require(nlohmann_json 3)
-crush_require(box2d)  # the grain packing's rigid-body engine (drivers/packing.cpp)
+crush_require(box2d)  # the grain packing's rigid-body engine (drivers/setup/packing.cpp)
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 COMPONENTS C QUIET)
 if(NOT HDF5_FOUND)
@@ -72,47 +72,63 @@ endif()
 
 # ---- kernels: device code, no I/O ----
 add_library(crush_kernels STATIC
-  kernels/mesh.cpp
-  kernels/surface.cpp
-  kernels/setup.cpp
-  kernels/dt_vote.cpp
-  kernels/boundary_work.cpp
-  kernels/contact_search.cpp
-  kernels/contact.cpp
-  kernels/edge_limiter.cpp
-  kernels/pressure_boundary.cpp
-  kernels/zone_forces.cpp
-  kernels/node_update.cpp
-  kernels/zone_update.cpp
-  kernels/integrator.cpp)
+  kernels/mesh/mesh.cpp
+  kernels/mesh/surface.cpp
+  kernels/hydro/setup.cpp
+  kernels/hydro/dt_vote.cpp
+  kernels/boundary/boundary_work.cpp
+  kernels/contact/contact_search.cpp
+  kernels/contact/contact.cpp
+  kernels/hydro/edge_limiter.cpp
+  kernels/boundary/pressure_boundary.cpp
+  kernels/hydro/zone_forces.cpp
+  kernels/hydro/node_update.cpp
+  kernels/hydro/zone_update.cpp
+  kernels/hydro/integrator.cpp)
 target_include_directories(crush_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
 target_link_libraries(crush_kernels PUBLIC Kokkos::kokkos)
 target_compile_options(crush_kernels PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wall -Wextra>)
 
 # ---- drivers: decks, problem setup, output ----
 add_library(crush_drivers STATIC
-  drivers/deck.cpp
-  drivers/schema.cpp
-  drivers/mesh_gen.cpp
-  drivers/assembler.cpp
-  drivers/packing.cpp
-  drivers/problem.cpp
-  drivers/mesh_deck.cpp
-  drivers/overlap.cpp
-  drivers/output.cpp
-  drivers/metrics.cpp
-  drivers/run.cpp
-  drivers/h5io.cpp
-  drivers/checkpoint.cpp)
+  drivers/deck/deck.cpp
+  drivers/deck/schema.cpp
+  drivers/setup/mesh_gen.cpp
+  drivers/setup/assembler.cpp
+  drivers/setup/packing.cpp
+  drivers/setup/problem.cpp
+  drivers/setup/mesh_deck.cpp
+  drivers/setup/overlap.cpp
+  drivers/io/output.cpp
+  drivers/io/metrics.cpp
+  drivers/run/run.cpp
+  drivers/run/failure.cpp
+  drivers/run/signals.cpp
+  drivers/run/summary.cpp
+  drivers/run/run_dir.cpp
+  drivers/io/h5io.cpp
+  drivers/io/checkpoint.cpp)
 target_include_directories(crush_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
 target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json box2d::box2d ${HDF5_C_LIBRARIES})
 target_include_directories(crush_drivers PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(crush_drivers PUBLIC CRUSH_GIT_HASH="${CRUSH_GIT_HASH}"
                            CRUSH_VERSION="${PROJECT_VERSION}")
 
-add_executable(crush drivers/main.cpp)
+add_executable(crush drivers/cli/main.cpp drivers/cli/tools.cpp)
 target_link_libraries(crush PRIVATE crush_drivers)
-target_compile_definitions(crush PRIVATE CRUSH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The Python tools: an installed crush finds them in <prefix>/share/crush/tools, a build-tree one
+# in the source tree (drivers/cli/tools.cpp).
+target_compile_definitions(crush PRIVATE CRUSH_SOURCE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
+
+# `cmake --install build/openmp --prefix PREFIX`: PREFIX/bin/crush runs without the source tree
+# (sweep, calibrate, extract and the pictures through PREFIX/share/crush/tools; the shipped decks,
+# sweep and calibration specs in PREFIX/share/crush/inputs).
+include(GNUInstallDirs)
+install(TARGETS crush RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY tools/crush_tools DESTINATION ${CMAKE_INSTALL_DATADIR}/crush/tools
+        PATTERN "__pycache__" EXCLUDE)
+install(PROGRAMS tools/crush-tool DESTINATION ${CMAKE_INSTALL_DATADIR}/crush/tools)
+install(DIRECTORY inputs DESTINATION ${CMAKE_INSTALL_DATADIR}/crush)
 
 # The checkpoint fuzzer (ci/fuzz_checkpoint.sh configures a clang build with this on, the
 # sanitizers and libFuzzer's coverage in CMAKE_CXX_FLAGS); a replayer of its inputs for ctest is

@@ -15,10 +15,10 @@
 #include <memory>
 #include <string>
 
-#include "contact.hpp"
-#include "deck.hpp"
-#include "integrator.hpp"
-#include "problem.hpp"
+#include "contact/contact.hpp"
+#include "deck/deck.hpp"
+#include "hydro/integrator.hpp"
+#include "setup/problem.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_problem.hpp"
-#include "integrator.hpp"
+#include "hydro/integrator.hpp"
 
 static void BM_Cycle_Sedov(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));

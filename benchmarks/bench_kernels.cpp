@@ -4,9 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_problem.hpp"
-#include "geometry.hpp"
-#include "hydro.hpp"
-#include "integrator.hpp"
+#include "mesh/geometry.hpp"
+#include "hydro/hydro.hpp"
+#include "hydro/integrator.hpp"
 
 namespace {
 constexpr int kN = 540;

@@ -4,7 +4,7 @@
 // kSimdWidth lane ops); divide by the clock for ops per cycle.
 #include <benchmark/benchmark.h>
 
-#include "simd.hpp"
+#include "core/simd.hpp"
 
 #if CRUSH_HOST_SIMD
 namespace {

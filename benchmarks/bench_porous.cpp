@@ -7,10 +7,10 @@
 #include <sstream>
 #include <string>
 
-#include "deck.hpp"
-#include "integrator.hpp"
+#include "deck/deck.hpp"
+#include "hydro/integrator.hpp"
 #include "bench_problem.hpp"
-#include "problem.hpp"
+#include "setup/problem.hpp"
 
 namespace {
 

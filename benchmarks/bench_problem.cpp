@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "integrator.hpp"
+#include "hydro/integrator.hpp"
 
 namespace crush_bench {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <benchmark/benchmark.h>
 
-#include "problem.hpp"
+#include "setup/problem.hpp"
 
 namespace crush_bench {
 // rz: the same mesh as an axisymmetric problem (spherical Sedov: y = r, the ymin edge the axis)

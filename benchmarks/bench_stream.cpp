@@ -1,7 +1,7 @@
 // STREAM triad a = b + s c in the same binary, so every report carries the machine's bandwidth.
 #include <benchmark/benchmark.h>
 
-#include "types.hpp"
+#include "core/types.hpp"
 
 static void BM_StreamTriad(benchmark::State& st) {
   const int n = 1 << 25;  // 3 x 256 MiB, far beyond cache

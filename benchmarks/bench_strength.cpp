@@ -7,11 +7,11 @@
 #include <random>
 #include <sstream>
 
-#include "deck.hpp"
-#include "integrator.hpp"
+#include "deck/deck.hpp"
+#include "hydro/integrator.hpp"
 #include "bench_problem.hpp"
-#include "problem.hpp"
-#include "strength.hpp"
+#include "setup/problem.hpp"
+#include "materials/strength.hpp"
 
 namespace {
 struct StrengthSet {

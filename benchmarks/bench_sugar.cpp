@@ -7,9 +7,9 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "deck.hpp"
-#include "problem.hpp"
-#include "run.hpp"
+#include "deck/deck.hpp"
+#include "setup/problem.hpp"
+#include "run/run.hpp"
 
 namespace {
 // One whole run of a shipped deck into a scratch directory (deleted after): zone-cycles done, and the

@@ -14,7 +14,7 @@ cmake --build --preset openmp --target crush
 meso=runs/extract_meso
 if [ ! -f "$meso/summary.json" ] || [ "$(ls "$meso"/snap_*.h5 2>/dev/null | wc -l)" -lt 40 ]; then
   times=$(/usr/bin/python3 -c "print('[' + ','.join(f'{2.4 + 0.1 * i:.1f}' for i in range(72)) + ']')")
-  ./build/openmp/crush run inputs/sugar_mesoscale.yaml --out "$meso" --force --set "output.snapshot_times=$times" --set time.end=9.5
+  ./build/openmp/crush run inputs/sugar_mesoscale.yaml --out "$meso" --set "output.snapshot_times=$times" --set time.end=9.5
 fi
 ens=()
 for s in 1 2 3; do

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # crush: fuzz the deck loader with libFuzzer (clang from Debian) + ASan + UBSan.
 #   bash ci/fuzz.sh [SECONDS]        (default 60)
-# Seeds: every shipped deck (inputs/) and the bad-deck corpus (tests/bad_decks/); a dictionary
+# Seeds: every shipped deck (inputs/) and the bad-deck corpus (tests/data/bad_decks/); a dictionary
 # of every schema key and enum choice. Crashing inputs land in build/fuzz/crashes/: add each one
-# to tests/bad_decks/ (or tests/fuzz/regressions/) after fixing it. The regression inputs in
+# to tests/data/bad_decks/ (or tests/fuzz/regressions/) after fixing it. The regression inputs in
 # tests/fuzz/regressions/ are replayed first, so a fixed crash stays fixed.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -14,16 +14,16 @@ fi
 out=build/fuzz
 mkdir -p "$out/corpus" "$out/crashes"
 flags="-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Idrivers"
-if [ ! -x "$out/fuzz_deck" ] || [ -n "$(find drivers/deck.cpp drivers/schema.cpp drivers/deck.hpp tests/fuzz/fuzz_deck.cpp -newer "$out/fuzz_deck")" ]; then
+if [ ! -x "$out/fuzz_deck" ] || [ -n "$(find drivers/deck/deck.cpp drivers/deck/schema.cpp drivers/deck/deck.hpp tests/fuzz/fuzz_deck.cpp -newer "$out/fuzz_deck")" ]; then
   echo "[fuzz] building $out/fuzz_deck"
-  clang++ $flags tests/fuzz/fuzz_deck.cpp drivers/deck.cpp drivers/schema.cpp -lyaml-cpp -o "$out/fuzz_deck"
+  clang++ $flags tests/fuzz/fuzz_deck.cpp drivers/deck/deck.cpp drivers/deck/schema.cpp -lyaml-cpp -o "$out/fuzz_deck"
 fi
 # seeds
-for f in $(find inputs tests/bad_decks -name '*.yaml'); do cp "$f" "$out/corpus/seed_$(echo "$f" | tr '/' '_')"; done
+for f in $(find inputs tests/data/bad_decks -name '*.yaml'); do cp "$f" "$out/corpus/seed_$(echo "$f" | tr '/' '_')"; done
 # dictionary: every key name and enum choice of the schema
 /usr/bin/python3 - "$out/deck.dict" <<'PY'
 import re, sys
-src = open("drivers/schema.cpp").read()
+src = open("drivers/deck/schema.cpp").read()
 words = set()
 for p in re.findall(r'\(\s*"([a-z_\[\]\.\*0-9]+)"', src):
     for w in re.split(r'[\.\[\]\*]+', p):

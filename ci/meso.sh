@@ -5,4 +5,4 @@
 # the grains outlined, solid_fraction.png, pressure_xt.png (slab-averaged), porosity_t.png,
 # pressure.gif. The packing is made at setup (Box2D, ~6 s) and cached under inputs/.crush_cache/.
 # usage: bash ci/meso.sh [--out DIR] [--set key=value ...]   (default DIR: runs/sugar_mesoscale)
-exec bash "$(dirname "${BASH_SOURCE[0]}")/run_case.sh" inputs/sugar_mesoscale.yaml drivers/plot_meso.py runs/sugar_mesoscale "$@"
+exec bash "$(dirname "${BASH_SOURCE[0]}")/run_case.sh" inputs/sugar_mesoscale.yaml plot_meso runs/sugar_mesoscale "$@"

@@ -2,7 +2,7 @@
 """crush nightly regression of gauge histories.
 
 Runs the validation decks (sugar continuum MK and classical P-alpha, and the verification set),
-compares every gauge history with the reference stored in tests/reference/, and writes a Markdown
+compares every gauge history with the reference stored in tests/data/reference/, and writes a Markdown
 report with overlay plots. Exit status 1 on any regression, 0 otherwise.
 
 Tolerances (per gauge, on the x velocity):
@@ -20,7 +20,7 @@ usage:
   ci/nightly                                   run everything, compare, report
   ci/nightly --quick                           the short version (the test suite runs it)
   ci/nightly --update-reference --reason "..." store the current results as the references and
-                                               record why in tests/reference/CHANGELOG.md
+                                               record why in tests/data/reference/CHANGELOG.md
 """
 import argparse
 import csv
@@ -36,7 +36,6 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(ROOT, "drivers"))
 
 DECKS = ["inputs/sugar_continuum.yaml", "inputs/sugar_continuum_classic.yaml", "inputs/sugar_continuum_relaxed.yaml"] + sorted(
     os.path.join("inputs/verification", f) for f in os.listdir(os.path.join(ROOT, "inputs/verification"))
@@ -45,7 +44,7 @@ DECKS.append("inputs/sugar_mesoscale.yaml")  # one packing (seed 1), to 9.5 us (
 QUICK = ["inputs/sugar_continuum.yaml", "inputs/verification/sod.yaml", "inputs/verification/ep_piston.yaml"]
 # Deck-specific overrides of every run of that deck (its reference, its round-off twins, the check)
 DECK_SETS = {"sugar_mesoscale": ["time.end=9.5", "output.snapshot_times=[9.5]"]}  # past the transmitted plateau window; one snapshot
-REF = os.path.join(ROOT, "tests", "reference")
+REF = os.path.join(ROOT, "tests", "data", "reference")
 NSAMPLES = 600
 # Metrics that round-off decides, so the nightly reports them but does not fail on them. The
 # classical P-alpha sugar case's transmitted wave either has a dip just after its arrival or not,
@@ -72,7 +71,7 @@ def resample(t, g):
 
 
 def run_deck(exe, deck, out, sets=()):
-    cmd = [exe, "run", os.path.join(ROOT, deck), "--out", out, "--quiet", "--force"]
+    cmd = [exe, "run", os.path.join(ROOT, deck), "--out", out, "--quiet"]
     for s in DECK_SETS.get(name_of(deck), []) + list(sets):
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True)
@@ -195,7 +194,7 @@ def main():
         missing = [name_of(d) for d in DECKS
                    if not all(os.path.isfile(os.path.join(REF, f"{name_of(d)}.{x}")) for x in ("gauges.csv", "metrics.json"))]
         for m in missing:
-            print(f"nightly: {m}: no reference in tests/reference/ (ci/nightly --deck {m} --update-reference --reason ...)")
+            print(f"nightly: {m}: no reference in tests/data/reference/ (ci/nightly --deck {m} --update-reference --reason ...)")
         print(f"nightly: {len(DECKS) - len(missing)} of {len(DECKS)} decks have references")
         return 1 if missing else 0
     if a.update_reference and not a.reason.strip():
@@ -261,7 +260,7 @@ def main():
         with open(os.path.join(REF, "CHANGELOG.md"), "a") as f:
             f.write(f"- {datetime.date.today()} commit {git_hash()} ({'quick set' if a.quick else 'all decks'}): "
                     f"{a.reason.strip()}\n")
-        print("nightly: references updated; reason recorded in tests/reference/CHANGELOG.md")
+        print("nightly: references updated; reason recorded in tests/data/reference/CHANGELOG.md")
         return 0
     open(os.path.join(a.out, "report.md"), "w").write("".join(report))
     print(f"nightly: report {os.path.join(a.out, 'report.md')}: {'all ok' if all_ok else 'REGRESSIONS'}")

@@ -11,4 +11,4 @@ bash ci/setup.sh openmp
 cmake --preset openmp >/dev/null
 cmake --build --preset openmp --target crush
 ./build/openmp/crush sweep inputs/sweeps/sugar_relaxation.yaml --out "$out"
-/usr/bin/python3 drivers/plot_relaxation.py "$out"
+tools/crush-tool plot_relaxation "$out"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # crush: install what is missing, build, run one shipped case and draw its pictures -- what
 # ci/main.sh (the continuum case) and ci/meso.sh (the mesoscale case) share.
-# usage: bash ci/run_case.sh DECK PLOTTER DEFAULT_OUT [--out DIR] [--set key=value ...]
+# usage: bash ci/run_case.sh DECK PLOTTER DEFAULT_OUT   (PLOTTER: a tool of tools/crush_tools, e.g. plot_run) [--out DIR] [--set key=value ...]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 deck=$1 plotter=$2 out=$3; shift 3
@@ -18,7 +18,7 @@ while [ $# -gt 0 ]; do
 done
 ./build/openmp/crush run "$deck" --out "$out" "${args[@]}"
 echo "crush: pictures:"
-/usr/bin/python3 "$plotter" "$out" | sed 's/^/  /'
+tools/crush-tool "$plotter" "$out" | sed 's/^/  /'
 /usr/bin/python3 - "$out/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))

@@ -12,9 +12,9 @@ cmake --build --preset openmp --target crush
 exe=$here/build/openmp/crush
 export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
 mkdir -p "$out"
-"$exe" run "$here/inputs/sugar_continuum_rz.yaml" --out "$out/cell" --force
-"$exe" run "$here/inputs/sugar_continuum.yaml" --out "$out/strip" --force --quiet \
+"$exe" run "$here/inputs/sugar_continuum_rz.yaml" --out "$out/cell"
+"$exe" run "$here/inputs/sugar_continuum.yaml" --out "$out/strip" --quiet \
   --set mesh.blocks.height=0.01 --set mesh.blocks.stack.flyer.nx=150 --set mesh.blocks.stack.face.nx=50 \
   --set mesh.blocks.stack.sugar.nx=40 --set mesh.blocks.stack.backing.nx=100
-/usr/bin/python3 "$here/drivers/plot_rz_cell.py" "$out/cell" "$out/strip" "$out/rz_cell_gauges.png" "$out/rz_cell.json"
+"$here/tools/crush-tool" plot_rz_cell "$out/cell" "$out/strip" "$out/rz_cell_gauges.png" "$out/rz_cell.json"
 echo "crush: $out/rz_cell_gauges.png, $out/rz_cell.json"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerate the generated parts of docs/deck-reference.md: the deck keys (`crush keys --markdown`),
 # the state fields (`crush fields`), final_zones.csv's columns (`crush columns`) and the exit
-# statuses (`crush exit-codes`). tests/check_deck_docs.sh fails when they drift.
+# statuses (`crush exit-codes`). tests/cli/check_deck_docs.sh fails when they drift.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 exe=${1:-build/openmp/crush}

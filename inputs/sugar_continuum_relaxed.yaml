@@ -1,6 +1,6 @@
 # The sugar continuum case with RATE-DEPENDENT compaction: Menikoff-Kober as in
 # sugar_continuum.yaml, with the solid fraction relaxing toward its equilibrium value over
-# relaxation_time tau = 0.005 us (dchi/dt = (chi_eq - chi)/tau; kernels/relaxation.hpp). Why 0.005:
+# relaxation_time tau = 0.005 us (dchi/dt = (chi_eq - chi)/tau; kernels/materials/relaxation.hpp). Why 0.005:
 # the smallest tau of inputs/sweeps/sugar_relaxation.yaml whose transmitted rise is gradual
 # (10-90% in 0.48 us, 6x the rate-independent 0.08 us) with no frozen precursor ahead of the
 # experiment's onset (tau >= 0.05 us lets a wave at the solid's sound speed run ahead); the end

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "output.hpp"
-#include "problem.hpp"
-#include "run.hpp"
+#include "io/output.hpp"
+#include "setup/problem.hpp"
+#include "run/run.hpp"
 
 namespace crush_test {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <memory>
 
-#include "integrator.hpp"
+#include "hydro/integrator.hpp"
 
 namespace crush_test {
 

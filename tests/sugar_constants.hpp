@@ -1,7 +1,7 @@
 // The sugar solid used across the porous tests: paper Table I (rho0 1.5805, c0 0.304 cm/us,
 // Gamma0 1.04) with s = 2.0 (not published; see inputs/sugar_continuum.yaml).
 #pragma once
-#include "eos.hpp"
+#include "materials/eos.hpp"
 
 namespace crush_test {
 

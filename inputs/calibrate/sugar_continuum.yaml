@@ -28,7 +28,7 @@ targets:
   - {metric: gauge_metrics.transmitted.onset_us, value: 7.12, sigma: 0.25}
   - {metric: gauge_metrics.input.plateau_m_per_s, value: 240.0, sigma: 5.0}
 # fd_step (in log10 of each parameter): the nightly's measured round-off spread of the transmitted
-# onset is 0.0023 us (tests/reference/sugar_continuum.metrics.json) and the interval moves ~2.8 us
+# onset is 0.0023 us (tests/data/reference/sugar_continuum.metrics.json) and the interval moves ~2.8 us
 # per decade of P_c with a curvature of ~6 us per decade^2, so the forward difference's noise error
 # 0.0023 / (2.8 h) and truncation error 6 h / (2 x 2.8) balance near h = 0.03 (~3% each).
 fd_step: 0.03

@@ -1,7 +1,7 @@
 # Contact verification 6: 10 x 10 square sugar grains (0.1 mm, 4 x 4 zones, turned by up to 8 deg,
 # 2D porosity 0.36) in a box of four Kel-F plates, compacted by the left plate driven at 100 m/s
 # (a piston sliding between the floor and the lid). Every body against every other through frictionless contact. Checks
-# (tests/test_contact.cpp): no overlap anywhere, the energy budget closed with the piston's and the
+# (tests/verification/test_contact.cpp): no overlap anywhere, the energy budget closed with the piston's and the
 # contact's work, and the compaction front faster than the snowplow bound U_s >= u_p / n; 1 vs 2
 # threads and restart bit-identical (Determinism, Restart tests).
 title: contact_grains

@@ -1,7 +1,7 @@
 # Contact verification 2: a 2 mm Kel-F flyer at 295 m/s hits a 4 mm PMMA plate. Separate bodies,
 # joined only by frictionless contact; the sugar decks' Mie-Grueneisen constants, hydrodynamic only
 # (no strength), so the interface state is exactly the impedance match of the two Hugoniots
-# (tests/test_contact.cpp computes it). The gauge `interface` is on the PMMA's impact face. When
+# (tests/verification/test_contact.cpp computes it). The gauge `interface` is on the PMMA's impact face. When
 # the flyer's back-face release returns (~2 us) the interface goes into tension and the flyer
 # separates.
 title: contact_impact

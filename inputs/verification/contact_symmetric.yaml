@@ -3,7 +3,7 @@
 # strength) meet at +-5 m/s... +-50 m/s in a 1D strip between symmetry walls. Separate bodies,
 # joined only by frictionless contact. Exact: while in contact (2L/Us ~ 2.1 us) the interface is at
 # rest at pressure rho0 Us up (up = 0.005 cm/us, Us = c0 + s up); then the blocks separate with
-# their velocities reversed (tests/test_contact.cpp).
+# their velocities reversed (tests/verification/test_contact.cpp).
 title: contact_symmetric
 mesh:
   blocks:

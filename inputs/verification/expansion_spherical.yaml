@@ -3,7 +3,7 @@
 # is a symmetry plane, the outer surface free. Exact in the core (until the rarefaction from the
 # surface reaches it): the flow stays homologous, rho = 1 / (1 + alpha t)^3 and p = 0.1 rho^(5/3);
 # everywhere: spherical symmetry. RzVerification.UniformExpansionKeepsSphericalSymmetry compares the
-# rarefaction with an independent 1D spherical Lagrangian code (tests/exact/lagrange1d.hpp).
+# rarefaction with an independent 1D spherical Lagrangian code (tests/verification/exact/lagrange1d.hpp).
 title: expansion_spherical
 geometry: rz
 mesh:

@@ -29,11 +29,11 @@
 #include <string>
 #include <vector>
 
-#include "checkpoint.hpp"
-#include "deck.hpp"
-#include "h5io.hpp"
-#include "problem.hpp"
-#include "run.hpp"
+#include "io/checkpoint.hpp"
+#include "deck/deck.hpp"
+#include "io/h5io.hpp"
+#include "setup/problem.hpp"
+#include "run/run.hpp"
 
 namespace fs = std::filesystem;
 using namespace crush;

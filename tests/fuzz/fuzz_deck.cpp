@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "deck.hpp"
+#include "deck/deck.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > 64 * 1024) return -1;  // decks are small; keep the fuzzer on structure, not bulk

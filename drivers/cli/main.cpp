@@ -1,0 +1,329 @@
+// crush: command line.
+//   crush run DECK [--out DIR] [--set key.path=value ...] [--quiet]
+//   crush run --restart FILE|DIR [--out DIR] [--set time.end=... ...]   continue from a checkpoint
+//   crush check DECK [--set ...]        validate a deck, write nothing
+//   crush keys [--markdown]             every deck key: type, units, default, range, meaning
+// Exit status: drivers/cli/exit_codes.hpp (`crush exit-codes`).
+#include <Kokkos_Core.hpp>
+#include <cstdio>
+#include <new>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <algorithm>
+#include <fstream>
+#include <chrono>
+#include <random>
+#include <sys/file.h>
+#include <fcntl.h>
+#include <unistd.h>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "deck/deck.hpp"
+#include "setup/packing.hpp"
+#include "setup/problem.hpp"
+#include "io/checkpoint.hpp"
+#include "io/h5io.hpp"
+#include "io/io_error.hpp"
+#include "run/run.hpp"
+#include "cli/exit_codes.hpp"
+#include "io/zone_columns.hpp"
+#include "cli/tools.hpp"
+#include "run/run_dir.hpp"
+
+namespace fs = std::filesystem;
+using namespace crush;
+
+namespace {
+
+int usage(const char* msg = nullptr) {
+  if (msg) std::fprintf(stderr, "crush: %s\n", msg);
+  std::fprintf(stderr,
+               "usage: crush run DECK [--out DIR] [--set key.path=value ...] [--quiet]\n"
+               "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--quiet]\n"
+               "       crush check DECK [--set key.path=value ...]\n"
+               "       crush keys [--markdown]\n"
+               "       crush pack SPEC --out DIR                (a grain packing: packing.csv/json/png; see inputs/packing/)\n"
+               "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
+               "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
+               "       crush calibrate SPEC [--jobs N] [--out DIR]   (see inputs/calibrate/)\n"
+               "       crush extract MESO_RUN [--ensemble RUN ...] [--out DIR]   (continuum parameters from a mesoscale run)\n"
+               "       crush columns                            (the columns of final_zones.csv)\n"
+               "       crush exit-codes                         (what each exit status means)\n");
+  std::fprintf(stderr, "exit status:");
+  int n = 0;
+  const ExitCodeInfo* t = exit_code_table(&n);
+  for (int i = 0; i < n; ++i) std::fprintf(stderr, "%s %d %s", i ? "," : "", t[i].code, t[i].name);
+  std::fprintf(stderr, " (crush exit-codes)\n");
+  return kExitBadInput;
+}
+
+// Keys that may change on a restart; anything else would make the continuation another problem.
+bool restart_may_set(const std::string& assignment) {
+  const std::string key = assignment.substr(0, assignment.find('='));
+  for (const char* p : {"time.end", "time.max_cycles", "output.", "checkpoint."})
+    if (key == p || (p[std::strlen(p) - 1] == '.' && key.rfind(p, 0) == 0)) return true;
+  return false;
+}
+
+// crush pack SPEC --out DIR: a grain packing (drivers/setup/packing.hpp). DIR must not exist, or be a
+// packing crush wrote (packing.json present) -- nothing else is ever overwritten.
+int pack_command(const std::vector<std::string>& own) {
+  std::string spec_file, out;
+  for (size_t i = 1; i < own.size(); ++i) {
+    if (own[i] == "--out" && i + 1 < own.size()) out = own[++i];
+    else if (own[i] == "--out") return usage("option '--out' needs a value");
+    else if (!own[i].empty() && own[i][0] == '-') return usage(("unknown option '" + own[i] + "'").c_str());
+    else if (spec_file.empty()) spec_file = own[i];
+    else return usage("only one packing spec");
+  }
+  if (spec_file.empty()) return usage("crush pack: no SPEC given");
+  if (out.empty()) out = "runs/packing_" + fs::path(spec_file).stem().string();
+  try {
+    const PackSpec spec = read_pack_spec(spec_file);
+    if (fs::exists(out) && !fs::is_empty(out) && !fs::exists(fs::path(out) / "packing.json")) {
+      std::fprintf(stderr, "crush: error: --out %s exists and is not a packing crush wrote; nothing was written\n", out.c_str());
+      return kExitBadInput;
+    }
+    std::fprintf(stderr, "[crush] packing %s: %.3g x %.3g cm, grains %.3g cm, target porosity %.4f (seed %u)\n",
+                 spec_file.c_str(), spec.length, spec.width, spec.grain, spec.porosity, spec.seed);
+    PackResult r;
+    try {
+      r = pack_grains(spec);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "crush: error: %s: key '%s\n", spec_file.c_str(), e.what());
+      return kExitBadInput;
+    }
+    fs::create_directories(out);
+    write_packing(r, spec, out);
+    std::fprintf(stderr, "crush: packing: %zu grains, porosity %.4f (target %.4f; %.4f before thinning, %d removed), "
+                 "%d floating, coordination %.2f -> %.2f (removed grains %.2f), %.1f s\n",
+                 r.grains.size(), r.porosity, r.target, r.porosity_before_thinning, r.removed, r.floating,
+                 r.mean_coordination_before, r.mean_coordination_after, r.mean_coordination_removed, r.wall_seconds);
+    std::string why;
+    if (run_tool("plot_packing", {out}, why) != 0)
+      std::fprintf(stderr, "[crush] packing.png not drawn: %s (the packing itself is written)\n", why.c_str());
+    std::fprintf(stderr, "crush: output in %s (packing.csv, packing.json, packing.png)\n", out.c_str());
+    return 0;
+  } catch (const DeckError& e) {
+    std::fprintf(stderr, "crush: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+// crush keys/fields/columns/exit-codes/version: what crush prints of its own tables; -1 if `cmd`
+// is none of them.
+int info_command(const std::string& cmd, const std::vector<std::string>& own) {
+  if (cmd == "--version" || cmd == "version") {
+    const std::string td = tools_dir();
+    std::printf("crush %s (%s)\ntools: %s\n", CRUSH_VERSION, CRUSH_GIT_HASH, td.empty() ? "not found" : td.c_str());
+    return 0;
+  }
+  if (cmd == "keys") {
+    const bool md = own.size() > 1 && own[1] == "--markdown";
+    std::fputs(schema_text(md).c_str(), stdout);
+    return 0;
+  }
+  if (cmd == "fields") {  // the field registry (kernels/mesh/fields.hpp) as a markdown table
+    const char* ent[] = {"node", "zone", "corner"};
+    std::printf("| field | entity | units | checkpoint | snapshot | meaning |\n|---|---|---|---|---|---|\n");
+    for (const FieldInfo& f : field_table())
+      std::printf("| `%s` | %s | %s | %s | %s | %s |\n", f.member, ent[static_cast<int>(f.entity)], f.units,
+                  (f.flags & kCompare) ? "compared" : ((f.flags & kCkpt) ? f.ckpt : "no"), f.snap[0] ? f.snap : "no", f.doc);
+    return 0;
+  }
+  if (cmd == "columns") {  // final_zones.csv's columns (drivers/io/zone_columns.hpp) as a markdown table
+    std::printf("| column | units | meaning |\n|---|---|---|\n");
+    for (const ZoneColumn& c : zone_columns()) std::printf("| `%s` | %s | %s |\n", c.name, c.units, c.meaning);
+    return 0;
+  }
+  if (cmd == "exit-codes") {  // the exit statuses (drivers/cli/exit_codes.hpp) as a markdown table
+    int n = 0;
+    const ExitCodeInfo* t = exit_code_table(&n);
+    std::printf("| status | name | meaning |\n|---|---|---|\n");
+    for (int i = 0; i < n; ++i) std::printf("| %d | %s | %s |\n", t[i].code, t[i].name, t[i].meaning);
+    return 0;
+  }
+  return -1;
+}
+
+// The options of crush run / crush check.
+struct RunArgs {
+  std::string cmd, deck_file, out, restart_arg;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+// Parse crush run/check's options; 0, or the usage's exit status after its message.
+int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
+  r.cmd = own[0];
+  for (size_t i = 1; i < own.size(); ++i) {
+    const std::string& a = own[i];
+    if (a == "--out" && i + 1 < own.size()) r.out = own[++i];
+    else if (a == "--set" && i + 1 < own.size()) r.sets.push_back(own[++i]);
+    else if (a.rfind("--set=", 0) == 0) r.sets.push_back(a.substr(6));
+    else if (a == "--restart" && i + 1 < own.size() && r.cmd == "run") r.restart_arg = own[++i];
+    else if (a == "--force")
+      return usage("'--force' is not an option: crush replaces a run directory of its own without it, and never "
+                   "one it did not write (drop --force)");
+    else if (a == "--quiet") r.quiet = true;
+    else if (a == "--out" || a == "--set" || (a == "--restart" && r.cmd == "run"))
+      return usage(("option '" + a + "' needs a value").c_str());
+    else if (!a.empty() && a[0] == '-') return usage(("unknown option '" + a + "'").c_str());
+    else if (r.deck_file.empty()) r.deck_file = a;
+    else return usage("only one deck per run");
+  }
+  if (!r.restart_arg.empty() && !r.deck_file.empty())
+    return usage("--restart takes the deck from the checkpoint: give no DECK (change time.end etc. with --set)");
+  if (r.deck_file.empty() && r.restart_arg.empty()) return usage("no deck given");
+  return 0;
+}
+
+// What a run starts from: the deck (with its overrides) and, on a restart, the checkpoint's state.
+struct RunInput {
+  std::string ckpt;             // the checkpoint a restart continues ("" for a fresh run)
+  CheckpointMeta meta;
+  std::vector<std::string> all_sets;  // the deck's overrides (a restart's: the checkpoint's, then these)
+  fs::path src_dir;             // the run directory the checkpoint came from
+};
+
+// The deck a run or check reads, and a restart's checkpoint (its state goes into P and rs).
+Deck load_input(RunArgs& a, RunInput& in) {
+  in.all_sets = a.sets;
+  if (!a.restart_arg.empty()) {
+    in.ckpt = resolve_checkpoint(a.restart_arg);
+    in.meta = read_checkpoint_meta(in.ckpt);
+    for (const auto& s : a.sets)
+      if (!restart_may_set(s))
+        throw DeckError("--set " + s + ": on a restart only time.end, time.max_cycles, output.* and checkpoint.* "
+                        "may change (anything else would continue a different problem)");
+    in.all_sets = in.meta.overrides;
+    in.all_sets.insert(in.all_sets.end(), a.sets.begin(), a.sets.end());
+    a.deck_file = in.meta.deck_file;
+  }
+  return in.ckpt.empty() ? Deck::load(a.deck_file, in.all_sets)
+                         : Deck::from_string(in.meta.deck_text, in.meta.deck_file, in.all_sets);
+}
+
+void read_restart_state(RunArgs& a, RunInput& in, Problem& P, RunState& rs) {
+  read_checkpoint_state(in.ckpt, P, rs);
+  const fs::path cp = fs::absolute(in.ckpt);
+  in.src_dir = cp.parent_path().filename() == "checkpoints" ? cp.parent_path().parent_path() : cp.parent_path();
+  if (a.out.empty() && cp.parent_path().filename() == "checkpoints") a.out = strip_partial(in.src_dir.string());
+  std::fprintf(stderr, "crush: restarting from %s (cycle %lld, t = %.6g, written at %s)\n", in.ckpt.c_str(),
+               in.meta.cycle, in.meta.t, in.meta.reason.c_str());
+  if (in.meta.git_hash != CRUSH_GIT_HASH)
+    std::fprintf(stderr, "crush: warning: the checkpoint was written by build %s, this is %s: the continuation "
+                         "is bit-identical only with the same build\n", in.meta.git_hash.c_str(), CRUSH_GIT_HASH);
+}
+
+// crush check: the initial state as the run's first step sees it (an inverted or tangled zone, or
+// an EOS out of range at t = 0, fails here rather than at cycle 0 of the run).
+int check_problem(const RunArgs& a, Problem& P) {
+  const DtVote v0 = zone_init(P.mesh, P.zs, P.hp);
+  if (v0.dt < 0.0)
+    throw DeckError(a.deck_file + ": the initial state fails at t = 0: " + failure_name(v0.cause) + " in zone " +
+                    std::to_string(v0.id));
+  std::printf("%s: ok (%d zones, %d nodes)\n", a.deck_file.c_str(), P.mesh.num_zones, P.mesh.num_nodes);
+  return 0;
+}
+
+// crush run: into a staging directory of the run directory, swapped in at the end.
+int run_into_directory(RunArgs& a, RunInput& in, const Deck& deck, Problem& P, RunState& rs) {
+  if (a.out.empty()) a.out = "runs/" + fs::path(a.deck_file).stem().string();
+  RunDirectory rundir(a.out);
+  RunOptions opt;
+  opt.run_id = rundir.stage(in.src_dir, in.ckpt, a.deck_file, in.meta, rs);
+  opt.dir = rundir.staging().string();
+  opt.deck_file = a.deck_file;
+  opt.quiet = a.quiet;
+  opt.overrides = in.all_sets;
+  const RunResult R = run_problem(P, deck, opt, in.ckpt.empty() ? nullptr : &rs);
+  bool keep_previous = false;
+  const fs::path written = rundir.commit(R, !in.src_dir.empty(), &keep_previous);
+  if (R.exit_code == kExitRunFailed) {
+    std::fprintf(stderr, "crush: run FAILED: %s\ncrush: state at failure written to %s\n", R.message.c_str(),
+                 written.c_str());
+  } else if (R.exit_code > 128) {
+    std::fprintf(stderr, "crush: %s; outputs so far in %s\ncrush: continue with: crush run --restart %s\n",
+                 R.message.c_str(), written.c_str(), written.c_str());
+  }
+  if (keep_previous)
+    std::fprintf(stderr, "crush: the previous run in %s (%s) is kept (this run did not complete)\n",
+                 rundir.dir().c_str(), run_status_of(rundir.dir()).c_str());
+  std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e (%.2e of %.2e %s)\n",
+              P.title.empty() ? a.deck_file.c_str() : P.title.c_str(), R.status.c_str(), R.cycles, R.t, R.wall,
+              R.zone_cycles_per_s, R.energy_rel_change, R.energy_change, R.energy_scale,
+              P.hp.geometry == kRz ? "Mbar cm^3 per radian" : "Mbar cm^3/cm");
+  std::printf("crush: output in %s\n", written.c_str());
+  return R.exit_code;
+}
+
+// crush run / crush check, with every error mapped to its exit status (exit_codes.hpp).
+int run_or_check(RunArgs& a) {
+  try {
+    RunInput in;
+    const Deck deck = load_input(a, in);
+    Problem P = build_problem(deck);
+    RunState rs;
+    if (!in.ckpt.empty()) read_restart_state(a, in, P, rs);
+    return a.cmd == "check" ? check_problem(a, P) : run_into_directory(a, in, deck, P, rs);
+  } catch (const DeckError& e) {
+    std::fprintf(stderr, "crush: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr,
+                 "crush: error: %s\ncrush: the run stopped there; what it had written is kept (an earlier "
+                 "completed run in --out is untouched); free space or choose another --out, then rerun or "
+                 "continue with --restart from the last checkpoint\n",
+                 e.what());
+    return kExitOutput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "crush: error: out of memory: the problem needs more memory than this machine has "
+                         "(make the mesh smaller, or see CRUSH_MAX_MEMORY_GB in docs/reliability.md)\n");
+    return kExitOutOfMemory;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crush: internal error (a bug: please report the deck and this message): %s\n", e.what());
+    return kExitInternal;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Kokkos options (--kokkos-*) are passed through to Kokkos
+  std::vector<std::string> own;
+  std::vector<char*> kargv{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--kokkos", 8) == 0) kargv.push_back(argv[i]);
+    else own.emplace_back(argv[i]);
+  }
+  if (own.empty()) return usage();
+  const std::string cmd = own[0];
+  if (const int rc = info_command(cmd, own); rc >= 0) return rc;
+  if (cmd == "sweep" || cmd == "calibrate" || cmd == "extract") {  // the Python tools (tools/crush_tools/<cmd>.py)
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    std::vector<std::string> a{"--crush", ec ? std::string(argv[0]) : self.string()};
+    for (size_t i = 1; i < own.size(); ++i) a.push_back(own[i]);
+    return exec_tool(cmd, a);
+  }
+  if (cmd == "pack") return pack_command(own);
+  if (cmd != "run" && cmd != "check") return usage(("unknown command '" + cmd + "'").c_str());
+  RunArgs args;
+  if (const int rc = parse_run_args(own, args); rc != 0) return rc;
+  // With neither OMP_PROC_BIND nor OMP_PLACES set, libgomp (which read the environment before
+  // main) binds no thread: saying so changes nothing but keeps Kokkos from printing its four lines
+  // of binding advice on every run. Binding stays the user's choice (ci/main.sh and ci/bench.sh
+  // set spread/threads; two single-thread sweep jobs must not both be pinned to core 0).
+  if (!std::getenv("OMP_PROC_BIND") && !std::getenv("OMP_PLACES")) setenv("OMP_PROC_BIND", "false", 0);
+  int kargc = static_cast<int>(kargv.size());
+  Kokkos::initialize(kargc, kargv.data());
+  const int rc = run_or_check(args);
+  Kokkos::finalize();
+  return rc;
+}

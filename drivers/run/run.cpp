@@ -1,0 +1,309 @@
+#include "run/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "boundary/boundary_work.hpp"
+#include "boundary/pressure_boundary.hpp"
+#include "cli/exit_codes.hpp"
+#include "contact/contact.hpp"
+#include "io/metrics.hpp"
+#include "io/output.hpp"
+#include "run/failure.hpp"
+#include "run/gauge_recorder.hpp"
+#include "run/signals.hpp"
+#include "run/summary.hpp"
+
+namespace crush {
+
+namespace {
+
+const char* limiter_name(int l) { return dt_cause_name(l); }
+std::string backend_name() { return ExecSpace::name(); }
+
+// One run: built from a problem (and a checkpoint's state), then stepped to its end; each job of a
+// run is one member: the cycle, the start, the stop tests and dt, checkpoints, the step, the
+// energy balance, the failure report and the files.
+class Run {
+ public:
+  Run(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart)
+      : P_(P), deck_(deck), opt_(opt), restart_(restart), snaps_(opt.dir), gauges_(P), signals_(P.ckpt.on_signal) {}
+  RunResult execute();
+
+ private:
+  double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  void build_cycle();
+  void start();
+  void checkpoint(const std::string& reason, bool is_periodic);
+  bool before_step();  // stop tests, checkpoints, the next dt, progress; false: stop
+  bool step();         // one cycle, its gauges and snapshots; false: stop
+  void write_files();
+  void write_summary(const Json& failure_record, double e_end);
+
+  Problem& P_;
+  const Deck& deck_;
+  const RunOptions& opt_;
+  RunState* restart_;
+  const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  RunResult R_;
+  RunState rs_;
+  SnapshotWriter snaps_;
+  GaugeRecorder gauges_;
+  HydroCycle hydro_;           // the cycle and its node-force contributors, in order (integrator.hpp)
+  Contact* contact_ = nullptr;
+  SignalGuard signals_;
+  long long cycle_start_ = 0;
+  size_t next_snap_ = 0;       // the next snapshot time to write
+  DtChoice choice_;
+  RunFailure fail_;
+  std::vector<std::string> periodic_;  // periodic checkpoints, oldest first (for checkpoint.keep)
+  double last_ckpt_wall_ = 0.0, last_progress_ = 0.0;
+};
+
+// The contributors, in order: piston work, pressure loads (from a restart's start time), contact.
+void Run::build_cycle() {
+  Mesh& mesh = P_.mesh;
+  hydro_.add(std::make_unique<BoundaryWork>(mesh));
+  for (const auto& L : P_.pressure_loads)
+    hydro_.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart_ ? restart_->t : 0.0));
+  if (P_.contact_on) {
+    auto c = std::make_unique<Contact>(mesh, P_.surface, P_.contact);
+    contact_ = c.get();
+    hydro_.add(std::move(c));
+  }
+}
+
+// The state to step from: a checkpoint's, or the initial one (its dt vote, energy, gauges and the
+// snapshots due at t = 0); the checkpoints a restarted run already has.
+void Run::start() {
+  if (restart_) {
+    rs_ = *restart_;
+    ++rs_.segment;
+    gauges_.restore(rs_.gauges);
+    snaps_.restore(rs_.snaps, P_);
+  }
+  cycle_start_ = rs_.cycle;
+  if (contact_) contact_->set_cycle(rs_.cycle);
+  // a count per dt cause, the contributors' registered ones included
+  if (rs_.limit_count.size() < static_cast<size_t>(num_dt_causes())) rs_.limit_count.resize(num_dt_causes(), 0);
+  R_.status = "completed";
+  // snapshot times already written (all of them up to rs.t on a restart)
+  while (next_snap_ < P_.snapshot_times.size() && rs_.t >= P_.snapshot_times[next_snap_] * (1.0 - 1e-12)) ++next_snap_;
+  if (!restart_) {
+    rs_.cand = zone_init(P_.mesh, P_.zs, P_.hp);
+    rs_.e_start = total_kinetic_energy(P_.mesh) + total_internal_energy(P_.zs);
+    rs_.dt_log = "cycle,time,dt,limiter,zone\n";  // which limit and which zone set each dt
+    if (rs_.cand.dt < 0.0) {
+      fail_.code = rs_.cand.cause, fail_.zone = rs_.cand.id;
+    } else {
+      choice_.dt = P_.dt_init > 0.0 ? std::min(P_.dt_init, rs_.cand.dt) : 0.1 * rs_.cand.dt;
+      choice_.limiter = kDtInit;
+    }
+    for (size_t i = 0; i < next_snap_; ++i) snaps_.write(P_, 0.0, 0);
+    gauges_.record(P_.mesh, 0.0);
+  }
+  const std::string ckdir = opt_.dir + "/checkpoints";
+  if (restart_ && std::filesystem::is_directory(ckdir)) {  // those carried over from the earlier segments
+    for (const auto& e : std::filesystem::directory_iterator(ckdir))
+      if (checkpoint_cycle_from_name(e.path().filename().string()) >= 0) periodic_.push_back(e.path().string());
+    std::sort(periodic_.begin(), periodic_.end());
+  }
+}
+
+void Run::checkpoint(const std::string& reason, bool is_periodic) {
+  const std::string ckdir = opt_.dir + "/checkpoints";
+  std::filesystem::create_directories(ckdir);
+  rs_.gauges = gauges_.history();
+  rs_.snaps = snaps_.snaps();
+  CheckpointMeta meta;
+  meta.deck_file = opt_.deck_file;
+  meta.deck_text = deck_.text();
+  meta.overrides = opt_.overrides;
+  meta.reason = reason;
+  meta.run_id = opt_.run_id;
+  const std::string path = ckdir + "/" + checkpoint_name(rs_.cycle);
+  write_checkpoint(path, P_, rs_, meta, rs_.wall_before + wall());
+  R_.last_checkpoint = path;
+  last_ckpt_wall_ = wall();
+  if (is_periodic) {
+    periodic_.push_back(path);
+    while (static_cast<int>(periodic_.size()) > P_.ckpt.keep) {
+      std::filesystem::remove(periodic_.front());
+      periodic_.erase(periodic_.begin());
+    }
+  }
+  if (!opt_.quiet)
+    std::fprintf(stderr, "[crush] checkpoint %s (cycle %lld, t %.6g, %s)\n", path.c_str(), rs_.cycle, rs_.t,
+                 reason.c_str());
+}
+
+bool Run::before_step() {
+  if (rs_.cycle == 0) return true;  // the first step's dt was chosen at the start
+  if (rs_.t >= P_.t_end * (1.0 - 1e-14)) return false;
+  if (rs_.cycle >= P_.max_cycles) {
+    R_.status = "max_cycles";
+    return false;
+  }
+  if (g_signal != 0) {
+    R_.status = "interrupted";
+    R_.exit_code = 128 + g_signal;
+    R_.message = std::string("interrupted by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM");
+    checkpoint(g_signal == SIGINT ? "SIGINT" : "SIGTERM", false);
+    return false;
+  }
+  if (rs_.cycle > cycle_start_) {
+    const bool by_cycle = P_.ckpt.every_cycles > 0 && rs_.cycle % P_.ckpt.every_cycles == 0;
+    const bool by_wall = P_.ckpt.every_seconds > 0.0 && wall() - last_ckpt_wall_ >= P_.ckpt.every_seconds;
+    if (by_cycle || by_wall) checkpoint(by_cycle ? "every_cycles" : "every_seconds", true);
+  }
+  const double stop = next_snap_ < P_.snapshot_times.size() ? std::min(P_.snapshot_times[next_snap_], P_.t_end) : P_.t_end;
+  choice_ = choose_dt(rs_.cand, rs_.dt_last, rs_.t, stop, P_.sc);
+  if (choice_.dt < P_.dt_min && choice_.limiter != kDtEnd) {
+    char b[160];  // %g: 1e-13 is not "0.000000"
+    std::snprintf(b, sizeof b, "time step collapsed: dt %.6g us < time.dt_min %.6g us", choice_.dt, P_.dt_min);
+    fail_.msg = std::string(b) + " (limited by " + limiter_name(choice_.limiter) + ")";
+    fail_.zone = choice_.id;
+    return false;
+  }
+  if (!opt_.quiet && P_.progress_interval > 0.0 && wall() - last_progress_ >= P_.progress_interval) {
+    last_progress_ = wall();
+    const double t_seg0 = restart_ ? restart_->t : 0.0;
+    const double eta = rs_.t > t_seg0 ? last_progress_ * (P_.t_end - rs_.t) / (rs_.t - t_seg0) : 0.0;
+    std::fprintf(stderr, "[crush] cycle %lld  t %.6g / %.6g (%.1f%%)  dt %.3g (%s%s)  elapsed %.1f s  left ~%.1f s\n",
+                 rs_.cycle, rs_.t, P_.t_end, 100.0 * rs_.t / P_.t_end, choice_.dt, limiter_name(choice_.limiter),
+                 choice_.id >= 0 ? (" zone " + std::to_string(choice_.id)).c_str() : "", rs_.wall_before + last_progress_,
+                 eta);
+  }
+  return true;
+}
+
+bool Run::step() {
+  Mesh& mesh = P_.mesh;
+  const double dt = choice_.dt;
+  char dt_line[160];
+  std::snprintf(dt_line, sizeof dt_line, "%lld,%.17g,%.17g,%s,%lld\n", rs_.cycle + 1, rs_.t, dt,
+                limiter_name(choice_.limiter), static_cast<long long>(choice_.id));
+  rs_.dt_log += dt_line;
+  ++rs_.limit_count[choice_.limiter];
+  if (choice_.id >= 0) ++rs_.limit_zone[choice_.id];
+  rs_.cand = hydro_.step(mesh, P_.zs, P_.hp, dt);
+  for (const auto& c : hydro_.contributors()) {
+    rs_.work[c->name()] += c->energy_in();
+    if (fail_.msg.empty()) fail_.msg = c->failure();
+  }
+  rs_.t += dt;
+  rs_.dt_last = dt;
+  ++rs_.cycle;
+  if (!fail_.msg.empty()) return false;
+  if (rs_.cand.dt < 0.0) {
+    fail_.code = rs_.cand.cause, fail_.zone = rs_.cand.id;
+    return false;
+  }
+  if (P_.fault.nan_cycle > 0 && rs_.cycle == P_.fault.nan_cycle) inject_nan(P_);
+  if (rs_.cycle % P_.gauge_every == 0) gauges_.record(mesh, rs_.t);
+  while (next_snap_ < P_.snapshot_times.size() && rs_.t >= P_.snapshot_times[next_snap_] * (1.0 - 1e-12)) {
+    snaps_.write(P_, rs_.t, static_cast<int>(rs_.cycle));
+    ++next_snap_;
+  }
+  return true;
+}
+
+// gauges.csv, final_zones.csv, dt_history.csv and the final (or failure) snapshot, for ParaView.
+void Run::write_files() {
+  snaps_.write(P_, rs_.t, static_cast<int>(rs_.cycle));
+  write_final_zones_csv(opt_.dir + "/final_zones.csv", P_);
+  write_gauges_csv(opt_.dir + "/gauges.csv", P_, gauges_.history());
+  write_file_atomic(opt_.dir + "/dt_history.csv", rs_.dt_log);
+}
+
+void Run::write_summary(const Json& fj, double e_end) {
+  const Mesh& mesh = P_.mesh;
+  Json s;
+  s["status"] = R_.status;
+  s["title"] = P_.title;
+  s["deck"] = opt_.deck_file;
+  if (!R_.message.empty()) s["message"] = R_.message;
+  if (R_.status == "failed") s["failure"] = fj;
+  s["cycles"] = rs_.cycle;
+  s["final_time"] = json_num(rs_.t);
+  s["wall_seconds"] = R_.wall;
+  s["wall_seconds_total"] = rs_.wall_before + R_.wall;
+  s["restarts"] = rs_.segment;
+  if (restart_) s["restarted_at_cycle"] = cycle_start_;
+  if (!R_.last_checkpoint.empty()) s["last_checkpoint"] = R_.last_checkpoint.substr(opt_.dir.size() + 1);
+  s["geometry"] = P_.hp.geometry == kRz ? "rz" : "planar";  // rz: energies and masses per radian
+  s["zones"] = mesh.num_zones;
+  s["nodes"] = mesh.num_nodes;
+  s["zone_cycles_per_second"] = R_.zone_cycles_per_s;
+  s["energy_initial"] = json_num(rs_.e_start);
+  s["energy_final"] = json_num(e_end);
+  for (const auto& c : hydro_.contributors()) s[c->name()] = json_num(rs_.work[c->name()]);  // boundary_work, ...
+  s["relative_energy_change"] = json_num(R_.energy_rel_change);
+  const Json momentum = momentum_json(P_);
+  for (const auto& [k, v] : momentum.items()) s[k] = v;
+  s["energy_change"] = json_num(R_.energy_change);
+  Gid top_zone = -1;
+  s["dt_limiter_counts"] = dt_limits_json(rs_, &top_zone);
+  s["dt_most_limiting_zone"] = top_zone;
+  s["git_hash"] = CRUSH_GIT_HASH;
+  s["crush_version"] = CRUSH_VERSION;
+  s["kokkos_backend"] = backend_name();
+  s["threads"] = ExecSpace().concurrency();
+  s["snapshots"] = snaps_.count();
+  s["analysis_time_zero"] = P_.analysis.time_zero;
+  s["gauge_metrics"] = gauge_metrics_json(P_, gauges_.history(), P_.analysis);
+  s["porosity_profile"] = porosity_profile_json(P_, gather_zone_fields(P_));
+  if (!P_.contact_note.empty()) s["contact"] = P_.contact_note;
+  if (P_.mesh.num_bodies > 1) s["bodies"] = body_groups_json(P_);
+  if (contact_) s["overlap"] = snapshot_overlap_json(P_, opt_.dir, snaps_.snaps());
+  if (contact_) s["contact"] = to_json(*contact_, rs_.work["contact_work"]);
+  s["porous_max_iterations"] = porous_max_iterations(P_.zs);
+  write_file_atomic(opt_.dir + "/summary.json", s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
+
+RunResult Run::execute() {
+  write_file_atomic(opt_.dir + "/deck.yaml", deck_.text());
+  write_file_atomic(opt_.dir + "/deck_effective.yaml", deck_.dump());
+  build_cycle();
+  start();
+  if (!fail_.failed())
+    while (before_step() && step()) {
+    }
+  if (rs_.cycle % P_.gauge_every != 0 && fail_.code == 0) gauges_.record(P_.mesh, rs_.t);
+  Kokkos::fence();
+  if (!fail_.failed() && R_.exit_code == 0 && P_.ckpt.at_end) checkpoint("end of run", false);
+  R_.wall = wall();
+  R_.cycles = rs_.cycle;
+  R_.t = rs_.t;
+  R_.zone_cycles_per_s = R_.wall > 0 ? static_cast<double>(rs_.cycle - cycle_start_) * P_.mesh.num_zones / R_.wall : 0.0;
+  // the energy balance: what the contributors put in (boundary work, ...) accounted
+  const double e_end = total_kinetic_energy(P_.mesh) + total_internal_energy(P_.zs);
+  double w_in = 0.0;
+  for (const auto& [name, w] : rs_.work) w_in += w;
+  R_.energy_change = e_end - rs_.e_start - w_in;
+  R_.energy_scale = std::max(std::fabs(rs_.e_start), std::fabs(e_end));
+  R_.energy_rel_change = R_.energy_change / std::max(R_.energy_scale, 1e-300);
+  Json fj;
+  if (fail_.failed()) {
+    R_.exit_code = kExitRunFailed;
+    R_.status = "failed";
+    R_.message = failure_report(P_, fail_, rs_.cycle, rs_.t, fj);
+  }
+  write_files();
+  write_summary(fj, e_end);
+  return R_;
+}
+
+}  // namespace
+
+RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart) {
+  Run run(P, deck, opt, restart);
+  return run.execute();
+}
+
+}  // namespace crush

@@ -1,0 +1,27 @@
+// crush: the first node-force contributor -- the work done on the system by prescribed-velocity
+// nodes (pistons) over each step, for the energy balance. It adds no force: it reads the corner
+// forces of its own nodes (a handful) through the CSR, so the cycle keeps its fused node launch.
+#pragma once
+#include "hydro/integrator.hpp"
+
+namespace crush {
+
+class BoundaryWork : public NodeForceContributor {
+ public:
+  // the mesh's kBcVelocity nodes; rz: each node's work weighted by node_work_weight (the rz cycle
+  // gathers node_w before the contributors act)
+  explicit BoundaryWork(const Mesh& mesh);
+  const char* name() const override { return "boundary_work"; }
+  bool adds_forces() const override { return false; }
+  // W = -dt sum f . ubar over the piston nodes, ubar = (u_0 + u_prescribed)/2, f the corner sum
+  void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
+  Real energy_in() const override { return work_; }
+  int num_nodes() const { return n_; }
+
+ private:
+  int n_ = 0;
+  View1<int> nodes_;
+  Real work_ = 0.0;
+};
+
+}  // namespace crush

@@ -1,0 +1,216 @@
+// crush: frictionless node-to-segment contact between bodies, a node-force contributor.
+//
+// Search (contact_search.cpp): every `search_every` cycles -- and at once whenever a boundary node's
+// predicted position has moved more than half the search margin since the last search (a Verlet
+// skin: no pair can then have closed more than the margin, so no contact is ever missed, whatever
+// the accelerations) -- the surface segments are binned on a
+// uniform grid whose cell is one longest segment plus the search margin (never a fraction of the
+// domain), by a sort of (cell, segment) keys and a scan; each boundary node (every one a slave)
+// collects the segments of other bodies within the capture distance plus the margin in its 3 x 3
+// cells, into `max_candidates` fixed slots (more is a failure that stops the run, never a dropped
+// contact), then compacted (a scan) so that the enforcement streams only real candidates. No
+// atomics: the order of everything is the sort's.
+//
+// Enforcement (contact.cpp), every cycle after the node forces are gathered: each node's end-of-step
+// position is predicted from its force (node_advance.hpp); per slave and master body the nearest
+// candidate segment is projected (closest point on the segment, or its vertex, inside or outside by
+// the vertex's angle, project_on_segment); a normal impulse P >= 0 per pair closes the predicted gap down to
+// min(gap at the step start + recovery_speed dt, 0) -- a pair never pushes apart what was already
+// apart, and never pulls (tension releases). With recovery_speed > 0 an overlap the Jacobi sweeps
+// left behind is taken out at that speed (a speed, not a fraction: a fraction per step would fling
+// nodes out of a deep overlap at its depth over dt), so it cannot ratchet up over thousands of
+// cycles in a dense pack; the work that does (positive, small) is in the contact work. Pairs are coupled by a fixed number of relaxed Jacobi sweeps (every
+// pair from the same iterate, sums per node through a sorted CSR), so the result is the same on any
+// number of threads. The impulse enters as node forces 2P/dt n (u changes by 2P/m, the positions'
+// ubar by P/m), equal and opposite with the segment's shape weights (1 - xi, xi): linear momentum
+// exactly, and the compatible energy identity still holds, so the work the contact does,
+// dt sum F.ubar, is exact; it is -P g0 per pair, never positive.
+//
+// After the advance, a pair that pushed has its separating normal end velocity taken out by a
+// velocity-only impulse (at most 2P, so still net compressive): without it u = 2 ubar - u_0 reverses
+// the approach every step (a node-level ping-pong). The kinetic energy it removes is dissipation and
+// counted in the contact work (summary.json), which is never positive.
+//
+// Every boundary node is a slave and every segment a master (symmetric two-pass), which a patch test
+// needs -- but the nodes of a rigid body (every node fixed, e.g. a side wall) are never slaves, so a
+// frictionless wall pushes only along its own normal; the Jacobi relaxation (default 0.5) splits a contact found from both sides between them.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "hydro/integrator.hpp"
+#include "mesh/surface.hpp"
+
+namespace crush {
+
+// The shortest segment of the surfaces in the mesh's present configuration.
+Real shortest_surface_segment(const Mesh& mesh, const Surface& s);
+
+struct ContactParams {
+  // cm: pairs within this distance are candidates; 0 = 0.5 x the shortest segment of the mesh the
+  // Contact is built on. A run resolves it from the mesh at t = 0 (drivers/setup/problem.cpp), so a restart,
+  // built on a deformed mesh, captures at the same distance (it did not: a restart late in a dense
+  // packing selected other pairs)
+  Real capture = 0.0;
+  int search_every = 4;     // cycles between searches (the margin covers the motion in between)
+  int iterations = 12;      // Jacobi sweeps per cycle, at most
+  Real sweep_tolerance = 0.0;  // sweeps stop once every pair is within this x capture of its target (0: never early)
+  Real relaxation = 0.5;    // Jacobi relaxation factor
+  Real recovery_speed = 0.0;  // cm/us: how fast an overlap left at a step's start is taken out
+  int max_candidates = 8;   // candidate segments per node
+  Real dt_fraction = 0.25;  // dt vote: closing speed * dt <= dt_fraction * segment length
+  // which bodies touch: empty = every body against every other; else body -> group and an ng x ng mask
+  std::vector<int> body_group;
+  std::vector<char> group_mask;
+  int num_groups = 0;
+};
+
+struct ContactStats {
+  long long searches = 0;
+  long long searches_triggered = 0;  // of those, run because a node had moved half the margin (Verlet skin)
+  int candidates = 0;        // candidate pairs of the last search
+  int active = 0;            // pairs that pushed in the last step
+  int max_active = 0;        // most pairs that pushed in one step
+  Real max_penetration = 0;  // deepest remaining overlap after enforcement, over the run (cm)
+  long long sweeps = 0, sweep_steps = 0;            // Jacobi sweeps run, over the steps that swept
+  long long rebound_sweeps = 0, rebound_steps = 0;  // the rebound's likewise
+  int max_sweeps = 0;
+  double search_seconds = 0, enforce_seconds = 0;
+};
+
+class Contact : public NodeForceContributor {
+ public:
+  Contact(const Mesh& mesh, const Surface& surface, const ContactParams& p);
+  const char* name() const override { return "contact_work"; }
+  bool adds_forces() const override { return true; }
+  void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
+  void after_advance(const Mesh& mesh, Real dt) override;
+  DtVote dt_vote() const override { return vote_; }
+  Real energy_in() const override { return work_; }
+  std::string failure() const override { return failure_; }
+  const ContactStats& stats() const { return stats_; }
+  const ContactParams& params() const { return p_; }
+  Real capture() const { return capture_; }
+  // the run's cycle number (a restart continues it): searches fall on multiples of search_every,
+  // and the first step after construction always searches
+  void set_cycle(long long c) { cycle_ = c; }
+
+  // The phases, public for tests and benchmarks.
+  // rebuild the candidate pairs; the margin covers search_every steps at the current relative
+  // speeds, and at least min_skin
+  void search(const Mesh& mesh, Real dt, Real min_skin = 0.0);
+  void enforce(const Mesh& mesh, Real dt);  // the impulses of this step, added to node_fx/fy
+  // the selected pairs compacted (enforce calls it; public only because CUDA's extended lambdas
+  // cannot live in a private member function)
+  void build_pairs();
+
+ private:
+  ContactParams p_;
+  Surface s_;
+  int nb_ = 0, K_ = 0, nseg_ = 0;
+  Real capture_ = 0, min_seg_ = 0;
+  Real skin_ = 0;                  // the last search's margin (its reach less the capture distance)
+  View1<Real> xs_, ys_;            // each boundary node where the last search saw it
+  long long cycle_ = 0;
+  bool searched_ = false;
+  View1<int> node_bidx_;           // node -> boundary index (-1: not on a surface)
+  View1<int> seg_q_, seg_c_;       // per segment a -> b: boundary index of q (q -> a before it) and c (b -> c after)
+  View1<int> body_group_;          // body -> group (empty: all against all)
+  View1<char> rigid_;              // body -> every node fixed (a rigid obstacle: master only)
+  View1<char> group_mask_;
+  // search
+  View1<int> tmp_seg_, tmp_count_;     // the search's nb x K slots and counts
+  View1<int> ss_g_, ss_body_;          // the segments in cell order: id, body, start and tangent
+  View1<Real> ss_ax_, ss_ay_, ss_tx_, ss_ty_;
+  View1<int> cand_first_, cand_seg_;   // the candidates, compact: those of boundary node i at [first(i), first(i+1))
+  int ncand_ = 0, cap_ = 0;
+  void reserve_candidates(int n);
+  View1<int> mi_off_, mi_list_;       // boundary node -> its master incidences (2 slot + role)
+  // per slot
+  View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_;
+  View1<int> sel_;
+  // the selected pairs of this step, compact (build_pairs): per pair its slot and slave; per
+  // boundary node its incidences (the pair, its weight: 1 as the slave, -(1 - xi) the segment's start,
+  // -xi its end; the normal) in the order the sums add them; the nodes that have any
+  View1<int> pair_first_, pair_slot_, pair_slave_, inc_off_, inc_, act_, pcount_, icount_;
+  View1<Real> inc_w_, inc_nx_, inc_ny_;  // per incidence: signed shape weight and the pair's normal
+  View1<int> rebound_;             // the pairs that pushed and were closing at the step start (after_advance)
+  View1<int> bounce_, rnodes_;     // per pair: does it bounce; the boundary nodes of the bouncing pairs
+  // what the sweeps read, copied in pair order (contiguous: the slot arrays are gathered once, not
+  // every sweep): the segment's boundary nodes, xi, normal, predicted and target gaps, inverse mass,
+  // the impulse and the rebound impulse; slot -> pair
+  View1<int> pos_, p_ia_, p_ib_;
+  View1<Real> p_xi_, p_nx_, p_ny_, p_gs_, p_gt_, p_w_, p_imp_, p_kimp_;
+  int npair_ = 0, nact_ = 0;
+  // per boundary node
+  View1<Real> dux_, duy_, px_, py_, predx_, predy_;
+  DtVote vote_;
+  Real work_ = 0;
+  std::string failure_;
+  ContactStats stats_;
+  int cause_ = 0;
+};
+
+// The closest point of a segment (a -> b, its body on the left) to a point p: xi in [0, 1], the
+// direction n that pushes p out and the signed gap along it. Inside the span: the segment's outward
+// normal and the signed distance to it. Beyond an end (xi clamped) the nearest point is that vertex,
+// and whether p is inside the body there depends on the vertex's angle, so the neighbouring segment
+// is needed: q is the start of the segment before a (q -> a), c the end of the one after b (b -> c).
+// At a convex vertex (a left turn) p is inside only behind both segments' lines, at a reflex one
+// (a right turn: a crushed grain's pore corner) behind either. Outside: the normal from the vertex
+// to p and gap = +distance; inside: the normal from p to the vertex (the way out) and gap =
+// -distance. (Before the neighbours were used, every vertex counted as convex: a node that slid into
+// a grain past a reflex vertex, where it projects onto neither segment's span, read as outside at
+// +distance and was never pushed back: the mesoscale case's deepest overlap, 25 um.)
+struct SegmentProjection {
+  Real xi, nx, ny, gap;
+};
+KOKKOS_INLINE_FUNCTION SegmentProjection project_on_segment(Real px, Real py, Real qx, Real qy, Real ax, Real ay,
+                                                            Real bx, Real by, Real cx, Real cy) {
+  SegmentProjection r;
+  const Real tx = bx - ax, ty = by - ay, l2 = tx * tx + ty * ty;
+  const Real l = kmath::sqrt(l2);
+  const Real snx = ty / l, sny = -tx / l;  // outward: the tangent turned by -90 degrees
+  const Real xr = ((px - ax) * tx + (py - ay) * ty) / l2;
+  // within the span, ends included (a node level with a vertex, as on matching meshes, belongs to
+  // both adjacent segments: each then sees its true signed gap)
+  const bool span = xr >= -1.0e-9 && xr <= 1.0 + 1.0e-9;
+  const Real xi = xr < 0.0 ? 0.0 : (xr > 1.0 ? 1.0 : xr);
+  r.xi = xi;
+  const Real vx = ax + xi * tx, vy = ay + xi * ty;  // the closest point (a vertex when clamped)
+  const Real dx = px - vx, dy = py - vy;
+  const Real side = dx * snx + dy * sny;
+  const Real d = kmath::sqrt(dx * dx + dy * dy);
+  if (span || !(d > 1.0e-12 * l)) {
+    r.nx = snx, r.ny = sny, r.gap = side;  // inside the span: the signed distance to the segment
+    return r;
+  }
+  // beyond an end: the other segment at that vertex (o: its far node), and which side of its line
+  // p is on (its outward normal, unnormalised: only the sign matters)
+  const bool at_end = xr > 1.0;
+  Real side2, turn;
+  if (at_end) {  // b -> c
+    const Real ux = cx - bx, uy = cy - by;
+    side2 = dx * uy - dy * ux;
+    turn = tx * uy - ty * ux;
+  } else {  // q -> a
+    const Real ux = ax - qx, uy = ay - qy;
+    side2 = dx * uy - dy * ux;
+    turn = ux * ty - uy * tx;
+  }
+  const bool convex = turn >= 0.0;  // a left turn (or straight): the body's angle there is <= 180
+  const bool inside = convex ? (side < 0.0 && side2 < 0.0) : (side < 0.0 || side2 < 0.0);
+  if (inside) {
+    r.nx = -dx / d, r.ny = -dy / d, r.gap = -d;
+  } else {
+    r.nx = dx / d, r.ny = dy / d, r.gap = d;
+  }
+  return r;
+}
+// A segment on its own, as the side of a square: both vertices convex right angles.
+KOKKOS_INLINE_FUNCTION SegmentProjection project_on_segment(Real px, Real py, Real ax, Real ay, Real bx, Real by) {
+  const Real tx = bx - ax, ty = by - ay;
+  return project_on_segment(px, py, ax - ty, ay + tx, ax, ay, bx, by, bx - ty, by + tx);
+}
+
+}  // namespace crush

@@ -1,0 +1,252 @@
+// crush: the contact search -- a uniform grid over surface segments (sort + scan, no atomics) and
+// each boundary node's candidate segments of other bodies, in fixed slots. See contact.hpp.
+#include <Kokkos_Sort.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+
+#include "contact/contact.hpp"
+
+namespace crush {
+
+namespace {
+using I64 = std::int64_t;
+
+// For a sorted key array whose values are bin * stride + item, start(c) = first index of bin >= c,
+// for c in [0, nbins]: each c is written by exactly one index, so no atomics are needed.
+void bin_starts(const View1<I64>& keys, I64 stride, int nbins, const View1<int>& start) {
+  const int n = static_cast<int>(keys.extent(0));
+  Kokkos::parallel_for(
+      "crush::contact_bin_starts", RangePolicy(0, n + 1), KOKKOS_LAMBDA(const int i) {
+        const I64 prev = i > 0 ? keys(i - 1) / stride : -1;
+        const I64 cur = i < n ? keys(i) / stride : nbins;
+        for (I64 c = prev + 1; c <= cur; ++c) start(static_cast<int>(c)) = i;
+      });
+}
+
+// Sort unique keys ascending, in parallel: Kokkos's bin sort (bins of equal key range, the entries of
+// each bin then sorted by key, so the order is the keys' whatever the threads did). Kokkos::sort on a
+// host View calls std::sort, serial: 60% of the search at 10^4 grains (its 1.9 M master keys).
+void sort_unique_keys(const View1<I64>& keys) {
+  const int n = static_cast<int>(keys.extent(0));
+  if (n < 2) return;
+  I64 lo = 0, hi = 0;
+  Kokkos::parallel_reduce(
+      "crush::contact_key_extent", RangePolicy(0, n),
+      KOKKOS_LAMBDA(const int i, I64& a, I64& b) {
+        a = keys(i) < a ? keys(i) : a;
+        b = keys(i) > b ? keys(i) : b;
+      },
+      Kokkos::Min<I64>(lo), Kokkos::Max<I64>(hi));
+  if (lo == hi) return;
+  using Op = Kokkos::BinOp1D<View1<I64>>;
+  Kokkos::BinSort<View1<I64>, Op> bs(keys, Op(n / 2, lo, hi), true);
+  bs.create_permute_vector();
+  bs.sort(keys);
+}
+}  // namespace
+
+void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
+  const auto bnodes = s_.boundary_nodes;
+  const int nseg = nseg_, nb = nb_, K = K_;
+
+  // extent of the surfaces, the longest segment and the nodes' velocity box
+  Real xmin, xmax, ymin, ymax, lmax, umin, umax, vmin, vmax;
+  Kokkos::parallel_reduce(
+      "crush::contact_extent", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, Real& a, Real& b, Real& c, Real& d, Real& e, Real& f, Real& g, Real& h) {
+        const int n = bnodes(i);
+        a = nx(n) < a ? nx(n) : a;
+        b = nx(n) > b ? nx(n) : b;
+        c = ny(n) < c ? ny(n) : c;
+        d = ny(n) > d ? ny(n) : d;
+        e = nu(n) < e ? nu(n) : e;
+        f = nu(n) > f ? nu(n) : f;
+        g = nv(n) < g ? nv(n) : g;
+        h = nv(n) > h ? nv(n) : h;
+      },
+      Kokkos::Min<Real>(xmin), Kokkos::Max<Real>(xmax), Kokkos::Min<Real>(ymin), Kokkos::Max<Real>(ymax),
+      Kokkos::Min<Real>(umin), Kokkos::Max<Real>(umax), Kokkos::Min<Real>(vmin), Kokkos::Max<Real>(vmax));
+  // Two nodes' relative velocity is at most twice the largest |v - c| for any fixed c; with c the
+  // centre of the velocity box that is half the box's diagonal (a flyer and the plate it pushes,
+  // moving together, need no margin for their common speed)
+  const Real du = 0.5 * (umax - umin), dv = 0.5 * (vmax - vmin);
+  const Real vrel = std::sqrt(du * du + dv * dv);
+  Kokkos::parallel_reduce(
+      "crush::contact_longest_segment", RangePolicy(0, nseg),
+      KOKKOS_LAMBDA(const int g, Real& m) {
+        const Real dx = nx(n1(g)) - nx(n0(g)), dy = ny(n1(g)) - ny(n0(g));
+        const Real l = kmath::sqrt(dx * dx + dy * dy);
+        m = l > m ? l : m;
+      },
+      Kokkos::Max<Real>(lmax));
+  // The margin covers the relative motion of two nodes until the next search (dt growing at most
+  // 1.2 per step), so a pair that closes in between is already a candidate.
+  const int k = p_.search_every;
+  const Real motion = 2.0 * vrel * dt * k * std::pow(1.2, k);
+  const Real reach = capture_ + (motion > min_skin ? motion : min_skin);
+  skin_ = reach - capture_;
+  {  // where each node is now: enforce() searches again once one has moved half the skin from here
+    const auto xs = xs_, ys = ys_;
+    Kokkos::parallel_for(
+        "crush::contact_search_positions", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+          xs(i) = nx(bnodes(i)), ys(i) = ny(bnodes(i));
+        });
+  }
+  // a cell holds a segment's midpoint; a node within `reach` of a segment is within L/2 + reach of
+  // its midpoint, so the cells within R = ceil((L/2 + reach) / h) of the node's see it. Cells of
+  // half the longest segment (the (2R+1)^2 stencil then covers ~2x the disc it must, where 3 x 3
+  // cells of L + reach covered ~6x), and never more cells than O(segments)
+  Real h = 0.5 * lmax > reach ? 0.5 * lmax : reach;
+  I64 gx = static_cast<I64>((xmax - xmin) / h) + 1, gy = static_cast<I64>((ymax - ymin) / h) + 1;
+  const I64 cap = 16 * static_cast<I64>(nseg) + 1024;  // memory O(segments) whatever the extent
+  while (gx * gy > cap) {
+    h *= 1.5;
+    gx = static_cast<I64>((xmax - xmin) / h) + 1, gy = static_cast<I64>((ymax - ymin) / h) + 1;
+  }
+  const I64 R = static_cast<I64>(std::ceil((0.5 * lmax + reach) / h));
+  const int ncells = static_cast<int>(gx * gy);
+  const Real inv_h = 1.0 / h;
+  const I64 GX = gx, GY = gy;
+
+  // segments sorted by (cell, id)
+  View1<I64> keys(Kokkos::view_alloc("contact_seg_keys", Kokkos::WithoutInitializing), nseg);
+  Kokkos::parallel_for(
+      "crush::contact_seg_keys", RangePolicy(0, nseg), KOKKOS_LAMBDA(const int g) {
+        const Real mx = 0.5 * (nx(n0(g)) + nx(n1(g))), my = 0.5 * (ny(n0(g)) + ny(n1(g)));
+        I64 cx = static_cast<I64>((mx - xmin) * inv_h), cy = static_cast<I64>((my - ymin) * inv_h);
+        cx = cx < 0 ? 0 : (cx >= GX ? GX - 1 : cx);
+        cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
+        keys(g) = (cy * GX + cx) * nseg + g;
+      });
+  sort_unique_keys(keys);
+  View1<int> cell_start(Kokkos::view_alloc("contact_cell_start", Kokkos::WithoutInitializing), ncells + 1);
+  bin_starts(keys, nseg, ncells, cell_start);
+  // the segments in that order, with what the candidate test reads (id, body, start, tangent):
+  // each cell's segments are then contiguous in memory instead of scattered over the node arrays
+  const auto sg = ss_g_, sb = ss_body_;
+  const auto sax = ss_ax_, say = ss_ay_, stx = ss_tx_, sty = ss_ty_;
+  Kokkos::parallel_for(
+      "crush::contact_sorted_segments", RangePolicy(0, nseg), KOKKOS_LAMBDA(const int q) {
+        const int g = static_cast<int>(keys(q) % nseg);
+        sg(q) = g, sb(q) = sbody(g);
+        const int a0 = n0(g), a1 = n1(g);
+        sax(q) = nx(a0), say(q) = ny(a0), stx(q) = nx(a1) - nx(a0), sty(q) = ny(a1) - ny(a0);
+      });
+
+  // candidates per boundary node: segments of other (allowed) bodies within reach, in cell order
+  const auto cand = tmp_seg_, count = tmp_count_;
+  const auto nbody = mesh.node_body;
+  const auto bgroup = body_group_;
+  const auto rigid = rigid_;
+  const auto gmask = group_mask_;
+  const int ng = p_.num_groups;
+  const Real reach2 = reach * reach;
+  int overflow = 0;
+  Kokkos::parallel_reduce(
+      "crush::contact_candidates", zone_policy(nb),
+      KOKKOS_LAMBDA(const int i, int& over) {
+        const int s = bnodes(i);
+        const Real px = nx(s), py = ny(s);
+        const int body = nbody(s);
+        if (rigid(body)) {  // a rigid body's nodes are not slaves
+          count(i) = 0;
+          return;
+        }
+        I64 cx = static_cast<I64>((px - xmin) * inv_h), cy = static_cast<I64>((py - ymin) * inv_h);
+        cx = cx < 0 ? 0 : (cx >= GX ? GX - 1 : cx);
+        cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
+        int c = 0;
+        const I64 jx0 = cx - R < 0 ? 0 : cx - R, jx1 = cx + R >= GX ? GX - 1 : cx + R;
+        for (I64 jy = cy - R; jy <= cy + R; ++jy) {
+          if (jy < 0 || jy >= GY) continue;
+          {  // the row's cells jx0..jx1 hold one contiguous run of the sorted segments
+            const int q0 = cell_start(static_cast<int>(jy * GX + jx0));
+            const int q1 = cell_start(static_cast<int>(jy * GX + jx1) + 1);
+            for (int q = q0; q < q1; ++q) {
+              const int b = sb(q);
+              if (b == body) continue;  // no self-contact
+              if (ng > 0 && !gmask(bgroup(body) * ng + bgroup(b))) continue;
+              const int g = sg(q);
+              const Real tx = stx(q), ty = sty(q);
+              // the distance to the segment, compared without a division: before its start, the
+              // start's; past its end, the end's; else the perpendicular one (cross^2 / L^2)
+              const Real rx = px - sax(q), ry = py - say(q);
+              const Real t = rx * tx + ry * ty, l2 = tx * tx + ty * ty;
+              bool near;
+              if (t <= 0.0) near = rx * rx + ry * ry <= reach2;
+              else if (t >= l2) near = (rx - tx) * (rx - tx) + (ry - ty) * (ry - ty) <= reach2;
+              else near = (rx * ty - ry * tx) * (rx * ty - ry * tx) <= reach2 * l2;
+              if (!near) continue;
+              if (c < K) cand(i * K + c) = g;
+              ++c;
+            }
+          }
+        }
+        const int m = c < K ? c : K;
+        count(i) = m;
+        if (c > K) over = over > c ? over : c;
+        // in segment order: the node sums then add the same pairs in the same order whatever the
+        // search found besides (a restart's fresh search, a wider margin)
+        for (int a = 1; a < m; ++a)
+          for (int b = a; b > 0 && cand(i * K + b) < cand(i * K + b - 1); --b) {
+            const int t = cand(i * K + b);
+            cand(i * K + b) = cand(i * K + b - 1);
+            cand(i * K + b - 1) = t;
+          }
+      },
+      Kokkos::Max<int>(overflow));
+  if (overflow > K) {
+    failure_ = "contact: a boundary node has " + std::to_string(overflow) +
+               " candidate segments within the capture distance plus the search margin, more than "
+               "contact.max_candidates = " + std::to_string(K) + " (raise it, or search more often)";
+  }
+
+  // the master incidences: for every candidate slot, its segment's two nodes (role 0: the start
+  // node, weight 1 - xi; role 1: the end node, weight xi), sorted by boundary node then slot
+  const auto first = cand_first_;
+  Kokkos::parallel_scan(
+      "crush::contact_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final) first(i) = acc;
+        if (i < nb) acc += count(i);
+      });
+  int ncand = 0;
+  {
+    auto h_last = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(first, std::make_pair(nb, nb + 1)));
+    ncand = h_last(0);
+  }
+  reserve_candidates(ncand);
+  ncand_ = ncand;
+  const auto compact = cand_seg_;
+  Kokkos::parallel_for(
+      "crush::contact_compact", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        for (int j = 0; j < count(i); ++j) compact(first(i) + j) = cand(i * K + j);
+      });
+  const I64 stride = 2 * static_cast<I64>(ncand) + 2;
+  const auto bidx = node_bidx_;
+  View1<I64> mkeys(Kokkos::view_alloc("contact_master_keys", Kokkos::WithoutInitializing), 2 * ncand);
+  Kokkos::parallel_for(
+      "crush::contact_master_keys", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        for (int j = 0; j < count(i); ++j) {
+          const int slot = first(i) + j, g = cand(i * K + j), e = 2 * slot;
+          mkeys(e) = bidx(n0(g)) * stride + 2 * slot;
+          mkeys(e + 1) = bidx(n1(g)) * stride + 2 * slot + 1;
+        }
+      });
+  sort_unique_keys(mkeys);
+  mi_off_ = View1<int>(Kokkos::view_alloc("contact_mi_off", Kokkos::WithoutInitializing), nb + 1);
+  mi_list_ = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing), 2 * ncand);
+  bin_starts(mkeys, stride, nb, mi_off_);
+  const auto mlist = mi_list_;
+  Kokkos::parallel_for(
+      "crush::contact_master_list", RangePolicy(0, 2 * ncand),
+      KOKKOS_LAMBDA(const int e) { mlist(e) = static_cast<int>(mkeys(e) % stride); });
+  stats_.candidates = ncand;
+  ++stats_.searches;
+  stats_.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace crush

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Run directories never lose a user's data ("data loss"):
+#  1. a directory crush did not write (no .crush_run marker) is never replaced (and --force is no option),
+#     even when it holds a deck.yaml;
+#  2. in a run directory of its own crush replaces only what it wrote: a user's file in it is refused;
+#  3. a completed run survives a rerun that fails (exit 3): the new run stays in DIR.partial;
+#  4. one process at a time: a second crush into a locked directory exits 2 naming the holder's pid;
+#  5. a checkpoint of another run dropped into a run directory is never continued by --restart DIR
+#     (the run identity is in the marker and in every checkpoint) and never deleted.
+set -uo pipefail
+exe=$1; src=$2; work=$3
+export OMP_PROC_BIND=false OMP_NUM_THREADS=1
+rm -rf "$work"; mkdir -p "$work"
+deck="$src/inputs/verification/sod.yaml"
+fail=0
+bad() { echo "FAIL $*"; fail=1; }
+ok() { echo "ok   $*"; }
+
+# 1. a user's project folder with a deck in it
+mkdir -p "$work/proj"; cp "$deck" "$work/proj/deck.yaml"; echo "my thesis" > "$work/proj/thesis.txt"
+"$exe" run "$work/proj/deck.yaml" --out "$work/proj" --quiet >/dev/null 2>"$work/e1"; rc=$?
+[ $rc -eq 2 ] && grep -q "not a crush run directory" "$work/e1" && grep -q "my thesis" "$work/proj/thesis.txt" \
+  && ok "a folder crush did not write is refused (exit 2), its files intact" \
+  || bad "folder not refused: rc $rc, $(cat "$work/e1")"
+# --force is no way round it: not an option at all (it used to be accepted and ignored)
+"$exe" run "$work/proj/deck.yaml" --out "$work/proj" --quiet --force >/dev/null 2>"$work/e1"; rc=$?
+[ $rc -eq 2 ] && grep -q "'--force' is not an option" "$work/e1" && grep -q "my thesis" "$work/proj/thesis.txt" \
+  && ok "--force is refused as an option (exit 2), the folder intact" || bad "--force: rc $rc, $(cat "$work/e1")"
+# 2. a note dropped into a run directory
+"$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>&1 || bad "first run"
+[ -f "$work/run/.crush_run" ] || bad "no .crush_run marker in a run directory"
+echo "notes" > "$work/run/notes.txt"
+"$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>"$work/e2"; rc=$?
+[ $rc -eq 2 ] && grep -q "notes.txt" "$work/e2" && [ -f "$work/run/notes.txt" ] \
+  && ok "a user's file in a run directory: refused naming it (exit 2), kept" || bad "notes: rc $rc $(cat "$work/e2")"
+rm "$work/run/notes.txt"
+# 3. a completed run, then a rerun that fails
+cp "$work/run/summary.json" "$work/summary.before"
+"$exe" run "$deck" --out "$work/run" --quiet --set debug.inject_nan_cycle=5 --set debug.inject_nan_field=zone_e \
+  >/dev/null 2>"$work/e3"; rc=$?
+[ $rc -eq 3 ] || bad "the failing rerun exited $rc, not 3"
+cmp -s "$work/summary.before" "$work/run/summary.json" && grep -q '"completed"' "$work/run/summary.json" \
+  && [ -f "$work/run.partial/summary.json" ] && grep -q "previous run in .*(completed) is kept" "$work/e3" \
+  && ok "a failed rerun keeps the completed run; the failure is in run.partial" || bad "completed run lost: $(cat "$work/e3")"
+# ... and a rerun that completes replaces it
+"$exe" run "$deck" --out "$work/run" --quiet --set time.end=0.1 >/dev/null 2>&1 || bad "completing rerun"
+grep -q '"final_time": 0.1' "$work/run/summary.json" && ok "a completed rerun replaces it" || bad "not replaced"
+# 4. the lock
+echo 4242 > "$work/run.lock"
+flock -n "$work/run.lock" sleep 4 & holder=$!
+sleep 0.5
+"$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>"$work/e4"; rc=$?
+[ $rc -eq 2 ] && grep -q "pid 4242" "$work/e4" && ok "a locked run directory: exit 2 naming the holder" \
+  || bad "lock: rc $rc $(cat "$work/e4")"
+wait $holder
+"$exe" run "$deck" --out "$work/run" --quiet >/dev/null 2>&1 && ok "the lock is released with its holder" || bad "after the lock"
+# 4b. a user's file that happens to be named DIR.lock is neither overwritten nor deleted
+echo "my lock notes" > "$work/other.lock"
+"$exe" run "$deck" --out "$work/other" --quiet >/dev/null 2>"$work/e4b"; rc=$?
+[ $rc -eq 2 ] && grep -q "my lock notes" "$work/other.lock" && ok "a user's DIR.lock file: refused (exit 2), kept" \
+  || bad "user lock file: rc $rc $(cat "$work/e4b")"
+# 5. another run's checkpoint in a run directory
+"$exe" run "$deck" --out "$work/a" --quiet --set checkpoint.every_cycles=40 --set checkpoint.keep=100 >/dev/null 2>&1 || bad "run a"
+"$exe" run "$deck" --out "$work/b" --quiet --set checkpoint.every_cycles=40 --set checkpoint.keep=100 --set time.end=0.3 \
+  >/dev/null 2>&1 || bad "run b"
+bnew=$(ls "$work/b/checkpoints/" | sort | tail -1)
+cp "$work/b/checkpoints/$bnew" "$work/a/checkpoints/"
+"$exe" run --restart "$work/a" --quiet >/dev/null 2>"$work/e5"; rc=$?
+grep -q "belongs to another run" "$work/e5" && [ -f "$work/a/checkpoints/$bnew" ] \
+  && ok "another run's checkpoint: not continued (rc $rc: $(grep -o 'crush: error.*' "$work/e5" | cut -c1-80)), left in place" \
+  || bad "foreign checkpoint: rc $rc $(cat "$work/e5")"
+exit $fail

@@ -1,0 +1,398 @@
+#!/usr/bin/env python3
+"""crush sweep: run a base deck over values of deck keys, two runs at a time.
+
+usage: crush sweep SPEC [--jobs N] [--out DIR]      (or: sweep.py --crush EXE SPEC ...)
+
+SPEC (YAML):
+  base: ../sugar_continuum.yaml      # relative to the spec file
+  jobs: 2                            # runs at a time (default 2: this machine's cores)
+  out: runs/sweeps/NAME              # default runs/sweeps/<spec file name>
+  sweeps:                            # each swept on its own around the base deck (or: cases, below)
+    - name: shear_modulus
+      label: "G (Mbar)"              # legend / table heading
+      values: [0.025, 0.05, 0.1, 0.2]          # or  range: {from: a, to: b, count: n, log: false}
+      set: {materials.sugar.strength.shear_modulus: "{v}"}   # arithmetic of {v}: + - * / ** int() round()
+    - name: hardening                # named cases: deck keys set verbatim (any YAML value)
+      cases:
+        - {label: "Fit 1", set: {materials.m.strength.yield: "{linear_hardening: {Y0: 0.004, H: 0.005}}"}}
+  set: {output.snapshot_times: "[12.0]"}     # optional: deck keys set verbatim on every run
+  ensemble:                          # optional: every point over an ensemble of packings (one is one sample)
+    key: mesh.layers.stack.sugar.packing.seed
+    seeds: [1, 2, 3]                 # or count: N (seeds 1..N)
+  gauges: [transmitted_line]         # optional: the gauges of the band plots (default input, transmitted)
+  accept_failed_after: 9.5           # optional (us): a run that fails (exit 3) after this time still gives
+                                     # its metrics (they need only the record before it); its row says so
+Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error),
+OUT/<name>_overlay.png (the gauge histories of every run of that sweep) and, with an ensemble,
+OUT/sweep_summary.csv (per point: runs ok, mean, std, min, max of every metric) and
+OUT/<name>_bands.png (per point the ensemble's mean gauge history with a +-1 sigma band).
+"""
+import argparse
+import ast
+import concurrent.futures as cf
+import csv
+import json
+import math
+import operator
+import os
+import re
+import subprocess
+import sys
+
+import yaml
+
+if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from crush_tools import plot_run  # noqa: E402
+
+_OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
+        ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
+_FUNCS = {"int": int, "round": round, "float": float, "sqrt": math.sqrt, "log10": math.log10}
+
+
+def evaluate(expr, v):
+    """Safe arithmetic on the swept value v (no names but v and a few functions)."""
+    def ev(n):
+        if isinstance(n, ast.Expression):
+            return ev(n.body)
+        if isinstance(n, ast.Constant) and isinstance(n.value, (int, float)):
+            return n.value
+        if isinstance(n, ast.Name) and n.id == "v":
+            return v
+        if isinstance(n, ast.BinOp) and type(n.op) in _OPS:
+            # bounded arithmetic: floats only (no unbounded integers: 9**9**9**9 must not hang)
+            a, b = float(ev(n.left)), float(ev(n.right))
+            if isinstance(n.op, ast.Pow) and (abs(b) > 1000 or (a == 0 and b < 0)):
+                raise ValueError(f"power {a:g} ** {b:g} is out of bounds (exponent at most 1000 in size)")
+            try:
+                r = _OPS[type(n.op)](a, b)
+            except ZeroDivisionError:
+                raise ValueError("division by zero")
+            except OverflowError:
+                raise ValueError("the value overflows")
+            if isinstance(r, complex) or not math.isfinite(r):
+                raise ValueError(f"the value is not a finite real number ({r})")
+            return r
+        if isinstance(n, ast.UnaryOp) and type(n.op) in _OPS:
+            return _OPS[type(n.op)](ev(n.operand))
+        if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id in _FUNCS and len(n.args) == 1:
+            try:
+                return _FUNCS[n.func.id](ev(n.args[0]))
+            except (ValueError, OverflowError) as e:
+                raise ValueError(f"{n.func.id}(): {e}")
+        raise ValueError(f"not allowed in a sweep expression: {ast.dump(n)}")
+    return ev(ast.parse(str(expr).replace("{v}", "v"), mode="eval"))
+
+
+def fail(spec, msg):
+    print(f"crush sweep: error: {spec}: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+PLAIN_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_-]{0,63}")
+
+
+def load_spec(path):
+    try:
+        spec = yaml.safe_load(open(path))
+    except (OSError, yaml.YAMLError) as e:
+        fail(path, f"cannot read the spec: {e}")
+    if not isinstance(spec, dict):
+        fail(path, "must be a map with keys base, sweeps (and optionally jobs, out)")
+    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title", "set", "ensemble", "gauges", "accept_failed_after"}
+    if unknown:
+        fail(path, f"unknown key(s): {', '.join(sorted(unknown))}")
+    if "base" not in spec or "sweeps" not in spec:
+        fail(path, "needs 'base' (the deck) and 'sweeps'")
+    base = os.path.normpath(os.path.join(os.path.dirname(path), spec["base"]))
+    if not os.path.exists(base):
+        fail(path, f"base deck {base} does not exist")
+    sweeps = []
+    names = set()
+    for i, s in enumerate(spec["sweeps"]):
+        where = f"sweeps[{i}]"
+        # a sweep's name is a file and directory name under --out: a plain identifier, never a path
+        if isinstance(s, dict) and "name" in s:
+            nm = s["name"]
+            if not isinstance(nm, str) or not PLAIN_NAME.fullmatch(nm):
+                fail(path, f"{where}.name: {nm!r} is not a plain name (letters, digits, '_' and '-', starting "
+                           "with a letter or '_', at most 64): it names files and directories under --out")
+            if nm in names:
+                fail(path, f"{where}.name: duplicate sweep name {nm!r}")
+            names.add(nm)
+        if isinstance(s, dict) and "cases" in s:  # named cases, each a map of deck keys set verbatim
+            bad = set(s) - {"name", "label", "cases"}
+            if bad:
+                fail(path, f"{where}: unknown key(s): {', '.join(sorted(bad))}")
+            cases = s["cases"]
+            if not isinstance(cases, list) or not cases or not all(
+                    isinstance(c, dict) and set(c) <= {"label", "set"} and isinstance(c.get("set"), dict) for c in cases):
+                fail(path, f"{where}.cases: a list of {{label, set: {{deck key: value}}}}")
+            sweeps.append(dict(name=s["name"], label=s.get("label", s["name"]), values=list(range(len(cases))),
+                               set={}, cases=[{k: str(v) for k, v in c["set"].items()} for c in cases],
+                               labels=[c.get("label", f"case {i}") for i, c in enumerate(cases)]))
+            continue
+        if not isinstance(s, dict) or "name" not in s or "set" not in s:
+            fail(path, f"{where}: needs name, set and values (or range), or cases")
+        bad = set(s) - {"name", "label", "values", "range", "set", "labels"}
+        if bad:
+            fail(path, f"{where}: unknown key(s): {', '.join(sorted(bad))}")
+        if "values" in s:
+            if not isinstance(s["values"], list) or not s["values"]:
+                fail(path, f"{where}.values: a non-empty list of numbers")
+            try:
+                vals = [float(x) for x in s["values"]]
+            except (TypeError, ValueError):
+                fail(path, f"{where}.values: every value must be a number (got {s['values']!r})")
+        elif "range" in s:
+            r = s["range"]
+            if not isinstance(r, dict) or not {"from", "to", "count"} <= set(r):
+                fail(path, f"{where}.range: needs from, to and count")
+            try:
+                n = int(r["count"])
+                lo_, hi_ = float(r["from"]), float(r["to"])
+            except (TypeError, ValueError):
+                fail(path, f"{where}.range: from, to and count must be numbers")
+            if n < 2 or n > 10000:
+                fail(path, f"{where}.range.count: {n}: a range needs 2 to 10000 points (one point: use values)")
+            if r.get("log") and (lo_ <= 0 or hi_ <= 0):
+                fail(path, f"{where}.range: a log range needs positive from and to (got {lo_:g}, {hi_:g})")
+            if r.get("log"):
+                vals = [r["from"] * (r["to"] / r["from"]) ** (k / (n - 1)) for k in range(n)]
+            else:
+                vals = [r["from"] + (r["to"] - r["from"]) * k / (n - 1) for k in range(n)]
+        else:
+            fail(path, f"{where}: needs values or range")
+        for key, expr in s["set"].items():
+            for v in vals:  # every value: a division by zero at one of them is the spec's error too
+                try:
+                    evaluate(expr, v)
+                except (ValueError, SyntaxError, TypeError) as e:
+                    fail(path, f"{where}.set.{key}: at value {v:g}: {e}")
+        sweeps.append(dict(name=s["name"], label=s.get("label", s["name"]), values=vals, set=s["set"],
+                           labels=s.get("labels")))
+    ens = spec.get("ensemble")
+    if ens is not None:
+        if not isinstance(ens, dict) or "key" not in ens or ("seeds" not in ens and "count" not in ens):
+            fail(path, "ensemble: needs key and seeds (or count)")
+        bad = set(ens) - {"key", "seeds", "count"}
+        if bad:
+            fail(path, f"ensemble: unknown key(s): {', '.join(sorted(bad))}")
+        seeds = [int(x) for x in ens["seeds"]] if "seeds" in ens else list(range(1, int(ens["count"]) + 1))
+        if not seeds:
+            fail(path, "ensemble: no seeds")
+        spec["_seeds"] = seeds
+    if "set" in spec and not isinstance(spec["set"], dict):
+        fail(path, "set: must be a map of deck key: value")
+    return spec, base, sweeps
+
+
+GAUGE_METRICS = ("arrival_us", "onset_us", "plateau_m_per_s", "peak_excess_m_per_s", "pre_arrival_rms_m_per_s",
+                 "rise_10_90_us")
+METRIC_COLUMNS = ["input_arrival_us", "input_onset_us", "input_plateau_m_per_s", "input_peak_excess_m_per_s",
+                  "transmitted_arrival_us", "transmitted_onset_us", "transmitted_plateau_m_per_s",
+                  "transmitted_peak_excess_m_per_s", "transmitted_pre_arrival_rms_m_per_s",
+                  "input_line_onset_us", "input_line_plateau_m_per_s", "transmitted_line_arrival_us",
+                  "transmitted_line_onset_us", "transmitted_line_plateau_m_per_s",
+                  "transmitted_line_pre_arrival_rms_m_per_s", "input_rise_10_90_us", "transmitted_rise_10_90_us",
+                  "mean_final_porosity", "wall_seconds", "cycles"]
+
+
+def run_threads(jobs):
+    """OpenMP threads per run: the cores shared among the runs at a time (OMP_NUM_THREADS, if the user
+    set it, wins). Every run taking every core oversubscribed the machine: two runs of 2 threads on
+    2 cores spun in each other's barriers, ~6x slower (the mesoscale case at 2 x 2 zones per grain
+    to 9.5 us: 214 s, and 32 s with 1 thread each)."""
+    if os.environ.get("OMP_NUM_THREADS"):
+        return None
+    return max(1, (os.cpu_count() or 1) // max(1, jobs))
+
+
+def run_one(exe, base, outdir, sets, threads=None):
+    cmd = [exe, "run", base, "--out", outdir, "--quiet"]
+    for k, v in sets.items():
+        cmd += ["--set", f"{k}={v}"]
+    env = dict(os.environ)
+    if threads:
+        env["OMP_NUM_THREADS"] = str(threads)
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    err = ""
+    if p.returncode != 0:
+        lines = [l for l in p.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
+        err = lines[-1] if lines else f"exit {p.returncode}"
+    return p.returncode, err
+
+
+def metrics_row(outdir):
+    row = {c: "" for c in METRIC_COLUMNS}
+    try:
+        s = json.load(open(os.path.join(outdir, "summary.json")))
+    except OSError:
+        return row
+    for g, m in s.get("gauge_metrics", {}).items():
+        for key in GAUGE_METRICS:
+            if f"{g}_{key}" in row and m.get(key) is not None:
+                row[f"{g}_{key}"] = m.get(key, "")
+    por = s.get("porosity_profile", {})
+    if por:
+        row["mean_final_porosity"] = next(iter(por.values())).get("mean", "")
+    row["wall_seconds"] = s.get("wall_seconds", "")
+    row["cycles"] = s.get("cycles", "")
+    return row
+
+
+def write_summary(out, sweeps, tasks):
+    """Per sweep point: the ensemble's count, mean, std (n - 1), min and max of every metric."""
+    with open(os.path.join(out, "sweep_summary.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        head = ["sweep", "value", "label", "runs_ok", "runs"]
+        for c in METRIC_COLUMNS:
+            head += [f"{c}_mean", f"{c}_std", f"{c}_min", f"{c}_max"]
+        w.writerow(head)
+        for s in sweeps:
+            for i, v in enumerate(s["values"]):
+                ts = [t for t in tasks if t["sweep"] == s["name"] and t["index"] == i]
+                ok = [t for t in ts if t.get("usable")]
+                row = [s["name"], v, ts[0]["label"], len(ok), len(ts)]
+                for c in METRIC_COLUMNS:
+                    xs = [float(t["metrics"][c]) for t in ok if t["metrics"].get(c) not in ("", None)]
+                    if xs:
+                        mean = sum(xs) / len(xs)
+                        std = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else 0.0
+                        row += [mean, std, min(xs), max(xs)]
+                    else:
+                        row += ["", "", "", ""]
+                w.writerow(row)
+    print(f"crush sweep: {os.path.join(out, 'sweep_summary.csv')}")
+
+
+def plot_bands(out, s, tasks, gauges):
+    """Each point's ensemble: the mean gauge history and a +-1 sigma band, on a common time grid."""
+    import numpy as np
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    drew = False
+    styles = ["-", "--", ":", "-."]
+    for i, v in enumerate(s["values"]):
+        ok = [t for t in tasks if t["index"] == i and t.get("usable")]
+        if not ok:
+            continue
+        for j, gname in enumerate(gauges):
+            curves = []
+            for t in ok:
+                tt, g = plot_run.read_gauges(t["dir"])
+                if gname in g:
+                    t0 = plot_run.summary(t["dir"]).get("analysis_time_zero", 0.0)
+                    curves.append((tt - t0, g[gname] * 1e4))
+            if not curves:
+                continue
+            grid = np.linspace(0.0, min(c[0][-1] for c in curves), 600)
+            ys = np.array([np.interp(grid, c[0], c[1]) for c in curves])
+            mean, sd = ys.mean(axis=0), ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros(len(grid))
+            lab = f"{ok[0]['label']} ({len(ys)} packings)" if j == 0 else None
+            ax.plot(grid, mean, styles[j % 4], color=f"C{i}", lw=1.4, label=lab)
+            ax.fill_between(grid, mean - sd, mean + sd, color=f"C{i}", alpha=0.2, lw=0)
+            drew = True
+    if not drew:
+        plt.close(fig)
+        return None
+    ax.set_xlabel("time after impact (us)")
+    ax.set_ylabel("particle velocity (m/s)")
+    names = {"-": "solid", "--": "dashed", ":": "dotted", "-.": "dash-dot"}
+    ax.set_title(f"{s['name']}: ensemble mean +- 1 sigma; " +
+                 ", ".join(f"{g} {names[styles[j % 4]]}" for j, g in enumerate(gauges)), fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    png = os.path.join(out, f"{s['name']}_bands.png")
+    fig.savefig(png, dpi=130)
+    plt.close(fig)
+    return png
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("spec")
+    ap.add_argument("--crush", default=os.environ.get("CRUSH_EXE", "crush"))
+    ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--no-run", action="store_true", help="only redo the tables and plots from the runs already in OUT")
+    a = ap.parse_args()
+    spec, base, sweeps = load_spec(a.spec)
+    out = a.out or spec.get("out") or os.path.join("runs", "sweeps", os.path.splitext(os.path.basename(a.spec))[0])
+    jobs = a.jobs or int(spec.get("jobs", 2))
+    os.makedirs(out, exist_ok=True)
+    tasks = []
+    seeds = spec.get("_seeds")
+    common = {k: str(v) for k, v in (spec.get("set") or {}).items()}
+    for s in sweeps:
+        for i, v in enumerate(s["values"]):
+            sets = dict(common)
+            sets.update({k: evaluate(e, v) for k, e in s["set"].items()})
+            if s.get("cases"):
+                sets.update(s["cases"][i])
+            label = s["labels"][i] if s.get("labels") else f"{s['label']} = {v:g}"
+            for seed in (seeds or [None]):
+                st = dict(sets)
+                d = os.path.join(out, "runs", f"{s['name']}_{i:02d}")
+                if seed is not None:
+                    st[spec["ensemble"]["key"]] = seed
+                    d += f"_seed{seed}"
+                tasks.append(dict(sweep=s["name"], index=i, value=v, label=label, sets=st, seed=seed, dir=d))
+    threads = run_threads(jobs)
+    print(f"crush sweep: {len(tasks)} runs of {base}"
+          + (f" ({len(seeds)} packings per point)" if seeds else "") + f", {jobs} at a time"
+          + (f", {threads} thread{'s' if threads > 1 else ''} each" if threads else "") + f", into {out}", flush=True)
+    def existing(t):
+        try:
+            st = json.load(open(os.path.join(t["dir"], "summary.json"))).get("status")
+        except (OSError, ValueError):
+            return 1, "no run"
+        return {"completed": (0, ""), "failed": (3, "failed")}.get(st, (1, st or "?"))
+    with cf.ThreadPoolExecutor(max_workers=jobs) as pool:
+        futs = {(pool.submit(existing, t) if a.no_run else pool.submit(run_one, a.crush, base, t["dir"], t["sets"], threads)): t
+                for t in tasks}
+        for f in cf.as_completed(futs):
+            t = futs[f]
+            t["rc"], t["error"] = f.result()
+            status = "ok" if t["rc"] == 0 else f"FAILED ({t['error']})"
+            seed = f" seed {t['seed']}" if t["seed"] is not None else ""
+            print(f"  {t['sweep']} {t['value']:g}{seed}: {status}", flush=True)
+    with open(os.path.join(out, "sweep_metrics.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["sweep", "value", "label", "seed", "status", "exit_code", "error"] + METRIC_COLUMNS + ["run_dir"])
+        late = spec.get("accept_failed_after")
+        for t in tasks:
+            t["usable"] = t["rc"] == 0
+            if t["rc"] == 3 and late is not None:
+                try:
+                    ft = json.load(open(os.path.join(t["dir"], "summary.json"))).get("final_time") or 0.0
+                except (OSError, ValueError):
+                    ft = 0.0
+                if ft >= float(late):
+                    t["usable"] = True
+                    t["error"] = f"failed at t = {ft:.3f} us, after {late} us: metrics kept ({t['error']})"
+            m = metrics_row(t["dir"]) if t["usable"] else {c: "" for c in METRIC_COLUMNS}
+            t["metrics"] = m
+            w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"],
+                        "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]
+                       + [m[c] for c in METRIC_COLUMNS] + [t["dir"]])
+    if seeds:
+        write_summary(out, sweeps, tasks)
+        for s in sweeps:
+            png = plot_bands(out, s, [t for t in tasks if t["sweep"] == s["name"]],
+                             spec.get("gauges") or ["input", "transmitted"])
+            if png:
+                print(f"crush sweep: {png}")
+    for s in sweeps:
+        ok = [t for t in tasks if t["sweep"] == s["name"] and t["rc"] == 0]
+        if ok:
+            png = plot_run.plot_gauges([t["dir"] for t in ok], [t["label"] for t in ok],
+                                       os.path.join(out, f"{s['name']}_overlay.png"), spec.get("gauges"))
+            print(f"crush sweep: {png}")
+    print(f"crush sweep: {os.path.join(out, 'sweep_metrics.csv')}")
+    return 0 if all(t["rc"] == 0 for t in tasks) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
