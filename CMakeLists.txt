@@ -79,6 +79,8 @@ add_library(crush_kernels STATIC
   kernels/boundary/boundary_work.cpp
   kernels/contact/contact_search.cpp
   kernels/contact/contact.cpp
+  kernels/contact/contact_enforce.cpp
+  kernels/contact/contact_rebound.cpp
   kernels/hydro/edge_limiter.cpp
   kernels/boundary/pressure_boundary.cpp
   kernels/hydro/zone_forces.cpp

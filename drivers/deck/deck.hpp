@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -59,6 +60,16 @@ class DeckNode {
   int integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
   std::string str(const std::string& key) const;
+  // A choice key's value as setup's enum. Every choice the schema allows must be in `map`: one
+  // that is not is crush's bug (std::logic_error naming the key and the value), never a silent
+  // default -- so a choice added to the schema cannot quietly take another's meaning.
+  template <class E>
+  E pick(const std::string& key, std::initializer_list<std::pair<const char*, E>> map) const {
+    const std::string v = str(key);
+    for (const auto& [name, e] : map)
+      if (v == name) return e;
+    throw std::logic_error(where(key) + ": the choice '" + v + "' has no meaning in crush's setup (a bug in crush)");
+  }
   std::vector<double> reals(const std::string& key) const;
   std::vector<std::pair<std::string, DeckNode>> named() const;  // children of a Named map
   std::vector<DeckNode> list() const;                            // elements of a List

@@ -89,6 +89,8 @@ void Run::start() {
   }
   cycle_start_ = rs_.cycle;
   if (contact_) contact_->set_cycle(rs_.cycle);
+  if (!opt_.quiet && !P_.contact_note.empty())  // a contact section that does nothing is said so
+    std::fprintf(stderr, "[crush] note: the contact section is %s\n", P_.contact_note.c_str());
   // a count per dt cause, the contributors' registered ones included
   if (rs_.limit_count.size() < static_cast<size_t>(num_dt_causes())) rs_.limit_count.resize(num_dt_causes(), 0);
   R_.status = "completed";

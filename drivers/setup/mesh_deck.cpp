@@ -198,7 +198,7 @@ PackSpec inline_pack_spec(const DeckNode& k, double width) {
   s.length = k.real("length");
   s.width = width;
   s.grain = k.real("grain");
-  s.area_equivalent = k.str("equivalent") == "area";
+  s.area_equivalent = k.pick<bool>("equivalent", {{"area", true}, {"side", false}});
   if (k.has("porosity") && k.has("porosity_3d")) k.fail("porosity_3d", "give porosity (2D) or porosity_3d, not both");
   s.porosity = k.real("porosity");
   if (k.has("porosity_3d")) {
@@ -399,7 +399,7 @@ HostMesh build_host_mesh(const DeckNode& root, const Problem& P, const std::stri
     double nxs = 0.0;
     for (const auto& bs : blocks) nxs += bs.nx;
     mesh_budget(b, "ny", nxs * b.integer("ny"));
-    if (b.str("interfaces") == "glued")
+    if (b.pick<bool>("interfaces", {{"glued", true}, {"contact", false}}))
       for (auto& bs : blocks) bs.body = 0;  // one body: every block shares its interface nodes
     pieces.push_back({"blocks",
                       generate_blocks(blocks, b.real("height"), b.integer("ny"), b.real("x0"), b.real("y0"),

@@ -109,7 +109,7 @@ Material make_material(const DeckNode& m) {
       mat.porous.p_e = p.has("P_e") ? p.real("P_e") : 0.0;
       mat.porous.p_sat = p.real("P_sat");
       if (!(mat.porous.p_sat > mat.porous.p_e)) p.fail("P_sat", "must be larger than P_e");
-      mat.porous.curve = p.str("curve") == "quadratic" ? kCrushQuadratic : kCrushLinear;
+      mat.porous.curve = p.pick<CrushCurve>("curve", {{"linear", kCrushLinear}, {"quadratic", kCrushQuadratic}});
       mat.porous.tol = p.real("tolerance");
       mat.porous.max_iter = p.integer("max_iterations");
       mat.porous.tau = p.real("relaxation_time");
@@ -305,14 +305,25 @@ void initial_velocities(Problem& P, const HostMesh& hm, const Regions& R, std::v
   for (int n = 0; n < nn; ++n) u[n] = mm[n] > 0 ? mu[n] / mm[n] : 0.0, v[n] = mm[n] > 0 ? mv[n] / mm[n] : 0.0;
 }
 
-// Boundary conditions on named node sets, and the initial velocity made consistent with them.
-void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& hu, std::vector<double>& hv) {
-  const int nn = P.mesh.num_nodes;
-  std::vector<int> bc(nn, kBcFree);
-  // the surface's segments (build_surfaces ran first): pressure loads and rz's area masses use them
+// A node boundary condition of the deck (boundaries[]), its node set resolved.
+struct NodeBcSpec {
+  enum Type { kVelocity, kFixed, kSymmetry } type;
+  const std::vector<int>* nodes;
+  double u = 0.0, v = 0.0;               // kVelocity
+  std::pair<double, double> normal{};    // kSymmetry: the set's plane normal
+};
+
+// Every node's condition and its two numbers (a velocity, or a slide plane's normal).
+struct NodeBcs {
+  std::vector<int> bc;
+  std::vector<double> ax, ay;
+};
+
+// Read boundaries[]: node conditions are returned in deck order; pressure loads go into P.
+std::vector<NodeBcSpec> read_boundary_specs(const DeckNode& root, Problem& P) {
   auto seg0 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node0);
   auto seg1 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node1);
-  std::vector<double> ax(nn, 0.0), ay(nn, 0.0);
+  std::vector<NodeBcSpec> specs;
   for (const auto& b : root.child("boundaries").list()) {
     const std::string set = b.str("nodes");
     auto it = P.node_sets.find(set);
@@ -322,9 +333,16 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
       if (names.size() > 24) names.resize(24), names.push_back("...");
       b.fail("nodes", "unknown node set '" + set + "' (this mesh has: " + list_names(names) + ")");
     }
-    const std::string type = b.str("type");
-    if (type == "free") continue;
-    if (type == "pressure") {  // the set's surface segments (build_surfaces), each in its zone's ccw order
+    enum Kind { kFree, kPressure, kNode };
+    const NodeBcSpec::Type none = NodeBcSpec::kFixed;
+    const auto [kind, type] = b.pick<std::pair<Kind, NodeBcSpec::Type>>(
+        "type", {{"free", {kFree, none}},
+                 {"pressure", {kPressure, none}},
+                 {"velocity", {kNode, NodeBcSpec::kVelocity}},
+                 {"fixed", {kNode, NodeBcSpec::kFixed}},
+                 {"symmetry", {kNode, NodeBcSpec::kSymmetry}}});
+    if (kind == kFree) continue;
+    if (kind == kPressure) {  // the set's surface segments (build_surfaces), each in its zone's ccw order
       Problem::PressureLoad L;
       L.p = b.real("p"), L.ramp = b.real("ramp");
       for (int g : P.surface_parts[set]) L.edges.emplace_back(seg0(g), seg1(g));
@@ -332,76 +350,114 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
       P.pressure_loads.push_back(L);
       continue;
     }
-    std::pair<double, double> nrm{0.0, 0.0};
-    if (type == "symmetry") {
+    NodeBcSpec s{type, &it->second};
+    if (type == NodeBcSpec::kVelocity) s.u = b.real("u"), s.v = b.real("v");
+    if (type == NodeBcSpec::kSymmetry) {
       auto jt = P.node_set_normal.find(set);
       if (jt == P.node_set_normal.end()) b.fail("nodes", "node set '" + set + "' is not planar: no symmetry plane");
-      nrm = jt->second;
+      s.normal = jt->second;
     }
-    for (int n : it->second) {
-      if (type == "velocity") {
-        bc[n] = kBcVelocity, ax[n] = b.real("u"), ay[n] = b.real("v");
-      } else if (type == "fixed") {
-        if (bc[n] != kBcVelocity) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
-      } else {  // symmetry
-        if (bc[n] == kBcFree) {
-          bc[n] = kBcSlide, ax[n] = nrm.first, ay[n] = nrm.second;
-        } else if (bc[n] == kBcSlide) {
-          const double cr = ax[n] * nrm.second - ay[n] * nrm.first;
-          if (std::fabs(cr) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
-        }
+    specs.push_back(s);
+  }
+  return specs;
+}
+
+// The node conditions the specs compose to, in deck order: a velocity wins over everything; fixed
+// over a slide; two slides on different planes make a fixed node (a corner).
+NodeBcs compose_node_bcs(int nn, const std::vector<NodeBcSpec>& specs) {
+  NodeBcs r{std::vector<int>(nn, kBcFree), std::vector<double>(nn, 0.0), std::vector<double>(nn, 0.0)};
+  auto& bc = r.bc;
+  auto& ax = r.ax;
+  auto& ay = r.ay;
+  for (const NodeBcSpec& s : specs)
+    for (int n : *s.nodes) {
+      switch (s.type) {
+        case NodeBcSpec::kVelocity: bc[n] = kBcVelocity, ax[n] = s.u, ay[n] = s.v; break;
+        case NodeBcSpec::kFixed:
+          if (bc[n] != kBcVelocity) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
+          break;
+        case NodeBcSpec::kSymmetry:
+          if (bc[n] == kBcFree) {
+            bc[n] = kBcSlide, ax[n] = s.normal.first, ay[n] = s.normal.second;
+          } else if (bc[n] == kBcSlide) {
+            const double cr = ax[n] * s.normal.second - ay[n] * s.normal.first;
+            if (std::fabs(cr) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
+          }
+          break;
       }
     }
-  }
-  if (P.hp.geometry == kRz) {  // the axis: its nodes move along it only (with any plane: fixed)
-    std::vector<int> axis;
-    auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_y);
-    double ymax = 0;
-    for (int n = 0; n < nn; ++n) ymax = std::max(ymax, std::fabs(hy(n)));
-    for (int n = 0; n < nn; ++n) {
-      if (std::fabs(hy(n)) > 1e-12 * ymax) continue;
-      axis.push_back(n);
-      if (bc[n] == kBcFree) {
-        bc[n] = kBcSlide, ax[n] = 0.0, ay[n] = 1.0;
-      } else if (bc[n] == kBcSlide) {
-        if (std::fabs(ax[n]) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
-      } else if (bc[n] == kBcVelocity && ay[n] != 0.0) {
-        root.fail("boundaries", "a prescribed velocity with v = " + std::to_string(ay[n]) +
-                                    " on the axis (rz: nodes on y = 0 move along the axis only)");
-      }
-    }
-    // the axis carries no mass (the mass per radian near it vanishes like r): its nodes move with the
-    // area-weighted momentum (their area mass) but hold no kinetic energy and do no work, and every
-    // other node's work is weighted by its radius (geometry.hpp)
-    auto hm = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_mass);
-    for (int n : axis) hm(n) = 0.0;
-    Kokkos::deep_copy(P.mesh.node_mass, hm);
-    // where m_V / r is not the node's area mass: its control volume is not centred on its radius
-    // (the axis, a free surface, a wall along z); a symmetry plane z = const mirrors the control
-    // volume and keeps it centred. Such nodes accelerate with their area mass (node_update.cpp).
-    auto area = Kokkos::create_mirror_view(P.mesh.node_rz_area);
-    for (int n = 0; n < nn; ++n) area(n) = 0;
-    for (int g = 0; g < P.surface.num_segments; ++g)
-      for (int n : {seg0(g), seg1(g)}) {
-        const bool mirror_z = bc[n] == kBcSlide && std::fabs(ay[n]) < 1e-12;
-        if (!mirror_z) area(n) = 1;
-      }
-    for (int n : axis) area(n) = 1;
-    // hydro.rz_mass: area: every node by its area mass (LANL PENNANT's area-weighted scheme whole):
-    // spherical symmetry on an equal-angle polar mesh for any viscosity, but a point blast at the
-    // origin tangles (docs/models.md, rz geometry)
-    if (root.child("hydro").str("rz_mass") == "area")
-      for (int n = 0; n < nn; ++n) area(n) = 1;
-    Kokkos::deep_copy(P.mesh.node_rz_area, area);
-  }
-  for (int n = 0; n < nn; ++n) {  // initial velocity consistent with the constraint
-    if (bc[n] == kBcVelocity) hu[n] = ax[n], hv[n] = ay[n];
-    else if (bc[n] == kBcFixed) hu[n] = hv[n] = 0.0;
-    else if (bc[n] == kBcSlide) {
-      const double un = hu[n] * ax[n] + hv[n] * ay[n];
-      hu[n] -= un * ax[n], hv[n] -= un * ay[n];
+  return r;
+}
+
+// rz: the axis nodes move along it only (with any plane: fixed) and carry no mass; which nodes
+// accelerate with their area mass (hydro.rz_mass).
+void rz_axis_and_masses(const DeckNode& root, Problem& P, NodeBcs& c) {
+  const int nn = P.mesh.num_nodes;
+  auto& bc = c.bc;
+  auto& ax = c.ax;
+  auto& ay = c.ay;
+  std::vector<int> axis;
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_y);
+  double ymax = 0;
+  for (int n = 0; n < nn; ++n) ymax = std::max(ymax, std::fabs(hy(n)));
+  for (int n = 0; n < nn; ++n) {
+    if (std::fabs(hy(n)) > 1e-12 * ymax) continue;
+    axis.push_back(n);
+    if (bc[n] == kBcFree) {
+      bc[n] = kBcSlide, ax[n] = 0.0, ay[n] = 1.0;
+    } else if (bc[n] == kBcSlide) {
+      if (std::fabs(ax[n]) > 1e-12) bc[n] = kBcFixed, ax[n] = ay[n] = 0.0;
+    } else if (bc[n] == kBcVelocity && ay[n] != 0.0) {
+      root.fail("boundaries", "a prescribed velocity with v = " + std::to_string(ay[n]) +
+                                  " on the axis (rz: nodes on y = 0 move along the axis only)");
     }
   }
+  // the axis carries no mass (the mass per radian near it vanishes like r): its nodes move with the
+  // area-weighted momentum (their area mass) but hold no kinetic energy and do no work, and every
+  // other node's work is weighted by its radius (geometry.hpp)
+  auto hm = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_mass);
+  for (int n : axis) hm(n) = 0.0;
+  Kokkos::deep_copy(P.mesh.node_mass, hm);
+  // where m_V / r is not the node's area mass: its control volume is not centred on its radius
+  // (the axis, a free surface, a wall along z); a symmetry plane z = const mirrors the control
+  // volume and keeps it centred. Such nodes accelerate with their area mass (node_update.cpp).
+  auto seg0 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node0);
+  auto seg1 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node1);
+  auto area = Kokkos::create_mirror_view(P.mesh.node_rz_area);
+  for (int n = 0; n < nn; ++n) area(n) = 0;
+  for (int g = 0; g < P.surface.num_segments; ++g)
+    for (int n : {seg0(g), seg1(g)}) {
+      const bool mirror_z = bc[n] == kBcSlide && std::fabs(ay[n]) < 1e-12;
+      if (!mirror_z) area(n) = 1;
+    }
+  for (int n : axis) area(n) = 1;
+  // hydro.rz_mass: area: every node by its area mass (LANL PENNANT's area-weighted scheme whole):
+  // spherical symmetry on an equal-angle polar mesh for any viscosity, but a point blast at the
+  // origin tangles (docs/models.md, rz geometry)
+  if (root.child("hydro").pick<bool>("rz_mass", {{"area", true}, {"radius", false}}))
+    for (int n = 0; n < nn; ++n) area(n) = 1;
+  Kokkos::deep_copy(P.mesh.node_rz_area, area);
+}
+
+// The initial velocity made consistent with each node's condition.
+void constrain_initial_velocity(const NodeBcs& c, std::vector<double>& hu, std::vector<double>& hv) {
+  for (size_t n = 0; n < c.bc.size(); ++n) {
+    if (c.bc[n] == kBcVelocity) hu[n] = c.ax[n], hv[n] = c.ay[n];
+    else if (c.bc[n] == kBcFixed) hu[n] = hv[n] = 0.0;
+    else if (c.bc[n] == kBcSlide) {
+      const double un = hu[n] * c.ax[n] + hv[n] * c.ay[n];
+      hu[n] -= un * c.ax[n], hv[n] -= un * c.ay[n];
+    }
+  }
+}
+
+// boundaries[] into the mesh's node conditions and the pressure loads; rz's axis and masses; the
+// initial velocity under the conditions (the surfaces are built first: pressure loads and rz's
+// area masses use them).
+void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& hu, std::vector<double>& hv) {
+  NodeBcs c = compose_node_bcs(P.mesh.num_nodes, read_boundary_specs(root, P));
+  if (P.hp.geometry == kRz) rz_axis_and_masses(root, P, c);
+  constrain_initial_velocity(c, hu, hv);
   auto put = [](auto& view, const auto& vec) {
     auto h = Kokkos::create_mirror_view(view);
     for (size_t i = 0; i < vec.size(); ++i) h(i) = vec[i];
@@ -409,9 +465,9 @@ void boundary_conditions(const DeckNode& root, Problem& P, std::vector<double>& 
   };
   put(P.mesh.node_u, hu);
   put(P.mesh.node_v, hv);
-  put(P.mesh.node_bc, bc);
-  put(P.mesh.node_bc_ax, ax);
-  put(P.mesh.node_bc_ay, ay);
+  put(P.mesh.node_bc, c.bc);
+  put(P.mesh.node_bc_ax, c.ax);
+  put(P.mesh.node_bc_ay, c.ay);
 }
 
 // Every body's surface, its closure checked, and the parts the node sets name.
@@ -466,7 +522,7 @@ void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
     Gauge G;
     G.name = g.str("name");
     if (!gnames.insert(G.name).second) g.fail("name", "duplicate gauge name '" + G.name + "'");
-    G.line = g.str("average") == "line";
+    G.line = g.pick<bool>("average", {{"line", true}, {"point", false}});
     if (g.has("nodes")) {
       const std::string set = g.str("nodes");
       auto it = P.node_sets.find(set);
@@ -607,8 +663,8 @@ void read_controls(const DeckNode& root, Problem& P) {
   P.hp.q1 = h.real("q1");
   P.hp.q2 = h.real("q2");
   P.hp.q_gamma = h.real("q_gamma");
-  P.hp.viscosity = h.str("viscosity") == "edge" ? 1 : 0;
-  P.hp.edge_limiter = P.hp.viscosity == 1 && h.boolean("edge_limiter");
+  P.hp.viscosity = h.pick<ViscosityKind>("viscosity", {{"tensor", kViscosityTensor}, {"edge", kViscosityEdge}});
+  P.hp.edge_limiter = P.hp.viscosity == kViscosityEdge && h.boolean("edge_limiter");
   if (P.hp.edge_limiter) {  // the edges' continuations through the neighbouring zones (edge_limiter.hpp)
     auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
     std::vector<int> flat(4 * static_cast<size_t>(P.mesh.num_zones));
@@ -675,7 +731,7 @@ Problem build_problem(const Deck& deck) {
   Problem P;
   const DeckNode root = deck.root();
   P.title = root.str("title");
-  P.hp.geometry = root.str("geometry") == "rz" ? kRz : kPlanar;
+  P.hp.geometry = root.pick<GeometryKind>("geometry", {{"planar", kPlanar}, {"rz", kRz}});
   if (P.hp.geometry != kRz && root.child("hydro").has("rz_mass"))
     root.child("hydro").fail("rz_mass", "applies to geometry: rz only (this deck is planar): remove it or set geometry: rz");
   read_materials(root, P);

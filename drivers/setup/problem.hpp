@@ -58,8 +58,8 @@ struct Problem {
   bool contact_on = false;                             // the deck has a `contact` section (and 2+ bodies)
   std::string contact_note;                            // why a `contact` section is inactive
   ContactParams contact;
-  double overlap_tolerance = 0.1;
-  double momentum0[2] = {0.0, 0.0};  // initial momentum x, y (g cm/us per cm of depth)  // contact.overlap_tolerance: allowed overlap, x the shortest segment
+  double overlap_tolerance = 0.1;    // contact.overlap_tolerance: allowed overlap, x the shortest segment
+  double momentum0[2] = {0.0, 0.0};  // initial momentum x, y (g cm/us per cm of depth)
   HydroParams hp;
   StepControl sc;
   double t_end = 0.0, dt_init = 0.0, dt_min = 0.0;

@@ -110,40 +110,62 @@ class Contact : public NodeForceContributor {
   int nb_ = 0, K_ = 0, nseg_ = 0;
   Real capture_ = 0, min_seg_ = 0;
   Real skin_ = 0;                  // the last search's margin (its reach less the capture distance)
-  View1<Real> xs_, ys_;            // each boundary node where the last search saw it
   long long cycle_ = 0;
   bool searched_ = false;
-  View1<int> node_bidx_;           // node -> boundary index (-1: not on a surface)
-  View1<int> seg_q_, seg_c_;       // per segment a -> b: boundary index of q (q -> a before it) and c (b -> c after)
-  View1<int> body_group_;          // body -> group (empty: all against all)
-  View1<char> rigid_;              // body -> every node fixed (a rigid obstacle: master only)
-  View1<char> group_mask_;
-  // search
-  View1<int> tmp_seg_, tmp_count_;     // the search's nb x K slots and counts
-  View1<int> ss_g_, ss_body_;          // the segments in cell order: id, body, start and tangent
-  View1<Real> ss_ax_, ss_ay_, ss_tx_, ss_ty_;
-  View1<int> cand_first_, cand_seg_;   // the candidates, compact: those of boundary node i at [first(i), first(i+1))
-  int ncand_ = 0, cap_ = 0;
+  // What does not change during a run: node -> boundary index, each segment's neighbours, which
+  // bodies touch, which are rigid.
+  struct Topology {
+    View1<int> bidx;            // node -> boundary index (-1: not on a surface)
+    View1<int> seg_q, seg_c;    // per segment a -> b: boundary index of q (q -> a before it) and c (b -> c after)
+    View1<int> body_group;      // body -> group (empty: all against all)
+    View1<char> rigid;          // body -> every node fixed (a rigid obstacle: master only)
+    View1<char> group_mask;
+  } topo_;
+  // The candidates of the last search: they live from one search to the next. Per boundary node
+  // K slots (slot = K i + k) of the segments within reach, compact: boundary node i's at
+  // [first(i), first(i + 1)); the search's segments in cell order; each boundary node's master
+  // incidences (the slots whose segment it is a node of).
+  struct Candidates {
+    View1<int> slot_seg, slot_count;     // the search's nb x K slots and counts
+    View1<int> seg_id, seg_body;         // the segments in cell order: id, body, start and tangent
+    View1<Real> seg_ax, seg_ay, seg_tx, seg_ty;
+    View1<int> first, seg;               // the candidates, compact
+    int count = 0, capacity = 0;
+    View1<int> master_off, master_list;  // boundary node -> its master incidences (2 slot + role)
+    View1<Real> xs, ys;                  // each boundary node where the search saw it (the Verlet skin)
+  } cand_;
   void reserve_candidates(int n);
-  View1<int> mi_off_, mi_list_;       // boundary node -> its master incidences (2 slot + role)
-  // per slot
-  View1<Real> xi_, nx_, ny_, gstar_, gt_, w_, imp_;
-  View1<int> sel_;
-  // the selected pairs of this step, compact (build_pairs): per pair its slot and slave; per
-  // boundary node its incidences (the pair, its weight: 1 as the slave, -(1 - xi) the segment's start,
-  // -xi its end; the normal) in the order the sums add them; the nodes that have any
-  View1<int> pair_first_, pair_slot_, pair_slave_, inc_off_, inc_, act_, pcount_, icount_;
-  View1<Real> inc_w_, inc_nx_, inc_ny_;  // per incidence: signed shape weight and the pair's normal
-  View1<int> rebound_;             // the pairs that pushed and were closing at the step start (after_advance)
-  View1<int> bounce_, rnodes_;     // per pair: does it bounce; the boundary nodes of the bouncing pairs
-  // what the sweeps read, copied in pair order (contiguous: the slot arrays are gathered once, not
-  // every sweep): the segment's boundary nodes, xi, normal, predicted and target gaps, inverse mass,
-  // the impulse and the rebound impulse; slot -> pair
-  View1<int> pos_, p_ia_, p_ib_;
-  View1<Real> p_xi_, p_nx_, p_ny_, p_gs_, p_gt_, p_w_, p_imp_, p_kimp_;
-  int npair_ = 0, nact_ = 0;
-  // per boundary node
-  View1<Real> dux_, duy_, px_, py_, predx_, predy_;
+  // Per candidate slot, this step: the projection of the predicted position (xi, normal), the
+  // predicted and target gaps, the inverse mass, the impulse, and whether it is selected.
+  struct Slots {
+    View1<Real> xi, nx, ny, gstar, gt, w, imp;
+    View1<int> sel;
+  } slots_;
+  // The selected pairs of this step, compact (build_pairs): per pair its slot and slave, and what the
+  // sweeps read, copied in pair order (contiguous: the slot arrays are gathered once, not every
+  // sweep): the segment's boundary nodes, xi, normal, predicted and target gaps, inverse mass, the
+  // impulse and the rebound impulse; slot -> pair; the boundary nodes that have any incidence.
+  struct Pairs {
+    View1<int> first, slot, slave, active_nodes, count_scratch;
+    View1<int> of_slot, ia, ib;
+    View1<Real> xi, nx, ny, gs, gt, w, imp, kimp;
+    int count = 0, num_active = 0;
+  } pairs_;
+  // Per boundary node its incidences (the pair; its weight: 1 as the slave, -(1 - xi) the segment's
+  // start, -xi its end; the pair's normal), in the order the sums add them: a CSR.
+  struct Incidences {
+    View1<int> off, pair, count_scratch;
+    View1<Real> w, nx, ny;
+  } inc_;
+  // The rebound (after_advance): the pairs that pushed and were closing at the step start, which of
+  // them bounce, and the boundary nodes of those.
+  struct ReboundSet {
+    View1<int> pairs, bounce, nodes;
+  } rebound_;
+  // Per boundary node: the impulse sums, the start-of-step velocity and the predicted position.
+  struct NodeWork {
+    View1<Real> dux, duy, px, py, predx, predy;
+  } node_;
   DtVote vote_;
   Real work_ = 0;
   std::string failure_;

@@ -90,7 +90,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
   const Real reach = capture_ + (motion > min_skin ? motion : min_skin);
   skin_ = reach - capture_;
   {  // where each node is now: enforce() searches again once one has moved half the skin from here
-    const auto xs = xs_, ys = ys_;
+    const auto xs = cand_.xs, ys = cand_.ys;
     Kokkos::parallel_for(
         "crush::contact_search_positions", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
           xs(i) = nx(bnodes(i)), ys(i) = ny(bnodes(i));
@@ -127,8 +127,8 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
   bin_starts(keys, nseg, ncells, cell_start);
   // the segments in that order, with what the candidate test reads (id, body, start, tangent):
   // each cell's segments are then contiguous in memory instead of scattered over the node arrays
-  const auto sg = ss_g_, sb = ss_body_;
-  const auto sax = ss_ax_, say = ss_ay_, stx = ss_tx_, sty = ss_ty_;
+  const auto sg = cand_.seg_id, sb = cand_.seg_body;
+  const auto sax = cand_.seg_ax, say = cand_.seg_ay, stx = cand_.seg_tx, sty = cand_.seg_ty;
   Kokkos::parallel_for(
       "crush::contact_sorted_segments", RangePolicy(0, nseg), KOKKOS_LAMBDA(const int q) {
         const int g = static_cast<int>(keys(q) % nseg);
@@ -138,11 +138,11 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
       });
 
   // candidates per boundary node: segments of other (allowed) bodies within reach, in cell order
-  const auto cand = tmp_seg_, count = tmp_count_;
+  const auto cand = cand_.slot_seg, count = cand_.slot_count;
   const auto nbody = mesh.node_body;
-  const auto bgroup = body_group_;
-  const auto rigid = rigid_;
-  const auto gmask = group_mask_;
+  const auto bgroup = topo_.body_group;
+  const auto rigid = topo_.rigid;
+  const auto gmask = topo_.group_mask;
   const int ng = p_.num_groups;
   const Real reach2 = reach * reach;
   int overflow = 0;
@@ -207,7 +207,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
 
   // the master incidences: for every candidate slot, its segment's two nodes (role 0: the start
   // node, weight 1 - xi; role 1: the end node, weight xi), sorted by boundary node then slot
-  const auto first = cand_first_;
+  const auto first = cand_.first;
   Kokkos::parallel_scan(
       "crush::contact_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
         if (final) first(i) = acc;
@@ -219,14 +219,14 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
     ncand = h_last(0);
   }
   reserve_candidates(ncand);
-  ncand_ = ncand;
-  const auto compact = cand_seg_;
+  cand_.count = ncand;
+  const auto compact = cand_.seg;
   Kokkos::parallel_for(
       "crush::contact_compact", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
         for (int j = 0; j < count(i); ++j) compact(first(i) + j) = cand(i * K + j);
       });
   const I64 stride = 2 * static_cast<I64>(ncand) + 2;
-  const auto bidx = node_bidx_;
+  const auto bidx = topo_.bidx;
   View1<I64> mkeys(Kokkos::view_alloc("contact_master_keys", Kokkos::WithoutInitializing), 2 * ncand);
   Kokkos::parallel_for(
       "crush::contact_master_keys", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
@@ -237,10 +237,10 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
         }
       });
   sort_unique_keys(mkeys);
-  mi_off_ = View1<int>(Kokkos::view_alloc("contact_mi_off", Kokkos::WithoutInitializing), nb + 1);
-  mi_list_ = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing), 2 * ncand);
-  bin_starts(mkeys, stride, nb, mi_off_);
-  const auto mlist = mi_list_;
+  cand_.master_off = View1<int>(Kokkos::view_alloc("contact_mi_off", Kokkos::WithoutInitializing), nb + 1);
+  cand_.master_list = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing), 2 * ncand);
+  bin_starts(mkeys, stride, nb, cand_.master_off);
+  const auto mlist = cand_.master_list;
   Kokkos::parallel_for(
       "crush::contact_master_list", RangePolicy(0, 2 * ncand),
       KOKKOS_LAMBDA(const int e) { mlist(e) = static_cast<int>(mkeys(e) % stride); });

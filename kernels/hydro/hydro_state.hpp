@@ -16,6 +16,9 @@ void for_each_field(ZoneState& s, F&& f) {
 
 ZoneState make_zone_state(int num_zones);
 
+// The artificial viscosity (hydro.viscosity; viscosity.hpp).
+enum ViscosityKind : int { kViscosityTensor = 0, kViscosityEdge = 1 };
+
 struct HydroParams {
   Real cfl = 0.6;        // Courant number
   Real cflv = 0.1;       // max relative volume change per step
@@ -23,7 +26,7 @@ struct HydroParams {
   Real q1 = 0.1;         // linear viscosity coefficient
   Real q2 = 1.0;         // quadratic viscosity coefficient
   Real q_gamma = 5.0 / 3.0;  // gamma in the (gamma+1)/4 factor of the quadratic term
-  int viscosity = 0;     // 0 tensor (Campbell-Shashkov), 1 edge
+  int viscosity = 0;     // ViscosityKind: kViscosityTensor (Campbell-Shashkov) or kViscosityEdge
   bool edge_limiter = false;  // edge viscosity: CSW's limiter (edge_limiter.hpp; needs mesh.corner_psi)
   int geometry = 0;      // GeometryKind (geometry.hpp): kPlanar or kRz (x = z, y = r)
   Real hg_alpha = 0.5;   // sub-zonal pressure (hourglass) coefficient

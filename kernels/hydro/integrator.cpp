@@ -16,7 +16,7 @@ DtVote HydroCycle::step(const Mesh& mesh, const ZoneState& zs, const HydroParams
   {
     Region r("crush::forces");
     require_geometry(hp);
-    if (hp.viscosity == 1 && hp.edge_limiter) edge_limiter(mesh);
+    if (hp.viscosity == kViscosityEdge && hp.edge_limiter) edge_limiter(mesh);
     zone_forces(mesh, zs, hp, dt);
   }
   const bool rz = hp.geometry == kRz;

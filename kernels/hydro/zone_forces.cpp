@@ -80,7 +80,7 @@ KOKKOS_INLINE_FUNCTION ViscosityOutT<T> corner_forces(const QuadT<T>& q, const T
       dp[k] = choose(mand(cmass[k] > 0.0, ac[k] > 0.0), coef * (cmass[k] / ac[k] - rho_h), 0.0);
     add_corner_pressure_forces(q, dp, fx, fy);
   }
-  return h.viscosity == 1 ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy, psi)
+  return h.viscosity == kViscosityEdge ? edge_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy, psi)
                           : tensor_viscosity(q, u, v, rho_h, cs, h.q1, h.q2, h.q_gamma, fx, fy);
 }
 
@@ -118,7 +118,7 @@ void zone_forces_g(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp,
   const auto nx = mesh.node_x, ny = mesh.node_y, nu = mesh.node_u, nv = mesh.node_v;
   const auto cmass = mesh.corner_mass;
   const auto cfx = mesh.corner_fx, cfy = mesh.corner_fy, cma_v = mesh.corner_mass_a, cpsi = mesh.corner_psi;
-  const bool lim = hp.viscosity == 1 && hp.edge_limiter;
+  const bool lim = hp.viscosity == kViscosityEdge && hp.edge_limiter;
   const auto zmass = zs.zone_mass, zrho = zs.zone_rho, zp = zs.zone_p, zcs = zs.zone_cs;
   const auto zdp = zs.zone_dpdrho, zq = zs.zone_q, zdu = zs.zone_du;
   const auto sxx = zs.zone_sxx, syy = zs.zone_syy, sxy = zs.zone_sxy, szz = zs.zone_szz, zeps = zs.zone_eps_p;

@@ -1,0 +1,277 @@
+// crush: contact enforcement -- projection of the predicted positions, selection, the pairs and their
+// incidence CSR, the relaxed Jacobi sweeps of the normal impulses, the node forces and the dt vote.
+#include "contact/contact.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "contact/contact_detail.hpp"
+#include "hydro/node_advance.hpp"
+
+namespace crush {
+
+using namespace contact_detail;
+
+void Contact::build_pairs() {
+  const auto first = cand_.first, moff = cand_.master_off, mlist = cand_.master_list, sel = slots_.sel;
+  const auto pc = pairs_.count_scratch, ic = inc_.count_scratch, pfirst = pairs_.first, ioff = inc_.off, act = pairs_.active_nodes;
+  const auto pslot = pairs_.slot, pslave = pairs_.slave, inc = inc_.pair;
+  const int nb = nb_;
+  Kokkos::parallel_for(
+      "crush::contact_pair_counts", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        int ns = 0, nm = 0;
+        for (int slot = first(i); slot < first(i + 1); ++slot) ns += sel(slot) ? 1 : 0;
+        for (int q = moff(i); q < moff(i + 1); ++q) nm += sel(mlist(q) >> 1) ? 1 : 0;
+        pc(i) = ns, ic(i) = ns + nm;
+      });
+  Kokkos::parallel_scan(
+      "crush::contact_pair_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final) pfirst(i) = acc;
+        if (i < nb) acc += pc(i);
+      });
+  Kokkos::parallel_scan(
+      "crush::contact_inc_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final) ioff(i) = acc;
+        if (i < nb) acc += ic(i);
+      });
+  Kokkos::parallel_scan(
+      "crush::contact_active_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final && i < nb && ic(i) > 0) act(acc) = i;
+        if (final && i == nb) act(nb) = acc;  // the count, read back below
+        if (i < nb) acc += ic(i) > 0 ? 1 : 0;
+      });
+  const auto pos = pairs_.of_slot;
+  Kokkos::parallel_for(
+      "crush::contact_pair_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        int p = pfirst(i);
+        for (int slot = first(i); slot < first(i + 1); ++slot)
+          if (sel(slot)) pslot(p) = slot, pslave(p) = i, pos(slot) = p, ++p;
+      });
+  const auto iw = inc_.w, inx = inc_.nx, iny = inc_.ny;
+  const auto xi = slots_.xi, nx = slots_.nx, ny = slots_.ny;
+  Kokkos::parallel_for(
+      "crush::contact_incidence_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        int q = ioff(i);
+        for (int slot = first(i); slot < first(i + 1); ++slot)
+          if (sel(slot)) inc(q) = pos(slot), iw(q) = 1.0, inx(q) = nx(slot), iny(q) = ny(slot), ++q;
+        for (int m = moff(i); m < moff(i + 1); ++m) {
+          const int slot = mlist(m) >> 1;
+          if (sel(slot)) {
+            inc(q) = pos(slot), iw(q) = (mlist(m) & 1) ? -xi(slot) : -(1.0 - xi(slot));
+            inx(q) = nx(slot), iny(q) = ny(slot), ++q;
+          }
+        }
+      });
+  auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(pfirst, std::make_pair(nb, nb + 1)));
+  auto h2 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(act, std::make_pair(nb, nb + 1)));
+  pairs_.count = h1(0), pairs_.num_active = h2(0);
+  // the pairs' data in pair order
+  const auto cand = cand_.seg, bidx = topo_.bidx;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
+  const auto gstar = slots_.gstar, gt = slots_.gt, w = slots_.w;
+  const auto pia = pairs_.ia, pib = pairs_.ib;
+  const auto pxi = pairs_.xi, pnx = pairs_.nx, pny = pairs_.ny, pgs = pairs_.gs, pgt = pairs_.gt, pw = pairs_.w;
+  const auto pimp = pairs_.imp;
+  Kokkos::parallel_for(
+      "crush::contact_pair_pack", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) {
+        const int slot = pslot(k), g = cand(slot);
+        pia(k) = bidx(n0(g)), pib(k) = bidx(n1(g));
+        pxi(k) = xi(slot), pnx(k) = nx(slot), pny(k) = ny(slot);
+        pgs(k) = gstar(slot), pgt(k) = gt(slot), pw(k) = w(slot);
+        pimp(k) = 0.0;
+      });
+}
+
+void Contact::enforce(const Mesh& mesh, Real dt) {
+  {
+    const NodeState st = mesh;
+    const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
+    const auto bnodes = s_.boundary_nodes;
+    const auto dux = node_.dux, duy = node_.duy, px = node_.px, py = node_.py, predx = node_.predx, predy = node_.predy;
+    const int nb = nb_;
+    // 1. where each boundary node would be at the end of the step without contact, and how far that
+    //    is from where the last search saw it (squared; and from where it is now)
+    const auto xs = cand_.xs, ys = cand_.ys;
+    Real from_search = 0.0, this_step = 0.0;
+    Kokkos::parallel_reduce(
+        "crush::contact_predict", RangePolicy(0, nb),
+        KOKKOS_LAMBDA(const int i, Real& d2s, Real& d2n) {
+          const int n = bnodes(i);
+          Real u1, v1;
+          node_end_velocity(st, n, nfx(n), nfy(n), dt, u1, v1);
+          predx(i) = st.node_x(n) + dt * (0.5 * (st.node_u(n) + u1));
+          predy(i) = st.node_y(n) + dt * (0.5 * (st.node_v(n) + v1));
+          dux(i) = duy(i) = px(i) = py(i) = 0.0;
+          const Real ax = predx(i) - xs(i), ay = predy(i) - ys(i);
+          const Real bx = predx(i) - st.node_x(n), by = predy(i) - st.node_y(n);
+          d2s = ax * ax + ay * ay > d2s ? ax * ax + ay * ay : d2s;
+          d2n = bx * bx + by * by > d2n ? bx * bx + by * by : d2n;
+        },
+        Kokkos::Max<Real>(from_search), Kokkos::Max<Real>(this_step));
+    // a node (and so any point of a segment) that has moved more than half the margin since the
+    // search could close a pair the search did not list: search again, from here, with a margin
+    // that covers at least this step's motion (the max is exact: the same decision on any threads)
+    if (4.0 * from_search > skin_ * skin_) {
+      search(mesh, dt, 2.5 * std::sqrt(this_step));
+      ++stats_.searches_triggered;
+    }
+  }
+  if (!failure_.empty()) return;
+  const auto t0 = std::chrono::steady_clock::now();  // (a search it ran counts as search time)
+  const NodeState st = mesh;
+  const auto nfx = mesh.node_fx, nfy = mesh.node_fy;
+  const auto bnodes = s_.boundary_nodes;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
+  const auto cand = cand_.seg, first = cand_.first, bidx = topo_.bidx, segq = topo_.seg_q, segc = topo_.seg_c;
+  const auto xi = slots_.xi, nx = slots_.nx, ny = slots_.ny, gstar = slots_.gstar, gt = slots_.gt, w = slots_.w, imp = slots_.imp;
+  const auto sel = slots_.sel;
+  const auto dux = node_.dux, duy = node_.duy, px = node_.px, py = node_.py, predx = node_.predx, predy = node_.predy;
+  const auto moff = cand_.master_off, mlist = cand_.master_list;
+  const int nb = nb_;
+  const Real capture = capture_, omega = p_.relaxation, back = p_.recovery_speed * dt;
+
+  // 2. project each candidate; per master body keep the nearest (ties: the lower segment id)
+  int pushing = 0;  // selected pairs whose predicted gap is below their target: the only ones that push
+  Kokkos::parallel_reduce(
+      "crush::contact_project", zone_policy(nb), KOKKOS_LAMBDA(const int i, int& need) {
+        const int s = bnodes(i);
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
+          const int g = cand(slot);
+          const int ia = bidx(n0(g)), ib = bidx(n1(g)), iq = segq(g), ic = segc(g);
+          const SegmentProjection pr = project_on_segment(predx(i), predy(i), predx(iq), predy(iq), predx(ia),
+                                                          predy(ia), predx(ib), predy(ib), predx(ic), predy(ic));
+          xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
+          imp(slot) = 0.0;
+          // beyond the capture distance a candidate is never selected, nor compared with one that
+          // is (below): its target and inverse mass are not needed (the mesoscale case: 2/3 of them)
+          if (!(pr.gap < capture && pr.gap > -capture)) {
+            w(slot) = 0.0, gt(slot) = 0.0;
+            continue;
+          }
+          // the gap at the start of the step, at the same point and along the same normal
+          const int a = n0(g), b = n1(g);
+          const Real cx = st.node_x(a) + pr.xi * (st.node_x(b) - st.node_x(a));
+          const Real cy = st.node_y(a) + pr.xi * (st.node_y(b) - st.node_y(a));
+          const Real g0 = (st.node_x(s) - cx) * pr.nx + (st.node_y(s) - cy) * pr.ny;
+          // an overlap left over is taken out at no more than recovery_speed (0: kept, never grown)
+          gt(slot) = g0 < 0.0 ? (g0 + back < 0.0 ? g0 + back : 0.0) : 0.0;
+          // effective inverse mass along the normal, each node under its boundary condition
+          Real rx, ry, ws, wa, wb;
+          node_impulse_response(st, s, pr.nx, pr.ny, rx, ry);
+          ws = rx * pr.nx + ry * pr.ny;
+          node_impulse_response(st, a, pr.nx, pr.ny, rx, ry);
+          wa = rx * pr.nx + ry * pr.ny;
+          node_impulse_response(st, b, pr.nx, pr.ny, rx, ry);
+          wb = rx * pr.nx + ry * pr.ny;
+          w(slot) = ws + (1.0 - pr.xi) * (1.0 - pr.xi) * wa + pr.xi * pr.xi * wb;
+        }
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
+          const int g = cand(slot);
+          // within the capture distance on either side: a pair the search always lists, whatever
+          // its margin (a deeper "overlap" -- in practice a node level with a crushed grain's
+          // vertex, whose sign is the one segment's -- was kept only when the margin was wide
+          // enough to list it, so the results depended on how often the search ran)
+          bool best = w(slot) > 0.0 && gstar(slot) < capture && gstar(slot) > -capture;
+          for (int o = first(i); o < first(i + 1) && best; ++o) {
+            const int h = cand(o);
+            if (o == slot || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;
+            const Real a = kmath::fabs(gstar(o)), b = kmath::fabs(gstar(slot));
+            if (a < b || (a == b && h < g)) best = false;
+          }
+          sel(slot) = best ? 1 : 0;
+          if (best && gstar(slot) < gt(slot)) ++need;
+        }
+      },
+      Kokkos::Sum<int>(pushing));
+  // 3. relaxed Jacobi sweeps: every pair from the same iterate, then every node's sum, in order.
+  //    None when no pair would push: every impulse would stay 0 (the same bits, no sweeps).
+  //    The sweeps stream the selected pairs and the nodes in them alone (build_pairs); a node in no
+  //    selected pair keeps the zero impulse it was given in 1.
+  const int sweeps = pushing > 0 ? p_.iterations : 0;
+  if (sweeps > 0) build_pairs();
+  const auto pslot = pairs_.slot, pslave = pairs_.slave, ioff = inc_.off, inc = inc_.pair, act = pairs_.active_nodes;
+  const auto iw = inc_.w, inx = inc_.nx, iny = inc_.ny;
+  const auto pia = pairs_.ia, pib = pairs_.ib;
+  const auto pxi = pairs_.xi, pnx = pairs_.nx, pny = pairs_.ny, pgs = pairs_.gs, pgt = pairs_.gt, pw = pairs_.w;
+  const auto pimp = pairs_.imp;
+  // converged: every pair within tol of what it asks (a pushing pair at its target gap, an idle one
+  // not short of it), at the iterate the sweep started from (that sweep's small update is kept; the
+  // max is exact, so the number of sweeps is the same on any number of threads)
+  const Real tol = p_.sweep_tolerance * capture_;
+  int swept = 0;
+  // one pair's update; returns the iterate's residual (a pushing pair off its target, or an idle
+  // one short of it)
+  const auto pair_update = KOKKOS_LAMBDA(const int k)->Real {
+    const int i = pslave(k), ia = pia(k), ib = pib(k);
+    const Real e = pxi(k);
+    const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
+                      (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
+    const Real gap = pgs(k) + dt * drel;
+    const Real r = pimp(k) > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
+    const Real p = pimp(k) + omega * (pgt(k) - gap) / (dt * pw(k));
+    pimp(k) = p > 0.0 ? p : 0.0;
+    return r;
+  };
+  for (int it = 0; it < sweeps; ++it) {
+    const Real moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update);
+    ++swept;
+    Kokkos::parallel_for(
+        "crush::contact_node_sums", zone_policy(pairs_.num_active), KOKKOS_LAMBDA(const int j) {
+          const int i = act(j);
+          Real sx, sy;
+          incidence_impulse_sum(i, ioff, inc, iw, inx, iny, pimp, sx, sy);
+          px(i) = sx, py(i) = sy;
+          Real rx, ry;
+          node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
+          dux(i) = rx, duy(i) = ry;
+        });
+    if (tol > 0.0 && moved <= tol) break;
+  }
+  if (swept > 0) {
+    stats_.sweeps += swept, ++stats_.sweep_steps;
+    stats_.max_sweeps = swept > stats_.max_sweeps ? swept : stats_.max_sweeps;
+  }
+  if (sweeps > 0)  // the pairs' impulses back to their slots (the statistics, the rebound read them)
+    Kokkos::parallel_for(
+        "crush::contact_impulse_slots", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) { imp(pslot(k)) = pimp(k); });
+  // 4. the impulses as node forces: u changes by 2P/m over the step, the positions' ubar by P/m
+  const Real two_over_dt = 2.0 / dt;
+  Kokkos::parallel_for(
+      "crush::contact_forces", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
+        const int n = bnodes(i);
+        nfx(n) += two_over_dt * px(i);
+        nfy(n) += two_over_dt * py(i);
+      });
+  // 5. statistics: pairs that pushed, the deepest overlap left
+  int active = 0;
+  Real pen = 0.0;
+  Kokkos::parallel_reduce(
+      "crush::contact_stats", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, int& a, Real& m) {
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
+          if (!sel(slot)) continue;
+          if (imp(slot) > 0.0) ++a;
+          const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
+          const Real e = xi(slot);
+          const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * nx(slot) +
+                            (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * ny(slot);
+          const Real over = -(gstar(slot) + dt * drel);
+          m = over > m ? over : m;
+        }
+      },
+      Kokkos::Sum<int>(active), Kokkos::Max<Real>(pen));
+  stats_.active = active;
+  stats_.max_active = active > stats_.max_active ? active : stats_.max_active;
+  stats_.max_penetration = pen > stats_.max_penetration ? pen : stats_.max_penetration;
+  // 6. the dt vote for the next step: no pair may close more than dt_fraction of its segment
+  VoteMin f{bnodes, first, cand, sel, n0, n1, bidx, xi, nx, ny, mesh.node_x, mesh.node_y, mesh.node_u, mesh.node_v,
+            mesh.node_gid_offset, p_.dt_fraction};
+  VoteMin::value_type best;
+  Kokkos::parallel_reduce("crush::contact_dt", RangePolicy(0, nb), f, best);
+  vote_ = DtVote{};
+  if (best.dt < 1.0e300) vote_ = DtVote{best.dt, cause_, best.id};
+  stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace crush

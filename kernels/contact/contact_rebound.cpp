@@ -1,0 +1,139 @@
+// crush: after the node advance -- the contact work with the step's final velocities, and the
+// rebound of the pairs that pushed and were closing at the step start.
+#include "contact/contact.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "contact/contact_detail.hpp"
+#include "hydro/node_advance.hpp"
+
+namespace crush {
+
+using namespace contact_detail;
+
+void Contact::after_advance(const Mesh& mesh, Real dt) {
+  const auto t0 = std::chrono::steady_clock::now();  // counts as enforcement time
+  const NodeState st = mesh;
+  const auto bnodes = s_.boundary_nodes;
+  const auto dux = node_.dux, duy = node_.duy, px = node_.px, py = node_.py;
+  const int nb = nb_;
+  const Real omega = p_.relaxation;
+  // 1. the work of the contact forces with the step's final ubar: dt sum (2P/dt) . ubar (exact: the
+  //    compatible update charges it to the kinetic energy)
+  //    In rz each node's share is weighted by node_work_weight (its kinetic energy moves by that).
+  Real work = 0.0;
+  Kokkos::parallel_reduce(
+      "crush::contact_work", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, Real& sum) {
+        const int n = bnodes(i);
+        sum += node_work_weight(st, n) * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
+        dux(i) = duy(i) = 0.0;
+      },
+      work);
+  // 2. A pair that pushed this step closed its gap in ubar; the end velocity u = 2 ubar - u_0 then
+  //    carries the approach reversed (u_rel -> -u_rel: a node-level bounce that would ring undamped).
+  //    A velocity-only impulse K per pair, 0 <= K <= 2P (the pair stays net compressive), takes out
+  //    the separating normal velocity: an inelastic contact, as two merged nodes would be. Positions
+  //    and ubar are untouched (the zones' work is unchanged); the kinetic energy it removes,
+  //    1/2 mu s^2 per pair, is contact dissipation.
+  if (stats_.active == 0) {  // no pair pushed: no rebound to take out
+    work_ = work;
+    stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return;
+  }
+  const auto pslot = pairs_.slot, pslave = pairs_.slave, ioff = inc_.off, inc = inc_.pair, act = pairs_.active_nodes;
+  const auto iw = inc_.w, inx = inc_.nx, iny = inc_.ny;
+  const auto pia = pairs_.ia, pib = pairs_.ib;
+  const auto pxi = pairs_.xi, pnx = pairs_.nx, pny = pairs_.ny, pw = pairs_.w, pimp = pairs_.imp, kimp = pairs_.kimp;
+  Kokkos::parallel_for(
+      "crush::contact_k_init", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) { kimp(k) = 0.0; });
+  // the pairs that bounce, once (the sweeps used to test every pair every sweep): a pair that
+  // pushed and was closing at the step start (u_0 = 2 ubar - u); one that was at rest or opening is
+  // released by its own stress (the release wave), never held. In pair order: the same sweeps.
+  const auto reb = rebound_.pairs, bounce = rebound_.bounce;
+  const int np = pairs_.count;
+  int nreb = 0;
+  Kokkos::parallel_scan(
+      "crush::contact_rebound_pairs", RangePolicy(0, np), KOKKOS_LAMBDA(const int k, int& acc, const bool final) {
+        const int i = pslave(k), s = bnodes(i);
+        bool yes = pimp(k) > 0.0;
+        if (yes) {
+          const int a = bnodes(pia(k)), b = bnodes(pib(k));
+          const Real e = pxi(k);
+          const Real ox = 2.0 * (st.node_ubar(s) - (1.0 - e) * st.node_ubar(a) - e * st.node_ubar(b)) -
+                          (st.node_u(s) - (1.0 - e) * st.node_u(a) - e * st.node_u(b));
+          const Real oy = 2.0 * (st.node_vbar(s) - (1.0 - e) * st.node_vbar(a) - e * st.node_vbar(b)) -
+                          (st.node_v(s) - (1.0 - e) * st.node_v(a) - e * st.node_v(b));
+          yes = ox * pnx(k) + oy * pny(k) < 0.0;
+        }
+        if (final && yes) reb(acc) = k;
+        if (final) bounce(k) = yes ? 1 : 0;
+        acc += yes ? 1 : 0;
+      },
+      nreb);
+  // the nodes with an incidence on a bouncing pair: the only ones whose rebound sums can be nonzero
+  // (every other node's change stays the 0 it was given in 1)
+  const auto rnodes = rebound_.nodes;
+  int nrn = 0;
+  Kokkos::parallel_scan(
+      "crush::contact_rebound_nodes", RangePolicy(0, pairs_.num_active), KOKKOS_LAMBDA(const int j, int& acc, const bool final) {
+        const int i = act(j);
+        bool any = false;
+        for (int q = ioff(i); q < ioff(i + 1) && !any; ++q) any = bounce(inc(q)) != 0;
+        if (final && any) rnodes(acc) = i;
+        acc += any ? 1 : 0;
+      },
+      nrn);
+  // converged as the main sweeps: no pair's residual normal velocity would move its gap by more
+  // than tol in a step
+  const Real tol = p_.sweep_tolerance * capture_;
+  int swept = 0;
+  // one bouncing pair's update; returns its residual (a separating pair not yet at its cap, or one
+  // held back that is closing)
+  const auto rebound_update = KOKKOS_LAMBDA(const int j)->Real {
+    const int k = reb(j), i = pslave(k), s = bnodes(i);
+    const int ia = pia(k), ib = pib(k), a = bnodes(ia), b = bnodes(ib);
+    const Real e = pxi(k);
+    const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
+    const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
+    const Real vn = vx * pnx(k) + vy * pny(k), k0 = kimp(k);
+    const Real cap = 2.0 * pimp(k);
+    const Real r = dt * (vn > 0.0 ? (k0 < cap ? vn : 0.0) : (k0 > 0.0 ? -vn : 0.0));
+    const Real kn = k0 + omega * vn / pw(k);
+    kimp(k) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
+    return r;
+  };
+  for (int it = 0; it < p_.iterations; ++it) {
+    const Real moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
+    ++swept;
+    Kokkos::parallel_for(
+        "crush::contact_rebound_sums", RangePolicy(0, nrn), KOKKOS_LAMBDA(const int j) {
+          const int i = rnodes(j);
+          Real sx, sy;  // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
+          incidence_impulse_sum(i, ioff, inc, iw, inx, iny, kimp, sx, sy);
+          sx = -sx, sy = -sy;
+          Real rx, ry;
+          node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
+          dux(i) = rx, duy(i) = ry;
+        });
+    if (tol > 0.0 && moved <= tol) break;
+  }
+  stats_.rebound_sweeps += swept, ++stats_.rebound_steps;
+  Real dke = 0.0;  // (a node in no pair has no rebound: its velocity stays as it is)
+  Kokkos::parallel_reduce(
+      "crush::contact_rebound_apply", RangePolicy(0, pairs_.num_active),
+      KOKKOS_LAMBDA(const int j, Real& sum) {
+        const int i = act(j), n = bnodes(i);
+        const Real u0 = st.node_u(n), v0 = st.node_v(n), u1 = u0 + dux(i), v1 = v0 + duy(i);
+        sum += 0.5 * st.node_mass(n) * ((u1 * u1 - u0 * u0) + (v1 * v1 - v0 * v0));
+        st.node_u(n) = u1;
+        st.node_v(n) = v1;
+      },
+      dke);
+  work_ = work + dke;
+  stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace crush
