@@ -81,6 +81,7 @@ add_library(crush_kernels STATIC
   kernels/contact/contact.cpp
   kernels/contact/contact_enforce.cpp
   kernels/contact/contact_rebound.cpp
+  kernels/contact/contact_penalty.cpp
   kernels/hydro/edge_limiter.cpp
   kernels/boundary/pressure_boundary.cpp
   kernels/hydro/zone_forces.cpp

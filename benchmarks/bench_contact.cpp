@@ -145,11 +145,14 @@ void BM_Contact_Enforce(benchmark::State& st) {
   rate(st, g);
 }
 
-// The whole cycle with contact as its force contributor (its searches every contact.search_every = 4).
-void BM_Cycle_ContactGrains(benchmark::State& st) {
+// The whole cycle with contact as its force contributor (its searches every contact.search_every = 4);
+// method: contact.method (the kinematic default, or the one-pass penalty).
+void cycle_contact_grains(benchmark::State& st, int method) {
   GrainPack& g = grains(static_cast<int>(st.range(0)));
   crush::HydroCycle cycle;
-  auto owned = std::make_unique<crush::Contact>(g.P.mesh, g.P.surface, g.P.contact);
+  crush::ContactParams params = g.P.contact;
+  params.method = method;
+  auto owned = std::make_unique<crush::Contact>(g.P.mesh, g.P.surface, params);
   const crush::Contact* contact = owned.get();
   cycle.add(std::move(owned));
   const double dt = 0.5 * g.dt;
@@ -176,6 +179,8 @@ void BM_Cycle_ContactGrains(benchmark::State& st) {
   st.counters["searches_per_cycle"] = static_cast<double>(cs.searches - q0) / n;
   st.counters["triggered_per_cycle"] = static_cast<double>(cs.searches_triggered - r0) / n;
 }
+void BM_Cycle_ContactGrains(benchmark::State& st) { cycle_contact_grains(st, crush::kContactKinematic); }
+void BM_Cycle_ContactGrainsPenalty(benchmark::State& st) { cycle_contact_grains(st, crush::kContactPenalty); }
 
 }  // namespace
 
@@ -183,3 +188,4 @@ BENCHMARK(BM_Contact_Search)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMilli
 BENCHMARK(BM_Contact_Enforce)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 // at least 3 s: the 10^4-grain cycle takes ~1 s, and a search falls on every 4th
 BENCHMARK(BM_Cycle_ContactGrains)->Arg(10)->Arg(32)->Arg(100)->MinTime(3.0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Cycle_ContactGrainsPenalty)->Arg(10)->Arg(32)->Arg(100)->MinTime(3.0)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -331,6 +331,17 @@ std::vector<KeySpec> build() {
                       "candidate segments per node; more within reach stops the run (never a dropped contact)"));
   k.push_back(real("contact.dt_fraction", "", "0.25", 0, 1,
                    "contact dt vote: no pair closes more than this fraction of its segment in one step", true));
+  k.push_back(choice("contact.method", "kinematic|penalty", "kinematic",
+                     "kinematic: impulses that put each pair at its target gap on the predicted positions, relaxed "
+                     "Jacobi sweeps (iterations) and a rebound pass; penalty: one pass, a damped spring per "
+                     "overlapping pair no stiffer than the master zone (penalty_scale, penalty_damping; docs/contact.md)"));
+  k.push_back(real("contact.penalty_scale", "", "1.0", 0, 1,
+                   "penalty stiffness K = scale * rho c^2 * L^2 / A of the master zone (segment length L, zone area A): "
+                   "<= 1 keeps the spring no stiffer than the zone, so the CFL step stands", true));
+  k.push_back(real("contact.penalty_damping", "", "0.5", 0, 0.7,
+                   "penalty damping as a fraction of critical, 2 zeta sqrt(K m) on the closing speed (removes the "
+                   "node-level ping-pong; explicit damping needs zeta sqrt(K w) dt < 1: 1.0 and 2.0 were measured to "
+                   "blow the flyer-plate impact apart)"));
   k.push_back(real("contact.overlap_tolerance", "", "0.1", 0, 1,
                    "the overlap summary.json accepts (\"overlap\": every snapshot checked geometrically, independently of "
                    "the contact kernel), as a fraction of the shortest boundary segment at t = 0"));

@@ -95,6 +95,8 @@ Json to_json(const Contact& contact, double work) {
   cj["search_seconds"] = cs.search_seconds;
   cj["enforce_seconds"] = cs.enforce_seconds;
   cj["work"] = json_num(work);
+  cj["method"] = contact.params().method == kContactPenalty ? "penalty" : "kinematic";
+  if (contact.params().method == kContactPenalty) cj["spring_energy"] = json_num(cs.stored_energy);
   return cj;
 }
 

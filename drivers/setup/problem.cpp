@@ -606,6 +606,10 @@ void read_contact(const DeckNode& root, Problem& P) {
   cp.recovery_speed = c.real("recovery_speed");
   cp.max_candidates = c.integer("max_candidates");
   cp.dt_fraction = c.real("dt_fraction");
+  cp.method = c.pick<ContactMethod>("method", {{"kinematic", kContactKinematic}, {"penalty", kContactPenalty}});
+  cp.penalty_scale = c.real("penalty_scale");
+  cp.penalty_damping = c.real("penalty_damping");
+  cp.rz = P.hp.geometry == kRz;
   P.overlap_tolerance = c.real("overlap_tolerance");
   if (P.mesh.num_bodies < 2 && !root.child("mesh").has("blocks"))
     c.fail("", "the mesh has one body: nothing to contact (contact needs two or more bodies)");

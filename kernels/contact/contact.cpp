@@ -170,12 +170,13 @@ void Contact::reserve_candidates(int n) {
   rebound_.bounce = zeros<int>("contact_pair_bounces", c);
 }
 
-void Contact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
+void Contact::apply(const Mesh& mesh, const ZoneState& zs, Real dt) {
   if (!searched_ || cycle_ % p_.search_every == 0) search(mesh, dt);
   searched_ = true;
   ++cycle_;
   if (!failure_.empty()) return;
-  enforce(mesh, dt);
+  if (p_.method == kContactPenalty) enforce_penalty(mesh, zs, dt);
+  else enforce(mesh, dt);
 }
 
 }  // namespace crush

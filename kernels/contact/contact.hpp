@@ -46,6 +46,11 @@ namespace crush {
 // The shortest segment of the surfaces in the mesh's present configuration.
 Real shortest_surface_segment(const Mesh& mesh, const Surface& s);
 
+// How contact is enforced (contact.method): kinematic impulses on the predicted positions, iterated
+// by relaxed Jacobi sweeps with a rebound pass; or a one-pass penalty (a damped spring per pair no
+// stiffer than the master zone, computed from the start-of-step state).
+enum ContactMethod : int { kContactKinematic = 0, kContactPenalty = 1 };
+
 struct ContactParams {
   // cm: pairs within this distance are candidates; 0 = 0.5 x the shortest segment of the mesh the
   // Contact is built on. A run resolves it from the mesh at t = 0 (drivers/setup/problem.cpp), so a restart,
@@ -59,6 +64,10 @@ struct ContactParams {
   Real recovery_speed = 0.0;  // cm/us: how fast an overlap left at a step's start is taken out
   int max_candidates = 8;   // candidate segments per node
   Real dt_fraction = 0.25;  // dt vote: closing speed * dt <= dt_fraction * segment length
+  int method = kContactKinematic;
+  Real penalty_scale = 1.0;    // penalty: K = scale * rho c^2 * L^2 / A of the master zone (x r in rz)
+  Real penalty_damping = 0.5;  // penalty: the normal damping as a fraction of critical, 2 zeta sqrt(K m)
+  bool rz = false;             // rz: a spring's force is per radian, so K carries the contact point's radius
   // which bodies touch: empty = every body against every other; else body -> group and an ng x ng mask
   std::vector<int> body_group;
   std::vector<char> group_mask;
@@ -76,6 +85,7 @@ struct ContactStats {
   long long rebound_sweeps = 0, rebound_steps = 0;  // the rebound's likewise
   int max_sweeps = 0;
   double search_seconds = 0, enforce_seconds = 0;
+  double stored_energy = 0;  // penalty: the springs' energy at the end of the last step (1/2 K overlap^2)
 };
 
 class Contact : public NodeForceContributor {
@@ -100,6 +110,8 @@ class Contact : public NodeForceContributor {
   // speeds, and at least min_skin
   void search(const Mesh& mesh, Real dt, Real min_skin = 0.0);
   void enforce(const Mesh& mesh, Real dt);  // the impulses of this step, added to node_fx/fy
+  // the penalty forces of this step (contact.method: penalty), added to node_fx/fy: one pass
+  void enforce_penalty(const Mesh& mesh, const ZoneState& zs, Real dt);
   // the selected pairs compacted (enforce calls it; public only because CUDA's extended lambdas
   // cannot live in a private member function)
   void build_pairs();

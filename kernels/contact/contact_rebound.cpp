@@ -38,7 +38,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   //    the separating normal velocity: an inelastic contact, as two merged nodes would be. Positions
   //    and ubar are untouched (the zones' work is unchanged); the kinetic energy it removes,
   //    1/2 mu s^2 per pair, is contact dissipation.
-  if (stats_.active == 0) {  // no pair pushed: no rebound to take out
+  if (stats_.active == 0 || p_.method == kContactPenalty) {  // no pair pushed (or a damped spring): no rebound
     work_ = work;
     stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return;

@@ -256,6 +256,40 @@ TEST(ContactProblems, FlyerPlateGivesTheImpedanceMatchThenSeparates) {
   EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
 }
 
+TEST(ContactProblems, PenaltyGivesTheSameImpedanceMatchInOnePass) {
+  // contact.method: penalty (one pass, a damped spring no stiffer than the master zone): the same
+  // Kel-F/PMMA impedance match as the kinematic method, to the same tolerances; a spring overlaps
+  // (by about (v / c) of a zone at the impact), but stays below the deck's overlap tolerance;
+  // energy closes with the springs' work; momentum to round-off
+  double u_m, p_m;
+  kelf_on_pmma(u_m, p_m);
+  const RunOut mid = run_deck("verification/contact_impact.yaml", {"time.end=0.6", "contact.method=penalty"});
+  ASSERT_EQ(mid.result.exit_code, 0) << mid.result.message;
+  int n = 0;
+  for (size_t z = 0; z < mid.zones.cx.size(); ++z) {
+    const double x = mid.zones.cx[z];
+    if (x > 0.02 && x < 0.08) {
+      EXPECT_NEAR(mid.zones.p[z], p_m, 0.01 * p_m) << "x " << x;
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 20);
+  const RunOut r = run_deck("verification/contact_impact.yaml", {"contact.method=penalty"});
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
+  const int ncol = 302;
+  for (int j = 0; j < 3; ++j) EXPECT_GT(r.node_x[j * ncol + 101] - r.node_x[j * ncol + 100], 1e-4) << "row " << j;
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+  const std::string dir = run_dir("verification/contact_impact.yaml");
+  // an explicit spring engages and releases at different gaps: it gives back a little more than it
+  // took (measured +1.1% of the flyer's kinetic energy here; docs/contact.md says why the penalty is
+  // not the default). Bounded, so that a change which made it worse fails
+  const double ke0 = 0.5 * 2.02 * 0.2 * 0.004 * 0.0295 * 0.0295;  // the flyer's, per cm of depth
+  EXPECT_LT(std::fabs(contact_number(dir, "work")), 0.02 * ke0);
+  EXPECT_GT(contact_number(dir, "max_penetration_cm"), 0.0);  // a spring, not a constraint
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 0.25 * 0.002);  // a quarter of the 20 um zone
+}
+
 TEST(ContactProblems, SweepToleranceStopsEarlyWithTheSameImpedanceMatch) {
   // contact.sweep_tolerance > 0: the Jacobi sweeps stop once every pair is at its target; a planar
   // impact seen from both sides converges in one or two sweeps, not the 12 of iterations
