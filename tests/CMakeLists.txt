@@ -160,3 +160,10 @@ add_test(NAME Docs.RelativeLinksResolve COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CUR
 add_test(NAME Cli.InstalledTreeRunsWithoutTheSource
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_install.sh $<TARGET_FILE:crush> ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/install)
+# crush pack: its folder held to the run directories' rule (marker, nothing foreign, staged and
+# swapped), no shell for its picture, filesystem errors as exit statuses.
+crush_script_test(Cli.PackFolderRuleAndNoShell cli/check_pack.sh pack)
+# crush sweep / calibrate: the folder rule for --out and a spec's out:, bounded concurrency
+crush_script_test(Sweep.FolderRuleAndBoundedJobs cli/check_sweep_folder.sh sweep_folder)
+# --help on every command, strict arguments for the table commands, crush keys FILTER, --threads N
+crush_script_test(Cli.HelpOnEveryCommandAndThreads cli/check_help.sh help)

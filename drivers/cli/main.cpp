@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <chrono>
 #include <random>
@@ -40,25 +41,60 @@ using namespace crush;
 
 namespace {
 
-int usage(const char* msg = nullptr) {
-  if (msg) std::fprintf(stderr, "crush: %s\n", msg);
-  std::fprintf(stderr,
-               "usage: crush run DECK [--out DIR] [--set key.path=value ...] [--quiet]\n"
-               "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--quiet]\n"
-               "       crush check DECK [--set key.path=value ...]\n"
-               "       crush keys [--markdown]\n"
+// `crush CMD --help`: what the command does and its options (stdout, exit 0).
+const char* command_help(const std::string& cmd) {
+  if (cmd == "run")
+    return "crush run DECK [--out DIR] [--set key.path=value ...] [--threads N] [--quiet]\n"
+           "crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--threads N] [--quiet]\n"
+           "  Runs a deck into DIR (default runs/<deck name>): summary.json, gauges.csv, final_zones.csv,\n"
+           "  dt_history.csv, snapshots with fields.xdmf for ParaView, checkpoints (docs/user-guide.md).\n"
+           "  --out DIR       the run directory (written as DIR.partial, swapped in at the end)\n"
+           "  --set k=v       override a deck key (a list element by index or name: boundaries.0.u=0.03)\n"
+           "  --restart X     continue a checkpoint (a file, or a run directory's newest) bit for bit\n"
+           "  --threads N     OpenMP threads (default: OMP_NUM_THREADS, else every core; on a shared\n"
+           "                  machine use no more than the free cores: a busy core stalls every step)\n"
+           "  --quiet         no progress lines\n";
+  if (cmd == "check")
+    return "crush check DECK [--set key.path=value ...] [--threads N]\n"
+           "  Validates a deck and its initial state (t = 0) without writing anything; exit 2 names file:line and key.\n";
+  if (cmd == "keys")
+    return "crush keys [--markdown] [FILTER]\n"
+           "  Every deck key (type, units, default, range, meaning), or only those whose path holds FILTER\n"
+           "  (crush keys strength).\n";
+  if (cmd == "fields") return "crush fields\n  Every state field: entity, units, checkpoint name, snapshot name, meaning.\n";
+  if (cmd == "columns") return "crush columns\n  The columns of final_zones.csv, with units and meaning.\n";
+  if (cmd == "exit-codes") return "crush exit-codes\n  What each exit status of every command means.\n";
+  if (cmd == "pack")
+    return "crush pack SPEC [--out DIR]\n"
+           "  A grain packing by simulated dry pluviation (Box2D): packing.csv, packing.json, packing.png in DIR\n"
+           "  (default runs/packing_<spec name>; inputs/packing/ has a spec).\n";
+  return nullptr;
+}
+
+void usage_to(std::FILE* to) {
+  std::fprintf(to,
+               "usage: crush run DECK [--out DIR] [--set key.path=value ...] [--threads N] [--quiet]\n"
+               "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--threads N] [--quiet]\n"
+               "       crush check DECK [--set key.path=value ...] [--threads N]\n"
+               "       crush keys [--markdown] [FILTER]                (every deck key, or those whose path holds FILTER)\n"
                "       crush pack SPEC --out DIR                (a grain packing: packing.csv/json/png; see inputs/packing/)\n"
                "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
                "       crush sweep SPEC [--jobs N] [--out DIR]   (see inputs/sweeps/)\n"
                "       crush calibrate SPEC [--jobs N] [--out DIR]   (see inputs/calibrate/)\n"
                "       crush extract MESO_RUN [--ensemble RUN ...] [--out DIR]   (continuum parameters from a mesoscale run)\n"
                "       crush columns                            (the columns of final_zones.csv)\n"
-               "       crush exit-codes                         (what each exit status means)\n");
-  std::fprintf(stderr, "exit status:");
+               "       crush exit-codes                         (what each exit status means)\n"
+               "       crush COMMAND --help                     (a command's options)\n");
+  std::fprintf(to, "exit status:");
   int n = 0;
   const ExitCodeInfo* t = exit_code_table(&n);
-  for (int i = 0; i < n; ++i) std::fprintf(stderr, "%s %d %s", i ? "," : "", t[i].code, t[i].name);
-  std::fprintf(stderr, " (crush exit-codes)\n");
+  for (int i = 0; i < n; ++i) std::fprintf(to, "%s %d %s", i ? "," : "", t[i].code, t[i].name);
+  std::fprintf(to, " (crush exit-codes)\n");
+}
+
+int usage(const char* msg = nullptr) {
+  if (msg) std::fprintf(stderr, "crush: %s\n", msg);
+  usage_to(stderr);
   return kExitBadInput;
 }
 
@@ -70,8 +106,8 @@ bool restart_may_set(const std::string& assignment) {
   return false;
 }
 
-// crush pack SPEC --out DIR: a grain packing (drivers/setup/packing.hpp). DIR must not exist, or be a
-// packing crush wrote (packing.json present) -- nothing else is ever overwritten.
+// crush pack SPEC --out DIR: a grain packing (drivers/setup/packing.hpp). DIR must not exist, be empty,
+// or be a packing crush wrote (its .crush_packing marker and nothing else): written beside it, swapped in.
 int pack_command(const std::vector<std::string>& own) {
   std::string spec_file, out;
   for (size_t i = 1; i < own.size(); ++i) {
@@ -85,10 +121,8 @@ int pack_command(const std::vector<std::string>& own) {
   if (out.empty()) out = "runs/packing_" + fs::path(spec_file).stem().string();
   try {
     const PackSpec spec = read_pack_spec(spec_file);
-    if (fs::exists(out) && !fs::is_empty(out) && !fs::exists(fs::path(out) / "packing.json")) {
-      std::fprintf(stderr, "crush: error: --out %s exists and is not a packing crush wrote; nothing was written\n", out.c_str());
-      return kExitBadInput;
-    }
+    // the folder: crush's only with its marker and nothing else (drivers/run/run_dir.hpp)
+    OwnedFolder folder(out, ".crush_packing", {".crush_packing", "packing.csv", "packing.json", "packing.png"});
     std::fprintf(stderr, "[crush] packing %s: %.3g x %.3g cm, grains %.3g cm, target porosity %.4f (seed %u)\n",
                  spec_file.c_str(), spec.length, spec.width, spec.grain, spec.porosity, spec.seed);
     PackResult r;
@@ -98,20 +132,27 @@ int pack_command(const std::vector<std::string>& own) {
       std::fprintf(stderr, "crush: error: %s: key '%s\n", spec_file.c_str(), e.what());
       return kExitBadInput;
     }
-    fs::create_directories(out);
-    write_packing(r, spec, out);
+    const fs::path stage = folder.stage();
+    write_packing(r, spec, stage.string());
+    std::string why;  // the picture, with an argv (no shell): a failure names its reason
+    if (run_tool("plot_packing", {stage.string()}, why) != 0)
+      std::fprintf(stderr, "[crush] packing.png not drawn: %s (the packing itself is written)\n", why.c_str());
+    folder.commit();
     std::fprintf(stderr, "crush: packing: %zu grains, porosity %.4f (target %.4f; %.4f before thinning, %d removed), "
                  "%d floating, coordination %.2f -> %.2f (removed grains %.2f), %.1f s\n",
                  r.grains.size(), r.porosity, r.target, r.porosity_before_thinning, r.removed, r.floating,
                  r.mean_coordination_before, r.mean_coordination_after, r.mean_coordination_removed, r.wall_seconds);
-    std::string why;
-    if (run_tool("plot_packing", {out}, why) != 0)
-      std::fprintf(stderr, "[crush] packing.png not drawn: %s (the packing itself is written)\n", why.c_str());
-    std::fprintf(stderr, "crush: output in %s (packing.csv, packing.json, packing.png)\n", out.c_str());
+    std::fprintf(stderr, "crush: output in %s (packing.csv, packing.json, packing.png)\n", folder.dir().c_str());
     return 0;
   } catch (const DeckError& e) {
     std::fprintf(stderr, "crush: error: %s\n", e.what());
     return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "crush: error: %s\n", e.what());
+    return kExitOutput;
+  } catch (const fs::filesystem_error& e) {  // EACCES, ENOSPC, ... on the folder: named, never an abort
+    std::fprintf(stderr, "crush: error: --out %s: %s\n", out.c_str(), e.what());
+    return kExitOutput;
   }
 }
 
@@ -124,10 +165,24 @@ int info_command(const std::string& cmd, const std::vector<std::string>& own) {
     return 0;
   }
   if (cmd == "keys") {
-    const bool md = own.size() > 1 && own[1] == "--markdown";
-    std::fputs(schema_text(md).c_str(), stdout);
+    bool md = false;
+    std::string filter;
+    for (size_t i = 1; i < own.size(); ++i) {
+      if (own[i] == "--markdown") md = true;
+      else if (!own[i].empty() && own[i][0] == '-') return usage(("keys: unknown option '" + own[i] + "'").c_str());
+      else if (filter.empty()) filter = own[i];
+      else return usage("keys: one FILTER at most");
+    }
+    const std::string text = schema_text(md, filter);
+    if (!filter.empty() && schema_text(false, filter).empty()) {
+      std::fprintf(stderr, "crush keys: no deck key holds '%s'\n", filter.c_str());
+      return kExitBadInput;
+    }
+    std::fputs(text.c_str(), stdout);
     return 0;
   }
+  if ((cmd == "fields" || cmd == "columns" || cmd == "exit-codes") && own.size() > 1)
+    return usage((cmd + " takes no arguments ('" + own[1] + "')").c_str());
   if (cmd == "fields") {  // the field registry (kernels/mesh/fields.hpp) as a markdown table
     const char* ent[] = {"node", "zone", "corner"};
     std::printf("| field | entity | units | checkpoint | snapshot | meaning |\n|---|---|---|---|---|---|\n");
@@ -156,6 +211,7 @@ struct RunArgs {
   std::string cmd, deck_file, out, restart_arg;
   std::vector<std::string> sets;
   bool quiet = false;
+  int threads = 0;  // --threads (0: Kokkos' default, OMP_NUM_THREADS or every core)
 };
 
 // Parse crush run/check's options; 0, or the usage's exit status after its message.
@@ -171,7 +227,15 @@ int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
       return usage("'--force' is not an option: crush replaces a run directory of its own without it, and never "
                    "one it did not write (drop --force)");
     else if (a == "--quiet") r.quiet = true;
-    else if (a == "--out" || a == "--set" || (a == "--restart" && r.cmd == "run"))
+    else if (a == "--threads" && i + 1 < own.size()) {
+      const std::string& v = own[++i];
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 1024)
+        return usage(("--threads " + v + ": a number of threads from 1 to 1024").c_str());
+      r.threads = static_cast<int>(n);
+    }
+    else if (a == "--out" || a == "--set" || a == "--threads" || (a == "--restart" && r.cmd == "run"))
       return usage(("option '" + a + "' needs a value").c_str());
     else if (!a.empty() && a[0] == '-') return usage(("unknown option '" + a + "'").c_str());
     else if (r.deck_file.empty()) r.deck_file = a;
@@ -304,6 +368,20 @@ int main(int argc, char** argv) {
   }
   if (own.empty()) return usage();
   const std::string cmd = own[0];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    if (cmd == "help" && own.size() > 1 && command_help(own[1])) {
+      std::fputs(command_help(own[1]), stdout);
+      return 0;
+    }
+    usage_to(stdout);
+    return 0;
+  }
+  const bool wants_help = std::find(own.begin() + 1, own.end(), std::string("--help")) != own.end() ||
+                          std::find(own.begin() + 1, own.end(), std::string("-h")) != own.end();
+  if (wants_help && command_help(cmd)) {
+    std::fputs(command_help(cmd), stdout);
+    return 0;
+  }
   if (const int rc = info_command(cmd, own); rc >= 0) return rc;
   if (cmd == "sweep" || cmd == "calibrate" || cmd == "extract") {  // the Python tools (tools/crush_tools/<cmd>.py)
     std::error_code ec;
@@ -321,6 +399,15 @@ int main(int argc, char** argv) {
   // of binding advice on every run. Binding stays the user's choice (ci/main.sh and ci/bench.sh
   // set spread/threads; two single-thread sweep jobs must not both be pinned to core 0).
   if (!std::getenv("OMP_PROC_BIND") && !std::getenv("OMP_PLACES")) setenv("OMP_PROC_BIND", "false", 0);
+  std::string threads_arg;  // --threads N as Kokkos' own option (its name changed in Kokkos 3.7)
+  if (args.threads > 0) {
+#if KOKKOS_VERSION >= 30700
+    threads_arg = "--kokkos-num-threads=" + std::to_string(args.threads);
+#else
+    threads_arg = "--kokkos-threads=" + std::to_string(args.threads);
+#endif
+    kargv.push_back(threads_arg.data());
+  }
   int kargc = static_cast<int>(kargv.size());
   Kokkos::initialize(kargc, kargv.data());
   const int rc = run_or_check(args);

@@ -562,13 +562,14 @@ std::string DeckNode::only_key() const {
 }
 
 // ------------------------------------------------------------------------------------------
-std::string schema_text(bool md) {
+std::string schema_text(bool md, const std::string& filter) {
   std::ostringstream o;
   if (md) {
     o << "| key | type | units | default | range / choices | meaning |\n";
     o << "|---|---|---|---|---|---|\n";
   }
   for (const auto& s : deck_schema()) {
+    if (!filter.empty() && s.path.find(filter) == std::string::npos) continue;
     std::string rng = s.type == KeyType::Enum ? s.choices : range_text(s);
     std::string def = s.def.empty() ? (s.required ? "required" : "") : s.def;
     if (s.type == KeyType::Section || s.type == KeyType::Named || s.type == KeyType::List)

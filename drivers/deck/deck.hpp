@@ -111,6 +111,7 @@ class Deck {
 };
 
 // The schema as text: `crush keys` (plain) and the deck reference (docs/deck-reference.md) (markdown).
-std::string schema_text(bool markdown);
+// filter: only the keys whose path holds it ("" for every key).
+std::string schema_text(bool markdown, const std::string& filter = "");
 
 }  // namespace crush

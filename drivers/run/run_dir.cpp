@@ -9,12 +9,14 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <cstdio>
 #include <random>
 
 #include <nlohmann/json.hpp>
 
 #include "deck/deck.hpp"
 #include "io/h5io.hpp"
+#include "io/io_error.hpp"
 
 namespace fs = std::filesystem;
 
@@ -149,7 +151,42 @@ RunLock::~RunLock() {
 }
 
 
-RunDirectory::RunDirectory(const std::string& out) : out_(out), dir_(fs::absolute(out)) {
+// `out` as the directory it names: lexically normal ("a/./b/../c" is "a/c"), without trailing
+// separators (DIR/ from tab completion is DIR), absolute. Refused when the names crush derives from
+// it (DIR.partial, DIR.lock, the swap's unique name) would pass the filesystem's limits.
+fs::path normalised_run_dir(const std::string& out) {
+  if (out.empty()) throw DeckError("--out: an empty path");
+  fs::path p = fs::path(out).lexically_normal();
+  while (!p.empty() && p.filename().empty() && p != p.root_path()) p = p.parent_path();
+  if (p.empty() || p == p.root_path() || p.filename() == "." || p.filename() == "..")
+    throw DeckError("--out " + out + ": names no directory of its own (give a folder name, e.g. runs/name)");
+  p = fs::absolute(p).lexically_normal();
+  const size_t longest_suffix = 40;  // ".crush-swap-<pid>-<16 hex>" and ".partial.prev"
+  if (p.filename().string().size() + longest_suffix > 255)
+    throw DeckError("--out " + out + ": the folder name is " + std::to_string(p.filename().string().size()) +
+                    " bytes; crush needs it under " + std::to_string(255 - longest_suffix) +
+                    " (255, the filesystem's limit, less what DIR.partial and the swap add)");
+  if (p.string().size() + longest_suffix > 4000)
+    throw DeckError("--out: the path is " + std::to_string(p.string().size()) + " bytes; crush needs it under " +
+                    std::to_string(4000 - longest_suffix));
+  return p;
+}
+
+// A name next to `dir` that nothing has: DIR.crush-swap-<pid>-<random>; crush made it, so crush may
+// remove it (a DIR.old or any other name a user chose is never touched).
+fs::path unique_sibling(const fs::path& dir, const char* what) {
+  std::random_device rd;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    char b[64];
+    std::snprintf(b, sizeof b, ".crush-%s-%d-%08x%08x", what, static_cast<int>(::getpid()), rd(), rd());
+    const fs::path p = dir.string() + b;
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(p, ec))) return p;
+  }
+  throw OutputError(dir.string() + ": no free name for crush's " + what + " directory");
+}
+
+RunDirectory::RunDirectory(const std::string& out) : out_(out), dir_(normalised_run_dir(out)) {
   const fs::path& dir = dir_;
   if (fs::exists(dir) && !fs::is_directory(dir)) throw DeckError("--out " + out + ": exists and is not a directory");
   if (fs::exists(dir) && !fs::is_empty(dir) && !is_crush_run_dir(dir))
@@ -180,11 +217,20 @@ RunDirectory::RunDirectory(const std::string& out) : out_(out), dir_(fs::absolut
     }
   }
   lock_ = std::make_unique<RunLock>(dir);
+  // DIR.partial (a run that stopped, which --restart continues) is crush's only under the same rule
+  // as DIR: its marker (or a summary.json) and nothing crush does not write; else it is the user's
   const fs::path stage_probe = dir.string() + ".partial";
-  if (fs::exists(stage_probe) && !fs::is_empty(stage_probe) && !is_crush_run_dir(stage_probe) &&
-      !(fs::exists(stage_probe / "summary.json") || fs::exists(stage_probe / "checkpoints")))
-    throw DeckError("--out " + out + ": " + stage_probe.string() +
-                    " exists and is not crush's staging directory: crush will not replace it");
+  std::error_code ec;
+  const auto pst = fs::symlink_status(stage_probe, ec);
+  if (fs::exists(pst)) {
+    if (!fs::is_directory(pst))
+      throw DeckError("--out " + out + ": " + stage_probe.string() + " exists and is not a directory crush made: "
+                      "crush will not replace it");
+    if (!fs::is_empty(stage_probe) && (!is_crush_run_dir(stage_probe) || !foreign_entries(stage_probe).empty()))
+      throw DeckError("--out " + out + ": " + stage_probe.string() +
+                      " exists and is not crush's staging directory (no " + kRunMarker +
+                      ", or files crush did not write): crush will not replace it; move it away");
+  }
 }
 
 std::string RunDirectory::stage(fs::path& src_dir, std::string& ckpt, const std::string& deck_file,
@@ -193,8 +239,7 @@ std::string RunDirectory::stage(fs::path& src_dir, std::string& ckpt, const std:
   stage_ = dir_.string() + ".partial";
   fs::path prev;  // a crashed run's staging directory we restart from, moved aside
   if (!src_dir.empty() && fs::exists(stage_) && fs::equivalent(src_dir, stage_)) {
-    prev = dir_.string() + ".partial.prev";
-    fs::remove_all(prev);
+    prev = unique_sibling(dir_, "prev");
     fs::rename(stage_, prev);
     src_dir = prev;
     ckpt = (prev / "checkpoints" / fs::path(ckpt).filename()).string();
@@ -235,8 +280,7 @@ fs::path RunDirectory::commit(const RunResult& R, bool restarted, bool* kept_pre
   *kept_previous = keep_previous;
   if (keep_previous) return stage_;
   if (fs::exists(dir_)) {
-    const fs::path old = dir_.string() + ".old";
-    fs::remove_all(old);
+    const fs::path old = unique_sibling(dir_, "swap");  // never DIR.old: that name is the user's
     fs::rename(dir_, old);
     fs::rename(stage_, dir_);
     fs::remove_all(old);
@@ -245,6 +289,59 @@ fs::path RunDirectory::commit(const RunResult& R, bool restarted, bool* kept_pre
     fs::rename(stage_, dir_);
   }
   return dir_;
+}
+
+OwnedFolder::OwnedFolder(const std::string& out, std::string marker, std::vector<std::string> own)
+    : out_(out), marker_(std::move(marker)), own_(std::move(own)), dir_(normalised_run_dir(out)) {
+  std::error_code ec;
+  const auto st = fs::symlink_status(dir_, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st))
+      throw DeckError("--out " + out + ": exists and is not a directory (a file, a link or a device): crush will not "
+                      "replace it");
+    if (!fs::is_empty(dir_)) {
+      if (!fs::is_regular_file(fs::symlink_status(dir_ / marker_)))
+        throw DeckError("--out " + out + ": exists, is not empty and is not a folder crush wrote (no " + marker_ +
+                        "): crush will not replace it; choose another folder");
+      std::vector<std::string> foreign;
+      for (const auto& e : fs::directory_iterator(dir_)) {
+        const std::string n = e.path().filename().string();
+        if (std::find(own_.begin(), own_.end(), n) == own_.end() || !fs::is_regular_file(e.symlink_status()))
+          foreign.push_back(n);
+      }
+      if (!foreign.empty()) {
+        std::string l;
+        for (size_t i = 0; i < foreign.size() && i < 8; ++i) l += (i ? ", " : "") + foreign[i];
+        throw DeckError("--out " + out + ": holds files crush did not write (" + l + "): move them out first");
+      }
+    }
+  }
+  lock_ = std::make_unique<RunLock>(dir_);
+}
+
+const fs::path& OwnedFolder::stage() {
+  fs::create_directories(dir_.parent_path());
+  stage_ = unique_sibling(dir_, "stage");
+  fs::create_directory(stage_);
+  std::ofstream(stage_ / marker_) << "a folder crush wrote: crush may replace what it wrote here, nothing else\n";
+  return stage_;
+}
+
+void OwnedFolder::commit() {
+  if (fs::exists(fs::symlink_status(dir_))) {
+    const fs::path old = unique_sibling(dir_, "swap");
+    fs::rename(dir_, old);
+    fs::rename(stage_, dir_);
+    fs::remove_all(old);
+  } else {
+    fs::rename(stage_, dir_);
+  }
+  stage_.clear();
+}
+
+OwnedFolder::~OwnedFolder() {
+  std::error_code ec;
+  if (!stage_.empty()) fs::remove_all(stage_, ec);
 }
 
 }  // namespace crush

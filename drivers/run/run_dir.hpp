@@ -63,4 +63,29 @@ class RunDirectory {
   std::unique_ptr<RunLock> lock_;
 };
 
+// The same rule for any other folder a crush command writes (a packing, ...): `dir` is crush's when
+// it is absent, empty, or holds `marker` and nothing but the names in `own` (which include the
+// marker); anything else is the user's and is refused (DeckError naming what is in the way). The
+// new contents are written into a staging sibling crush itself created, then swapped in.
+class OwnedFolder {
+ public:
+  OwnedFolder(const std::string& out, std::string marker, std::vector<std::string> own);
+  // a fresh staging directory (beside the folder, a unique name) with the marker in it
+  const std::filesystem::path& stage();
+  // the staged folder in place of the old one (which is removed only after the swap)
+  void commit();
+  ~OwnedFolder();  // a staging directory not committed is removed (crush made it)
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::string out_, marker_;
+  std::vector<std::string> own_;
+  std::filesystem::path dir_, stage_;
+  std::unique_ptr<RunLock> lock_;
+};
+
+// The normalised, absolute directory `out` names (trailing separators stripped); DeckError when it
+// names none, or its name is too long for the siblings crush makes beside it.
+std::filesystem::path normalised_run_dir(const std::string& out);
+
 }  // namespace crush

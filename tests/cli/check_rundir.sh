@@ -6,7 +6,10 @@
 #  3. a completed run survives a rerun that fails (exit 3): the new run stays in DIR.partial;
 #  4. one process at a time: a second crush into a locked directory exits 2 naming the holder's pid;
 #  5. a checkpoint of another run dropped into a run directory is never continued by --restart DIR
-#     (the run identity is in the marker and in every checkpoint) and never deleted.
+#     (the run identity is in the marker and in every checkpoint) and never deleted;
+#  6. the swap goes through a name crush made: a user's DIR.old beside a rerun is never touched;
+#  7. a user's DIR.partial (no marker, or files crush did not write) is refused, never wiped;
+#  8. --out DIR/ (tab completion) is DIR; a folder name too long for DIR.partial is exit 2 up front.
 set -uo pipefail
 exe=$1; src=$2; work=$3
 export OMP_PROC_BIND=false OMP_NUM_THREADS=1
@@ -69,4 +72,29 @@ cp "$work/b/checkpoints/$bnew" "$work/a/checkpoints/"
 grep -q "belongs to another run" "$work/e5" && [ -f "$work/a/checkpoints/$bnew" ] \
   && ok "another run's checkpoint: not continued (rc $rc: $(grep -o 'crush: error.*' "$work/e5" | cut -c1-80)), left in place" \
   || bad "foreign checkpoint: rc $rc $(cat "$work/e5")"
+# 6. a user's backup named DIR.old survives reruns
+"$exe" run "$deck" --out "$work/r6" --quiet >/dev/null 2>&1 || bad "r6 first run"
+mkdir -p "$work/r6.old"; echo "my backup" > "$work/r6.old/mine.txt"
+"$exe" run "$deck" --out "$work/r6" --quiet >/dev/null 2>&1 && "$exe" run "$deck" --out "$work/r6" --quiet >/dev/null 2>&1 \
+  && grep -q "my backup" "$work/r6.old/mine.txt" && [ -z "$(ls -d "$work"/r6.crush-* 2>/dev/null)" ] \
+  && ok "two reruns leave a user's DIR.old as it was (and no swap directory behind)" || bad "DIR.old touched"
+# 7. a user's DIR.partial holding a summary.json (or a checkpoints folder) is not crush's staging
+mkdir -p "$work/r7.partial"; echo thesis > "$work/r7.partial/thesis.tex"; echo '{}' > "$work/r7.partial/summary.json"
+"$exe" run "$deck" --out "$work/r7" --quiet >/dev/null 2>"$work/e7"; rc=$?
+[ $rc -eq 2 ] && grep -q "thesis" "$work/r7.partial/thesis.tex" && grep -q "not crush's staging" "$work/e7" \
+  && ok "a user's DIR.partial with a summary.json: refused (exit 2), kept" || bad "user's DIR.partial: rc $rc $(cat "$work/e7")"
+mkdir -p "$work/r7b.partial/checkpoints"; echo mine > "$work/r7b.partial/notes.txt"
+"$exe" run "$deck" --out "$work/r7b" --quiet >/dev/null 2>"$work/e7b"; rc=$?
+[ $rc -eq 2 ] && [ -f "$work/r7b.partial/notes.txt" ] && ok "a user's DIR.partial with a checkpoints folder: refused, kept" \
+  || bad "user's DIR.partial/checkpoints: rc $rc $(cat "$work/e7b")"
+# 8. a trailing slash is the same directory; an over-long name is refused before the run
+"$exe" run "$deck" --out "$work/r8/" --quiet >/dev/null 2>"$work/e8"; rc=$?
+[ $rc -eq 0 ] && [ -f "$work/r8/summary.json" ] && [ ! -e "$work/r8/.partial" ] \
+  && ok "--out DIR/ writes DIR (rc 0)" || bad "trailing slash: rc $rc $(cat "$work/e8")"
+"$exe" run "$deck" --out "$work/r8/" --quiet >/dev/null 2>&1 && [ -f "$work/r8/summary.json" ] \
+  && ok "--out DIR/ over an existing run replaces it" || bad "trailing slash rerun"
+long=$(printf 'x%.0s' $(seq 1 250))
+"$exe" run "$deck" --out "$work/$long" --quiet >/dev/null 2>"$work/e8b"; rc=$?
+[ $rc -eq 2 ] && grep -q "folder name is 250 bytes" "$work/e8b" && ! grep -q "internal error" "$work/e8b" \
+  && ok "a 250-byte folder name: exit 2 before the run" || bad "long name: rc $rc $(cat "$work/e8b")"
 exit $fail

@@ -56,6 +56,7 @@ import numpy as np
 import yaml
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from crush_tools.common import bounded_jobs, claim_folder  # noqa: E402
 
 PENALTY = 100.0  # residual (in sigma) of every target of a failed run
 
@@ -438,15 +439,10 @@ def main():
     except SpecError as e:
         print(f"crush calibrate: error: {e}", file=sys.stderr)
         return 2
-    if a.jobs:
-        spec.jobs = max(1, a.jobs)
+    if a.jobs is not None:
+        spec.jobs = bounded_jobs("crush calibrate", a.jobs)
     out = a.out or os.path.join("runs", "calibrate", os.path.splitext(os.path.basename(a.spec))[0])
-    if os.path.exists(out) and os.listdir(out) and not os.path.exists(os.path.join(out, ".crush_calibration")):
-        print(f"crush calibrate: error: {out} exists and is not a calibration crush wrote; choose another --out",
-              file=sys.stderr)
-        return 2
-    os.makedirs(out, exist_ok=True)
-    open(os.path.join(out, ".crush_calibration"), "w").write(os.path.abspath(a.spec) + "\n")
+    claim_folder("crush calibrate", out, ".crush_calibration", os.path.abspath(a.spec) + "\n")
     try:
         from scipy.optimize import least_squares
     except ImportError:

@@ -44,6 +44,7 @@ import yaml
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from crush_tools import plot_run  # noqa: E402
+from crush_tools.common import bounded_jobs, claim_folder  # noqa: E402
 
 _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
         ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
@@ -320,8 +321,11 @@ def main():
     a = ap.parse_args()
     spec, base, sweeps = load_spec(a.spec)
     out = a.out or spec.get("out") or os.path.join("runs", "sweeps", os.path.splitext(os.path.basename(a.spec))[0])
-    jobs = a.jobs or int(spec.get("jobs", 2))
-    os.makedirs(out, exist_ok=True)
+    if a.jobs is not None:
+        jobs = bounded_jobs("crush sweep", a.jobs)
+    else:
+        jobs = bounded_jobs("crush sweep", spec.get("jobs", 2), f"{a.spec}: jobs")
+    claim_folder("crush sweep", out, ".crush_sweep", os.path.abspath(a.spec) + "\n")
     tasks = []
     seeds = spec.get("_seeds")
     common = {k: str(v) for k, v in (spec.get("set") or {}).items()}
