@@ -50,6 +50,8 @@ const char* command_help(const std::string& cmd) {
            "  dt_history.csv, snapshots with fields.xdmf for ParaView, checkpoints (docs/user-guide.md).\n"
            "  --out DIR       the run directory (written as DIR.partial, swapped in at the end)\n"
            "  --set k=v       override a deck key (a list element by index or name: boundaries.0.u=0.03)\n"
+           "  --allow-new     let --set add a named entity the deck lacks (materials.<new>...); without it\n"
+           "                  a name the deck does not have is refused with a did-you-mean\n"
            "  --restart X     continue a checkpoint (a file, or a run directory's newest) bit for bit\n"
            "  --threads N     OpenMP threads (default: OMP_NUM_THREADS, else every core; on a shared\n"
            "                  machine use no more than the free cores: a busy core stalls every step)\n"
@@ -211,6 +213,7 @@ struct RunArgs {
   std::string cmd, deck_file, out, restart_arg;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool allow_new = false;  // --allow-new: a --set may create a named entity the deck lacks
   int threads = 0;  // --threads (0: Kokkos' default, OMP_NUM_THREADS or every core)
 };
 
@@ -227,6 +230,7 @@ int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
       return usage("'--force' is not an option: crush replaces a run directory of its own without it, and never "
                    "one it did not write (drop --force)");
     else if (a == "--quiet") r.quiet = true;
+    else if (a == "--allow-new") r.allow_new = true;
     else if (a == "--threads" && i + 1 < own.size()) {
       const std::string& v = own[++i];
       char* end = nullptr;
@@ -269,8 +273,9 @@ Deck load_input(RunArgs& a, RunInput& in) {
     in.all_sets.insert(in.all_sets.end(), a.sets.begin(), a.sets.end());
     a.deck_file = in.meta.deck_file;
   }
-  return in.ckpt.empty() ? Deck::load(a.deck_file, in.all_sets)
-                         : Deck::from_string(in.meta.deck_text, in.meta.deck_file, in.all_sets);
+  // a restart re-applies overrides that were accepted once: new entities among them are allowed
+  return in.ckpt.empty() ? Deck::load(a.deck_file, in.all_sets, a.allow_new)
+                         : Deck::from_string(in.meta.deck_text, in.meta.deck_file, in.all_sets, true);
 }
 
 void read_restart_state(RunArgs& a, RunInput& in, Problem& P, RunState& rs) {

@@ -111,7 +111,7 @@ const KeySpec* find_spec(const std::string& schema_path) {
 }
 
 // ------------------------------------------------------------------------------------------
-Deck Deck::load(const std::string& file, const std::vector<std::string>& overrides) {
+Deck Deck::load(const std::string& file, const std::vector<std::string>& overrides, bool allow_new) {
   // a deck is a regular file of at most kMaxDeckBytes: `crush check /dev/zero` must not read forever
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -130,7 +130,7 @@ Deck Deck::load(const std::string& file, const std::vector<std::string>& overrid
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<size_t>(in.gcount()));
   if (in.bad()) throw DeckError(file + ": cannot read deck file");
-  return from_string(text, file, overrides);
+  return from_string(text, file, overrides, allow_new);
 }
 
 namespace {
@@ -190,7 +190,7 @@ bool plain_name(const std::string& s) {
 }
 
 Deck Deck::from_string(const std::string& text, const std::string& name,
-                       const std::vector<std::string>& overrides) {
+                       const std::vector<std::string>& overrides, bool allow_new) {
   require_utf8(text, name);
   for (const auto& o : overrides) require_utf8(o, "--set " + o.substr(0, o.find('=')));
   Deck d;
@@ -205,6 +205,7 @@ Deck Deck::from_string(const std::string& text, const std::string& name,
   }
   if (!d.root_.IsDefined() || d.root_.IsNull()) throw DeckError(name + ":1:1: the deck is empty");
   if (!d.root_.IsMap()) throw DeckError(name + ":1:1: the deck must be a map of sections (key: value)");
+  d.allow_new_ = allow_new;
   for (const auto& o : overrides) d.apply_override(o);
   d.validate();
   return d;
@@ -278,11 +279,12 @@ void Deck::apply_override(const std::string& a) {
     throw DeckError("--set " + a + ": value is not valid YAML: " + e.msg);
   }
   YAML::Node cur = root_;
-  std::string dpath;
+  std::string dpath, spath;  // the display path and the schema path ("materials.*", "gauges[]")
   for (size_t i = 0; i < comps.size(); ++i) {
     const std::string& c = comps[i];
     const bool last = i + 1 == comps.size();
     if (cur.IsSequence()) {
+      spath += "[]";
       // a list element by index or by its `name`
       // (range-checked as the full number: 4294967296 is no element, not element 0)
       long long idx = -1;
@@ -310,6 +312,27 @@ void Deck::apply_override(const std::string& a) {
     }
     if (!cur.IsMap() && cur.IsDefined() && !cur.IsNull())
       throw DeckError("--set " + a + ": '" + dpath + "' is not a section");
+    // a name under a map of named entities (materials, regions, ...) that the deck does not have:
+    // a typo would otherwise create an entity and fail later on a missing key; refused with the
+    // names the deck has, unless the user asked for new entities (--allow-new)
+    const KeySpec* here = spath.empty() ? nullptr : find_spec(spath);
+    if (here && here->type == KeyType::Named && !cur[c] && !allow_new_) {
+      std::vector<std::string> names;
+      if (cur.IsMap())
+        for (auto it = cur.begin(); it != cur.end(); ++it) names.push_back(it->first.as<std::string>());
+      std::string best, list;
+      size_t bd = 1000;
+      for (const auto& n : names) {
+        const size_t dd = edit_distance(c, n);
+        if (dd < bd) bd = dd, best = n;
+        list += (list.empty() ? "" : ", ") + n;
+      }
+      std::string msg = "--set " + a + ": the deck's '" + (dpath.empty() ? spath : dpath) + "' has no '" + c + "'";
+      if (!best.empty() && bd <= std::max<size_t>(2, c.size() / 3)) msg += " (did you mean '" + best + "'?)";
+      else if (!list.empty()) msg += " (it has: " + list + ")";
+      throw DeckError(msg + "; to add a new one, give --allow-new");
+    }
+    spath = here && here->type == KeyType::Named ? spath + ".*" : join(spath, c);
     dpath = join(dpath, c);
     if (cur[c]) refuse_shared(a, cur[c], dpath);
     if (last) {

@@ -89,10 +89,11 @@ class DeckNode {
 
 class Deck {
  public:
-  // Load, apply `key.path=value` overrides, validate. Throws DeckError.
-  static Deck load(const std::string& file, const std::vector<std::string>& overrides = {});
+  // Load, apply `key.path=value` overrides, validate. Throws DeckError. An override that names an
+  // entity the deck does not have (materials.sugr...) is refused unless allow_new.
+  static Deck load(const std::string& file, const std::vector<std::string>& overrides = {}, bool allow_new = false);
   static Deck from_string(const std::string& text, const std::string& name = "<string>",
-                          const std::vector<std::string>& overrides = {});
+                          const std::vector<std::string>& overrides = {}, bool allow_new = false);
   DeckNode root() const { return DeckNode(this, root_, "", ""); }
   const std::string& file() const { return file_; }
   const std::string& text() const { return text_; }
@@ -108,6 +109,7 @@ class Deck {
   std::string file_, text_;
   YAML::Node root_;
   std::set<std::string> overridden_;
+  bool allow_new_ = false;
 };
 
 // The schema as text: `crush keys` (plain) and the deck reference (docs/deck-reference.md) (markdown).

@@ -139,3 +139,18 @@ TEST(Deck, OverrideThroughAnAliasIsRefused) {
   // an unshared key beside it is still editable
   EXPECT_EQ(error_of(text, {"hydro.cfl=0.3"}), "");
 }
+
+TEST(Deck, SetNamingAnEntityTheDeckLacksIsRefusedWithADidYouMean) {
+  // a typo in the entity of --set (materials.aer for air) used to create a material and then fail
+  // on its missing keys; now it is refused naming the deck's own, unless new ones are allowed
+  const std::string e = error_of(kGood, {"materials.aer.eos.ideal_gas.gamma=1.3"});
+  EXPECT_NE(e.find("has no 'aer'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'air'?"), std::string::npos) << e;
+  EXPECT_NE(e.find("--allow-new"), std::string::npos) << e;
+  const std::string r = error_of(kGood, {"regions.zzz.rho=2"});
+  EXPECT_NE(r.find("it has: gas"), std::string::npos) << r;
+  // an existing entity is set as before, and --allow-new lets a new one through to validation
+  EXPECT_EQ(error_of(kGood, {"materials.air.eos.ideal_gas.gamma=1.3"}), "");
+  const Deck d = Deck::from_string(kGood, "good.yaml", {"materials.air2.eos.ideal_gas.gamma=1.3"}, true);
+  EXPECT_TRUE(d.root().child("materials").has("air2"));
+}
