@@ -167,3 +167,6 @@ crush_script_test(Cli.PackFolderRuleAndNoShell cli/check_pack.sh pack)
 crush_script_test(Sweep.FolderRuleAndBoundedJobs cli/check_sweep_folder.sh sweep_folder)
 # --help on every command, strict arguments for the table commands, crush keys FILTER, --threads N
 crush_script_test(Cli.HelpOnEveryCommandAndThreads cli/check_help.sh help)
+# Inputs once taken wrongly without a word: a header-less packing_file, a fractional pack seed, a
+# restart ending before its checkpoint
+crush_script_test(Cli.InputsOnceTakenSilentlyAreRefused cli/check_input_refusals.sh input_refusals)

@@ -280,6 +280,12 @@ Deck load_input(RunArgs& a, RunInput& in) {
 
 void read_restart_state(RunArgs& a, RunInput& in, Problem& P, RunState& rs) {
   read_checkpoint_state(in.ckpt, P, rs);
+  if (P.t_end < rs.t * (1.0 - 1e-14)) {  // would "complete" at once, having done nothing asked of it
+    char b[200];
+    std::snprintf(b, sizeof b, "time.end %.6g us is before the checkpoint's t = %.6g us: give a later time.end to continue",
+                  P.t_end, rs.t);
+    throw DeckError("--restart " + in.ckpt + ": " + b);
+  }
   const fs::path cp = fs::absolute(in.ckpt);
   in.src_dir = cp.parent_path().filename() == "checkpoints" ? cp.parent_path().parent_path() : cp.parent_path();
   if (a.out.empty() && cp.parent_path().filename() == "checkpoints") a.out = strip_partial(in.src_dir.string());

@@ -121,7 +121,10 @@ std::vector<Placement> read_packing_file(const DeckNode& piece, const std::strin
   side = 0.0;
   while (std::getline(in, line)) {
     ++line_no;
-    if (line_no == 1 || line.empty()) continue;  // the header
+    if (line.empty()) continue;
+    // the header crush pack writes; a file without it starts with its first grain (that grain was
+    // dropped when line 1 was skipped unconditionally)
+    if (line_no == 1 && line.rfind("id,", 0) == 0) continue;
     std::stringstream ls(line);
     std::vector<double> f;
     for (std::string tok; std::getline(ls, tok, ',');) {

@@ -446,8 +446,14 @@ PackSpec read_pack_spec(const std::string& file) {
   s.restitution = real("restitution", -1e-300, 1.0, s.restitution);
   s.press = real("press", -1e-300, 1000.0, s.press);
   s.contact_gap = real("contact_gap", 0.0, 1.0, s.contact_gap);
-  s.seed = static_cast<unsigned>(real("seed", -1.0, 4294967295.0, s.seed));
-  s.max_steps = static_cast<int>(real("max_steps", 0.0, 1e8, s.max_steps));
+  // whole numbers, as the deck loader has them: a fractional seed (1.9) is refused, not truncated
+  auto whole = [&](const std::string& k, double lo, double hi, double def) {
+    const double v = real(k, lo, hi, def);
+    if (root[k] && v != std::floor(v)) throw DeckError(where(root[k], k) + ": '" + root[k].Scalar() + "' is not an integer");
+    return v;
+  };
+  s.seed = static_cast<unsigned>(whole("seed", -1.0, 4294967295.0, s.seed));
+  s.max_steps = static_cast<int>(whole("max_steps", 0.0, 1e8, s.max_steps));
   return s;
 }
 

@@ -131,6 +131,11 @@ def main():
         die(f"{a.run}: not a run directory")
     if not 3 <= a.slabs <= 200:
         die(f"--slabs {a.slabs}: between 3 and 200")
+    # every ensemble run must be there and completed: one that is missing would shrink the ensemble
+    # without a word (its spread computed from fewer packings than extract.json lists)
+    for r in a.ensemble:
+        if not (os.path.isfile(os.path.join(r, "gauges.csv")) and os.path.isfile(os.path.join(r, "summary.json"))):
+            die(f"--ensemble {r}: not a crush run directory (no gauges.csv and summary.json); every run named must exist")
     out = a.out or os.path.join(a.run, "extract")
     try:
         deck = yaml.safe_load(open(os.path.join(a.run, "deck_effective.yaml")))

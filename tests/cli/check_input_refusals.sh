@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Inputs that used to be taken wrongly without a word:
+#  1. a packing_file without its header keeps its first grain (line 1 used to be skipped whatever it held);
+#  2. a pack spec's seed or max_steps that is not a whole number is refused (1.9 used to pack as 1);
+#  3. a restart whose time.end is before the checkpoint's time is refused (it used to "complete");
+#  4. crush extract with an ensemble run that does not exist is refused (it used to be skipped).
+#   check_input_refusals.sh CRUSH SOURCE_DIR SCRATCH
+set -uo pipefail
+exe=$1 src=$2 work=$3
+export OMP_NUM_THREADS=1 OMP_PROC_BIND=false
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+fail=0
+bad() { echo "FAIL $*"; fail=1; }
+ok() { echo "ok   $*"; }
+# 1
+sed 's/meso_grains_into_face.csv/with_header.csv/' "$src/tests/data/bad_decks/meso_packing_overlaps_face.yaml" | grep -v '^# expect' > h.yaml
+sed 's/with_header.csv/no_header.csv/' h.yaml > n.yaml
+cp "$src/tests/data/bad_decks/meso_grains.csv" with_header.csv
+tail -n +2 with_header.csv > no_header.csv
+zh=$("$exe" check h.yaml 2>&1 | sed -n 's/.*ok (\([0-9]*\) zones.*/\1/p'); zn=$("$exe" check n.yaml 2>&1 | sed -n 's/.*ok (\([0-9]*\) zones.*/\1/p')
+[ -n "$zh" ] && [ "$zh" = "$zn" ] && ok "a packing_file with and without its header: the same $zh zones" \
+  || bad "header: $zh zones with it, $zn without"
+# 2
+for k in "seed: 1.9" "max_steps: 0.5"; do
+  printf 'length: 0.06\nwidth: 0.06\ngrain: 0.012\nporosity: 0.4\n%s\n' "$k" > spec.yaml
+  "$exe" pack spec.yaml --out p >/dev/null 2>e2; rc=$?
+  [ $rc -eq 2 ] && grep -q "is not an integer" e2 && [ ! -e p ] && ok "pack spec '$k': exit 2, nothing written" \
+    || bad "pack spec '$k': rc $rc $(cat e2)"
+done
+# 3
+"$exe" run "$src/inputs/verification/sod.yaml" --out r --quiet --set checkpoint.every_cycles=80 >/dev/null 2>&1 || bad "sod run"
+"$exe" run --restart r/checkpoints/ckpt_000000160.h5 --out r2 --set time.end=0.05 --quiet >/dev/null 2>e3; rc=$?
+[ $rc -eq 2 ] && grep -q "is before the checkpoint's t" e3 && [ ! -e r2 ] && ok "a restart with time.end before the checkpoint: exit 2" \
+  || bad "restart before: rc $rc $(cat e3)"
+"$exe" run --restart r/checkpoints/ckpt_000000160.h5 --out r3 --set time.end=0.25 --quiet >/dev/null 2>&1 \
+  && ok "a restart with a later time.end still runs" || bad "restart later"
+# 4
+"$exe" extract r --ensemble r no_such_1 --out ex >/dev/null 2>e4; rc=$?
+[ $rc -eq 2 ] && grep -q "no_such_1" e4 && ! grep -q Traceback e4 && ok "extract with a missing ensemble run: exit 2 naming it" \
+  || bad "extract ensemble: rc $rc $(cat e4)"
+exit $fail
