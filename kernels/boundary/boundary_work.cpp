@@ -26,18 +26,13 @@ void BoundaryWork::apply(const Mesh& m, const ZoneState&, Real dt) {
   const auto cfx = m.corner_fx, cfy = m.corner_fy, nu = m.node_u, nv = m.node_v;
   const auto bax = m.node_bc_ax, bay = m.node_bc_ay;
   const NodeState st = m;
-  Real w = 0.0;
-  Kokkos::parallel_reduce(
-      "crush::boundary_work", RangePolicy(0, n_),
-      KOKKOS_LAMBDA(const int i, Real& s) {
-        const int n = nodes(i);
-        Real fx = 0, fy = 0;
-        for (int j = off(n); j < off(n + 1); ++j) fx += cfx(list(j)), fy += cfy(list(j));
-        const Real ub = 0.5 * (nu(n) + bax(n)), vb = 0.5 * (nv(n) + bay(n));  // the advance's ubar
-        s -= node_work_weight(st, n) * (dt * (fx * ub + fy * vb));
-      },
-      w);
-  work_ = w;
+  work_ = sum_("crush::boundary_work", n_, KOKKOS_LAMBDA(const int i)->Real {
+    const int n = nodes(i);
+    Real fx = 0, fy = 0;
+    for (int j = off(n); j < off(n + 1); ++j) fx += cfx(list(j)), fy += cfy(list(j));
+    const Real ub = 0.5 * (nu(n) + bax(n)), vb = 0.5 * (nv(n) + bay(n));  // the advance's ubar
+    return -(node_work_weight(st, n) * (dt * (fx * ub + fy * vb)));
+  });
 }
 
 }  // namespace crush

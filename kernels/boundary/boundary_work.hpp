@@ -2,6 +2,7 @@
 // nodes (pistons) over each step, for the energy balance. It adds no force: it reads the corner
 // forces of its own nodes (a handful) through the CSR, so the cycle keeps its fused node launch.
 #pragma once
+#include "core/ordered_sum.hpp"
 #include "hydro/integrator.hpp"
 
 namespace crush {
@@ -22,6 +23,7 @@ class BoundaryWork : public NodeForceContributor {
   int n_ = 0;
   View1<int> nodes_;
   Real work_ = 0.0;
+  OrderedSum sum_;  // the work, the same on any number of threads
 };
 
 }  // namespace crush

@@ -70,15 +70,10 @@ void PressureBoundary::after_advance(const Mesh& mesh, Real dt) {
   const auto nodes = nodes_;
   const auto fx = fx_, fy = fy_;
   const NodeState st = mesh;
-  Real w = 0.0;
-  Kokkos::parallel_reduce(
-      "crush::pressure_work", RangePolicy(0, nn_),
-      KOKKOS_LAMBDA(const int i, Real& s) {
-        const int n = nodes(i);
-        s += node_work_weight(st, n) * (dt * (fx(i) * st.node_ubar(n) + fy(i) * st.node_vbar(n)));
-      },
-      w);
-  work_ = w;
+  work_ = sum_("crush::pressure_work", nn_, KOKKOS_LAMBDA(const int i)->Real {
+    const int n = nodes(i);
+    return node_work_weight(st, n) * (dt * (fx(i) * st.node_ubar(n) + fy(i) * st.node_vbar(n)));
+  });
 }
 
 }  // namespace crush

@@ -5,6 +5,7 @@
 // the start). Nodes gather their edges through a CSR in edge order (no atomics). Its work, with the
 // step's final ubar, enters the energy balance (each node's share weighted by node_work_weight).
 #pragma once
+#include "core/ordered_sum.hpp"
 #include <vector>
 
 #include "hydro/integrator.hpp"
@@ -29,6 +30,7 @@ class PressureBoundary : public NodeForceContributor {
   View1<int> nodes_, off_, list_;  // the loaded nodes, and each node's edges (CSR, ascending)
   View1<Real> fx_, fy_;            // each loaded node's force this step
   Real p_ = 0.0, ramp_ = 0.0, t_ = 0.0, work_ = 0.0;
+  OrderedSum sum_;  // the work, the same on any number of threads
 };
 
 }  // namespace crush

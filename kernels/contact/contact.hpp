@@ -35,6 +35,7 @@
 // needs -- but the nodes of a rigid body (every node fixed, e.g. a side wall) are never slaves, so a
 // frictionless wall pushes only along its own normal; the Jacobi relaxation (default 0.5) splits a contact found from both sides between them.
 #pragma once
+#include "core/ordered_sum.hpp"
 #include <string>
 #include <vector>
 
@@ -180,6 +181,7 @@ class Contact : public NodeForceContributor {
   } node_;
   DtVote vote_;
   Real work_ = 0;
+  OrderedSum sum_;  // the work tallies, the same on any number of threads
   std::string failure_;
   ContactStats stats_;
   int cause_ = 0;

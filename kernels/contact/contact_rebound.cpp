@@ -23,15 +23,11 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // 1. the work of the contact forces with the step's final ubar: dt sum (2P/dt) . ubar (exact: the
   //    compatible update charges it to the kinetic energy)
   //    In rz each node's share is weighted by node_work_weight (its kinetic energy moves by that).
-  Real work = 0.0;
-  Kokkos::parallel_reduce(
-      "crush::contact_work", RangePolicy(0, nb),
-      KOKKOS_LAMBDA(const int i, Real& sum) {
-        const int n = bnodes(i);
-        sum += node_work_weight(st, n) * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
-        dux(i) = duy(i) = 0.0;
-      },
-      work);
+  const Real work = sum_("crush::contact_work", nb, KOKKOS_LAMBDA(const int i)->Real {
+    const int n = bnodes(i);
+    dux(i) = duy(i) = 0.0;
+    return node_work_weight(st, n) * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
+  });
   // 2. A pair that pushed this step closed its gap in ubar; the end velocity u = 2 ubar - u_0 then
   //    carries the approach reversed (u_rel -> -u_rel: a node-level bounce that would ring undamped).
   //    A velocity-only impulse K per pair, 0 <= K <= 2P (the pair stays net compressive), takes out
@@ -121,17 +117,14 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
     if (tol > 0.0 && moved <= tol) break;
   }
   stats_.rebound_sweeps += swept, ++stats_.rebound_steps;
-  Real dke = 0.0;  // (a node in no pair has no rebound: its velocity stays as it is)
-  Kokkos::parallel_reduce(
-      "crush::contact_rebound_apply", RangePolicy(0, pairs_.num_active),
-      KOKKOS_LAMBDA(const int j, Real& sum) {
-        const int i = act(j), n = bnodes(i);
-        const Real u0 = st.node_u(n), v0 = st.node_v(n), u1 = u0 + dux(i), v1 = v0 + duy(i);
-        sum += 0.5 * st.node_mass(n) * ((u1 * u1 - u0 * u0) + (v1 * v1 - v0 * v0));
-        st.node_u(n) = u1;
-        st.node_v(n) = v1;
-      },
-      dke);
+  // (a node in no pair has no rebound: its velocity stays as it is)
+  const Real dke = sum_("crush::contact_rebound_apply", pairs_.num_active, KOKKOS_LAMBDA(const int j)->Real {
+    const int i = act(j), n = bnodes(i);
+    const Real u0 = st.node_u(n), v0 = st.node_v(n), u1 = u0 + dux(i), v1 = v0 + duy(i);
+    st.node_u(n) = u1;
+    st.node_v(n) = v1;
+    return 0.5 * st.node_mass(n) * ((u1 * u1 - u0 * u0) + (v1 * v1 - v0 * v0));
+  });
   work_ = work + dke;
   stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

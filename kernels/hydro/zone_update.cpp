@@ -5,6 +5,7 @@
 
 #include "mesh/geometry.hpp"
 #include "hydro/hydro.hpp"
+#include "core/ordered_sum.hpp"
 
 namespace crush {
 
@@ -316,21 +317,16 @@ DtVote zone_init(const Mesh& mesh, const ZoneState& zs, const HydroParams& hp) {
 
 Real total_kinetic_energy(const Mesh& mesh) {
   const auto nu = mesh.node_u, nv = mesh.node_v, nm = mesh.node_mass;
-  Real ke = 0.0;
-  Kokkos::parallel_reduce(
-      "crush::kinetic_energy", RangePolicy(0, mesh.num_nodes),
-      KOKKOS_LAMBDA(const int n, Real& s) { s += 0.5 * nm(n) * (nu(n) * nu(n) + nv(n) * nv(n)); }, ke);
-  return ke;
+  OrderedSum sum;  // the same bits on any number of threads (core/ordered_sum.hpp)
+  return sum("crush::kinetic_energy", mesh.num_nodes,
+             KOKKOS_LAMBDA(const int n)->Real { return 0.5 * nm(n) * (nu(n) * nu(n) + nv(n) * nv(n)); });
 }
 
 Real total_internal_energy(const ZoneState& zs) {
   const auto zm = zs.zone_mass, ze = zs.zone_e;
   const int nz = static_cast<int>(zm.extent(0));
-  Real ie = 0.0;
-  Kokkos::parallel_reduce(
-      "crush::internal_energy", RangePolicy(0, nz),
-      KOKKOS_LAMBDA(const int z, Real& s) { s += zm(z) * ze(z); }, ie);
-  return ie;
+  OrderedSum sum;
+  return sum("crush::internal_energy", nz, KOKKOS_LAMBDA(const int z)->Real { return zm(z) * ze(z); });
 }
 
 }  // namespace crush
