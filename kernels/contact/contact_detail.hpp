@@ -86,5 +86,23 @@ Real jacobi_sweep(const char* name, int n, bool want_max, const F& f) {
   return m;
 }
 
+// The selection both methods share: is candidate `slot` of boundary node i the nearest, by |gap|, of
+// the candidates on its segment's body (ties: the lower segment id)? w(o) > 0 marks a candidate
+// within the capture distance whose normal the nodes' conditions let push; one with w 0 never is
+// selected, nor compared with.
+KOKKOS_INLINE_FUNCTION bool nearest_of_its_body(int i, int slot, const View1<int>& first, const View1<int>& cand,
+                                                const View1<int>& sbody, const View1<Real>& w,
+                                                const View1<Real>& gstar) {
+  if (!(w(slot) > 0.0)) return false;
+  const int g = cand(slot);
+  for (int o = first(i); o < first(i + 1); ++o) {
+    const int h = cand(o);
+    if (o == slot || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;
+    const Real a = kmath::fabs(gstar(o)), b = kmath::fabs(gstar(slot));
+    if (a < b || (a == b && h < g)) return false;
+  }
+  return true;
+}
+
 }  // namespace contact_detail
 }  // namespace crush

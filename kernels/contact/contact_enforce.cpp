@@ -167,18 +167,12 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           w(slot) = ws + (1.0 - pr.xi) * (1.0 - pr.xi) * wa + pr.xi * pr.xi * wb;
         }
         for (int slot = first(i); slot < first(i + 1); ++slot) {
-          const int g = cand(slot);
           // within the capture distance on either side: a pair the search always lists, whatever
           // its margin (a deeper "overlap" -- in practice a node level with a crushed grain's
           // vertex, whose sign is the one segment's -- was kept only when the margin was wide
           // enough to list it, so the results depended on how often the search ran)
-          bool best = w(slot) > 0.0 && gstar(slot) < capture && gstar(slot) > -capture;
-          for (int o = first(i); o < first(i + 1) && best; ++o) {
-            const int h = cand(o);
-            if (o == slot || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;
-            const Real a = kmath::fabs(gstar(o)), b = kmath::fabs(gstar(slot));
-            if (a < b || (a == b && h < g)) best = false;
-          }
+          const bool best = gstar(slot) < capture && gstar(slot) > -capture &&
+                            nearest_of_its_body(i, slot, first, cand, sbody, w, gstar);
           sel(slot) = best ? 1 : 0;
           if (best && gstar(slot) < gt(slot)) ++need;
         }

@@ -121,13 +121,7 @@ void Contact::enforce_penalty(const Mesh& mesh, const ZoneState& zs, Real dt) {
           Real dtmin = 1.7976931348623157e308;
           for (int slot = first(i); slot < first(i + 1); ++slot) {
             const int g = cand(slot);
-            bool best = w(slot) > 0.0;
-            for (int o = first(i); o < first(i + 1) && best; ++o) {
-              const int h = cand(o);
-              if (o == slot || sbody(h) != sbody(g) || !(w(o) > 0.0)) continue;
-              const Real p = kmath::fabs(gstar(o)), q = kmath::fabs(gstar(slot));
-              if (p < q || (p == q && h < g)) best = false;
-            }
+            const bool best = nearest_of_its_body(i, slot, first, cand, sbody, w, gstar);
             sel(slot) = best ? 1 : 0;
             if (!best || !(gstar(slot) < 0.0)) continue;
             // the spring: the master zone's rho c^2 and shape, the pair's inverse mass
