@@ -178,6 +178,7 @@ class Contact : public NodeForceContributor {
   // Per boundary node: the impulse sums, the start-of-step velocity and the predicted position.
   struct NodeWork {
     View1<Real> dux, duy, px, py, predx, predy;
+    View1<Real> spring_dt;  // penalty: each node's smallest spring bound 1 / sqrt(K w) this step
   } node_;
   DtVote vote_;
   Real work_ = 0;

@@ -28,7 +28,7 @@ namespace {
 // The smallest per-node spring bound 1 / sqrt(K w), ties to the lower node id (VoteMin's rule).
 struct SpringDtMin {
   using value_type = VoteMin::value_type;
-  Kokkos::View<Real*, MemSpace> dt;
+  View1<Real> dt;
   View1<int> bnodes;
   Gid gid0;
   KOKKOS_INLINE_FUNCTION void init(value_type& a) const {
@@ -91,7 +91,7 @@ void Contact::enforce_penalty(const Mesh& mesh, const ZoneState& zs, Real dt) {
   Real pen = 0.0, energy = 0.0;
   VoteMin::value_type stiff;  // the smallest 1 / sqrt(K w) over the pushing pairs, ties to the lower id
   {
-    Kokkos::View<Real*, MemSpace> dtv("contact_penalty_dt", nb);
+    const auto dtv = node_.spring_dt;  // allocated once, with the other per-node arrays
     Kokkos::parallel_reduce(
         "crush::contact_penalty_pairs", zone_policy(nb),
         KOKKOS_LAMBDA(const int i, int& pushing, Real& m, Real& e) {
