@@ -102,9 +102,13 @@ add_library(crush_drivers STATIC
   drivers/setup/problem.cpp
   drivers/setup/mesh_deck.cpp
   drivers/setup/overlap.cpp
+  drivers/setup/probes.cpp
   drivers/io/output.cpp
+  drivers/io/histories.cpp
   drivers/io/metrics.cpp
   drivers/run/run.cpp
+  drivers/run/tracer_recorder.cpp
+  drivers/run/core_load.cpp
   drivers/run/failure.cpp
   drivers/run/signals.cpp
   drivers/run/summary.cpp

@@ -7,8 +7,9 @@
 # Choices the paper leaves open (each a deck key; docs/validation.md says why):
 #  - flyer 15 mm: its back-face release reaches the input gauge after ~16 us, outside the
 #    12 us record;
-#  - impact face 5 mm: with time zero at impact it puts the input gauge's plateau onset at
-#    ~2.7 us, where the paper reports it (2.72 us); time zero = impact (analysis.time_zero 0);
+#  - impact face 5 mm: with time zero at impact the input gauge's plateau onset is 2.48 us
+#    (the paper: 2.72 us; it gives neither the face thickness nor its time zero, so the offset
+#    is a choice, docs/validation.md); time zero = impact (analysis.time_zero 0);
 #  - PMMA backing 10 mm: its back-face echo returns after the record ends;
 #  - Hugoniot slopes: Kel-F 1.763 (Sheffield & Alcon 1991), PMMA 2.088 (Steinberg), sugar 2.0
 #    (not published; 1.5-2.5 changes the input velocity < 0.3%);
@@ -55,8 +56,11 @@ boundaries:
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
 gauges:
-  - {name: input, x: 2.0, y: 0.0}
-  - {name: transmitted, x: 2.4, y: 0.0}
+  - {name: input, x: 2.0, y: 0.0, reference_onset: 2.72}         # the paper's plateau onsets (Fig. 3)
+  - {name: transmitted, x: 2.4, y: 0.0, reference_onset: 7.12}
+histories:   # Lagrangian tracers through the cell (histories.h5; the x-t diagram is drawn from them)
+  - {name: p, field: p, line: {from: [1.9, 0.001], to: [2.6, 0.001], points: 141}, every: 5}
+  - {name: sigma_xx, field: sigma_xx, line: {from: [1.9, 0.001], to: [2.6, 0.001], points: 141}, every: 5}
 hydro: {q1: 0.3, q2: 1.0}
 time: {end: 12.0}
 output:

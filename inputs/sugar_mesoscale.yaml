@@ -12,13 +12,15 @@
 #  - specimen width 2.4 mm (mesh.layers.width: 20 grains across; the width study 1.2 / 2.4 / 4.8 mm,
 #    inputs/sweeps/meso_width.yaml);
 #  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 to 8, meso_resolution.yaml: the
-#    transmitted onset converges at 5-6, 0.45 us earlier; 3 x 3 keeps the 12 us case within 60 s);
+#    transmitted onset converges at 5-6, 0.45 us earlier; 3 x 3 runs the 12 us case in ~35 s on
+#    2 threads, 5 x 5 in ~140 s on 1; 3 x 3 grains also interpenetrate at their corners, 7% of
+#    their area by 12 us, 2% at 5 x 5: docs/validation.md, "Specimen porosity");
 #  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones (the
 #    grains' zone size where they touch it), flyer and backing in 50 um zones (they carry the wave);
 #  - contact: candidates up to 128 per node (crushed pore corners gather many short segments),
 #    overlaps left by the Jacobi sweeps taken out at 50 m/s (contact.recovery_speed; without it they
-#    ratchet up), and an overlap tolerance of 0.25 x the shortest segment (8 um; measured: the deepest
-#    node ~6 um inside at 12 us, where the reflected wave crushes the grains against the backing);
+#    ratchet up), and an overlap tolerance of 0.25 x the shortest segment (8 um; measured
+#    2026-12-23: the deepest node 0.12 um inside, at 10 us);
 #  - layers 1 um apart at t = 0 (mesh.layers.gap; the flyer closes it in 0.003 us: time zero is the
 #    impact, analysis.time_zero = gap / 295 m/s);
 #  - the side walls: fixed Kel-F strips 1 um outside the specimen, frictionless through contact, so
@@ -69,11 +71,13 @@ boundaries:
   - {nodes: ymin, type: symmetry}
   - {nodes: ymax, type: symmetry}
   - {nodes: walls, type: fixed}
-gauges:
-  - {name: input, nodes: face.xmax}           # the node at the centre (the line of sight)
-  - {name: transmitted, nodes: backing.xmin}
-  - {name: input_line, nodes: face.xmax, average: line}
-  - {name: transmitted_line, nodes: backing.xmin, average: line}
+gauges:   # reference_onset: the paper's mesoscale onsets (Figs. 2c, 2e)
+  - {name: input, nodes: face.xmax, reference_onset: 2.4}           # the node at the centre (the line of sight)
+  - {name: transmitted, nodes: backing.xmin, reference_onset: 6.83}
+  - {name: input_line, nodes: face.xmax, average: line, reference_onset: 2.4}
+  - {name: transmitted_line, nodes: backing.xmin, average: line, reference_onset: 6.83}
+histories:   # pressure tracers along the strip's mid-line (points in pores are left out), for the x-t diagram
+  - {name: p_mid, field: p, line: {from: [1.9, 0.12], to: [2.5, 0.12], points: 601}, every: 5}
 hydro: {q1: 0.3, q2: 1.0}
 time: {end: 12.0}
 output:

@@ -97,7 +97,22 @@ add_test(NAME Docs.GeneratedReferenceMatchesCode
 # The XDMF/HDF5 output opens as a ParaView time series (relative paths, Time per snapshot).
 add_test(NAME Output.XdmfTimeSeries
          COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_xdmf.py $<TARGET_FILE:crush>
-                 ${PROJECT_SOURCE_DIR}/inputs/verification/sedov.yaml ${CMAKE_CURRENT_BINARY_DIR}/scratch/xdmf)
+                 ${PROJECT_SOURCE_DIR}/inputs/verification/sedov.yaml ${CMAKE_CURRENT_BINARY_DIR}/scratch/xdmf
+                 ${PROJECT_SOURCE_DIR}/inputs/sugar_continuum.yaml:with=chi,s_xx,eps_p:without=chi_lag
+                 ${PROJECT_SOURCE_DIR}/inputs/sugar_continuum_relaxed.yaml:with=chi,chi_lag
+                 ${PROJECT_SOURCE_DIR}/inputs/verification/contact_grains.yaml:with=s_xx:without=chi,chi_lag)
+# Ctrl-C on crush sweep / calibrate: exit 130, one line, the runs ended, partial results kept.
+add_test(NAME Cli.ToolInterruptEndsRunsAndKeepsResults
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_tool_interrupt.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/tool_interrupt)
+# The specimen porosity of a grain bed against an independent computation from the snapshots.
+add_test(NAME Output.SpecimenPorosityFromGrainAreas
+         COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_specimen_porosity.py $<TARGET_FILE:crush>
+                 ${PROJECT_SOURCE_DIR}/inputs/sugar_mesoscale.yaml ${CMAKE_CURRENT_BINARY_DIR}/scratch/specimen)
+# Tracer histories: the values and positions of final_zones.csv, bit-identical across a restart.
+add_test(NAME Output.TracerHistories
+         COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_histories.py $<TARGET_FILE:crush>
+                 ${PROJECT_SOURCE_DIR}/inputs/sugar_continuum.yaml ${CMAKE_CURRENT_BINARY_DIR}/scratch/histories)
 # Bad input: exit status 2, a message naming file:line and key, and nothing written.
 add_test(NAME Cli.BadDeckExitsTwoAndWritesNothing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_bad_deck.sh $<TARGET_FILE:crush> ${CMAKE_CURRENT_BINARY_DIR}/scratch/baddeck)

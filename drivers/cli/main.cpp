@@ -34,6 +34,7 @@
 #include "cli/exit_codes.hpp"
 #include "io/zone_columns.hpp"
 #include "cli/tools.hpp"
+#include "run/core_load.hpp"
 #include "run/run_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -47,13 +48,14 @@ const char* command_help(const std::string& cmd) {
     return "crush run DECK [--out DIR] [--set key.path=value ...] [--threads N] [--quiet]\n"
            "crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--threads N] [--quiet]\n"
            "  Runs a deck into DIR (default runs/<deck name>): summary.json, gauges.csv, final_zones.csv,\n"
-           "  dt_history.csv, snapshots with fields.xdmf for ParaView, checkpoints (docs/user-guide.md).\n"
+           "  dt_history.csv, snapshots with fields.xdmf for ParaView, histories.h5 (the deck's tracers),\n"
+           "  checkpoints (docs/user-guide.md).\n"
            "  --out DIR       the run directory (written as DIR.partial, swapped in at the end)\n"
            "  --set k=v       override a deck key (a list element by index or name: boundaries.0.u=0.03)\n"
            "  --allow-new     let --set add a named entity the deck lacks (materials.<new>...); without it\n"
            "                  a name the deck does not have is refused with a did-you-mean\n"
            "  --restart X     continue a checkpoint (a file, or a run directory's newest) bit for bit\n"
-           "  --threads N     OpenMP threads (default: OMP_NUM_THREADS, else every core; on a shared\n"
+           "  --threads N     OpenMP threads (default: OMP_NUM_THREADS, else every core that is free; on a shared\n"
            "                  machine use no more than the free cores: a busy core stalls every step)\n"
            "  --quiet         no progress lines\n";
   if (cmd == "check")
@@ -410,6 +412,30 @@ int main(int argc, char** argv) {
   // of binding advice on every run. Binding stays the user's choice (ci/main.sh and ci/bench.sh
   // set spread/threads; two single-thread sweep jobs must not both be pinned to core 0).
   if (!std::getenv("OMP_PROC_BIND") && !std::getenv("OMP_PLACES")) setenv("OMP_PROC_BIND", "false", 0);
+  // Threads on a shared machine: with none asked for (no --threads, no OMP_NUM_THREADS), a run
+  // takes the cores that are free; asked for more than are free, it says so (the results are the
+  // same on any thread count, only the time differs).
+  if (args.cmd == "run") {
+    const char* env = std::getenv("OMP_NUM_THREADS");
+    const int asked = args.threads > 0 ? args.threads : (env && *env ? std::atoi(env) : 0);
+    if (asked != 1) {
+      CoreLoad load;
+      const int cores = load.cores();
+      const double others = cores > 1 ? load.others_over(0.1) : 0.0;
+      if (asked <= 0 && others >= 0.0) {
+        const int free = std::max(1, static_cast<int>(std::floor(cores - others + 0.5)));
+        if (free < cores) {
+          args.threads = free;
+          std::fprintf(stderr,
+                       "[crush] %d of the %d cores %s busy with other processes (%.1f cores' worth): running on %d "
+                       "thread%s (--threads %d to take them all; the results are the same)\n",
+                       cores - free, cores, cores - free == 1 ? "is" : "are", others, free, free > 1 ? "s" : "", cores);
+        }
+      } else if (const std::string advice = busy_core_advice(asked, cores, others); !advice.empty()) {
+        std::fprintf(stderr, "crush: warning: %s\n", advice.c_str());
+      }
+    }
+  }
   std::string threads_arg;  // --threads N as Kokkos' own option (its name changed in Kokkos 3.7)
   if (args.threads > 0) {
 #if KOKKOS_VERSION >= 30700

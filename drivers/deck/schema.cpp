@@ -354,9 +354,27 @@ std::vector<KeySpec> build() {
   k.push_back(text("gauges[].nodes", "",
                    "a node set (e.g. face.xmax): the gauge is its node nearest (x, y) (a coordinate not given: the "
                    "set's centroid), or with average: line the set's mean", false));
+  k.push_back(opt_real("gauges[].reference_onset", "us", 0, inf,
+                       "the plateau onset this gauge should show (the paper's or an experiment's, after "
+                       "analysis.time_zero): summary.json reports crush's beside it and the gauge plots mark both"));
   k.push_back(choice("gauges[].average", "point|line", "point",
                      "point: one node; line: the trapezoid-weighted mean velocity over the node set (a magnetic "
                      "gauge averages over its length)"));
+
+  // ---- histories (tracers) ----
+  k.push_back(list("histories", "Lagrangian tracer histories (CTH tracers, LS-DYNA history output): one field at "
+                                "points that move with the material, every N cycles, into histories.h5"));
+  k.push_back(text("histories[].name", "", "history name (a group of histories.h5)", true));
+  k.push_back(choice("histories[].field", "p|rho|e|q|chi|s_xx|s_yy|s_xy|eps_p|sigma_xx|sigma_yy|u|v", "p",
+                     "the field: a zone's (pressure, density, energy, viscosity, solid fraction, deviatoric stress, "
+                     "plastic strain, Cauchy stress sigma = s - p - q, tension positive) or a node's velocity u, v"));
+  k.push_back(opt_real("histories[].x", "cm", -inf, inf, "initial x of a single point"));
+  k.push_back(opt_real("histories[].y", "cm", -inf, inf, "initial y of a single point"));
+  k.push_back(sec("histories[].line", "points evenly spaced on a segment at t = 0 (those in no zone, a pore, are left out)"));
+  k.push_back(reals("histories[].line.from", "cm", "", -inf, inf, "first point [x, y]"));
+  k.push_back(reals("histories[].line.to", "cm", "", -inf, inf, "last point [x, y]"));
+  k.push_back(integer("histories[].line.points", "100", 1, 100000, "points on the segment, ends included"));
+  k.push_back(integer("histories[].every", "10", 1, 1e9, "sample every N cycles (and at t = 0 and the end)"));
 
   // ---- hydro ----
   k.push_back(sec("hydro", "numerical parameters of the hydro scheme"));
@@ -394,6 +412,8 @@ std::vector<KeySpec> build() {
   k.push_back(reals("output.snapshot_times", "us", "", 0, inf,
                     "times of HDF5 field snapshots (fields.xdmf opens them in ParaView); the final "
                     "state is always written; times after time.end are ignored"));
+  k.push_back(real("output.snapshot_every", "us", "0", 0, inf,
+                   "also a snapshot every this many us (0 = off), merged with snapshot_times"));
   k.push_back(integer("output.gauge_every", "1", 1, 1e9, "record the gauges every N cycles"));
   k.push_back(real("output.progress_interval", "s", "5", 0, inf,
                    "wall seconds between one-line progress reports on stderr (0 = never)"));

@@ -170,6 +170,27 @@ void write_checkpoint(const std::string& path, const Problem& Pc, const RunState
   h.reals("gauges/u", gu.data(), ng, ns);
   h.reals("gauges/v", gv.data(), ng, ns);
 
+  h.group("histories");  // the tracers' samples, then the specimens' porosity
+  h.integer("histories/count", static_cast<long long>(rs.tracers.size()));
+  for (size_t i = 0; i < rs.tracers.size(); ++i) {
+    const std::string g = "histories/" + std::to_string(i);
+    const TracerHistory& T = rs.tracers[i];
+    const size_t nt = T.t.size(), np = nt ? T.value.size() / nt : 0;
+    h.group(g);
+    h.reals(g + "/t", T.t);
+    h.reals(g + "/value", T.value.data(), nt, np);
+    h.reals(g + "/x", T.x.data(), nt, np);
+    h.reals(g + "/y", T.y.data(), nt, np);
+  }
+  h.group("specimens");
+  h.integer("specimens/count", static_cast<long long>(rs.specimens.size()));
+  for (size_t i = 0; i < rs.specimens.size(); ++i) {
+    const std::string g = "specimens/" + std::to_string(i);
+    h.group(g);
+    h.reals(g + "/t", rs.specimens[i].t);
+    h.reals(g + "/porosity", rs.specimens[i].porosity);
+  }
+
   h.group("snapshots");
   std::vector<double> st;
   std::vector<int> snn, snz;
@@ -332,6 +353,28 @@ void read_checkpoint_state(const std::string& path, Problem& P, RunState& rs) {
     for (size_t g = 0; g < ng; ++g) {
       rs.gauges.u[g].assign(gu.begin() + g * ns, gu.begin() + (g + 1) * ns);
       rs.gauges.v[g].assign(gv.begin() + g * ns, gv.begin() + (g + 1) * ns);
+    }
+    const size_t nh = h.has("histories/count") ? static_cast<size_t>(h.integer("histories/count")) : 0;
+    if (nh != P.tracers.size())
+      refuse(path, "it has " + std::to_string(nh) + " histories, the deck has " + std::to_string(P.tracers.size()));
+    rs.tracers.assign(nh, {});
+    for (size_t i = 0; i < nh; ++i) {
+      const std::string g = "histories/" + std::to_string(i);
+      TracerHistory& T = rs.tracers[i];
+      T.t = h.reals(g + "/t");
+      const size_t n = T.t.size() * P.tracers[i].index.size();
+      T.value = h.reals(g + "/value", n), T.x = h.reals(g + "/x", n), T.y = h.reals(g + "/y", n);
+      for (const double x : T.t)
+        if (!std::isfinite(x) || x < 0.0) refuse(path, g + "/t holds a time that is negative or not finite");
+    }
+    const size_t nsp = h.has("specimens/count") ? static_cast<size_t>(h.integer("specimens/count")) : 0;
+    if (nsp != P.specimens.size())
+      refuse(path, "it has " + std::to_string(nsp) + " specimens, the deck has " + std::to_string(P.specimens.size()));
+    rs.specimens.assign(nsp, {});
+    for (size_t i = 0; i < nsp; ++i) {
+      const std::string g = "specimens/" + std::to_string(i);
+      rs.specimens[i].t = h.reals(g + "/t");
+      rs.specimens[i].porosity = h.reals(g + "/porosity", rs.specimens[i].t.size());
     }
     const auto st = h.reals("snapshots/t");
     const auto snn = h.ints("snapshots/nn", st.size()), snz = h.ints("snapshots/nz", st.size());

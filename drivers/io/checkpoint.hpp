@@ -26,6 +26,8 @@ struct RunState {
   std::map<Gid, long long> limit_zone;
   std::string dt_log;
   GaugeHistory gauges;
+  std::vector<TracerHistory> tracers;      // one per Problem::tracers
+  std::vector<SpecimenHistory> specimens;  // one per Problem::specimens
   std::vector<SnapshotWriter::Snap> snaps;
   double wall_before = 0.0;  // wall seconds of the earlier segments of this run
   int segment = 0;           // 0 for a fresh run, +1 per restart

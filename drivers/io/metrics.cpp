@@ -73,6 +73,10 @@ Json gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisP
     j["peak_excess_m_per_s"] = json_num(m.peak_excess * 1e4);
     j["pre_arrival_rms_m_per_s"] = m.pre_rms >= 0 ? json_num(m.pre_rms * 1e4) : Json(nullptr);
     j["pre_arrival_max_m_per_s"] = m.pre_max >= 0 ? json_num(m.pre_max * 1e4) : Json(nullptr);
+    if (P.gauges[k].reference_onset >= 0.0) {
+      j["reference_onset_us"] = json_num(P.gauges[k].reference_onset);
+      j["onset_minus_reference_us"] = m.onset >= 0 ? json_num(m.onset - P.gauges[k].reference_onset) : Json(nullptr);
+    }
     j["valid"] = m.valid ? "yes" : "no";
   }
   return s;
@@ -109,6 +113,37 @@ Json porosity_profile_json(const Problem& P, const ZoneFields& f) {
     j["x_cm"] = xs;
     j["porosity"] = ps;
     j["mean"] = json_num(n ? mean / n : 0.0);
+  }
+  return s;
+}
+
+Json specimen_porosity_json(const Problem& P, const std::vector<SpecimenHistory>& h, const AnalysisParams& a) {
+  Json s = Json::object();
+  for (size_t i = 0; i < P.specimens.size() && i < h.size(); ++i) {
+    const SpecimenHistory& H = h[i];
+    if (H.t.empty()) continue;
+    Json& j = s[P.specimens[i].name];
+    j["about"] = "1 - grain area / area enclosed by the deformed face, backing and strip edges";
+    j["initial"] = json_num(H.porosity.front());
+    j["final"] = json_num(H.porosity.back());
+    j["min"] = json_num(*std::min_element(H.porosity.begin(), H.porosity.end()));
+    Json ts = Json::array(), ps = Json::array();
+    for (size_t k = 0; k < H.t.size(); ++k) ts.push_back(json_num(H.t[k] - a.time_zero)), ps.push_back(json_num(H.porosity[k]));
+    j["t_us"] = ts;
+    j["porosity"] = ps;
+  }
+  return s;
+}
+
+Json tracers_json(const Problem& P, const std::vector<TracerHistory>& h) {
+  Json s = Json::object();
+  for (size_t i = 0; i < P.tracers.size() && i < h.size(); ++i) {
+    Json& j = s[P.tracers[i].name];
+    j["field"] = P.tracers[i].field;
+    j["units"] = tracer_units(P.tracers[i].field_id);
+    j["points"] = P.tracers[i].index.size();
+    j["samples"] = h[i].t.size();
+    j["file"] = "histories.h5";
   }
   return s;
 }

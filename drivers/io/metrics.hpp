@@ -35,4 +35,12 @@ Json gauge_metrics_json(const Problem& P, const GaugeHistory& g, const AnalysisP
 // zones averaged over y in columns)
 Json porosity_profile_json(const Problem& P, const ZoneFields& f);
 
+// {"<specimen>": {"initial": .., "final": .., "min": .., "t_us": [...], "porosity": [...]}}: each
+// specimen's porosity from its grains' own area against the area its deformed face and backing
+// enclose (times after analysis.time_zero)
+Json specimen_porosity_json(const Problem& P, const std::vector<SpecimenHistory>& h, const AnalysisParams& a);
+
+// {"<history>": {"field": .., "units": .., "points": n, "samples": m}}: what histories.h5 holds
+Json tracers_json(const Problem& P, const std::vector<TracerHistory>& h);
+
 }  // namespace crush

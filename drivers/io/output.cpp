@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -123,20 +124,56 @@ void write_gauges_csv(const std::string& path, const Problem& P, const GaugeHist
 }
 
 namespace {
-// What a snapshot holds besides coordinates and connectivity: every registry field with a snapshot
-// name (fields.hpp), then the derived zone fields below. The XDMF index lists the same.
+// What a snapshot holds besides coordinates and connectivity: the registry fields with a snapshot
+// name (fields.hpp) whose model the problem has (chi without a porous material, the stresses
+// without strength are not written), the velocity as one vector, the region, material and body
+// ids as integers, and sigma_xx. The XDMF index lists the same, with their units.
 struct SnapField {
   std::string name;
   Entity entity;
+  std::string units;
+  enum Kind { kScalar, kInt, kVector } kind = kScalar;
 };
-const char* const kDerivedZoneFields[] = {"region", "body", "sigma_xx"};
 
-std::vector<SnapField> snapshot_fields() {
+std::vector<SnapField> snapshot_fields(const Problem& P) {
+  bool porous = false, relaxing = false, strength = false;
+  for (const Material& m : P.materials) {
+    porous |= m.porous.type != kPorousNone;
+    relaxing |= m.porous.type != kPorousNone && m.porous.tau > 0.0;
+    strength |= m.strength.type != kYieldNone;
+  }
   std::vector<SnapField> v;
-  for (const FieldInfo& fi : field_table())
-    if (fi.snap[0] != '\0') v.push_back({fi.snap, fi.entity});
-  for (const char* d : kDerivedZoneFields) v.push_back({d, Entity::Zone});
+  v.push_back({"velocity", Entity::Node, "cm/us", SnapField::kVector});
+  for (const FieldInfo& fi : field_table()) {
+    const std::string n = fi.snap;
+    if (n.empty() || n == "node_u" || n == "node_v") continue;  // the velocity is the vector above
+    if (n == "chi" && !porous) continue;
+    if (n == "chi_lag" && !relaxing) continue;
+    if ((n == "s_xx" || n == "s_yy" || n == "s_xy" || n == "s_zz" || n == "eps_p") && !strength) continue;
+    v.push_back({n, fi.entity, fi.units, SnapField::kScalar});
+  }
+  for (const char* d : {"region", "material", "body"}) v.push_back({d, Entity::Zone, "", SnapField::kInt});
+  v.push_back({"sigma_xx", Entity::Zone, "Mbar", SnapField::kScalar});
   return v;
+}
+
+// "0 flyer; 1 face; ..." (the names of the ids a snapshot's region or material field holds)
+std::string id_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? "; " : "") + std::to_string(i) + " " + names[i];
+  return s;
+}
+
+std::string xml_escape(const std::string& in) {
+  std::string o;
+  for (const char c : in) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
 }
 
 template <class V>
@@ -148,36 +185,49 @@ std::vector<double> host_doubles(const V& view) {
 
 void SnapshotWriter::write(const Problem& Pc, double t, int cycle) {
   Problem& P = const_cast<Problem&>(Pc);  // the field visitors take non-const views; nothing is modified
+  if (!snaps_.empty() && snaps_.back().t == t) return;  // this state is written (the final one at a snapshot time)
   char name[64];
   std::snprintf(name, sizeof name, "snap_%05d.h5", count());
   const std::string path = dir_ + "/" + name;
   const Mesh& m = P.mesh;
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
   auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
+  auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_u);
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_v);
   auto zn = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
   const int nn = m.num_nodes, nz = m.num_zones;
-  std::vector<double> xy(2 * static_cast<size_t>(nn));
-  for (int n = 0; n < nn; ++n) xy[2 * n] = hx(n), xy[2 * n + 1] = hy(n);
+  std::vector<double> xy(2 * static_cast<size_t>(nn)), vel(3 * static_cast<size_t>(nn));
+  for (int n = 0; n < nn; ++n) xy[2 * n] = hx(n), xy[2 * n + 1] = hy(n), vel[3 * n] = hu(n), vel[3 * n + 1] = hv(n), vel[3 * n + 2] = 0.0;
   std::vector<int> conn(4 * static_cast<size_t>(nz));
   for (int z = 0; z < nz; ++z)
     for (int k = 0; k < 4; ++k) conn[4 * z + k] = zn(z, k);
 
+  const std::vector<SnapField> fields = snapshot_fields(P);
+  std::set<std::string> wanted;
+  std::string units = "coordinates cm\n";
+  for (const SnapField& f : fields) wanted.insert(f.name), units += f.name + " " + (f.units.empty() ? "-" : f.units) + "\n";
   H5Out h(path);
   h.reals("coordinates", xy.data(), nn, 2);
   h.ints("connectivity", conn.data(), nz, 4);
+  h.reals("velocity", vel.data(), nn, 3);
   auto put = [&](const FieldInfo& fi, const auto& v) {
-    if (fi.snap[0] != '\0') h.reals(fi.snap, host_doubles(v));
+    if (fi.snap[0] != '\0' && wanted.count(fi.snap)) h.reals(fi.snap, host_doubles(v));
   };
   for_each_field(static_cast<NodeState&>(P.mesh), put);
   for_each_field(static_cast<CornerState&>(P.mesh), put);
   for_each_field(P.zs, put);
   const ZoneFields f = gather_zone_fields(P);  // the derived fields
-  h.reals("region", std::vector<double>(f.region.begin(), f.region.end()));
+  h.ints("region", f.region);
   {
+    auto zm = Kokkos::create_mirror_view_and_copy(HostSpace(), P.zs.zone_mat);
+    h.ints("material", std::vector<int>(zm.data(), zm.data() + nz));
     auto zb = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_body);
-    h.reals("body", std::vector<double>(zb.data(), zb.data() + nz));  // each grain its own id (ParaView: colour by body)
+    h.ints("body", std::vector<int>(zb.data(), zb.data() + nz));  // each grain its own id (ParaView: colour by body)
   }
   h.reals("sigma_xx", f.sigma_xx);
+  h.text("region_names", id_names(P.region_names));
+  h.text("material_names", id_names(P.material_names));
+  h.text("units", units);
   h.real("time", t);
   const int cc = cycle;
   h.ints("cycle", &cc, 1);
@@ -192,11 +242,13 @@ const char* const kXdmfHead =
     "  <Grid Name=\"crush\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
 const char* const kXdmfTail = "  </Grid>\n </Domain>\n</Xdmf>\n";
 
-std::string xdmf_entry(const SnapshotWriter::Snap& s, const std::vector<SnapField>& fields) {
+std::string xdmf_entry(const SnapshotWriter::Snap& s, const std::vector<SnapField>& fields, const Problem& P) {
   std::ostringstream o;
   o.precision(17);
   o << "   <Grid Name=\"mesh\" GridType=\"Uniform\">\n"
     << "    <Time Value=\"" << s.t << "\"/>\n"
+    << "    <Information Name=\"units\" Value=\"cm, g, us; pressure and stress Mbar, velocity cm/us, specific energy "
+       "Mbar cm^3/g\"/>\n"
     << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << s.nz << "\">\n"
     << "     <DataItem Dimensions=\"" << s.nz << " 4\" NumberType=\"Int\" Format=\"HDF\">" << s.file
     << ":/connectivity</DataItem>\n    </Topology>\n"
@@ -205,10 +257,16 @@ std::string xdmf_entry(const SnapshotWriter::Snap& s, const std::vector<SnapFiel
     << s.file << ":/coordinates</DataItem>\n    </Geometry>\n";
   for (const SnapField& a : fields) {
     const bool node = a.entity == Entity::Node;
-    o << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"Scalar\" Center=\"" << (node ? "Node" : "Cell")
-      << "\">\n     <DataItem Dimensions=\"" << (node ? s.nn : s.nz)
-      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/" << a.name
-      << "</DataItem>\n    </Attribute>\n";
+    const bool vec = a.kind == SnapField::kVector, integer = a.kind == SnapField::kInt;
+    o << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"" << (vec ? "Vector" : "Scalar") << "\" Center=\""
+      << (node ? "Node" : "Cell") << "\">\n";
+    if (!a.units.empty()) o << "     <Information Name=\"units\" Value=\"" << a.units << "\"/>\n";
+    if (a.name == "region") o << "     <Information Name=\"names\" Value=\"" << xml_escape(id_names(P.region_names)) << "\"/>\n";
+    if (a.name == "material")
+      o << "     <Information Name=\"names\" Value=\"" << xml_escape(id_names(P.material_names)) << "\"/>\n";
+    o << "     <DataItem Dimensions=\"" << (node ? s.nn : s.nz) << (vec ? " 3" : "") << "\" NumberType=\""
+      << (integer ? "Int" : "Float") << "\" Precision=\"" << (integer ? 4 : 8) << "\" Format=\"HDF\">" << s.file << ":/"
+      << a.name << "</DataItem>\n    </Attribute>\n";
   }
   o << "   </Grid>\n";
   return o.str();
@@ -217,10 +275,9 @@ std::string xdmf_entry(const SnapshotWriter::Snap& s, const std::vector<SnapFiel
 
 // The whole index, written atomically (the first snapshot, and after a restart).
 void SnapshotWriter::write_xdmf(const Problem& P) const {
-  (void)P;
-  const std::vector<SnapField> fields = snapshot_fields();
+  const std::vector<SnapField> fields = snapshot_fields(P);
   std::string o = kXdmfHead;
-  for (const auto& s : snaps_) o += xdmf_entry(s, fields);
+  for (const auto& s : snaps_) o += xdmf_entry(s, fields, P);
   o += kXdmfTail;
   write_file_atomic(dir_ + "/fields.xdmf", o);
 }
@@ -238,7 +295,7 @@ void SnapshotWriter::append_xdmf(const Problem& P) const {
                       std::fread(&end[0], 1, end.size(), f) == end.size() && end == tail &&
                       std::fseek(f, -static_cast<long>(tail.size()), SEEK_END) == 0;
       if (ok) {
-        const std::string add = xdmf_entry(snaps_.back(), snapshot_fields()) + tail;
+        const std::string add = xdmf_entry(snaps_.back(), snapshot_fields(P), P) + tail;
         const bool wrote = std::fwrite(add.data(), 1, add.size(), f) == add.size() && std::fflush(f) == 0;
         std::fclose(f);
         if (wrote) return;

@@ -36,6 +36,21 @@ struct GaugeHistory {
 };
 void write_gauges_csv(const std::string& path, const Problem& P, const GaugeHistory& g);
 
+// A tracer's samples: value, x and y row-major [sample][point] (x, y: where the zone's centroid or
+// the node is at that time).
+struct TracerHistory {
+  std::vector<double> t, value, x, y;
+};
+// A specimen's porosity against time.
+struct SpecimenHistory {
+  std::vector<double> t, porosity;
+};
+// histories.h5: a group per tracer (t, value, x, y, x0, y0, index, field, units, kind); nothing
+// when the deck has no histories.
+void write_histories_h5(const std::string& path, const Problem& P, const std::vector<TracerHistory>& h);
+// The units of a tracer field ("" dimensionless).
+const char* tracer_units(int field_id);
+
 class SnapshotWriter {
  public:
   explicit SnapshotWriter(std::string dir) : dir_(std::move(dir)) {}

@@ -17,7 +17,9 @@
 #include "run/failure.hpp"
 #include "run/gauge_recorder.hpp"
 #include "run/signals.hpp"
+#include "run/core_load.hpp"
 #include "run/summary.hpp"
+#include "run/tracer_recorder.hpp"
 
 namespace crush {
 
@@ -32,7 +34,7 @@ std::string backend_name() { return ExecSpace::name(); }
 class Run {
  public:
   Run(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart)
-      : P_(P), deck_(deck), opt_(opt), restart_(restart), snaps_(opt.dir), gauges_(P), signals_(P.ckpt.on_signal) {}
+      : P_(P), deck_(deck), opt_(opt), restart_(restart), snaps_(opt.dir), gauges_(P), tracers_(P), specimens_(P), signals_(P.ckpt.on_signal) {}
   RunResult execute();
 
  private:
@@ -54,6 +56,8 @@ class Run {
   RunState rs_;
   SnapshotWriter snaps_;
   GaugeRecorder gauges_;
+  TracerRecorder tracers_;
+  SpecimenMeter specimens_;
   HydroCycle hydro_;           // the cycle and its node-force contributors, in order (integrator.hpp)
   Contact* contact_ = nullptr;
   SignalGuard signals_;
@@ -63,6 +67,7 @@ class Run {
   RunFailure fail_;
   std::vector<std::string> periodic_;  // periodic checkpoints, oldest first (for checkpoint.keep)
   double last_ckpt_wall_ = 0.0, last_progress_ = 0.0;
+  CoreLoad load_;  // other processes' use of the cores between progress lines
 };
 
 // The contributors, in order: piston work, pressure loads (from a restart's start time), contact.
@@ -85,6 +90,8 @@ void Run::start() {
     rs_ = *restart_;
     ++rs_.segment;
     gauges_.restore(rs_.gauges);
+    tracers_.restore(rs_.tracers);
+    specimens_.restore(rs_.specimens);
     snaps_.restore(rs_.snaps, P_);
   }
   cycle_start_ = rs_.cycle;
@@ -108,6 +115,8 @@ void Run::start() {
     }
     for (size_t i = 0; i < next_snap_; ++i) snaps_.write(P_, 0.0, 0);
     gauges_.record(P_.mesh, 0.0);
+    tracers_.record(P_.mesh, P_.zs, 0, 0.0, true);
+    specimens_.record(P_.mesh, P_.zs, -1.0, 0.0);
   }
   const std::string ckdir = opt_.dir + "/checkpoints";
   if (restart_ && std::filesystem::is_directory(ckdir)) {  // those carried over from the earlier segments
@@ -121,6 +130,8 @@ void Run::checkpoint(const std::string& reason, bool is_periodic) {
   const std::string ckdir = opt_.dir + "/checkpoints";
   std::filesystem::create_directories(ckdir);
   rs_.gauges = gauges_.history();
+  rs_.tracers = tracers_.history();
+  rs_.specimens = specimens_.history();
   rs_.snaps = snaps_.snaps();
   CheckpointMeta meta;
   meta.deck_file = opt_.deck_file;
@@ -176,10 +187,21 @@ bool Run::before_step() {
     last_progress_ = wall();
     const double t_seg0 = restart_ ? restart_->t : 0.0;
     const double eta = rs_.t > t_seg0 ? last_progress_ * (P_.t_end - rs_.t) / (rs_.t - t_seg0) : 0.0;
-    std::fprintf(stderr, "[crush] cycle %lld  t %.6g / %.6g (%.1f%%)  dt %.3g (%s%s)  elapsed %.1f s  left ~%.1f s\n",
+    const int threads = ExecSpace().concurrency();
+    std::string busy;  // the machine turned busy since the last line: say so, with the fix
+    if (threads > 1) {
+      const double others = load_.others_since_last();
+      if (!busy_core_advice(threads, load_.cores(), others).empty()) {
+        char b[160];
+        std::snprintf(b, sizeof b, "  [busy: other processes use %.1f of %d cores; --threads %d would not wait on them]",
+                      others, load_.cores(), std::max(1, static_cast<int>(std::floor(load_.cores() - others + 0.5))));
+        busy = b;
+      }
+    }
+    std::fprintf(stderr, "[crush] cycle %lld  t %.6g / %.6g (%.1f%%)  dt %.3g (%s%s)  elapsed %.1f s  left ~%.1f s%s\n",
                  rs_.cycle, rs_.t, P_.t_end, 100.0 * rs_.t / P_.t_end, choice_.dt, limiter_name(choice_.limiter),
                  choice_.id >= 0 ? (" zone " + std::to_string(choice_.id)).c_str() : "", rs_.wall_before + last_progress_,
-                 eta);
+                 eta, busy.c_str());
   }
   return true;
 }
@@ -208,6 +230,8 @@ bool Run::step() {
   }
   if (P_.fault.nan_cycle > 0 && rs_.cycle == P_.fault.nan_cycle) inject_nan(P_);
   if (rs_.cycle % P_.gauge_every == 0) gauges_.record(mesh, rs_.t);
+  tracers_.record(mesh, P_.zs, rs_.cycle, rs_.t);
+  specimens_.record(mesh, P_.zs, rs_.t - dt, rs_.t);
   while (next_snap_ < P_.snapshot_times.size() && rs_.t >= P_.snapshot_times[next_snap_] * (1.0 - 1e-12)) {
     snaps_.write(P_, rs_.t, static_cast<int>(rs_.cycle));
     ++next_snap_;
@@ -220,6 +244,7 @@ void Run::write_files() {
   snaps_.write(P_, rs_.t, static_cast<int>(rs_.cycle));
   write_final_zones_csv(opt_.dir + "/final_zones.csv", P_);
   write_gauges_csv(opt_.dir + "/gauges.csv", P_, gauges_.history());
+  write_histories_h5(opt_.dir + "/histories.h5", P_, tracers_.history());
   write_file_atomic(opt_.dir + "/dt_history.csv", rs_.dt_log);
 }
 
@@ -240,6 +265,14 @@ void Run::write_summary(const Json& fj, double e_end) {
   if (!R_.last_checkpoint.empty()) s["last_checkpoint"] = R_.last_checkpoint.substr(opt_.dir.size() + 1);
   s["geometry"] = P_.hp.geometry == kRz ? "rz" : "planar";  // rz: energies and masses per radian
   s["zones"] = mesh.num_zones;
+  {  // the ids of the snapshots' region and material fields, with their names
+    Json regions = Json::array(), materials = Json::array();
+    for (size_t r = 0; r < P_.region_names.size(); ++r)
+      regions.push_back({{"id", r}, {"name", P_.region_names[r]}, {"material", P_.material_names[P_.region_material[r]]}});
+    for (size_t m = 0; m < P_.material_names.size(); ++m) materials.push_back({{"id", m}, {"name", P_.material_names[m]}});
+    s["regions"] = regions;
+    s["materials"] = materials;
+  }
   s["nodes"] = mesh.num_nodes;
   s["zone_cycles_per_second"] = R_.zone_cycles_per_s;
   s["energy_initial"] = json_num(rs_.e_start);
@@ -260,6 +293,8 @@ void Run::write_summary(const Json& fj, double e_end) {
   s["analysis_time_zero"] = P_.analysis.time_zero;
   s["gauge_metrics"] = gauge_metrics_json(P_, gauges_.history(), P_.analysis);
   s["porosity_profile"] = porosity_profile_json(P_, gather_zone_fields(P_));
+  if (!P_.specimens.empty()) s["specimen_porosity"] = specimen_porosity_json(P_, specimens_.history(), P_.analysis);
+  if (!P_.tracers.empty()) s["histories"] = tracers_json(P_, tracers_.history());
   if (!P_.contact_note.empty()) s["contact"] = P_.contact_note;
   if (P_.mesh.num_bodies > 1) s["bodies"] = body_groups_json(P_);
   if (contact_) s["overlap"] = snapshot_overlap_json(P_, opt_.dir, snaps_.snaps());
@@ -279,6 +314,8 @@ RunResult Run::execute() {
   if (rs_.cycle % P_.gauge_every != 0 && fail_.code == 0) gauges_.record(P_.mesh, rs_.t);
   Kokkos::fence();
   if (!fail_.failed() && R_.exit_code == 0 && P_.ckpt.at_end) checkpoint("end of run", false);
+  tracers_.finish(P_.mesh, P_.zs, rs_.t);  // after the checkpoint: a restart goes on as the one run
+  specimens_.finish(P_.mesh, P_.zs, rs_.t);
   R_.wall = wall();
   R_.cycles = rs_.cycle;
   R_.t = rs_.t;

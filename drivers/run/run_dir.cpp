@@ -28,7 +28,7 @@ bool crush_wrote(const fs::path& rel) {
   std::string n = rel.filename().string();
   if (n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0) n.resize(n.size() - 4);  // a write cut short
   static const char* exact[] = {".crush_run", "deck.yaml", "deck_effective.yaml", "summary.json", "gauges.csv",
-                                "final_zones.csv", "dt_history.csv", "fields.xdmf", "checkpoints"};
+                                "final_zones.csv", "dt_history.csv", "fields.xdmf", "histories.h5", "checkpoints"};
   for (const char* e : exact)
     if (n == e) return true;
   auto ends = [&](const char* suf) {

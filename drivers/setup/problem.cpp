@@ -15,6 +15,7 @@
 #include "setup/overlap.hpp"
 #include "setup/mesh_gen.hpp"
 #include "setup/packing.hpp"
+#include "setup/probes.hpp"
 #include "hydro/setup.hpp"
 #include "hydro/dt_vote.hpp"
 
@@ -523,6 +524,7 @@ void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
     G.name = g.str("name");
     if (!gnames.insert(G.name).second) g.fail("name", "duplicate gauge name '" + G.name + "'");
     G.line = g.pick<bool>("average", {{"line", true}, {"point", false}});
+    if (g.has("reference_onset")) G.reference_onset = g.real("reference_onset");
     if (g.has("nodes")) {
       const std::string set = g.str("nodes");
       auto it = P.node_sets.find(set);
@@ -701,7 +703,22 @@ void read_controls(const DeckNode& root, Problem& P) {
   if (P.snapshot_times.size() > kMaxSnapshots)
     o.fail("snapshot_times", std::to_string(P.snapshot_times.size()) + " snapshot times: more than the " +
                                  std::to_string(kMaxSnapshots) + " a run may write (each is a full field file)");
+  if (const double every = o.real("snapshot_every"); every > 0.0) {
+    auto fmt_g = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%g", v);
+      return std::string(b);
+    };
+    if (P.t_end / every > static_cast<double>(kMaxSnapshots))
+      o.fail("snapshot_every", "every " + fmt_g(every) + " us to time.end " + fmt_g(P.t_end) + " us is more than the " +
+                                   std::to_string(kMaxSnapshots) + " snapshots a run may write");
+    for (long long k = 1; k * every <= P.t_end * (1.0 + 1e-12); ++k) P.snapshot_times.push_back(k * every);
+  }
   std::sort(P.snapshot_times.begin(), P.snapshot_times.end());
+  // one snapshot per time (a listed time that is also a multiple of snapshot_every is one file)
+  P.snapshot_times.erase(std::unique(P.snapshot_times.begin(), P.snapshot_times.end(),
+                                     [](double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(b)); }),
+                         P.snapshot_times.end());
   // times after time.end are dropped (so a --set time.end=... shortens a run without editing them)
   while (!P.snapshot_times.empty() && P.snapshot_times.back() > P.t_end) P.snapshot_times.pop_back();
   P.gauge_every = o.integer("gauge_every");
@@ -759,6 +776,8 @@ Problem build_problem(const Deck& deck) {
   }
   check_no_overlap(root, P, hm);
   place_gauges(root, P, hm);
+  place_tracers(root, P, hm);
+  find_specimens(root, P, hm);
   read_contact(root, P);
   read_controls(root, P);
   return P;

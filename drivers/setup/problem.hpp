@@ -22,6 +22,32 @@ struct Gauge {
   std::vector<double> w;      // their weights (sum 1; a point gauge: {1})
   bool line = false;
   double x = 0.0, y = 0.0;    // where the deck asked for it (a line gauge: the set's centroid)
+  double reference_onset = -1.0;  // gauges[].reference_onset (-1: none)
+};
+
+// A Lagrangian tracer history (deck `histories`): one field at points fixed to the material (the
+// zone that holds each point at t = 0, or for a node field its nearest node there), sampled every
+// `every` cycles into histories.h5 (what CTH calls tracers, LS-DYNA history output).
+enum TracerField : int {
+  kTrP = 0, kTrRho, kTrE, kTrQ, kTrChi, kTrSxx, kTrSyy, kTrSxy, kTrEpsP, kTrSigmaXx, kTrSigmaYy,
+  kTrU, kTrV, kTrNumFields
+};
+struct Tracer {
+  std::string name, field;  // field: the deck's name (p, sigma_xx, u, ...)
+  int field_id = kTrP;
+  bool node = false;         // a node field (u, v): index[] are nodes, else zones
+  std::vector<int> index;    // the zone (or node) of each point
+  std::vector<double> x0, y0;  // each point as the deck placed it
+  int every = 10;
+};
+
+// A packed layer's specimen: its grains' zones and the outline that the deformed surfaces of the
+// layers before and after it enclose with the strip's edges (the backing's x-min nodes bottom to
+// top, then the impact face's x-max nodes top to bottom). Its porosity is 1 - (grain area) / (outline area).
+struct Specimen {
+  std::string name;
+  std::vector<int> grain_zones;
+  std::vector<int> outline;  // counter-clockwise
 };
 
 struct CheckpointParams {
@@ -68,7 +94,9 @@ struct Problem {
   std::vector<Material> materials;  // host copy
   std::vector<int> region_material;
   std::vector<Gauge> gauges;
-  std::vector<double> snapshot_times;
+  std::vector<Tracer> tracers;
+  std::vector<Specimen> specimens;
+  std::vector<double> snapshot_times;  // output.snapshot_times and every output.snapshot_every, sorted
   int gauge_every = 1;
   AnalysisParams analysis;
   double progress_interval = 5.0;

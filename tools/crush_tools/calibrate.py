@@ -2,7 +2,7 @@
 """crush calibrate: least-squares calibration of deck parameters against run metrics and gauge
 histories, with the uncertainty of each parameter and the combinations the data leave undetermined.
 
-usage: crush calibrate SPEC [--out DIR] [--jobs N]     (or: calibrate.py --crush EXE SPEC ...)
+usage: crush calibrate SPEC [--out DIR] [--jobs N] [--keep-runs]   (or: calibrate.py --crush EXE SPEC ...)
 
 SPEC (YAML; every key checked, errors name file:line and the key, exit 2):
   base: ../sugar_continuum.yaml          # the deck, relative to the spec file
@@ -40,7 +40,10 @@ Writes OUT/calibration.json (best, std, covariance, correlation, singular values
 Jacobian, the undetermined combinations, chi2), OUT/residuals.csv, OUT/iterations.csv,
 OUT/fit_gauges.png (the fitted gauges against every history target, and the start), OUT/fit_metrics.png,
 OUT/profile_<key>.png (the objective along each parameter, the others at their best) and
-OUT/contour.png (the two most correlated parameters). Runs under OUT/runs/.
+OUT/contour.png (the two most correlated parameters). Runs under OUT/runs/, each kept to what the
+fit reads (summary.json, gauges.csv, the decks; --keep-runs keeps snapshots, checkpoints and the
+rest). A progress line follows every run of the profiles and the contour. Ctrl-C (or SIGTERM)
+ends the runs still going, writes iterations.csv so far, and exits 130.
 """
 import argparse
 import concurrent.futures as cf
@@ -51,14 +54,17 @@ import os
 import subprocess
 import sys
 import threading
+import time
 
 import numpy as np
 import yaml
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from crush_tools import runner  # noqa: E402
 from crush_tools.common import bounded_jobs, claim_folder  # noqa: E402
 
 PENALTY = 100.0  # residual (in sigma) of every target of a failed run
+CURRENT = {}  # the fit in progress (out, keys, iteration log): what an interrupt writes
 
 
 # ------------------------------------------------------------------ spec, checked like a deck ----
@@ -246,6 +252,8 @@ class Model:
         self.cache = {}
         self.nruns = 0
         self.lock = threading.Lock()
+        self.keep_runs = False
+        self.progress = None  # [label, done, total, start time] while a profile or contour runs
 
     # scaled <-> natural
     def natural(self, th):
@@ -273,7 +281,7 @@ class Model:
         env = dict(os.environ)
         if self.s.jobs > 1 and "OMP_NUM_THREADS" not in env:
             env["OMP_NUM_THREADS"] = "1"  # jobs runs side by side, one core each (results do not depend on it)
-        pr = subprocess.run(cmd, capture_output=True, text=True, env=env)
+        pr = runner.run(cmd, env=env)
         res = dict(dir=d, ok=pr.returncode == 0, error="")
         if pr.returncode == 2:  # a deck error is the spec's fault: stop, naming it
             lines = [l for l in pr.stderr.splitlines() if "error" in l]
@@ -283,8 +291,26 @@ class Model:
             why = [l for l in lines if "failed" in l.lower() or "error" in l.lower()]
             res["error"] = (why[0] if why else lines[-1]) if lines else f"exit {pr.returncode}"
         res["r"] = self.residuals(res)
+        if not self.keep_runs:
+            self.trim(d)
         self.cache[key] = res
+        if self.progress is not None:
+            with self.lock:
+                self.progress[1] += 1
+                label, done, total, t0 = self.progress
+            print(f"  {label}: run {done}/{total}  ({self.nruns} runs in all, {time.monotonic() - t0:.0f} s)", flush=True)
         return res
+
+    @staticmethod
+    def trim(d):
+        """Keep what the fit reads (summary.json, gauges.csv) and the decks; drop the snapshots,
+        checkpoints, tracer histories, final zones and dt history of a run the calibration made."""
+        import glob
+        import shutil
+        for pat in ("snap_*.h5", "fields.xdmf", "histories.h5", "final_zones.csv", "dt_history.csv"):
+            for f in glob.glob(os.path.join(d, pat)):
+                os.remove(f)
+        shutil.rmtree(os.path.join(d, "checkpoints"), ignore_errors=True)
 
     def model_values(self, res):
         """Per target: the model's value(s), or None."""
@@ -342,9 +368,19 @@ class Model:
         v = dict(zip([p["key"] for p in self.s.params], self.natural(th)))
         return np.array([(v[p["key"]] - p["mean"]) / p["sigma"] for p in self.s.priors])
 
-    def batch(self, thetas, tag):
-        with cf.ThreadPoolExecutor(max_workers=self.s.jobs) as pool:
+    def batch(self, thetas, tag, label=None):
+        if label:  # a progress line per run
+            self.progress = [label, 0, sum(1 for th in thetas if tuple(float(x) for x in th) not in self.cache),
+                             time.monotonic()]
+        pool = cf.ThreadPoolExecutor(max_workers=self.s.jobs)
+        try:
             return list(pool.map(lambda th: self.run(th, tag), thetas))
+        except BaseException:  # an interrupt: the children first, or the workers would wait on them
+            runner.end_children()
+            raise
+        finally:
+            pool.shutdown(wait=False, cancel_futures=True)
+            self.progress = None
 
 
 # ------------------------------------------------------------------ the fit ---------------------
@@ -433,6 +469,8 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--keep-runs", action="store_true",
+                    help="keep every run's snapshots, checkpoints and histories (default: only what the fit reads)")
     a = ap.parse_args()
     try:
         spec = Spec(a.spec)
@@ -449,6 +487,40 @@ def main():
         print("crush calibrate: error: SciPy is missing (bash ci/setup.sh installs python3-scipy)", file=sys.stderr)
         return 2
     model = Model(spec, a.crush, out)
+    model.keep_runs = a.keep_runs
+    runner.on_sigterm()
+    try:
+        return calibrate(a, spec, model, out)
+    except (KeyboardInterrupt, runner.Interrupted):
+        runner.end_children()
+        if CURRENT.get("log") is not None:
+            write_iterations(CURRENT["out"], CURRENT["keys"], CURRENT["log"])
+        if not model.keep_runs and os.path.isdir(os.path.join(out, "runs")):  # the ended runs too
+            for d in os.listdir(os.path.join(out, "runs")):
+                model.trim(os.path.join(out, "runs", d))
+        runner.interrupted("crush calibrate", f"after {model.nruns} runs; the iterations so far are in "
+                                              f"{os.path.join(out, 'iterations.csv')}")
+
+
+def write_iterations(out, keys, log):
+    with open(os.path.join(out, "iterations.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["iteration", "chi2"] + keys + ["runs"])
+        w.writerows(log)
+
+
+def in_words(comb, short, scale):
+    """A combination of scaled parameters in words: '1.00 log10(P_c) - 0.52 log10(G)'."""
+    terms = []
+    for k, c in sorted(comb.items(), key=lambda kv: -abs(kv[1])):
+        name = f"log10({short[k]})" if scale[k] == "log" else f"{short[k]}/|start|"
+        terms.append(("- " if c < 0 else "+ ") + f"{abs(c):.2f} {name}")
+    text = " ".join(terms)
+    return text[2:] if text.startswith("+ ") else text
+
+
+def calibrate(a, spec, model, out):
+    from scipy.optimize import least_squares
     # every deck key of the spec, checked by the deck's own schema before anything runs
     def refused(extra):
         cmd = [a.crush, "check", spec.base]
@@ -482,6 +554,7 @@ def main():
           f"{spec.jobs} runs at a time, into {out}", flush=True)
     log = []
     state = dict(it=0)
+    CURRENT.update(out=out, keys=keys, log=log)
 
     def fun(th):
         r = model.run(np.clip(th, lo, hi), "eval")["r"]
@@ -552,19 +625,25 @@ def main():
                             PENALTY if v is None else (v - t["value"]) / t["sigma"]])
         for p, pr in zip(spec.priors, model.prior_residuals(th) if spec.priors else []):
             w.writerow([f"prior {p['key']}", "", p["mean"], best[keys.index(p["key"])], p["sigma"], pr])
-    with open(os.path.join(out, "iterations.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["iteration", "chi2"] + keys + ["runs"])
-        w.writerows(log)
+    write_iterations(out, keys, log)
     print(f"crush calibrate: {fit.message} after {state['it']} iterations, {model.nruns} runs; "
           f"chi2 {result['chi2']:.4g} ({len(r)} residuals, {len(th)} parameters)")
+    shortk = dict(zip(keys, short))
+    scale = {k: p["scale"] for k, p in zip(keys, spec.params)}
+    none_alone = not any(np.isfinite(s) for s in an["std"])
+    if none_alone and an["determined"]:  # what the data do fix comes first, in words
+        print("  no parameter is determined on its own; the data determine these combinations:")
+        for u in an["determined"]:
+            print(f"    {in_words(u['combination'], shortk, scale)}  to +- {1.0 / u['singular_value']:.3g} "
+                  f"(singular value {u['singular_value']:.3g})")
     for k, v, s, sc in zip(short, best, an["std"], an["std_cond"]):
         print(f"  {k:>24s} = {v:.6g} +- {s:.3g}" if np.isfinite(s) else
               f"  {k:>24s} = {v:.6g} (UNDETERMINED; +- {sc:.3g} with the undetermined combinations fixed)")
-    for u in an["determined"]:
-        print(f"  determined: {u['combination']} (singular value {u['singular_value']:.3g})")
+    if not none_alone:
+        for u in an["determined"]:
+            print(f"  determined: {in_words(u['combination'], shortk, scale)} (singular value {u['singular_value']:.3g})")
     for u in an["undetermined"]:
-        print(f"  UNDETERMINED: {u['combination']} (singular value {u['singular_value']:.3g})")
+        print(f"  UNDETERMINED: {in_words(u['combination'], shortk, scale)} (singular value {u['singular_value']:.3g})")
     if not a.no_plots:
         from crush_tools import plot_calibration
         plot_calibration.plot_all(model, spec, out, th, an, lo, hi, fun, keys, short)

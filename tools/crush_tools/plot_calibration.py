@@ -71,7 +71,7 @@ def plot_all(model, spec, out, th, an, lo, hi, fun, keys, short):
             p = np.array(th, dtype=float)
             p[i] = x
             pts.append(p)
-        model.batch(pts, "profile")
+        model.batch(pts, "profile", f"profile {short[i]}")
         c = [cost(p) for p in pts]
         fig, ax = plt.subplots(figsize=(5.5, 3.6))
         nat = [model.natural(p)[i] for p in pts]
@@ -109,7 +109,7 @@ def plot_all(model, spec, out, th, an, lo, hi, fun, keys, short):
                 p = np.array(th, dtype=float)
                 p[i], p[j] = a, b
                 pts.append(p)
-        model.batch(pts, "contour")
+        model.batch(pts, "contour", f"contour {short[i]} x {short[j]}")
         Z = np.array([cost(p) for p in pts]).reshape(m, m).T
         X = [model.natural(np.where(np.arange(len(th)) == i, a, th))[i] for a in xi]
         Y = [model.natural(np.where(np.arange(len(th)) == j, b, th))[j] for b in xj]

@@ -76,7 +76,8 @@ def main(argv=None):
     n, z = coords.shape[0], conn.shape[0]
     xyz, hexes, th = revolve(coords, conn, a.segments, a.angle)
     t = float(src["time"][0]) if "time" in src else 0.0
-    zone_fields = [k for k in src.keys() if isinstance(src[k], h5py.Dataset) and src[k].shape == (z,)]
+    zone_fields = [k for k in src.keys() if isinstance(src[k], h5py.Dataset) and src[k].shape == (z,)
+                   and src[k].dtype.kind in "fi"]
     # written under a fresh temporary name beside the output, then renamed: nothing else is touched
     fd, tmp = tempfile.mkstemp(prefix=".revolve_", suffix=".h5", dir=os.path.dirname(os.path.abspath(h5)))
     os.close(fd)
@@ -85,8 +86,11 @@ def main(argv=None):
         out["connectivity"] = hexes
         for k in zone_fields:
             out[k] = np.tile(src[k][:], a.segments)
-        if "node_u" in src and "node_v" in src:
-            u, v = src["node_u"][:], src["node_v"][:]
+        if "velocity" in src or ("node_u" in src and "node_v" in src):
+            if "velocity" in src:  # the snapshot's vector (u, v, 0)
+                u, v = src["velocity"][:, 0], src["velocity"][:, 1]
+            else:
+                u, v = src["node_u"][:], src["node_v"][:]
             vel = np.empty((a.segments + 1, n, 3))
             vel[:, :, 0] = u[None, :]
             vel[:, :, 1] = v[None, :] * np.cos(th)[:, None]
@@ -107,7 +111,7 @@ def main(argv=None):
         lines += [f'   <Attribute Name="{k}" AttributeType="Scalar" Center="Cell">',
                   f'    <DataItem Dimensions="{nz}" NumberType="{"Int" if np.issubdtype(src[k].dtype, np.integer) else "Float"}" '
                   f'Precision="{src[k].dtype.itemsize}" Format="HDF">{base}:/{k}</DataItem>', "   </Attribute>"]
-    if "node_u" in src:
+    if "velocity" in src or "node_u" in src:
         lines += ['   <Attribute Name="velocity" AttributeType="Vector" Center="Node">',
                   f'    <DataItem Dimensions="{nn} 3" NumberType="Float" Precision="8" Format="HDF">{base}:/velocity</DataItem>',
                   "   </Attribute>"]

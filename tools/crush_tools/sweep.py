@@ -25,7 +25,12 @@ SPEC (YAML):
 Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error),
 OUT/<name>_overlay.png (the gauge histories of every run of that sweep) and, with an ensemble,
 OUT/sweep_summary.csv (per point: runs ok, mean, std, min, max of every metric) and
-OUT/<name>_bands.png (per point the ensemble's mean gauge history with a +-1 sigma band).
+OUT/<name>_bands.png (per point the ensemble's mean gauge history with a +-1 sigma band), and
+OUT/<name>_metrics.png: each onset and plateau against the swept value (the paper's sensitivity
+figures), with the ensemble's +-1 sigma as error bars where there is one.
+Before any run, `crush check` takes the first point of every sweep: a misspelt key stops the sweep
+(exit 2) instead of failing every run. Ctrl-C (or SIGTERM) ends the runs still going, writes
+sweep_metrics.csv with what finished, and exits 130.
 """
 import argparse
 import ast
@@ -43,8 +48,8 @@ import yaml
 
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from crush_tools import plot_run  # noqa: E402
-from crush_tools.common import bounded_jobs, claim_folder  # noqa: E402
+from crush_tools import plot_run, runner  # noqa: E402
+from crush_tools.common import bounded_jobs, claim_folder, fail, free_cores  # noqa: E402
 
 _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
         ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
@@ -206,7 +211,11 @@ def run_threads(jobs):
     to 9.5 us: 214 s, and 32 s with 1 thread each)."""
     if os.environ.get("OMP_NUM_THREADS"):
         return None
-    return max(1, (os.cpu_count() or 1) // max(1, jobs))
+    cores, free = free_cores()
+    if free < cores:  # another process holds cores: a run's threads must not wait on it
+        print(f"crush sweep: {cores - free} of {cores} cores busy with other processes: "
+              f"{max(1, free // max(1, jobs))} thread(s) per run", flush=True)
+    return max(1, free // max(1, jobs))
 
 
 def run_one(exe, base, outdir, sets, threads=None):
@@ -216,7 +225,10 @@ def run_one(exe, base, outdir, sets, threads=None):
     env = dict(os.environ)
     if threads:
         env["OMP_NUM_THREADS"] = str(threads)
-    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    try:
+        p = runner.run(cmd, env=env)
+    except runner.Interrupted:
+        return 130, "interrupted"
     err = ""
     if p.returncode != 0:
         lines = [l for l in p.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
@@ -237,9 +249,100 @@ def metrics_row(outdir):
     por = s.get("porosity_profile", {})
     if por:
         row["mean_final_porosity"] = next(iter(por.values())).get("mean", "")
+    elif s.get("specimen_porosity"):  # a grain bed: its porosity at the end (grain area / enclosed area)
+        row["mean_final_porosity"] = next(iter(s["specimen_porosity"].values())).get("final", "")
     row["wall_seconds"] = s.get("wall_seconds", "")
     row["cycles"] = s.get("cycles", "")
     return row
+
+
+def plot_metrics(out, s, tasks, gauges):
+    """The paper's sensitivity figures: each gauge's onset and plateau against the swept value, the
+    ensemble's mean with +-1 sigma error bars (n - 1) where a point has several packings."""
+    import numpy as np
+    import matplotlib.pyplot as plt
+    panels = [(f"{g}_{m}", g, m) for m in ("onset_us", "plateau_m_per_s") for g in gauges]
+    numeric = not s.get("cases")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    drew = False
+    for k, (col, g, m) in enumerate(panels):
+        ax = axes[0 if m == "onset_us" else 1]
+        xs, ys, es, labels = [], [], [], []
+        for i, v in enumerate(s["values"]):
+            vals = [float(t["metrics"][col]) for t in tasks
+                    if t["index"] == i and t.get("usable") and t["metrics"].get(col) not in ("", None)]
+            if not vals:
+                continue
+            xs.append(v if numeric else i)
+            ys.append(float(np.mean(vals)))
+            es.append(float(np.std(vals, ddof=1)) if len(vals) > 1 else 0.0)
+            labels.append(next(t["label"] for t in tasks if t["index"] == i))
+        if not xs:
+            continue
+        ax.errorbar(xs, ys, yerr=es if any(es) else None, fmt="o-", capsize=3, color=f"C{k % len(gauges)}", label=g)
+        if not numeric:
+            ax.set_xticks(xs)
+            ax.set_xticklabels(labels, rotation=20, fontsize=8)
+        drew = True
+    if not drew:
+        plt.close(fig)
+        return None
+    for ax, what in zip(axes, ("plateau onset (us after impact)", "plateau (m/s)")):
+        ax.set_xlabel(s["label"] if numeric else s["name"])
+        ax.set_ylabel(what)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    ens = any(t.get("seed") is not None for t in tasks)
+    fig.suptitle(f"{s['name']}: metrics against the swept value" + (" (ensemble mean +- 1 sigma)" if ens else ""),
+                 fontsize=10)
+    fig.tight_layout()
+    png = os.path.join(out, f"{s['name']}_metrics.png")
+    fig.savefig(png, dpi=130)
+    plt.close(fig)
+    return png
+
+
+def write_metrics(out, spec, tasks):
+    """sweep_metrics.csv: one row per run; a run the interrupt kept from finishing is 'not run'."""
+    with open(os.path.join(out, "sweep_metrics.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["sweep", "value", "label", "seed", "status", "exit_code", "error"] + METRIC_COLUMNS + ["run_dir"])
+        late = spec.get("accept_failed_after")
+        for t in tasks:
+            if t["rc"] is None:
+                t["usable"], t["metrics"] = False, {c: "" for c in METRIC_COLUMNS}
+                w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"], "not run", "",
+                            t["error"]] + ["" for _ in METRIC_COLUMNS] + [t["dir"]])
+                continue
+            t["usable"] = t["rc"] == 0
+            if t["rc"] == 3 and late is not None:
+                try:
+                    ft = json.load(open(os.path.join(t["dir"], "summary.json"))).get("final_time") or 0.0
+                except (OSError, ValueError):
+                    ft = 0.0
+                if ft >= float(late):
+                    t["usable"] = True
+                    t["error"] = f"failed at t = {ft:.3f} us, after {late} us: metrics kept ({t['error']})"
+            m = metrics_row(t["dir"]) if t["usable"] else {c: "" for c in METRIC_COLUMNS}
+            t["metrics"] = m
+            w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"],
+                        "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]
+                       + [m[c] for c in METRIC_COLUMNS] + [t["dir"]])
+
+
+def check_first_points(exe, base, spec_path, sweeps, tasks):
+    """`crush check` on the first point of every sweep: a key the deck refuses (a typo in `set`)
+    stops the sweep here, naming it, rather than failing every run."""
+    for s in sweeps:
+        t = next(t for t in tasks if t["sweep"] == s["name"])
+        cmd = [exe, "check", base]
+        for k, v in t["sets"].items():
+            cmd += ["--set", f"{k}={v}"]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            lines = [l for l in p.stderr.splitlines() if l.strip()]
+            fail("crush sweep", f"{spec_path}: sweep '{s['name']}': the deck refuses its first point "
+                                f"({t['label']}): {lines[-1] if lines else 'exit ' + str(p.returncode)}")
 
 
 def write_summary(out, sweeps, tasks):
@@ -303,7 +406,7 @@ def plot_bands(out, s, tasks, gauges):
     ax.set_title(f"{s['name']}: ensemble mean +- 1 sigma; " +
                  ", ".join(f"{g} {names[styles[j % 4]]}" for j, g in enumerate(gauges)), fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     fig.tight_layout()
     png = os.path.join(out, f"{s['name']}_bands.png")
     fig.savefig(png, dpi=130)
@@ -344,6 +447,8 @@ def main():
                     d += f"_seed{seed}"
                 tasks.append(dict(sweep=s["name"], index=i, value=v, label=label, sets=st, seed=seed, dir=d))
     threads = run_threads(jobs)
+    if not a.no_run:
+        check_first_points(a.crush, base, a.spec, sweeps, tasks)
     print(f"crush sweep: {len(tasks)} runs of {base}"
           + (f" ({len(seeds)} packings per point)" if seeds else "") + f", {jobs} at a time"
           + (f", {threads} thread{'s' if threads > 1 else ''} each" if threads else "") + f", into {out}", flush=True)
@@ -353,34 +458,33 @@ def main():
         except (OSError, ValueError):
             return 1, "no run"
         return {"completed": (0, ""), "failed": (3, "failed")}.get(st, (1, st or "?"))
-    with cf.ThreadPoolExecutor(max_workers=jobs) as pool:
+    runner.on_sigterm()
+    for t in tasks:
+        t["rc"], t["error"] = None, "not run (interrupted)"
+    pool = cf.ThreadPoolExecutor(max_workers=jobs)
+    try:
         futs = {(pool.submit(existing, t) if a.no_run else pool.submit(run_one, a.crush, base, t["dir"], t["sets"], threads)): t
                 for t in tasks}
+        done = 0
         for f in cf.as_completed(futs):
             t = futs[f]
             t["rc"], t["error"] = f.result()
+            done += 1
             status = "ok" if t["rc"] == 0 else f"FAILED ({t['error']})"
             seed = f" seed {t['seed']}" if t["seed"] is not None else ""
-            print(f"  {t['sweep']} {t['value']:g}{seed}: {status}", flush=True)
-    with open(os.path.join(out, "sweep_metrics.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["sweep", "value", "label", "seed", "status", "exit_code", "error"] + METRIC_COLUMNS + ["run_dir"])
-        late = spec.get("accept_failed_after")
+            print(f"  [{done}/{len(tasks)}] {t['sweep']} {t['value']:g}{seed}: {status}", flush=True)
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)
+        runner.end_children()
         for t in tasks:
-            t["usable"] = t["rc"] == 0
-            if t["rc"] == 3 and late is not None:
-                try:
-                    ft = json.load(open(os.path.join(t["dir"], "summary.json"))).get("final_time") or 0.0
-                except (OSError, ValueError):
-                    ft = 0.0
-                if ft >= float(late):
-                    t["usable"] = True
-                    t["error"] = f"failed at t = {ft:.3f} us, after {late} us: metrics kept ({t['error']})"
-            m = metrics_row(t["dir"]) if t["usable"] else {c: "" for c in METRIC_COLUMNS}
-            t["metrics"] = m
-            w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"],
-                        "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]
-                       + [m[c] for c in METRIC_COLUMNS] + [t["dir"]])
+            if t["rc"] == 130:
+                t["rc"], t["error"] = None, "ended by the interrupt"
+        finished = [t for t in tasks if t["rc"] is not None]
+        write_metrics(out, spec, tasks)
+        runner.interrupted("crush sweep", f"{len(finished)} of {len(tasks)} runs finished; their metrics are in "
+                                          f"{os.path.join(out, 'sweep_metrics.csv')} (the others: 'not run')")
+    pool.shutdown()
+    write_metrics(out, spec, tasks)
     if seeds:
         write_summary(out, sweeps, tasks)
         for s in sweeps:
@@ -389,6 +493,10 @@ def main():
             if png:
                 print(f"crush sweep: {png}")
     for s in sweeps:
+        png = plot_metrics(out, s, [t for t in tasks if t["sweep"] == s["name"]],
+                           spec.get("gauges") or ["input", "transmitted"])
+        if png:
+            print(f"crush sweep: {png}")
         ok = [t for t in tasks if t["sweep"] == s["name"] and t["rc"] == 0]
         if ok:
             png = plot_run.plot_gauges([t["dir"] for t in ok], [t["label"] for t in ok],
