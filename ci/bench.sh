@@ -10,6 +10,8 @@
 # only the flagged ones) before the comparison is final: a phase of the VM that hit one benchmark
 # passes, a real regression stays below. Only the final comparison stores (--store) or fails.
 # (the default filter leaves out BM_Case_SugarMesoscale, ~4 min a round: --filter BM_ runs it too)
+# Before every round the load of other processes is read: a round on a busy machine is reported,
+# and the script stores nothing and exits 3.
 # usage: bash ci/bench.sh [--filter REGEX] [--out DIR] [--min-time S] [--rounds N] [--confirm N] [--store]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -33,8 +35,20 @@ bench_run() {  # THREADS FILTER OUT.json
   OMP_NUM_THREADS=$1 OMP_PROC_BIND=spread OMP_PLACES=threads ./build/openmp/benchmarks/crush_bench \
     --benchmark_filter="$2" --benchmark_min_time="$mt" --benchmark_out="$3" --benchmark_out_format=json >/dev/null
 }
+# A figure measured while another process holds a core is not this machine's speed (a 2-thread
+# run waits on the busy core at every barrier): the load of other processes is read before each
+# round, and a busy round is said, written into busy.txt, and keeps --store from storing.
+rm -f "$out/busy.txt"
+others_load() {  # the cores' worth of CPU other processes use over 0.5 s
+  /usr/bin/python3 -c 'import sys; sys.path.insert(0, "tools"); from crush_tools.common import free_cores; c, f = free_cores(0.5); print(c - f)'
+}
 for r in $(seq "$rounds"); do
   for t in 1 2; do
+    busy=$(others_load)
+    if [ "$busy" != 0 ]; then
+      echo "[crush bench] WARNING: $busy of $(nproc) cores busy with other processes before round $r ($t thread(s)): its figures are not this machine's" | tee -a "$out/busy.txt"
+      uptime | tee -a "$out/busy.txt"
+    fi
     echo "[crush bench] round $r of $rounds, $t thread(s)"
     bench_run "$t" "$filter" "$out/bench_t${t}_r$r.json"
   done
@@ -62,4 +76,9 @@ if [ "$confirm" -gt 0 ] &&
   done
 fi
 /usr/bin/python3 benchmarks/report.py "$out/bench_t1.json" "$out/bench_t2.json"
+if [ -s "$out/busy.txt" ]; then
+  echo "[crush bench] MEASURED ON A BUSY MACHINE (see $out/busy.txt): not stored, not a regression verdict"
+  [ -z "$store" ] || echo "[crush bench] --store refused: rerun on an idle machine"
+  exit 3
+fi
 /usr/bin/python3 benchmarks/track.py "$out/bench_t1.json" "$out/bench_t2.json" $store

@@ -105,6 +105,12 @@ add_test(NAME Output.XdmfTimeSeries
 add_test(NAME Cli.ToolInterruptEndsRunsAndKeepsResults
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_tool_interrupt.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/tool_interrupt)
+# Sweeps and calibrations through a real single-node Slurm (ci/slurm-local.sh): the local bytes,
+# scancel and resubmission, SIGINT and resume, the folder lock.
+add_test(NAME Slurm.SweepAndCalibrateMatchLocalAndResume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_slurm.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/slurm)
+set_tests_properties(Slurm.SweepAndCalibrateMatchLocalAndResume PROPERTIES RUN_SERIAL TRUE)
 # The specimen porosity of a grain bed against an independent computation from the snapshots.
 add_test(NAME Output.SpecimenPorosityFromGrainAreas
          COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_specimen_porosity.py $<TARGET_FILE:crush>

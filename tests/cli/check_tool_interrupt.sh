@@ -32,8 +32,13 @@ interrupt() {  # NAME OUT WAIT_FOR_PATTERN CMD...
   grep -q Traceback "$dir/$name.err" && fail "$name: a traceback: $(cat "$dir/$name.err")"
   [ "$(grep -c . "$dir/$name.err")" = 1 ] || fail "$name: not one line on stderr: $(cat "$dir/$name.err")"
   grep -q "interrupted" "$dir/$name.err" || fail "$name: the line does not say interrupted"
-  sleep 0.5
-  if pgrep -f -- "--out $out/runs" >/dev/null; then fail "$name: crush runs left running: $(pgrep -af -- "--out $out/runs")"; fi
+  local left=""
+  for _ in $(seq 30); do  # the tool waited for its runs; allow a process table a moment to catch up
+    left=$(pgrep -af -- "crush run .*--out $out/runs" || true)
+    [ -z "$left" ] && break
+    sleep 0.1
+  done
+  [ -z "$left" ] || fail "$name: crush runs left running: $left"
 }
 interrupt sweep "$dir/sw" "\[1/6\]" "$exe" sweep "$dir/spec.yaml" --out "$dir/sw"
 csv=$dir/sw/sweep_metrics.csv

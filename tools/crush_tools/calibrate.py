@@ -2,7 +2,9 @@
 """crush calibrate: least-squares calibration of deck parameters against run metrics and gauge
 histories, with the uncertainty of each parameter and the combinations the data leave undetermined.
 
-usage: crush calibrate SPEC [--out DIR] [--jobs N] [--keep-runs]   (or: calibrate.py --crush EXE SPEC ...)
+usage: crush calibrate SPEC [--out DIR] [--jobs N] [--keep-runs]
+                            [--scheduler local|slurm [--partition P] [--account A] [--time-limit T] [--retries N]]
+                            (or: calibrate.py --crush EXE SPEC ...)
 
 SPEC (YAML; every key checked, errors name file:line and the key, exit 2):
   base: ../sugar_continuum.yaml          # the deck, relative to the spec file
@@ -31,6 +33,7 @@ SPEC (YAML; every key checked, errors name file:line and the key, exit 2):
   jobs: 2                                # runs at a time
   profiles: true                         # 1-D profiles of the objective and the 2-D contour
   profile_points: 9
+  scheduler: {type: slurm, partition: batch, time: "00:20:00"}   # optional: as crush sweep's (--scheduler wins)
 
 The optimiser is SciPy's least_squares (trust-region reflective, bounds); the Jacobian is forward
 finite differences in the scaled parameters (log10 or value / |start|), its runs made `jobs` at a
@@ -43,7 +46,8 @@ OUT/profile_<key>.png (the objective along each parameter, the others at their b
 OUT/contour.png (the two most correlated parameters). Runs under OUT/runs/, each kept to what the
 fit reads (summary.json, gauges.csv, the decks; --keep-runs keeps snapshots, checkpoints and the
 rest). A progress line follows every run of the profiles and the contour. Ctrl-C (or SIGTERM)
-ends the runs still going, writes iterations.csv so far, and exits 130.
+ends the runs still going, writes iterations.csv so far, and exits 130; the same command with the
+same --out goes on, reading the runs that finished instead of running them again.
 """
 import argparse
 import concurrent.futures as cf
@@ -60,7 +64,7 @@ import numpy as np
 import yaml
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from crush_tools import runner  # noqa: E402
+from crush_tools import runner, scheduler  # noqa: E402
 from crush_tools.common import bounded_jobs, claim_folder  # noqa: E402
 
 PENALTY = 100.0  # residual (in sigma) of every target of a failed run
@@ -109,7 +113,7 @@ class Spec:
         if not isinstance(d, dict):
             self.fail("", "must be a map with keys base, parameters, targets")
         self.keys(d, "", {"base", "set", "parameters", "targets", "priors", "fd_step", "max_iterations", "jobs",
-                          "profiles", "profile_points", "title"}, {"base", "parameters", "targets"})
+                          "profiles", "profile_points", "title", "scheduler"}, {"base", "parameters", "targets"})
         self.base = os.path.normpath(os.path.join(self.dir, self.string(d["base"], "base")))
         if not os.path.exists(self.base):
             self.fail("base", f"the deck {self.base} does not exist")
@@ -203,6 +207,7 @@ class Spec:
             self.fail("fd_step", f"{self.fd_step:g} is not a derivative step (at most 0.2 in the scaled parameter)")
         self.max_iter = self.integer(d.get("max_iterations", 30), "max_iterations", 1, 1000)
         self.jobs = self.integer(d.get("jobs", 2), "jobs", 1, 64)
+        self.scheduler = d.get("scheduler")  # checked by scheduler.options
         self.profiles = bool(d.get("profiles", True))
         self.profile_points = self.integer(d.get("profile_points", 9), "profile_points", 3, 41)
 
@@ -254,6 +259,8 @@ class Model:
         self.lock = threading.Lock()
         self.keep_runs = False
         self.progress = None  # [label, done, total, start time] while a profile or contour runs
+        self.sched = None     # scheduler.Local or scheduler.Slurm
+        self.done = None      # scheduler.Done: the runs finished before in this --out
 
     # scaled <-> natural
     def natural(self, th):
@@ -266,10 +273,9 @@ class Model:
         return np.array([math.log(10.0) * 10.0 ** x if p["scale"] == "log" else abs(p["start"])
                          for x, p in zip(th, self.s.params)])
 
-    def run(self, th, tag):
-        key = tuple(float(x) for x in th)
-        if key in self.cache:
-            return self.cache[key]
+    def task(self, th, tag):
+        """The run of theta: its folder and command line (numbered in the order they are asked for,
+        so the same fit asks for the same runs in the same folders)."""
         with self.lock:
             self.nruns += 1
             d = os.path.join(self.out, "runs", f"{tag}_{self.nruns:04d}")
@@ -278,28 +284,30 @@ class Model:
             cmd += ["--set", f"{k}={v}"]
         for p, v in zip(self.s.params, self.natural(th)):
             cmd += ["--set", f"{p['key']}={v!r}"]
-        env = dict(os.environ)
-        if self.s.jobs > 1 and "OMP_NUM_THREADS" not in env:
-            env["OMP_NUM_THREADS"] = "1"  # jobs runs side by side, one core each (results do not depend on it)
-        pr = runner.run(cmd, env=env)
-        res = dict(dir=d, ok=pr.returncode == 0, error="")
-        if pr.returncode == 2:  # a deck error is the spec's fault: stop, naming it
-            lines = [l for l in pr.stderr.splitlines() if "error" in l]
-            raise SpecError(f"{self.s.path}: a run was refused by the deck: {lines[-1] if lines else pr.stderr.strip()}")
-        if pr.returncode != 0:
-            lines = [l for l in pr.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
-            why = [l for l in lines if "failed" in l.lower() or "error" in l.lower()]
-            res["error"] = (why[0] if why else lines[-1]) if lines else f"exit {pr.returncode}"
+        threads = None
+        if self.s.jobs > 1 and "OMP_NUM_THREADS" not in os.environ:
+            threads = 1  # jobs runs side by side, one core each (results do not depend on it)
+        return dict(dir=d, argv=cmd, threads=threads, key=tuple(float(x) for x in th))
+
+    def finish(self, t, rc, err):
+        res = dict(dir=t["dir"], ok=rc == 0, error="")
+        if rc == 2:  # a deck error is the spec's fault: stop, naming it
+            raise SpecError(f"{self.s.path}: a run was refused by the deck: {err}")
+        if rc != 0:
+            res["error"] = err
         res["r"] = self.residuals(res)
         if not self.keep_runs:
-            self.trim(d)
-        self.cache[key] = res
+            self.trim(t["dir"])
+        self.cache[t["key"]] = res
+        if rc == 0:
+            self.done.record(t, rc, err)
         if self.progress is not None:
-            with self.lock:
-                self.progress[1] += 1
-                label, done, total, t0 = self.progress
+            self.progress[1] += 1
+            label, done, total, t0 = self.progress
             print(f"  {label}: run {done}/{total}  ({self.nruns} runs in all, {time.monotonic() - t0:.0f} s)", flush=True)
-        return res
+
+    def run(self, th, tag):
+        return self.batch([th], tag)[0]
 
     @staticmethod
     def trim(d):
@@ -369,18 +377,27 @@ class Model:
         return np.array([(v[p["key"]] - p["mean"]) / p["sigma"] for p in self.s.priors])
 
     def batch(self, thetas, tag, label=None):
+        """The runs of every theta not run yet, through the scheduler (local: `jobs` at a time;
+        slurm: one job array); a run finished before with the same command is read, not redone."""
+        keys = [tuple(float(x) for x in th) for th in thetas]
+        todo, seen = [], set()
+        for th, k in zip(thetas, keys):
+            if k in self.cache or k in seen:
+                continue
+            seen.add(k)
+            t = self.task(th, tag)
+            if self.done.lookup(t) is not None:
+                self.finish(t, 0, "")
+            else:
+                todo.append(t)
         if label:  # a progress line per run
-            self.progress = [label, 0, sum(1 for th in thetas if tuple(float(x) for x in th) not in self.cache),
-                             time.monotonic()]
-        pool = cf.ThreadPoolExecutor(max_workers=self.s.jobs)
+            self.progress = [label, 0, len(todo), time.monotonic()]
         try:
-            return list(pool.map(lambda th: self.run(th, tag), thetas))
-        except BaseException:  # an interrupt: the children first, or the workers would wait on them
-            runner.end_children()
-            raise
+            if todo:
+                self.sched.run(todo, self.finish)
         finally:
-            pool.shutdown(wait=False, cancel_futures=True)
             self.progress = None
+        return [self.cache[k] for k in keys]
 
 
 # ------------------------------------------------------------------ the fit ---------------------
@@ -469,6 +486,7 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--no-plots", action="store_true")
+    scheduler.add_arguments(ap)
     ap.add_argument("--keep-runs", action="store_true",
                     help="keep every run's snapshots, checkpoints and histories (default: only what the fit reads)")
     a = ap.parse_args()
@@ -488,6 +506,10 @@ def main():
         return 2
     model = Model(spec, a.crush, out)
     model.keep_runs = a.keep_runs
+    kind, sopts = scheduler.options(a, spec.scheduler, "crush calibrate", a.spec)
+    lock = scheduler.Lock("crush calibrate", out)  # noqa: F841  (held until the calibration ends)
+    model.done = scheduler.Done(out)
+    model.sched = scheduler.make("crush calibrate", kind, out, spec.jobs, sopts)
     runner.on_sigterm()
     try:
         return calibrate(a, spec, model, out)
@@ -512,7 +534,9 @@ def write_iterations(out, keys, log):
 def in_words(comb, short, scale):
     """A combination of scaled parameters in words: '1.00 log10(P_c) - 0.52 log10(G)'."""
     terms = []
-    for k, c in sorted(comb.items(), key=lambda kv: -abs(kv[1])):
+    lead = max(comb.values(), key=abs) if comb else 1.0
+    sign = -1.0 if lead < 0 else 1.0  # a direction's sign is arbitrary: lead with a positive term
+    for k, c in sorted(((k, sign * c) for k, c in comb.items()), key=lambda kv: -abs(kv[1])):
         name = f"log10({short[k]})" if scale[k] == "log" else f"{short[k]}/|start|"
         terms.append(("- " if c < 0 else "+ ") + f"{abs(c):.2f} {name}")
     text = " ".join(terms)
@@ -606,7 +630,7 @@ def calibrate(a, spec, model, out):
         correlation=[[fin(x) for x in row] for row in an["corr"]], parameter_order=keys,
         singular_values=[float(s) for s in an["sv"]], determined_combinations=an["determined"],
         undetermined=an["undetermined"],
-        best_run=best_run["dir"], best_run_ok=best_run["ok"],
+        best_run=os.path.relpath(best_run["dir"], out), best_run_ok=best_run["ok"],
         targets=[dict(name=t["name"], value=(None if t["kind"] == "history" else t["value"]),
                       sigma=t["sigma"], fitted=(None if v is None or t["kind"] == "history" else float(v)))
                  for t, v in zip(spec.targets, best_run["values"])])

@@ -35,7 +35,7 @@ def main():
     print("| tau (us) | rise 10-90% (us) | arrival (us) | onset (us) | plateau window (m/s) | u at 6.33 us (m/s) | early peak (m/s) | late state 11-12 us (m/s) |")
     print("|---|---|---|---|---|---|---|---|")
     for i, r in enumerate(rows):
-        g = np.genfromtxt(os.path.join(r["run_dir"], "gauges.csv"), delimiter=",", names=True)
+        g = np.genfromtxt(os.path.join(a.sweep_dir, r["run_dir"], "gauges.csv"), delimiter=",", names=True)
         t, u = g["time"], g["transmitted_u"] * 1e4
         late = u[(t >= 11.0) & (t <= 12.0)].mean() if t[-1] >= 12.0 else float("nan")
         arr = float(r["transmitted_arrival_us"])

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """crush sweep: run a base deck over values of deck keys, two runs at a time.
 
-usage: crush sweep SPEC [--jobs N] [--out DIR]      (or: sweep.py --crush EXE SPEC ...)
+usage: crush sweep SPEC [--jobs N] [--out DIR] [--scheduler local|slurm [--partition P] [--account A]
+                        [--time-limit T] [--retries N]]      (or: sweep.py --crush EXE SPEC ...)
 
 SPEC (YAML):
   base: ../sugar_continuum.yaml      # relative to the spec file
@@ -22,7 +23,17 @@ SPEC (YAML):
   gauges: [transmitted_line]         # optional: the gauges of the band plots (default input, transmitted)
   accept_failed_after: 9.5           # optional (us): a run that fails (exit 3) after this time still gives
                                      # its metrics (they need only the record before it); its row says so
-Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error),
+  scheduler:                         # optional: where the runs run (the --scheduler flags win)
+    type: slurm                      # local (default: `jobs` at a time here) | slurm (an sbatch job array)
+    partition: batch                 # slurm: --partition, --account, --time of every task
+    account: myproject
+    time: "00:30:00"
+    sbatch: ["--qos=normal"]         # slurm: further #SBATCH lines
+    retries: 2                       # slurm: a task Slurm ended (scancel, a time limit) is submitted again
+Rerun with the same --out to go on: a run that finished with the same command is never redone
+(OUT/runs_done.json); a second sweep into an OUT another one is writing is refused (OUT/.crush_lock).
+Writes OUT/sweep_metrics.csv (one row of metrics per run; a failed run is a row with its error; its
+run_dir relative to OUT; the same bytes whichever scheduler ran them), OUT/sweep_timings.csv (each run's wall seconds),
 OUT/<name>_overlay.png (the gauge histories of every run of that sweep) and, with an ensemble,
 OUT/sweep_summary.csv (per point: runs ok, mean, std, min, max of every metric) and
 OUT/<name>_bands.png (per point the ensemble's mean gauge history with a +-1 sigma band), and
@@ -48,7 +59,7 @@ import yaml
 
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from crush_tools import plot_run, runner  # noqa: E402
+from crush_tools import plot_run, runner, scheduler  # noqa: E402
 from crush_tools.common import bounded_jobs, claim_folder, fail, free_cores  # noqa: E402
 
 _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
@@ -105,7 +116,8 @@ def load_spec(path):
         fail(path, f"cannot read the spec: {e}")
     if not isinstance(spec, dict):
         fail(path, "must be a map with keys base, sweeps (and optionally jobs, out)")
-    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title", "set", "ensemble", "gauges", "accept_failed_after"}
+    unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title", "set", "ensemble", "gauges", "accept_failed_after",
+                         "scheduler"}
     if unknown:
         fail(path, f"unknown key(s): {', '.join(sorted(unknown))}")
     if "base" not in spec or "sweeps" not in spec:
@@ -201,7 +213,7 @@ METRIC_COLUMNS = ["input_arrival_us", "input_onset_us", "input_plateau_m_per_s",
                   "input_line_onset_us", "input_line_plateau_m_per_s", "transmitted_line_arrival_us",
                   "transmitted_line_onset_us", "transmitted_line_plateau_m_per_s",
                   "transmitted_line_pre_arrival_rms_m_per_s", "input_rise_10_90_us", "transmitted_rise_10_90_us",
-                  "mean_final_porosity", "wall_seconds", "cycles"]
+                  "mean_final_porosity", "cycles"]
 
 
 def run_threads(jobs):
@@ -216,24 +228,6 @@ def run_threads(jobs):
         print(f"crush sweep: {cores - free} of {cores} cores busy with other processes: "
               f"{max(1, free // max(1, jobs))} thread(s) per run", flush=True)
     return max(1, free // max(1, jobs))
-
-
-def run_one(exe, base, outdir, sets, threads=None):
-    cmd = [exe, "run", base, "--out", outdir, "--quiet"]
-    for k, v in sets.items():
-        cmd += ["--set", f"{k}={v}"]
-    env = dict(os.environ)
-    if threads:
-        env["OMP_NUM_THREADS"] = str(threads)
-    try:
-        p = runner.run(cmd, env=env)
-    except runner.Interrupted:
-        return 130, "interrupted"
-    err = ""
-    if p.returncode != 0:
-        lines = [l for l in p.stderr.splitlines() if l.strip() and "Kokkos" not in l and "OMP_" not in l]
-        err = lines[-1] if lines else f"exit {p.returncode}"
-    return p.returncode, err
 
 
 def metrics_row(outdir):
@@ -251,7 +245,6 @@ def metrics_row(outdir):
         row["mean_final_porosity"] = next(iter(por.values())).get("mean", "")
     elif s.get("specimen_porosity"):  # a grain bed: its porosity at the end (grain area / enclosed area)
         row["mean_final_porosity"] = next(iter(s["specimen_porosity"].values())).get("final", "")
-    row["wall_seconds"] = s.get("wall_seconds", "")
     row["cycles"] = s.get("cycles", "")
     return row
 
@@ -312,7 +305,7 @@ def write_metrics(out, spec, tasks):
             if t["rc"] is None:
                 t["usable"], t["metrics"] = False, {c: "" for c in METRIC_COLUMNS}
                 w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"], "not run", "",
-                            t["error"]] + ["" for _ in METRIC_COLUMNS] + [t["dir"]])
+                            t["error"]] + ["" for _ in METRIC_COLUMNS] + [os.path.relpath(t["dir"], out)])
                 continue
             t["usable"] = t["rc"] == 0
             if t["rc"] == 3 and late is not None:
@@ -327,7 +320,21 @@ def write_metrics(out, spec, tasks):
             t["metrics"] = m
             w.writerow([t["sweep"], t["value"], t["label"], "" if t["seed"] is None else t["seed"],
                         "ok" if t["rc"] == 0 else "failed", t["rc"], t["error"]]
-                       + [m[c] for c in METRIC_COLUMNS] + [t["dir"]])
+                       + [m[c] for c in METRIC_COLUMNS] + [os.path.relpath(t["dir"], out)])
+
+
+def write_timings(out, tasks):
+    """sweep_timings.csv: each run's wall seconds and threads (apart from the metrics, which are the
+    same whichever scheduler ran them)."""
+    with open(os.path.join(out, "sweep_timings.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["run_dir", "wall_seconds", "threads"])
+        for t in tasks:
+            try:
+                s = json.load(open(os.path.join(t["dir"], "summary.json")))
+            except (OSError, ValueError):
+                s = {}
+            w.writerow([os.path.relpath(t["dir"], out), s.get("wall_seconds", ""), s.get("threads", "")])
 
 
 def check_first_points(exe, base, spec_path, sweeps, tasks):
@@ -421,6 +428,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--out", default=None)
     ap.add_argument("--no-run", action="store_true", help="only redo the tables and plots from the runs already in OUT")
+    scheduler.add_arguments(ap)
     a = ap.parse_args()
     spec, base, sweeps = load_spec(a.spec)
     out = a.out or spec.get("out") or os.path.join("runs", "sweeps", os.path.splitext(os.path.basename(a.spec))[0])
@@ -459,32 +467,49 @@ def main():
             return 1, "no run"
         return {"completed": (0, ""), "failed": (3, "failed")}.get(st, (1, st or "?"))
     runner.on_sigterm()
+    kind, sopts = scheduler.options(a, spec.get("scheduler"), "crush sweep", a.spec)
+    lock = scheduler.Lock("crush sweep", out)  # noqa: F841  (held until the sweep ends)
+    done_runs = scheduler.Done(out)
     for t in tasks:
         t["rc"], t["error"] = None, "not run (interrupted)"
-    pool = cf.ThreadPoolExecutor(max_workers=jobs)
+        t["argv"] = [a.crush, "run", base, "--out", t["dir"], "--quiet"] + [x for k, v in t["sets"].items()
+                                                                          for x in ("--set", f"{k}={v}")]
+        t["threads"] = threads
+    counter = [0]
+
+    def finished(t, rc, err):
+        t["rc"], t["error"] = rc, err
+        counter[0] += 1
+        if rc == 0:
+            done_runs.record(t, rc, err)
+        status = "ok" if rc == 0 else f"FAILED ({err})"
+        seed = f" seed {t['seed']}" if t["seed"] is not None else ""
+        print(f"  [{counter[0]}/{len(tasks)}] {t['sweep']} {t['value']:g}{seed}: {status}", flush=True)
+    todo = []
+    for t in tasks:
+        if a.no_run:
+            finished(t, *existing(t))
+        elif done_runs.lookup(t) is not None:  # finished before, same command: never run again
+            finished(t, 0, "")
+        else:
+            todo.append(t)
+    if len(todo) < len(tasks):
+        print(f"crush sweep: {len(tasks) - len(todo)} runs finished before; {len(todo)} to run", flush=True)
     try:
-        futs = {(pool.submit(existing, t) if a.no_run else pool.submit(run_one, a.crush, base, t["dir"], t["sets"], threads)): t
-                for t in tasks}
-        done = 0
-        for f in cf.as_completed(futs):
-            t = futs[f]
-            t["rc"], t["error"] = f.result()
-            done += 1
-            status = "ok" if t["rc"] == 0 else f"FAILED ({t['error']})"
-            seed = f" seed {t['seed']}" if t["seed"] is not None else ""
-            print(f"  [{done}/{len(tasks)}] {t['sweep']} {t['value']:g}{seed}: {status}", flush=True)
+        if todo:
+            scheduler.make("crush sweep", kind, out, jobs, sopts).run(todo, finished)
     except KeyboardInterrupt:
-        pool.shutdown(wait=False, cancel_futures=True)
         runner.end_children()
         for t in tasks:
             if t["rc"] == 130:
                 t["rc"], t["error"] = None, "ended by the interrupt"
-        finished = [t for t in tasks if t["rc"] is not None]
+        done = [t for t in tasks if t["rc"] is not None]
         write_metrics(out, spec, tasks)
-        runner.interrupted("crush sweep", f"{len(finished)} of {len(tasks)} runs finished; their metrics are in "
-                                          f"{os.path.join(out, 'sweep_metrics.csv')} (the others: 'not run')")
-    pool.shutdown()
+        runner.interrupted("crush sweep", f"{len(done)} of {len(tasks)} runs finished; their metrics are in "
+                                          f"{os.path.join(out, 'sweep_metrics.csv')} (the others: 'not run'); "
+                                          f"the same command goes on from there")
     write_metrics(out, spec, tasks)
+    write_timings(out, tasks)
     if seeds:
         write_summary(out, sweeps, tasks)
         for s in sweeps:
