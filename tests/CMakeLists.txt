@@ -111,6 +111,10 @@ add_test(NAME Slurm.SweepAndCalibrateMatchLocalAndResume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_slurm.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/slurm)
 set_tests_properties(Slurm.SweepAndCalibrateMatchLocalAndResume PROPERTIES RUN_SERIAL TRUE)
+# The Python commands on bad input: exit 2 naming the file and key, never a traceback or a hang.
+add_test(NAME Cli.ToolInputErrorsExitTwo
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_tool_input.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/tool_input)
 # The specimen porosity of a grain bed against an independent computation from the snapshots.
 add_test(NAME Output.SpecimenPorosityFromGrainAreas
          COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_specimen_porosity.py $<TARGET_FILE:crush>

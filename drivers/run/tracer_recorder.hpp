@@ -19,9 +19,10 @@ class TracerRecorder {
   void finish(const Mesh& m, const ZoneState& zs, double t);
   const std::vector<TracerHistory>& history() const { return hist_; }
   void restore(const std::vector<TracerHistory>& h) { hist_ = h; }
+  // one sample of tracer i (public: CUDA's extended lambdas may not live in private members)
+  void sample(size_t i, const Mesh& m, const ZoneState& zs, double t);
 
  private:
-  void sample(size_t i, const Mesh& m, const ZoneState& zs, double t);
   const Problem& P_;
   std::vector<View1<int>> index_;
   View1<Real> buf_;

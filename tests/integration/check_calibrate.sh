@@ -124,8 +124,13 @@ PY
 # (every run stops with exit 3: a porous solve held to 1 iteration cannot converge)
 spec penalty "$arr" "$plat"
 sed -i 's/time.end: 4.5}/time.end: 4.5, materials.sugar.porous.menikoff_kober.max_iterations: 1, materials.sugar.porous.menikoff_kober.tolerance: 1.0e-15}/' penalty.yaml
-"$exe" calibrate penalty.yaml --out penalty.out --no-plots > penalty.log 2>&1 || { tail -3 penalty.log; bad "penalty: calibrate crashed (exit $?)"; }
+# every run fails here: each is a penalty (never a crash), and with no run succeeding nothing is
+# fitted: exit 3, "converged": false, the reason said
+"$exe" calibrate penalty.yaml --out penalty.out --no-plots > penalty.log 2>&1; rc=$?
+[ $rc = 3 ] && grep -q "no run succeeded" penalty.log || { tail -3 penalty.log; bad "penalty: exit $rc, not 3 with 'no run succeeded'"; }
 grep -q "penalty)" penalty.log && [ -f penalty.out/calibration.json ] || bad "penalty: no penalty reported"
+/usr/bin/python3 -c "import json,sys; d=json.load(open('penalty.out/calibration.json')); sys.exit(d['converged'] is not False)" \
+  || bad "penalty: calibration.json says converged with no run succeeding"
 echo "penalty: $(grep -m1 'penalty)' penalty.log)"
 # ---- 4. bad specs ----
 check_bad() {  # name expected-text

@@ -65,7 +65,7 @@ import yaml
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from crush_tools import runner, scheduler  # noqa: E402
-from crush_tools.common import bounded_jobs, claim_folder  # noqa: E402
+from crush_tools.common import bounded_jobs, claim_folder, load_spec_yaml, read_spec_text  # noqa: E402
 
 PENALTY = 100.0  # residual (in sigma) of every target of a failed run
 CURRENT = {}  # the fit in progress (out, keys, iteration log): what an interrupt writes
@@ -78,11 +78,10 @@ class SpecError(Exception):
 
 def compose_lines(path):
     """The spec as Python data, and the line of every key path ('a.b[0].c' -> line)."""
+    text = read_spec_text("crush calibrate", path)  # a regular file of at most 16 MB, UTF-8
+    data = load_spec_yaml("crush calibrate", path)  # exit 2 on a key given twice
     try:
-        text = open(path, encoding="utf-8").read()
-        data, node = yaml.safe_load(text), yaml.compose(text)
-    except (OSError, UnicodeDecodeError) as e:
-        raise SpecError(f"{path}: cannot read the spec: {e}")
+        node = yaml.compose(text)
     except yaml.YAMLError as e:
         raise SpecError(f"{path}: not valid YAML: {e}")
     if node is None:
@@ -167,6 +166,10 @@ class Spec:
                     self.fail(f"{w}.history", f"cannot read {f} as CSV (time, velocity): {e}")
                 if ref.shape[1] < 2 or ref.shape[0] < 2:
                     self.fail(f"{w}.history", f"{f}: needs columns time, velocity and two rows or more")
+                bad = np.nonzero(~np.isfinite(ref[:, :2]).all(axis=1))[0]
+                if bad.size:
+                    self.fail(f"{w}.history", f"{f}:{int(bad[0]) + 2}: a value that is not a finite number "
+                                              f"({', '.join(str(x) for x in ref[bad[0], :2])})")
                 units = t.get("units", "cm/us")
                 if units not in ("cm/us", "m/s"):
                     self.fail(f"{w}.units", f"'{units}': cm/us or m/s")
@@ -508,11 +511,19 @@ def main():
     model.keep_runs = a.keep_runs
     kind, sopts = scheduler.options(a, spec.scheduler, "crush calibrate", a.spec)
     lock = scheduler.Lock("crush calibrate", out)  # noqa: F841  (held until the calibration ends)
+    for stale in ("calibration.json", "residuals.csv", "iterations.csv"):  # a previous fit's results
+        try:  # (crush's own files in crush's folder): never left beside runs they no longer describe
+            os.remove(os.path.join(out, stale))
+        except OSError:
+            pass
     model.done = scheduler.Done(out)
     model.sched = scheduler.make("crush calibrate", kind, out, spec.jobs, sopts)
     runner.on_sigterm()
     try:
         return calibrate(a, spec, model, out)
+    except OSError as e:  # a result that cannot be written: the file and the reason
+        print(f"crush calibrate: error: cannot write {e.filename or out}: {e.strerror or e}", file=sys.stderr)
+        return 6
     except (KeyboardInterrupt, runner.Interrupted):
         runner.end_children()
         if CURRENT.get("log") is not None:
@@ -522,6 +533,15 @@ def main():
                 model.trim(os.path.join(out, "runs", d))
         runner.interrupted("crush calibrate", f"after {model.nruns} runs; the iterations so far are in "
                                               f"{os.path.join(out, 'iterations.csv')}")
+
+
+def write_atomic(path, text):
+    """Write a result through a temporary beside it, renamed into place: a full disk or a crash
+    leaves the previous file whole."""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
 
 
 def write_iterations(out, keys, log):
@@ -603,6 +623,14 @@ def calibrate(a, spec, model, out):
         return J
 
     try:
+        # the start point first (the fit's own first evaluation, cached): a target its completed run
+        # has no value for is the spec's mistake (a misspelt metric or gauge), not a penalty to fit
+        first = model.run(np.clip(th0, lo, hi), "eval")
+        if first["ok"]:
+            miss = [t["name"] for t, v in zip(spec.targets, first["values"]) if v is None]
+            if miss:
+                raise SpecError(f"{spec.path}: the start point's run ({first['dir']}) completed but has no value for "
+                                f"the target(s) {', '.join(miss)}: a misspelt metric or gauge name?")
         fit = least_squares(fun, np.clip(th0, lo, hi), jac=jac, bounds=(lo, hi), method="trf", x_scale=1.0,
                             max_nfev=spec.max_iter, xtol=1e-6, ftol=1e-8, gtol=1e-8)
     except SpecError as e:
@@ -634,7 +662,10 @@ def calibrate(a, spec, model, out):
         targets=[dict(name=t["name"], value=(None if t["kind"] == "history" else t["value"]),
                       sigma=t["sigma"], fitted=(None if v is None or t["kind"] == "history" else float(v)))
                  for t, v in zip(spec.targets, best_run["values"])])
-    json.dump(result, open(os.path.join(out, "calibration.json"), "w"), indent=1)
+    any_ok = any(r["ok"] for r in model.cache.values())
+    if not any_ok:  # every run failed: nothing was fitted
+        result["converged"], result["status"] = False, "no run succeeded: every evaluation was a penalty"
+    write_atomic(os.path.join(out, "calibration.json"), json.dumps(result, indent=1))
     with open(os.path.join(out, "residuals.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["target", "time_us", "target_value", "model_value", "sigma", "residual_sigma"])
@@ -672,8 +703,12 @@ def calibrate(a, spec, model, out):
         from crush_tools import plot_calibration
         plot_calibration.plot_all(model, spec, out, th, an, lo, hi, fun, keys, short)
     print(f"crush calibrate: {os.path.join(out, 'calibration.json')}")
+    if not any_ok:
+        print("crush calibrate: error: no run succeeded (every evaluation failed): nothing was fitted", file=sys.stderr)
+        return 3
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from crush_tools.common import run_main
+    run_main("crush calibrate", main)

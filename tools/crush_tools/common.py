@@ -93,3 +93,98 @@ def free_cores(seconds=0.2):
         return len(mine), len(mine)
     others = (b1 - b0) / ((t1 - t0) / len(mine))
     return len(mine), max(1, int(len(mine) - others + 0.5))
+
+
+def read_spec_text(tool, path, limit=16 << 20):
+    """A spec file's text: a regular file (not a FIFO, a device or /dev/zero) of at most `limit`
+    bytes, in UTF-8; anything else is exit 2 naming the file and why."""
+    import stat
+    try:
+        st = os.stat(path)
+    except OSError as e:
+        fail(tool, f"{path}: cannot read the spec: {e.strerror or e}")
+    if not stat.S_ISREG(st.st_mode):
+        fail(tool, f"{path}: not a regular file (a spec is a YAML file)")
+    if st.st_size > limit:
+        fail(tool, f"{path}: {st.st_size} bytes: a spec is at most {limit >> 20} MB")
+    try:
+        with open(path, "rb") as f:
+            raw = f.read(limit + 1)
+    except OSError as e:
+        fail(tool, f"{path}: cannot read the spec: {e.strerror or e}")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = raw[:e.start].count(b"\n") + 1
+        fail(tool, f"{path}:{line}: not UTF-8 text (byte {e.start})")
+
+
+def load_spec_yaml(tool, path):
+    """A spec's YAML, as PyYAML's safe loader reads it, except that a key given twice in one map is
+    exit 2 at file:line (as decks are), and so is anything that is not YAML."""
+    import yaml
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    def mapping(loader, node, deep=False):
+        seen = {}
+        for k, _ in node.value:
+            key = loader.construct_object(k, deep=deep)
+            try:
+                hash(key)
+            except TypeError:
+                fail(tool, f"{path}:{k.start_mark.line + 1}: a map key must be a plain value")
+            if key in seen:
+                fail(tool, f"{path}:{k.start_mark.line + 1}: key '{key}' given twice in one map "
+                           f"(first at line {seen[key]})")
+            seen[key] = k.start_mark.line + 1
+        return loader.construct_mapping(node, deep=deep)
+    Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, mapping)
+    text = read_spec_text(tool, path)
+    try:
+        return yaml.load(text, Loader=Loader)
+    except yaml.YAMLError as e:
+        fail(tool, f"{path}: not a YAML spec: {str(e).splitlines()[0] if str(e) else e}")
+    except (RecursionError, MemoryError):
+        fail(tool, f"{path}: nested too deeply or too large to read")
+
+
+def check_snapshot(h, path, tool):
+    """A crush snapshot's shapes before anything large is read: coordinates (N, 2), connectivity
+    (Z, 4) with every id in [0, N), every other dataset N or Z long (or small); exit 2 naming the file
+    otherwise (a crafted or truncated file must not make a reader allocate gigabytes or index wild)."""
+    import numpy as np
+    try:
+        c, q = h["coordinates"], h["connectivity"]
+    except KeyError as e:
+        fail(tool, f"{path}: not a crush snapshot (no {e})")
+    if len(c.shape) != 2 or c.shape[1] != 2 or len(q.shape) != 2 or q.shape[1] != 4:
+        fail(tool, f"{path}: not a 2D quadrilateral snapshot (coordinates {c.shape}, connectivity {q.shape})")
+    n, z = c.shape[0], q.shape[0]
+    if n == 0 or z == 0 or n > 4 * z + 4 * 10 ** 6 or z > 10 ** 9:
+        fail(tool, f"{path}: {n} nodes for {z} zones: not a mesh crush writes")
+    for k in h:
+        d = h[k]
+        if hasattr(d, "shape") and d.shape and d.shape[0] not in (n, z) and d.size > 64 * 1024 * 1024:
+            fail(tool, f"{path}: dataset {k} of {d.shape} is neither per node ({n}) nor per zone ({z})")
+    conn = q[:]
+    if conn.min() < 0 or conn.max() >= n:
+        fail(tool, f"{path}: connectivity holds node ids outside [0, {n}) ({conn.min()} .. {conn.max()})")
+    return conn
+
+
+def run_main(tool, main):
+    """Run a tool's main: a file that cannot be read or is not what the tool reads is exit 2 with
+    one line naming it, never a traceback."""
+    import errno
+    try:
+        code = main()
+    except OSError as e:
+        where = getattr(e, "filename", None)
+        if e.errno in (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES, errno.EPERM, errno.EFBIG):
+            fail(tool, f"cannot write {where or 'an output'}: {e.strerror or e}", code=6)
+        fail(tool, f"{where + ': ' if where else ''}cannot read its input: {e.strerror or e}")
+    except (ValueError, IndexError, KeyError) as e:
+        fail(tool, f"cannot read its input: {type(e).__name__}: {e}")
+    sys.exit(code or 0)

@@ -37,6 +37,7 @@ import numpy as np
 import yaml
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from crush_tools.common import check_snapshot  # noqa: E402
 
 P_REF = 1.0e-6
 
@@ -58,6 +59,7 @@ def load_snapshots(run):
             miss = [k for k in need if k not in h]
             if miss:
                 die(f"{f}: lacks {', '.join(miss)} (a crush snapshot of this version has them)")
+            check_snapshot(h, f, "crush extract")
             xy = h["coordinates"][()]
             cn = h["connectivity"][()]
             x, y = xy[cn, 0], xy[cn, 1]
@@ -348,4 +350,5 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from crush_tools.common import run_main
+    run_main("crush extract", main)

@@ -28,7 +28,7 @@ import sys
 
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from crush_tools.common import plt  # noqa: E402
+from crush_tools.common import check_snapshot, plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
@@ -66,6 +66,7 @@ class Run:
 
     def read(self, f):
         with h5py.File(f, "r") as h:
+            check_snapshot(h, f, "plot_meso")
             d = {k: h[k][:] for k in ("coordinates", "connectivity", "p", "body")}
         xy, conn = d["coordinates"], d["connectivity"]
         poly = xy[conn]
@@ -365,4 +366,5 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    from crush_tools.common import run_main
+    run_main("plot_meso", main)

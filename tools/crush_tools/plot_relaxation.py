@@ -59,4 +59,5 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    from crush_tools.common import run_main
+    run_main("plot_relaxation", main)

@@ -16,7 +16,7 @@ import xml.etree.ElementTree as ET
 
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from crush_tools.common import h5_text, plt  # noqa: E402
+from crush_tools.common import check_snapshot, h5_text, plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 
@@ -109,6 +109,7 @@ def region_names(run):
 
 def read_snapshot(f):
     with h5py.File(f, "r") as h:
+        check_snapshot(h, f, "plot_run")
         d = {k: h[k][:] for k in ("coordinates", "connectivity", "p")}
         d["region"] = h["region"][:].astype(int)
         d["time"] = float(np.ravel(h["time"][()])[0])
@@ -267,4 +268,5 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    from crush_tools.common import run_main
+    run_main("plot_run", main)

@@ -20,6 +20,10 @@ import tempfile
 
 import numpy as np
 
+if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from crush_tools.common import check_snapshot  # noqa: E402
+
 try:
     import h5py
 except ImportError:  # pragma: no cover
@@ -61,12 +65,17 @@ def main(argv=None):
         fail(f"{a.snapshot}: no such file")
     stem = a.out[:-5] if a.out and a.out.endswith(".xdmf") else (a.out or os.path.splitext(a.snapshot)[0] + "_revolved")
     xdmf, h5 = stem + ".xdmf", stem + ".h5"
+    if os.path.realpath(h5) == os.path.realpath(a.snapshot) or os.path.realpath(xdmf) == os.path.realpath(a.snapshot):
+        fail(f"--out {a.out}: would write over the snapshot it reads ({a.snapshot}); choose another name")
+    if not os.path.isdir(os.path.dirname(os.path.abspath(xdmf))):
+        fail(f"--out {a.out}: the folder {os.path.dirname(os.path.abspath(xdmf))} does not exist")
     for f in (xdmf, h5):
         if os.path.exists(f) and not a.force:
             fail(f"{f} exists (--force replaces it)")
     try:
         src = h5py.File(a.snapshot, "r")
-        coords, conn = src["coordinates"][:], src["connectivity"][:]
+        conn = check_snapshot(src, a.snapshot, "crush revolve")
+        coords = src["coordinates"][:]
     except (OSError, KeyError) as e:
         fail(f"{a.snapshot}: not a crush snapshot ({e})")
     if coords.ndim != 2 or coords.shape[1] != 2 or conn.ndim != 2 or conn.shape[1] != 4:
@@ -126,4 +135,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from crush_tools.common import run_main
+    run_main("crush revolve", main)

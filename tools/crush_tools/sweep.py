@@ -60,7 +60,7 @@ import yaml
 if __name__ == "__main__" and not __package__:  # run as a file: make the package importable
     sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from crush_tools import plot_run, runner, scheduler  # noqa: E402
-from crush_tools.common import bounded_jobs, claim_folder, fail, free_cores  # noqa: E402
+from crush_tools.common import bounded_jobs, claim_folder, free_cores, load_spec_yaml  # noqa: E402
 
 _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
         ast.Pow: operator.pow, ast.USub: operator.neg, ast.UAdd: operator.pos}
@@ -110,10 +110,7 @@ PLAIN_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_-]{0,63}")
 
 
 def load_spec(path):
-    try:
-        spec = yaml.safe_load(open(path))
-    except (OSError, yaml.YAMLError) as e:
-        fail(path, f"cannot read the spec: {e}")
+    spec = load_spec_yaml("crush sweep", path)
     if not isinstance(spec, dict):
         fail(path, "must be a map with keys base, sweeps (and optionally jobs, out)")
     unknown = set(spec) - {"base", "jobs", "out", "sweeps", "title", "set", "ensemble", "gauges", "accept_failed_after",
@@ -122,6 +119,10 @@ def load_spec(path):
         fail(path, f"unknown key(s): {', '.join(sorted(unknown))}")
     if "base" not in spec or "sweeps" not in spec:
         fail(path, "needs 'base' (the deck) and 'sweeps'")
+    if not isinstance(spec["base"], str) or not spec["base"]:
+        fail(path, f"base: {spec['base']!r} is not a deck's path")
+    if not isinstance(spec["sweeps"], list) or not spec["sweeps"]:
+        fail(path, "sweeps: a non-empty list of sweeps")
     base = os.path.normpath(os.path.join(os.path.dirname(path), spec["base"]))
     if not os.path.exists(base):
         fail(path, f"base deck {base} does not exist")
@@ -138,6 +139,8 @@ def load_spec(path):
             if nm in names:
                 fail(path, f"{where}.name: duplicate sweep name {nm!r}")
             names.add(nm)
+        if isinstance(s, dict) and "cases" in s and "name" not in s:
+            fail(path, f"{where}: a cases sweep needs a name (it names the sweep's files)")
         if isinstance(s, dict) and "cases" in s:  # named cases, each a map of deck keys set verbatim
             bad = set(s) - {"name", "label", "cases"}
             if bad:
@@ -176,16 +179,24 @@ def load_spec(path):
             if r.get("log") and (lo_ <= 0 or hi_ <= 0):
                 fail(path, f"{where}.range: a log range needs positive from and to (got {lo_:g}, {hi_:g})")
             if r.get("log"):
-                vals = [r["from"] * (r["to"] / r["from"]) ** (k / (n - 1)) for k in range(n)]
+                vals = [lo_ * (hi_ / lo_) ** (k / (n - 1)) for k in range(n)]
             else:
-                vals = [r["from"] + (r["to"] - r["from"]) * k / (n - 1) for k in range(n)]
+                vals = [lo_ + (hi_ - lo_) * k / (n - 1) for k in range(n)]
         else:
             fail(path, f"{where}: needs values or range")
+        if not all(math.isfinite(v) for v in vals):
+            fail(path, f"{where}: every value must be a finite number (got {vals!r})")
+        if s.get("labels") is not None and (not isinstance(s["labels"], list) or len(s["labels"]) != len(vals)):
+            fail(path, f"{where}.labels: one label per value ({len(vals)} values)")
+        if not isinstance(s["set"], dict) or not s["set"]:
+            fail(path, f"{where}.set: a map of deck keys to expressions of {{v}}")
         for key, expr in s["set"].items():
+            if len(str(expr)) > 1000:
+                fail(path, f"{where}.set.{key}: an expression of {len(str(expr))} characters (at most 1000)")
             for v in vals:  # every value: a division by zero at one of them is the spec's error too
                 try:
                     evaluate(expr, v)
-                except (ValueError, SyntaxError, TypeError) as e:
+                except (ValueError, SyntaxError, TypeError, RecursionError, MemoryError) as e:
                     fail(path, f"{where}.set.{key}: at value {v:g}: {e}")
         sweeps.append(dict(name=s["name"], label=s.get("label", s["name"]), values=vals, set=s["set"],
                            labels=s.get("labels")))
@@ -196,7 +207,15 @@ def load_spec(path):
         bad = set(ens) - {"key", "seeds", "count"}
         if bad:
             fail(path, f"ensemble: unknown key(s): {', '.join(sorted(bad))}")
-        seeds = [int(x) for x in ens["seeds"]] if "seeds" in ens else list(range(1, int(ens["count"]) + 1))
+        raw = ens.get("seeds")
+        if "seeds" in ens and (not isinstance(raw, list) or not all(isinstance(x, int) and not isinstance(x, bool) for x in raw)):
+            fail(path, f"ensemble.seeds: a list of whole numbers (got {raw!r})")
+        if "count" in ens and (not isinstance(ens["count"], int) or isinstance(ens["count"], bool)
+                               or not 1 <= ens["count"] <= 10000):
+            fail(path, f"ensemble.count: {ens['count']!r}: a whole number from 1 to 10000")
+        if "seeds" in ens and len(raw) > 10000:
+            fail(path, f"ensemble.seeds: {len(raw)} seeds (at most 10000)")
+        seeds = list(raw) if "seeds" in ens else list(range(1, ens["count"] + 1))
         if not seeds:
             fail(path, "ensemble: no seeds")
         spec["_seeds"] = seeds
@@ -348,8 +367,8 @@ def check_first_points(exe, base, spec_path, sweeps, tasks):
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             lines = [l for l in p.stderr.splitlines() if l.strip()]
-            fail("crush sweep", f"{spec_path}: sweep '{s['name']}': the deck refuses its first point "
-                                f"({t['label']}): {lines[-1] if lines else 'exit ' + str(p.returncode)}")
+            fail(spec_path, f"sweep '{s['name']}': the deck refuses its first point "
+                            f"({t['label']}): {lines[-1] if lines else 'exit ' + str(p.returncode)}")
 
 
 def write_summary(out, sweeps, tasks):
@@ -532,4 +551,5 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from crush_tools.common import run_main
+    run_main("crush sweep", main)
