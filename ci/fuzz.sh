@@ -48,3 +48,5 @@ if ls "$out/crashes/"* >/dev/null 2>&1; then
   echo "[fuzz] FAILED: crashing inputs in $out/crashes/"; ls "$out/crashes/"; exit 1
 fi
 echo "[fuzz] ok: no crash, hang or sanitizer report in ${secs}s (log: $out/fuzz.log)"
+# the spec files of crush sweep and crush calibrate, the same number of seconds (tests/fuzz/fuzz_specs.py)
+/usr/bin/python3 tests/fuzz/fuzz_specs.py "$PWD" "$out/specs" --seconds "$secs"

@@ -76,8 +76,9 @@ gauges:   # reference_onset: the paper's mesoscale onsets (Figs. 2c, 2e)
   - {name: transmitted, nodes: backing.xmin, reference_onset: 6.83}
   - {name: input_line, nodes: face.xmax, average: line, reference_onset: 2.4}
   - {name: transmitted_line, nodes: backing.xmin, average: line, reference_onset: 6.83}
-histories:   # pressure tracers along the strip's mid-line (points in pores are left out), for the x-t diagram
-  - {name: p_mid, field: p, line: {from: [1.9, 0.12], to: [2.5, 0.12], points: 601}, every: 5}
+histories:   # pressure tracers along a line 0.6 mm above the lower wall (inside every width of
+             # inputs/sweeps/meso_width.yaml; points in pores are left out), for the x-t diagram
+  - {name: p_line, field: p, line: {from: [1.9, 0.06], to: [2.5, 0.06], points: 601}, every: 5}
 hydro: {q1: 0.3, q2: 1.0}
 time: {end: 12.0}
 output:

@@ -115,6 +115,18 @@ set_tests_properties(Slurm.SweepAndCalibrateMatchLocalAndResume PROPERTIES RUN_S
 add_test(NAME Cli.ToolInputErrorsExitTwo
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_tool_input.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/tool_input)
+# What crush finds where it looks: a FIFO named like a checkpoint, an edited packing cache, a symlinked cache.
+add_test(NAME Cli.CacheAndCheckpointScansTrustNothing
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cache_and_fifo.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/cache_fifo)
+# The spec files of sweep and calibrate, fuzzed for 30 s (bash ci/fuzz.sh SECONDS for longer): exit 0-3, never a traceback.
+add_test(NAME Fuzz.SpecFilesNeverATraceback
+         COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_specs.py ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/fuzz_specs --seconds 30)
+# crush calibrate over an ensemble: members' mean, sigma with the ensemble's standard error.
+add_test(NAME Calibrate.EnsembleTargetsAddTheirStandardError
+         COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_calibrate_ensemble.py $<TARGET_FILE:crush>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/calibrate_ensemble)
 # The specimen porosity of a grain bed against an independent computation from the snapshots.
 add_test(NAME Output.SpecimenPorosityFromGrainAreas
          COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_specimen_porosity.py $<TARGET_FILE:crush>

@@ -133,7 +133,10 @@ int pack_command(const std::vector<std::string>& own) {
     try {
       r = pack_grains(spec);
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "crush: error: %s: key '%s\n", spec_file.c_str(), e.what());
+      const std::string w = e.what();  // "key: why"
+      const size_t c = w.find(": ");
+      std::fprintf(stderr, "crush: error: %s: key '%s': %s\n", spec_file.c_str(), w.substr(0, c).c_str(),
+                   c == std::string::npos ? "" : w.substr(c + 2).c_str());
       return kExitBadInput;
     }
     const fs::path stage = folder.stage();

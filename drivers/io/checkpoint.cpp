@@ -412,7 +412,8 @@ std::string resolve_checkpoint(const std::string& arg) {
     if (!fs::is_directory(dir)) continue;
     for (const auto& e : fs::directory_iterator(dir)) {
       const long long c = checkpoint_cycle_from_name(e.path().filename().string());
-      if (c >= 0) all.emplace_back(c, e.path().string());
+      std::error_code lec;  // only regular files: a FIFO named like a checkpoint would block the reader
+      if (c >= 0 && fs::is_regular_file(fs::symlink_status(e.path(), lec))) all.emplace_back(c, e.path().string());
     }
   }
   if (all.empty()) refuse(arg, "no checkpoint (checkpoints/ckpt_*.h5) in this run directory or its .partial");

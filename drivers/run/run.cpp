@@ -121,7 +121,8 @@ void Run::start() {
   const std::string ckdir = opt_.dir + "/checkpoints";
   if (restart_ && std::filesystem::is_directory(ckdir)) {  // those carried over from the earlier segments
     for (const auto& e : std::filesystem::directory_iterator(ckdir))
-      if (checkpoint_cycle_from_name(e.path().filename().string()) >= 0) periodic_.push_back(e.path().string());
+      if (checkpoint_cycle_from_name(e.path().filename().string()) >= 0 && e.is_regular_file() && !e.is_symlink())
+        periodic_.push_back(e.path().string());
     std::sort(periodic_.begin(), periodic_.end());
   }
 }

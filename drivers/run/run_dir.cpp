@@ -199,6 +199,11 @@ RunDirectory::RunDirectory(const std::string& out) : out_(out), dir_(normalised_
     if (!own.empty() && fs::is_directory(dir / "checkpoints"))
       for (const auto& e : fs::directory_iterator(dir / "checkpoints")) {
         if (checkpoint_cycle_from_name(e.path().filename().string()) < 0) continue;
+        std::error_code lec;
+        if (!fs::is_regular_file(fs::symlink_status(e.path(), lec))) {  // a FIFO, a link, a device: never opened
+          foreign.push_back("checkpoints/" + e.path().filename().string() + " (not a regular file)");
+          continue;
+        }
         std::string id;  // unreadable (truncated) or without an identity: this run's leftover
         try {
           const H5In h(e.path().string());
@@ -254,7 +259,9 @@ std::string RunDirectory::stage(fs::path& src_dir, std::string& ckpt, const std:
     const fs::path cdir = fs::absolute(ckpt).parent_path();
     for (const auto& e : fs::directory_iterator(cdir)) {
       const long long c = checkpoint_cycle_from_name(e.path().filename().string());
-      if (c >= 0 && c <= meta.cycle) link_or_copy(e.path(), stage_ / "checkpoints" / e.path().filename());
+      std::error_code lec;
+      if (c >= 0 && c <= meta.cycle && fs::is_regular_file(fs::symlink_status(e.path(), lec)))
+        link_or_copy(e.path(), stage_ / "checkpoints" / e.path().filename());
     }
     std::vector<SnapshotWriter::Snap> kept;
     for (const auto& sn : rs.snaps) {

@@ -1,5 +1,9 @@
 #include "setup/mesh_deck.hpp"
 
+#include <unistd.h>
+
+#include <fstream>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,8 +76,21 @@ namespace {
 
 // A placements file: one copy per line, "x, y[, angle]" (cm, cm, degrees); '#' starts a comment and
 // a first line that is not numeric is a header. Relative paths are relative to the deck's folder.
+// A data file a deck names: a regular file of at most 64 MB (not /dev/zero, a FIFO or a 50 GB
+// file without newlines), else the key's error.
+void check_data_file(const DeckNode& piece, const std::string& key, const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) return;  // the reader's "cannot open" names it
+  if (!std::filesystem::is_regular_file(st)) piece.fail(key, "'" + path + "' is not a regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > (64ull << 20))
+    piece.fail(key, "'" + path + "' is " + std::to_string(size >> 20) + " MB: a data file is at most 64 MB");
+}
+
 std::vector<Placement> read_placements_file(const DeckNode& piece, const std::string& deck_file) {
   const std::string path = deck_relative(piece.str("placements_file"), deck_file);
+  check_data_file(piece, "placements_file", path);
   std::ifstream in(path);
   if (!in) piece.fail("placements_file", "cannot open '" + path + "'");
   std::vector<Placement> v;
@@ -113,6 +130,7 @@ std::vector<Placement> read_placements_file(const DeckNode& piece, const std::st
 std::vector<Placement> read_packing_file(const DeckNode& piece, const std::string& key, std::string path,
                                          const std::string& deck_file, double& side) {
   path = deck_relative(path, deck_file);
+  check_data_file(piece, key, path);
   std::ifstream in(path);
   if (!in) piece.fail(key, "cannot open '" + path + "' (make it with `crush pack SPEC --out DIR`)");
   std::vector<Placement> v;
@@ -162,24 +180,90 @@ std::string cached_packing(const PackSpec& spec, const DeckNode& node, const std
   for (const char* c = b; *c; ++c) h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
   char hex[24];
   std::snprintf(hex, sizeof hex, "%016llx", h);
-  const std::filesystem::path dir = base / ".crush_cache" / (std::string("packing_") + hex);
+  namespace fs = std::filesystem;
+  const std::string pre = key == "packing" ? std::string() : what + ": ";  // an inline packing: fail() names it
+  // The cache: <deck folder>/.crush_cache, or where that folder is not writable
+  // $XDG_CACHE_HOME/crush (~/.cache/crush). Nothing in it is followed through a symlink, and an
+  // entry is used only when packing.csv matches the checksum crush wrote beside it; anything else
+  // is packed again (the entry is crush's own: it replaces it).
+  auto fnv_of_file = [](const fs::path& f, std::string& out) {
+    std::ifstream in(f, std::ios::binary);
+    if (!in) return false;
+    unsigned long long x = 1469598103934665603ull;
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+      for (std::streamsize i = 0; i < in.gcount(); ++i) x = (x ^ static_cast<unsigned char>(buf[i])) * 1099511628211ull;
+      if (!in) break;
+    }
+    char hx[24];
+    std::snprintf(hx, sizeof hx, "%016llx", x);
+    out = hx;
+    return true;
+  };
+  auto no_link = [&](const fs::path& p) {
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(p, ec)))
+      node.fail(key, pre + p.string() + " is a symbolic link: crush does not follow links in its packing cache "
+                                                "(remove it; crush makes the folder itself)");
+  };
+  fs::path root = base / ".crush_cache";
+  {
+    std::error_code ec;
+    no_link(root);
+    fs::create_directories(root, ec);
+    if (ec || access(root.c_str(), W_OK) != 0) {  // a read-only deck folder: the user's own cache
+      const char* xdg = std::getenv("XDG_CACHE_HOME");
+      const char* home = std::getenv("HOME");
+      const fs::path alt = xdg && *xdg ? fs::path(xdg) / "crush" : fs::path(home && *home ? home : "/tmp") / ".cache" / "crush";
+      no_link(alt);
+      fs::create_directories(alt, ec);
+      if (ec)
+        node.fail(key, pre + "no folder to cache the packing in: " + root.string() + " and " + alt.string() +
+                           " cannot be made (" + ec.message() + ")");
+      root = alt;
+    }
+  }
+  const fs::path dir = root / (std::string("packing_") + hex);
   const std::string csv = (dir / "packing.csv").string();
-  if (std::filesystem::exists(csv)) return csv;
+  no_link(dir);
+  if (fs::exists(dir / "packing.csv")) {
+    no_link(dir / "packing.csv");
+    std::string want, got;
+    std::ifstream sf(dir / "packing.csv.fnv1a");
+    if (sf >> want && fnv_of_file(dir / "packing.csv", got) && got == want) return csv;
+    std::fprintf(stderr, "[crush] the cached packing in %s does not match its checksum (edited or cut short): "
+                         "packing it again\n", dir.string().c_str());
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
   std::fprintf(stderr, "[crush] packing %s (cached in %s)\n", what.c_str(), dir.string().c_str());
   PackResult r;
   try {
     r = pack_grains(spec);
   } catch (const std::invalid_argument& e) {
-    node.fail(key, what + ": key '" + e.what());
+    node.fail(key, pre + e.what());
   }
   std::fprintf(stderr, "[crush] packed %zu grains, 2D porosity %.4f (target %.4f), %.1f s\n", r.grains.size(),
                r.porosity, r.target, r.wall_seconds);
-  const std::filesystem::path tmp = dir.string() + ".partial";
-  std::filesystem::create_directories(tmp);
+  // staged under a name of this process's own, so two runs packing at once never write into one folder
+  const fs::path tmp = dir.string() + ".partial." + std::to_string(getpid());
+  no_link(tmp);
+  {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);  // this pid's staging folder from an earlier crash
+  }
+  fs::create_directories(tmp);
   write_packing(r, spec, tmp.string());
+  {
+    std::string sum;
+    if (fnv_of_file(tmp / "packing.csv", sum)) {
+      std::ofstream o(tmp / "packing.csv.fnv1a");
+      o << sum << "\n";
+    }
+  }
   std::error_code ec;
-  std::filesystem::rename(tmp, dir, ec);  // another process may have made it meanwhile: then keep theirs
-  if (ec) std::filesystem::remove_all(tmp);
+  fs::rename(tmp, dir, ec);  // another process may have made it meanwhile: then keep theirs
+  if (ec) fs::remove_all(tmp);
   return csv;
 }
 

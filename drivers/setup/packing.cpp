@@ -149,6 +149,15 @@ PackResult pack_grains(const PackSpec& s) {
   if (!(s.porosity > 0 && s.porosity < 1)) bad("porosity", "must be in (0, 1)");
   const double side = s.area_equivalent ? s.grain * std::sqrt(M_PI) / 2.0 : s.grain;
   if (s.width < 2 * side || s.length < 2 * side) bad("width", "the box must be at least two grains wide and long");
+  // Box2D's polygons need an area above ~1e-7 of its units (0.1 mm): a grain below 1 um would
+  // abort it; and the rained grains are counted before anything is allocated
+  if (side < 1e-4) bad("grain", "a grain side of " + std::to_string(side * 1e4) + " um is below the 1 um Box2D can pack");
+  if (const double n = 1.3 * s.length * s.width * 0.85 / (side * side); n > 2.0e6) {
+    char b[200];
+    std::snprintf(b, sizeof b, "%.3g grains would be rained into the %g x %g cm box: at most 2e6 (a larger grain, or a "
+                               "smaller box)", n, s.length, s.width);
+    bad("grain", b);
+  }
   PackResult R;
   R.side = side;
   R.target = s.porosity;

@@ -50,7 +50,10 @@ int zone_holding(const HostMesh& hm, double x, double y, double tol) {
 
 void place_tracers(const DeckNode& root, Problem& P, const HostMesh& hm) {
   std::set<std::string> names;
-  for (const auto& h : root.child("histories").list()) {
+  const auto list = root.child("histories").list();
+  if (list.size() > 1000) root.child("histories").fail("", std::to_string(list.size()) + " histories: at most 1000");
+  size_t points = 0;
+  for (const auto& h : list) {
     Tracer T;
     T.name = h.str("name");
     if (!names.insert(T.name).second) h.fail("name", "duplicate history name '" + T.name + "'");
@@ -101,6 +104,8 @@ void place_tracers(const DeckNode& root, Problem& P, const HostMesh& hm) {
       T.y0.push_back(y);
     }
     if (T.index.empty()) h.fail("line", "no point of the line lies in a zone of the mesh");
+    points += T.index.size();
+    if (points > 1000000) h.fail("", "more than 10^6 history points in all");
     P.tracers.push_back(std::move(T));
   }
 }

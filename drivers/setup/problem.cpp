@@ -519,7 +519,12 @@ void check_no_overlap(const DeckNode& root, const Problem& P, const HostMesh& hm
 void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
   const int nz = hm.num_zones();
   std::set<std::string> gnames;
-  for (const auto& g : root.child("gauges").list()) {
+  const auto gauge_list = root.child("gauges").list();
+  constexpr size_t kMaxGauges = 10000;  // each a gauges.csv column pair, sampled every gauge_every cycles
+  if (gauge_list.size() > kMaxGauges)
+    root.child("gauges").fail("", std::to_string(gauge_list.size()) + " gauges: at most " + std::to_string(kMaxGauges) +
+                                      " (for a field along a line, a `histories` line)");
+  for (const auto& g : gauge_list) {
     Gauge G;
     G.name = g.str("name");
     if (!gnames.insert(G.name).second) g.fail("name", "duplicate gauge name '" + G.name + "'");

@@ -3,7 +3,9 @@
 #  1. a packing_file without its header keeps its first grain (line 1 used to be skipped whatever it held);
 #  2. a pack spec's seed or max_steps that is not a whole number is refused (1.9 used to pack as 1);
 #  3. a restart whose time.end is before the checkpoint's time is refused (it used to "complete");
-#  4. crush extract with an ensemble run that does not exist is refused (it used to be skipped).
+#  4. crush extract with an ensemble run that does not exist is refused (it used to be skipped);
+#  5. resources bounded before anything is allocated: a grain below 1 um (Box2D aborted), a grain
+#     that would rain millions of bodies, a placements_file that is /dev/zero, 10^4+ gauges.
 #   check_input_refusals.sh CRUSH SOURCE_DIR SCRATCH
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -38,4 +40,18 @@ done
 "$exe" extract r --ensemble r no_such_1 --out ex >/dev/null 2>e4; rc=$?
 [ $rc -eq 2 ] && grep -q "no_such_1" e4 && ! grep -q Traceback e4 && ok "extract with a missing ensemble run: exit 2 naming it" \
   || bad "extract ensemble: rc $rc $(cat e4)"
+# 5
+for g in 1.0e-30 2.0e-4; do
+  printf 'length: 0.4\nwidth: 0.24\ngrain: %s\nporosity: 0.27\n' "$g" > g.yaml
+  timeout 30 "$exe" pack g.yaml --out pg >/dev/null 2>e5; rc=$?
+  [ $rc -eq 2 ] && grep -q "grain" e5 && [ ! -e pg ] && ok "pack grain $g: exit 2 ($(tail -1 e5 | cut -c1-110))" \
+    || bad "pack grain $g: rc $rc $(tail -2 e5)"
+done
+sed "s|placements_file: contact_grains.csv|placements_file: /dev/zero|" "$src/inputs/verification/contact_grains.yaml" > dz.yaml
+timeout 30 "$exe" check dz.yaml >/dev/null 2>e6; rc=$?
+[ $rc -eq 2 ] && grep -q "not a regular file" e6 && ok "placements_file /dev/zero: exit 2 at once" || bad "placements /dev/zero: rc $rc $(tail -2 e6)"
+{ grep -v "^gauges:\|^  - {name: \(contact\|shock\)," "$src/inputs/verification/sod.yaml"
+  echo "gauges:"; for i in $(seq 0 10000); do echo "  - {name: g$i, x: 0.5, y: 0.05}"; done; } > many.yaml
+timeout 60 "$exe" check many.yaml >/dev/null 2>e7; rc=$?
+[ $rc -eq 2 ] && grep -q "10001 gauges" e7 && ok "10001 gauges: exit 2 before any is placed" || bad "many gauges: rc $rc $(tail -2 e7)"
 exit $fail

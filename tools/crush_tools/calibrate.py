@@ -112,7 +112,7 @@ class Spec:
         if not isinstance(d, dict):
             self.fail("", "must be a map with keys base, parameters, targets")
         self.keys(d, "", {"base", "set", "parameters", "targets", "priors", "fd_step", "max_iterations", "jobs",
-                          "profiles", "profile_points", "title", "scheduler"}, {"base", "parameters", "targets"})
+                          "profiles", "profile_points", "title", "scheduler", "ensemble"}, {"base", "parameters", "targets"})
         self.base = os.path.normpath(os.path.join(self.dir, self.string(d["base"], "base")))
         if not os.path.exists(self.base):
             self.fail("base", f"the deck {self.base} does not exist")
@@ -211,6 +211,17 @@ class Spec:
         self.max_iter = self.integer(d.get("max_iterations", 30), "max_iterations", 1, 1000)
         self.jobs = self.integer(d.get("jobs", 2), "jobs", 1, 64)
         self.scheduler = d.get("scheduler")  # checked by scheduler.options
+        self.ensemble = None  # {key, seeds}: every evaluation over these values of key (packing seeds)
+        if "ensemble" in d:
+            e = d["ensemble"]
+            if not isinstance(e, dict):
+                self.fail("ensemble", "a map: {key: <deck key>, seeds: [1, 2, 3]}")
+            self.keys(e, "ensemble", {"key", "seeds"}, {"key", "seeds"})
+            seeds = e["seeds"]
+            if (not isinstance(seeds, list) or not 2 <= len(seeds) <= 100
+                    or not all(isinstance(x, int) and not isinstance(x, bool) for x in seeds) or len(set(seeds)) != len(seeds)):
+                self.fail("ensemble.seeds", "2 to 100 different whole numbers (an ensemble of one is no ensemble)")
+            self.ensemble = dict(key=self.string(e["key"], "ensemble.key"), seeds=list(seeds))
         self.profiles = bool(d.get("profiles", True))
         self.profile_points = self.integer(d.get("profile_points", 9), "profile_points", 3, 41)
 
@@ -263,6 +274,7 @@ class Model:
         self.keep_runs = False
         self.progress = None  # [label, done, total, start time] while a profile or contour runs
         self.sched = None     # scheduler.Local or scheduler.Slurm
+        self.members = {}     # theta -> {seed: that member's run}, until all of an ensemble are in
         self.done = None      # scheduler.Done: the runs finished before in this --out
 
     # scaled <-> natural
@@ -290,20 +302,29 @@ class Model:
         threads = None
         if self.s.jobs > 1 and "OMP_NUM_THREADS" not in os.environ:
             threads = 1  # jobs runs side by side, one core each (results do not depend on it)
-        return dict(dir=d, argv=cmd, threads=threads, key=tuple(float(x) for x in th))
+        key = tuple(float(x) for x in th)
+        if not self.s.ensemble:
+            return [dict(dir=d, argv=cmd, threads=threads, key=key, seed=None)]
+        e = self.s.ensemble  # one run per member, in folders <run>_seed<s>
+        return [dict(dir=f"{d}_seed{sd}", argv=[x if x != d else f"{d}_seed{sd}" for x in cmd] + ["--set", f"{e['key']}={sd}"],
+                     threads=threads, key=key, seed=sd) for sd in e["seeds"]]
 
     def finish(self, t, rc, err):
-        res = dict(dir=t["dir"], ok=rc == 0, error="")
         if rc == 2:  # a deck error is the spec's fault: stop, naming it
             raise SpecError(f"{self.s.path}: a run was refused by the deck: {err}")
-        if rc != 0:
-            res["error"] = err
-        res["r"] = self.residuals(res)
         if not self.keep_runs:
             self.trim(t["dir"])
-        self.cache[t["key"]] = res
         if rc == 0:
             self.done.record(t, rc, err)
+        members = self.members.setdefault(t["key"], {})
+        members[t["seed"]] = dict(dir=t["dir"], ok=rc == 0, error=err if rc else "")
+        need = len(self.s.ensemble["seeds"]) if self.s.ensemble else 1
+        if len(members) == need:  # every member of this evaluation is in
+            ms = [members[sd] for sd in (self.s.ensemble["seeds"] if self.s.ensemble else [None])]
+            res = dict(dir=ms[0]["dir"], dirs=[m["dir"] for m in ms], ok=all(m["ok"] for m in ms),
+                       error=next((m["error"] for m in ms if not m["ok"]), ""))
+            res["r"] = self.residuals(res)
+            self.cache[t["key"]] = res
         if self.progress is not None:
             self.progress[1] += 1
             label, done, total, t0 = self.progress
@@ -324,7 +345,25 @@ class Model:
         shutil.rmtree(os.path.join(d, "checkpoints"), ignore_errors=True)
 
     def model_values(self, res):
-        """Per target: the model's value(s), or None."""
+        """Per target: the model's value(s), or None; with an ensemble the mean over its members,
+        and res["spread"] the members' standard error of that mean (std / sqrt(n), n - 1)."""
+        each = [self.run_values(d) for d in res.get("dirs", [res["dir"]])]
+        out, spread = [], []
+        for i, _ in enumerate(self.s.targets):
+            vs = [e[i] for e in each]
+            if any(v is None for v in vs):
+                out.append(None)
+                spread.append(None)
+                continue
+            a = np.array(vs, dtype=float)
+            out.append(a.mean(axis=0) if len(vs) > 1 else vs[0])
+            spread.append(a.std(axis=0, ddof=1) / math.sqrt(len(vs)) if len(vs) > 1 else 0.0)
+        res["spread"] = spread
+        return out
+
+    def run_values(self, d):
+        """Per target: one run's value(s), or None."""
+        res = dict(dir=d)
         try:
             summ = json.load(open(os.path.join(res["dir"], "summary.json")))
         except (OSError, ValueError):
@@ -363,6 +402,15 @@ class Model:
 
     def residuals(self, res):
         vals = self.model_values(res) if res["ok"] else [None] * len(self.s.targets)
+        if self.s.ensemble and res["ok"] and "sigma_ensemble" not in self.s.targets[0]:
+            # the ensemble's standard error, from the first evaluation (the start point), added to
+            # each target's sigma in quadrature and kept for the whole fit (a sigma that moved with
+            # theta would make the objective noisy)
+            for t, sp in zip(self.s.targets, res["spread"]):
+                se = 0.0 if sp is None else float(np.sqrt(np.mean(np.square(sp))))
+                t["sigma_measurement"] = t["sigma"]
+                t["sigma_ensemble"] = se
+                t["sigma"] = math.sqrt(t["sigma"] ** 2 + se ** 2)
         r = []
         for t, v in zip(self.s.targets, vals):
             n = len(t["t"]) if t["kind"] == "history" else 1
@@ -388,11 +436,11 @@ class Model:
             if k in self.cache or k in seen:
                 continue
             seen.add(k)
-            t = self.task(th, tag)
-            if self.done.lookup(t) is not None:
-                self.finish(t, 0, "")
-            else:
-                todo.append(t)
+            for t in self.task(th, tag):
+                if self.done.lookup(t) is not None:
+                    self.finish(t, 0, "")
+                else:
+                    todo.append(t)
         if label:  # a progress line per run
             self.progress = [label, 0, len(todo), time.monotonic()]
         try:
@@ -660,8 +708,12 @@ def calibrate(a, spec, model, out):
         undetermined=an["undetermined"],
         best_run=os.path.relpath(best_run["dir"], out), best_run_ok=best_run["ok"],
         targets=[dict(name=t["name"], value=(None if t["kind"] == "history" else t["value"]),
-                      sigma=t["sigma"], fitted=(None if v is None or t["kind"] == "history" else float(v)))
-                 for t, v in zip(spec.targets, best_run["values"])])
+                      sigma=t["sigma"], fitted=(None if v is None or t["kind"] == "history" else float(v)),
+                      **({} if not spec.ensemble else dict(
+                          sigma_measurement=t["sigma_measurement"], sigma_ensemble=t["sigma_ensemble"],
+                          sigma_ensemble_at_best=(None if sp is None else float(np.sqrt(np.mean(np.square(sp))))))))
+                 for t, v, sp in zip(spec.targets, best_run["values"], best_run.get("spread") or [None] * len(spec.targets))],
+        ensemble=spec.ensemble)
     any_ok = any(r["ok"] for r in model.cache.values())
     if not any_ok:  # every run failed: nothing was fitted
         result["converged"], result["status"] = False, "no run succeeded: every evaluation was a penalty"
@@ -691,6 +743,11 @@ def calibrate(a, spec, model, out):
         for u in an["determined"]:
             print(f"    {in_words(u['combination'], shortk, scale)}  to +- {1.0 / u['singular_value']:.3g} "
                   f"(singular value {u['singular_value']:.3g})")
+    if spec.ensemble:  # each target's sigma: the measurement's and the ensemble's, in quadrature
+        for t in result["targets"]:
+            print(f"  target {t['name']}: sigma {t['sigma']:.3g} = measurement {t['sigma_measurement']:.3g} (+) "
+                  f"packing-to-packing {t['sigma_ensemble']:.3g} ({len(spec.ensemble['seeds'])} members; "
+                  f"{t['sigma_ensemble_at_best'] if t['sigma_ensemble_at_best'] is None else round(t['sigma_ensemble_at_best'], 4)} at the best)")
     for k, v, s, sc in zip(short, best, an["std"], an["std_cond"]):
         print(f"  {k:>24s} = {v:.6g} +- {s:.3g}" if np.isfinite(s) else
               f"  {k:>24s} = {v:.6g} (UNDETERMINED; +- {sc:.3g} with the undetermined combinations fixed)")

@@ -123,6 +123,20 @@ def load_spec(path):
         fail(path, f"base: {spec['base']!r} is not a deck's path")
     if not isinstance(spec["sweeps"], list) or not spec["sweeps"]:
         fail(path, "sweeps: a non-empty list of sweeps")
+    g = spec.get("gauges")
+    if g is not None and (not isinstance(g, list) or not g or not all(isinstance(x, str) and x for x in g)):
+        fail(path, f"gauges: a list of gauge names (got {g!r})")
+    late = spec.get("accept_failed_after")
+    if late is not None and (isinstance(late, bool) or not isinstance(late, (int, float)) or not math.isfinite(late)
+                             or late < 0):
+        fail(path, f"accept_failed_after: {late!r} is not a time in us")
+    st = spec.get("set")
+    if st is not None and (not isinstance(st, dict) or not all(isinstance(k, str) and isinstance(v, (str, int, float, bool))
+                                                                 for k, v in st.items())):
+        fail(path, "set: a map of deck keys to values")
+    for k in ("out", "title"):
+        if spec.get(k) is not None and not isinstance(spec[k], str):
+            fail(path, f"{k}: {spec[k]!r} is not text")
     base = os.path.normpath(os.path.join(os.path.dirname(path), spec["base"]))
     if not os.path.exists(base):
         fail(path, f"base deck {base} does not exist")
