@@ -38,7 +38,7 @@ Json snapshot_overlap_json(const Problem& P, const std::string& dir, const std::
   double tol = -1.0;  // overlap_tolerance x the shortest boundary segment of the first snapshot
   Json per = Json::array();
   double worst = 0.0, worst_t = 0.0;
-  int worst_nodes = 0;
+  int worst_nodes = 0, worst_centres = 0;
   Json skipped = Json::array();  // snapshots that could not be read: named, never silently left out
   for (const auto& sn : snaps) {
     std::vector<double> xy;
@@ -60,13 +60,15 @@ Json snapshot_overlap_json(const Problem& P, const std::string& dir, const std::
       tol = P.overlap_tolerance * hmin;
     }
     const OverlapReport r = measure_overlap(x, y, znv, zbv, nbv, 1e-9 * tol);
-    Json e = {{"t", sn.t}, {"nodes_inside", r.nodes_inside}, {"max_depth_cm", r.max_depth}};
+    Json e = {{"t", sn.t}, {"nodes_inside", r.nodes_inside}, {"max_depth_cm", r.max_depth},
+              {"zone_centres_inside", r.centres_inside}};
     if (r.worst_node >= 0)
       e["deepest"] = {{"node", r.worst_node}, {"body", nbv[r.worst_node]}, {"x", x[r.worst_node]}, {"y", y[r.worst_node]},
                       {"inside_zone", r.worst_zone}, {"of_body", zbv[r.worst_zone]}};
     per.push_back(e);
     if (r.max_depth >= worst) worst = r.max_depth, worst_t = sn.t;
     worst_nodes = std::max(worst_nodes, r.nodes_inside);
+    worst_centres = std::max(worst_centres, r.centres_inside);
   }
   Json j;
   j["tolerance_cm"] = tol;
@@ -74,6 +76,9 @@ Json snapshot_overlap_json(const Problem& P, const std::string& dir, const std::
   j["max_depth_cm"] = worst;
   j["at_t"] = worst_t;
   j["max_nodes_inside"] = worst_nodes;
+  // zone centres inside another body: overlap that no node shows (bodies wrapped around each
+  // other's corners, docs/validation.md "Specimen porosity and grain interpenetration")
+  j["max_zone_centres_inside"] = worst_centres;
   j["snapshots"] = per;
   if (!skipped.empty()) j["snapshots_not_read"] = skipped;
   return j;

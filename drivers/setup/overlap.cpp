@@ -99,6 +99,33 @@ OverlapReport measure_overlap(const std::vector<double>& x, const std::vector<do
       if (deepest > r.max_depth) r.max_depth = deepest, r.worst_node = n, r.worst_zone = zd;
     }
   }
+  for (int zc = 0; zc < nz; ++zc) {
+    double px = 0, py = 0;
+    for (int k = 0; k < 4; ++k) px += 0.25 * x[zn[4 * zc + k]], py += 0.25 * y[zn[4 * zc + k]];
+    const long long c0 = cell(px, py);
+    bool found = false;
+    for (long long dy = -1; dy <= 1 && !found; ++dy)
+      for (long long dx = -1; dx <= 1 && !found; ++dx) {
+        auto it = bins.find(c0 + dy * 4294967296LL + dx);
+        if (it == bins.end()) continue;
+        for (int z : it->second) {
+          if (zone_body[z] == zone_body[zc]) continue;
+          double depth = 1e300;
+          for (int k = 0; k < 4 && depth > tol; ++k) {
+            const int a = zn[4 * z + k], b = zn[4 * z + ((k + 1) & 3)];
+            if (a == b) continue;
+            const double ex = x[b] - x[a], ey = y[b] - y[a], len = std::hypot(ex, ey);
+            depth = std::min(depth, (ex * (py - y[a]) - ey * (px - x[a])) / len);
+          }
+          if (depth > tol) {
+            found = true;
+            if (r.centres_inside == 0) r.worst_centre_zone = zc, r.centre_in_zone = z;
+            break;
+          }
+        }
+      }
+    if (found) ++r.centres_inside;
+  }
   return r;
 }
 

@@ -10,6 +10,11 @@ struct OverlapReport {
   int nodes_inside = 0;    // nodes strictly inside a zone of another body
   double max_depth = 0.0;  // cm: the deepest such node's distance to that body's surface
   int worst_node = -1, worst_zone = -1;
+  // zone centres strictly inside a zone of another body: what nodes alone miss -- a body laid over
+  // another (every node on the other's nodes or edges), two bars crossing, grains wrapped around
+  // each other's corners
+  int centres_inside = 0;
+  int worst_centre_zone = -1, centre_in_zone = -1;
 };
 
 // x, y: node coordinates; zn: 4 nodes per zone (counter-clockwise); zone_body / node_body: body ids.

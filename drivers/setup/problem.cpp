@@ -500,12 +500,19 @@ void check_no_overlap(const DeckNode& root, const Problem& P, const HostMesh& hm
     }
   // the same geometric check summary.json's "overlap" makes at every snapshot (drivers/setup/overlap.cpp)
   const OverlapReport r = measure_overlap(hm.x, hm.y, hm.zone_nodes, hm.zone_body, hm.node_body, 1e-9 * hmax);
-  if (r.nodes_inside == 0) return;
+  if (r.nodes_inside == 0 && r.centres_inside == 0) return;
   auto name = [&](int b) {
     for (const auto& [n, v] : P.body_names)
       if (v.size() == 1 && v[0] == b) return "'" + n + "'";
     return "body " + std::to_string(b);
   };
+  if (r.nodes_inside == 0) {  // laid over each other or crossing, with no node inside: zone centres are
+    const int a = r.worst_centre_zone, b = r.centre_in_zone;
+    root.child("mesh").fail("", name(hm.zone_body[a]) + " and " + name(hm.zone_body[b]) + " overlap: the centre of zone " +
+                                    std::to_string(a) + " is inside zone " + std::to_string(b) + " (" +
+                                    std::to_string(r.centres_inside) + " zone centres inside another body: a body placed "
+                                    "twice, or two crossing)");
+  }
   const int n = r.worst_node, z = r.worst_zone;
   root.child("mesh").fail("", name(hm.node_body[n]) + " and " + name(hm.zone_body[z]) + " overlap: node " +
                                   std::to_string(n) + " at (" + std::to_string(hm.x[n]) + ", " + std::to_string(hm.y[n]) +

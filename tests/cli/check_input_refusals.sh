@@ -5,7 +5,8 @@
 #  3. a restart whose time.end is before the checkpoint's time is refused (it used to "complete");
 #  4. crush extract with an ensemble run that does not exist is refused (it used to be skipped);
 #  5. resources bounded before anything is allocated: a grain below 1 um (Box2D aborted), a grain
-#     that would rain millions of bodies, a placements_file that is /dev/zero, 10^4+ gauges.
+#     that would rain millions of bodies, a placements_file that is /dev/zero, 10^4+ gauges;
+#  6. a grain placed twice (every node on the other's nodes and edges, none inside) is refused.
 #   check_input_refusals.sh CRUSH SOURCE_DIR SCRATCH
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -54,4 +55,10 @@ timeout 30 "$exe" check dz.yaml >/dev/null 2>e6; rc=$?
   echo "gauges:"; for i in $(seq 0 10000); do echo "  - {name: g$i, x: 0.5, y: 0.05}"; done; } > many.yaml
 timeout 60 "$exe" check many.yaml >/dev/null 2>e7; rc=$?
 [ $rc -eq 2 ] && grep -q "10001 gauges" e7 && ok "10001 gauges: exit 2 before any is placed" || bad "many gauges: rc $rc $(tail -2 e7)"
+# 6
+mkdir -p dup && cp "$src/inputs/verification/contact_grains.yaml" dup/
+(cat "$src/inputs/verification/contact_grains.csv"; sed -n 3p "$src/inputs/verification/contact_grains.csv") > dup/contact_grains.csv
+"$exe" check dup/contact_grains.yaml >/dev/null 2>e8; rc=$?
+[ $rc -eq 2 ] && grep -q "zone centres inside another body" e8 && ok "a grain placed twice: exit 2 ($(tail -1 e8 | cut -c1-90))" \
+  || bad "a grain placed twice: rc $rc $(tail -1 e8)"
 exit $fail

@@ -116,9 +116,20 @@ def main():
                 d["base"] = os.path.normpath(os.path.join(os.path.dirname(p), d["base"]))
             seeds.append((tool, d))
     env = dict(os.environ, PYTHONPATH=os.path.join(a.src, "tools"))
-    t_end = time.monotonic() + a.seconds
     n = bad = 0
     codes = {}
+    # the inputs that once failed, replayed first (their base decks under @SRC@)
+    for f in sorted(glob.glob(os.path.join(a.src, "tests", "fuzz", "spec_regressions", "*.yaml"))):
+        tool = os.path.basename(f).split("_")[0]
+        spec = os.path.join(a.out, "regression.yaml")
+        open(spec, "w").write(open(f).read().replace("@SRC@", a.src))
+        p = subprocess.run([sys.executable, "-m", f"crush_tools.{tool}", "--crush", fake, spec, "--out",
+                            os.path.join(a.out, "regression_run")], capture_output=True, text=True, env=env, timeout=20)
+        if p.returncode not in (0, 1, 2, 3) or "Traceback" in p.stderr:
+            bad += 1
+            print(f"FAIL regression {f}: exit {p.returncode}\n{p.stderr.strip()[-300:]}", flush=True)
+        shutil.rmtree(os.path.join(a.out, "regression_run"), ignore_errors=True)
+    t_end = time.monotonic() + a.seconds
     while time.monotonic() < t_end:
         tool, seed = rng.choice(seeds)
         data = seed

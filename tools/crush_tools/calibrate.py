@@ -34,6 +34,8 @@ SPEC (YAML; every key checked, errors name file:line and the key, exit 2):
   profiles: true                         # 1-D profiles of the objective and the 2-D contour
   profile_points: 9
   scheduler: {type: slurm, partition: batch, time: "00:20:00"}   # optional: as crush sweep's (--scheduler wins)
+  ensemble: {key: mesh.layers.stack.sugar.packing.seed, seeds: [1, 2, 3]}   # optional: every evaluation over
+                                         # these members; a target is their mean, its sigma adds their standard error
 
 The optimiser is SciPy's least_squares (trust-region reflective, bounds); the Jacobian is forward
 finite differences in the scaled parameters (log10 or value / |start|), its runs made `jobs` at a

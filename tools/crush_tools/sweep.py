@@ -221,6 +221,8 @@ def load_spec(path):
         bad = set(ens) - {"key", "seeds", "count"}
         if bad:
             fail(path, f"ensemble: unknown key(s): {', '.join(sorted(bad))}")
+        if not isinstance(ens["key"], str) or not ens["key"]:
+            fail(path, f"ensemble.key: {ens['key']!r} is not a deck key")
         raw = ens.get("seeds")
         if "seeds" in ens and (not isinstance(raw, list) or not all(isinstance(x, int) and not isinstance(x, bool) for x in raw)):
             fail(path, f"ensemble.seeds: a list of whole numbers (got {raw!r})")
