@@ -135,7 +135,9 @@ void Run::checkpoint(const std::string& reason, bool is_periodic) {
   rs_.specimens = specimens_.history();
   rs_.snaps = snaps_.snaps();
   CheckpointMeta meta;
-  meta.deck_file = opt_.deck_file;
+  // the deck's absolute path: a restart from another folder resolves the deck's relative files
+  // (packing_file, placements_file, the packing cache) where the deck is, not where the user stands
+  meta.deck_file = opt_.deck_file.empty() ? opt_.deck_file : std::filesystem::absolute(opt_.deck_file).lexically_normal().string();
   meta.deck_text = deck_.text();
   meta.overrides = opt_.overrides;
   meta.reason = reason;

@@ -127,6 +127,12 @@ std::vector<Placement> read_placements_file(const DeckNode& piece, const std::st
 
 // A `crush pack` packing.csv: id,x,y,angle,side[,coordination] (cm, radians) -> placements (degrees)
 // and the grains' side (one for all: the file must agree with itself).
+std::string tok_of(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 std::vector<Placement> read_packing_file(const DeckNode& piece, const std::string& key, std::string path,
                                          const std::string& deck_file, double& side) {
   path = deck_relative(path, deck_file);
@@ -156,6 +162,9 @@ std::vector<Placement> read_packing_file(const DeckNode& piece, const std::strin
     if (f.size() < 5)
       throw DeckError(path + ":" + std::to_string(line_no) + ": not a packing.csv row (id,x,y,angle,side), named by " +
                       piece.where(key));
+    if (!(f[4] > 0.0))
+      throw DeckError(path + ":" + std::to_string(line_no) + ": a grain's side must be positive (got " + tok_of(f[4]) +
+                      "), named by " + piece.where(key));
     if (side > 0.0 && std::fabs(f[4] - side) > 1e-12 * side)
       throw DeckError(path + ":" + std::to_string(line_no) + ": grains of different sides in one packing");
     side = f[4];
@@ -393,6 +402,13 @@ std::vector<Piece> layer_pieces(const DeckNode& L, const Problem& P, const std::
         length = ln.real("packing_length");
       }
       std::vector<Placement> at = read_packing_file(ln, ln.has("packing") ? "packing" : "packing_file", csv, "", side);
+      for (size_t i = 0; i < at.size(); ++i) {  // every grain's centre in its box [0, length] x [0, width]
+        const double s = 0.5 * side;
+        if (at[i].x < -s || at[i].x > length + s || at[i].y < -s || at[i].y > W + s)
+          ln.fail(ln.has("packing") ? "packing" : "packing_file",
+                  "'" + csv + "' grain " + std::to_string(i) + " (counting from 0) at (" + tok_of(at[i].x) +
+                      ", " + tok_of(at[i].y) + ") is outside its box [0, " + tok_of(length) + "] x [0, " + tok_of(W) + "]");
+      }
       for (auto& a : at) a.x += x;  // the packing's floor x = 0 on the layer's start
       const int n = ln.integer("zones_per_side");
       pc.mesh = rectangle(region, side, side, n, n);

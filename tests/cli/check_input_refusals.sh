@@ -6,7 +6,9 @@
 #  4. crush extract with an ensemble run that does not exist is refused (it used to be skipped);
 #  5. resources bounded before anything is allocated: a grain below 1 um (Box2D aborted), a grain
 #     that would rain millions of bodies, a placements_file that is /dev/zero, 10^4+ gauges;
-#  6. a grain placed twice (every node on the other's nodes and edges, none inside) is refused.
+#  6. a grain placed twice (every node on the other's nodes and edges, none inside) is refused;
+#  7. a packing_file grain outside its box, or of side 0, is refused naming it;
+#  8. a restart from another folder finds the deck's relative packing_file where the deck is.
 #   check_input_refusals.sh CRUSH SOURCE_DIR SCRATCH
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -61,4 +63,17 @@ mkdir -p dup && cp "$src/inputs/verification/contact_grains.yaml" dup/
 "$exe" check dup/contact_grains.yaml >/dev/null 2>e8; rc=$?
 [ $rc -eq 2 ] && grep -q "zone centres inside another body" e8 && ok "a grain placed twice: exit 2 ($(tail -1 e8 | cut -c1-90))" \
   || bad "a grain placed twice: rc $rc $(tail -1 e8)"
+# 7
+awk -F, 'NR == 3 {$3 = "0.5"} {print}' OFS=, with_header.csv > far.csv
+sed 's/with_header.csv/far.csv/' h.yaml > far.yaml
+"$exe" check far.yaml >/dev/null 2>e9; rc=$?
+[ $rc -eq 2 ] && grep -q "outside its box" e9 && ok "a packing grain outside its box: exit 2" || bad "grain outside its box: rc $rc $(tail -1 e9)"
+awk -F, 'NR == 3 {$5 = "0"} {print}' OFS=, with_header.csv > zero.csv
+sed 's/with_header.csv/zero.csv/' h.yaml > zero.yaml
+"$exe" check zero.yaml >/dev/null 2>e10; rc=$?
+[ $rc -eq 2 ] && grep -q "side must be positive" e10 && ok "a packing grain of side 0: exit 2, said so" || bad "side 0: rc $rc $(tail -1 e10)"
+# 8
+"$exe" run h.yaml --out rel --quiet --set time.end=0.05 --set checkpoint.at_end=true >/dev/null 2>e11 || bad "rel run: $(tail -1 e11)"
+mkdir -p elsewhere && (cd elsewhere && "$exe" run --restart ../rel --out ../rel2 --quiet --set time.end=0.1 >/dev/null 2>../e12); rc=$?
+[ $rc -eq 0 ] && ok "a restart from another folder finds the deck's packing_file" || bad "restart from elsewhere: rc $rc $(tail -1 e12)"
 exit $fail
