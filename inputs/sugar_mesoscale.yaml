@@ -13,7 +13,7 @@
 #    inputs/sweeps/meso_width.yaml);
 #  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 to 8, meso_resolution.yaml: the
 #    transmitted onset converges at 5-6, 0.45 us earlier; 3 x 3 runs the 12 us case in ~35 s on
-#    2 threads, 5 x 5 in ~140 s on 1; 3 x 3 grains also interpenetrate at their corners, 7% of
+#    2 threads, 5 x 5 is 2.8x its zone-cycles; 3 x 3 grains also interpenetrate at their corners, 7% of
 #    their area by 12 us, 2% at 5 x 5: docs/validation.md, "Specimen porosity");
 #  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones (the
 #    grains' zone size where they touch it), flyer and backing in 50 um zones (they carry the wave);

@@ -8,17 +8,6 @@ namespace crush {
 
 namespace {
 
-bool inside_quad(const HostMesh& hm, int z, double px, double py, double tol) {
-  for (int k = 0; k < 4; ++k) {
-    const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
-    if (a == b) continue;
-    const double ex = hm.x[b] - hm.x[a], ey = hm.y[b] - hm.y[a];
-    const double c = (ex * (py - hm.y[a]) - ey * (px - hm.x[a])) / std::hypot(ex, ey);  // distance to the left
-    if (c < -tol) return false;
-  }
-  return true;
-}
-
 struct FieldName {
   const char* name;
   int id;
@@ -32,6 +21,28 @@ constexpr FieldName kFields[] = {
 
 }  // namespace
 
+bool point_in_quad(const HostMesh& hm, int z, double px, double py, double tol) {
+  for (int k = 0; k < 4; ++k) {
+    const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
+    if (a == b) continue;
+    const double ex = hm.x[b] - hm.x[a], ey = hm.y[b] - hm.y[a];
+    const double c = (ex * (py - hm.y[a]) - ey * (px - hm.x[a])) / std::hypot(ex, ey);  // distance to the left
+    if (c < -tol) return false;
+  }
+  return true;
+}
+
+int nearest_corner(const HostMesh& hm, int z, double x, double y) {
+  int best = hm.zone_nodes[4 * z];
+  double bd = 1e300;
+  for (int k = 0; k < 4; ++k) {
+    const int n = hm.zone_nodes[4 * z + k];
+    const double d = std::hypot(hm.x[n] - x, hm.y[n] - y);
+    if (d < bd) bd = d, best = n;
+  }
+  return best;
+}
+
 int zone_holding(const HostMesh& hm, double x, double y, double tol) {
   for (int z = 0; z < hm.num_zones(); ++z) {
     double h = 0, xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
@@ -43,7 +54,7 @@ int zone_holding(const HostMesh& hm, double x, double y, double tol) {
     }
     const double t = tol * h;
     if (x < xmin - t || x > xmax + t || y < ymin - t || y > ymax + t) continue;
-    if (inside_quad(hm, z, x, y, t)) return z;
+    if (point_in_quad(hm, z, x, y, t)) return z;
   }
   return -1;
 }
@@ -90,16 +101,7 @@ void place_tracers(const DeckNode& root, Problem& P, const HostMesh& hm) {
           h.fail("x", "history point (" + std::to_string(x) + ", " + std::to_string(y) + ") is in no zone of the mesh");
         continue;  // a line crossing a pore or a gap: that point has no material to follow
       }
-      int idx = z;
-      if (T.node) {
-        double bd = 1e300;
-        for (int k = 0; k < 4; ++k) {
-          const int n = hm.zone_nodes[4 * z + k];
-          const double d = std::hypot(hm.x[n] - x, hm.y[n] - y);
-          if (d < bd) bd = d, idx = n;
-        }
-      }
-      T.index.push_back(idx);
+      T.index.push_back(T.node ? nearest_corner(hm, z, x, y) : z);
       T.x0.push_back(x);
       T.y0.push_back(y);
     }

@@ -121,18 +121,6 @@ Material make_material(const DeckNode& m) {
 
 namespace {
 
-bool point_in_quad(const HostMesh& hm, int z, double px, double py, double tol) {
-  for (int k = 0; k < 4; ++k) {
-    const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
-    if (a == b) continue;
-    const double ex = hm.x[b] - hm.x[a], ey = hm.y[b] - hm.y[a];
-    const double len = std::hypot(ex, ey);
-    const double c = (ex * (py - hm.y[a]) - ey * (px - hm.x[a])) / len;  // distance to the left
-    if (c < -tol) return false;
-  }
-  return true;
-}
-
 // ---- the setup steps of build_problem, in order ----
 
 void read_materials(const DeckNode& root, Problem& P) {
@@ -524,7 +512,6 @@ void check_no_overlap(const DeckNode& root, const Problem& P, const HostMesh& hm
 // (`nodes`) -> its node nearest (x, y) (a coordinate not given: the set's centroid), or with
 // `average: line` the trapezoid-weighted mean over the whole set.
 void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
-  const int nz = hm.num_zones();
   std::set<std::string> gnames;
   const auto gauge_list = root.child("gauges").list();
   constexpr size_t kMaxGauges = 10000;  // each a gauges.csv column pair, sampled every gauge_every cycles
@@ -582,22 +569,9 @@ void place_gauges(const DeckNode& root, Problem& P, const HostMesh& hm) {
       if (!g.has("x")) g.fail("x", "missing required key (or give `nodes`)");
       if (!g.has("y")) g.fail("y", "missing required key (or give `nodes`)");
       G.x = g.real("x"), G.y = g.real("y");
-      int zin = -1;
-      for (int z = 0; z < nz && zin < 0; ++z) {
-        double h = 0;
-        for (int k = 0; k < 4; ++k) {
-          const int a = hm.zone_nodes[4 * z + k], b = hm.zone_nodes[4 * z + ((k + 1) & 3)];
-          h = std::max(h, std::hypot(hm.x[b] - hm.x[a], hm.y[b] - hm.y[a]));
-        }
-        if (point_in_quad(hm, z, G.x, G.y, 1e-9 * h)) zin = z;
-      }
+      const int zin = zone_holding(hm, G.x, G.y);
       if (zin < 0) g.fail("x", "gauge point (" + std::to_string(G.x) + ", " + std::to_string(G.y) + ") is outside the mesh");
-      double bd = 1e300;
-      for (int k = 0; k < 4; ++k) {
-        const int n = hm.zone_nodes[4 * zin + k];
-        const double d = std::hypot(hm.x[n] - G.x, hm.y[n] - G.y);
-        if (d < bd) bd = d, G.node = n;
-      }
+      G.node = nearest_corner(hm, zin, G.x, G.y);
     }
     if (!G.line) G.nodes = {G.node}, G.w = {1.0};
     P.gauges.push_back(G);

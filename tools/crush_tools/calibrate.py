@@ -277,6 +277,7 @@ class Model:
         self.progress = None  # [label, done, total, start time] while a profile or contour runs
         self.sched = None     # scheduler.Local or scheduler.Slurm
         self.members = {}     # theta -> {seed: that member's run}, until all of an ensemble are in
+        self.made = []        # the run folders this calibration asked for (the only ones it trims)
         self.done = None      # scheduler.Done: the runs finished before in this --out
 
     # scaled <-> natural
@@ -306,8 +307,10 @@ class Model:
             threads = 1  # jobs runs side by side, one core each (results do not depend on it)
         key = tuple(float(x) for x in th)
         if not self.s.ensemble:
+            self.made.append(d)
             return [dict(dir=d, argv=cmd, threads=threads, key=key, seed=None)]
         e = self.s.ensemble  # one run per member, in folders <run>_seed<s>
+        self.made += [f"{d}_seed{sd}" for sd in e["seeds"]]
         return [dict(dir=f"{d}_seed{sd}", argv=[x if x != d else f"{d}_seed{sd}" for x in cmd] + ["--set", f"{e['key']}={sd}"],
                      threads=threads, key=key, seed=sd) for sd in e["seeds"]]
 
@@ -578,9 +581,10 @@ def main():
         runner.end_children()
         if CURRENT.get("log") is not None:
             write_iterations(CURRENT["out"], CURRENT["keys"], CURRENT["log"])
-        if not model.keep_runs and os.path.isdir(os.path.join(out, "runs")):  # the ended runs too
-            for d in os.listdir(os.path.join(out, "runs")):
-                model.trim(os.path.join(out, "runs", d))
+        if not model.keep_runs:  # the runs the interrupt ended too (only folders this calibration made)
+            for d in model.made:  # and its staging folder, where crush leaves a run it was told to stop
+                model.trim(d)
+                model.trim(d + ".partial")
         runner.interrupted("crush calibrate", f"after {model.nruns} runs; the iterations so far are in "
                                               f"{os.path.join(out, 'iterations.csv')}")
 

@@ -156,19 +156,24 @@ def outlines(ax, d, x0, x1):
     ax.add_collection(LineCollection(segs[(mid > x0) & (mid < x1)], colors=OUTLINE, linewidths=0.6))
 
 
-def draw_pressure(ax, R, d, t, vmax):
-    p = d["p"] * 1e2  # GPa
+def fill_zones(ax, d, values, vmax, title):
+    """Every zone near the specimen filled with its value (GPa), edge to edge (no seams between
+    zones), the body outlines over it, on the common scale [0, vmax]."""
     x0, x1 = frame(ax, d)
     keep = (d["cx"] > x0 - 0.01) & (d["cx"] < x1 + 0.01)
-    # each zone filled with its own colour edge to edge: no seams between zones, only the outlines
-    pc = PolyCollection(d["poly"][keep], array=p[keep], cmap="inferno", edgecolors="face", linewidths=0.0,
+    pc = PolyCollection(d["poly"][keep], array=values[keep], cmap="inferno", edgecolors="face", linewidths=0.0,
                         antialiased=False)
     pc.set_clim(0, vmax)
     ax.add_collection(pc)
     outlines(ax, d, x0, x1)
-    ax.set_title(f"zone pressure at t = {t - R.t0:.2f} us after impact (body outlines in cyan)", fontsize=10)
+    ax.set_title(title, fontsize=10)
     plt.colorbar(pc, ax=ax, label="p (GPa)", fraction=0.03, pad=0.01)
     return pc
+
+
+def draw_pressure(ax, R, d, t, vmax):
+    return fill_zones(ax, d, d["p"] * 1e2, vmax,
+                      f"zone pressure at t = {t - R.t0:.2f} us after impact (body outlines in cyan)")
 
 
 def draw_grain_mean(ax, R, d, t, vmax):
@@ -178,15 +183,8 @@ def draw_grain_mean(ax, R, d, t, vmax):
     nb = b.max() + 1
     a = np.abs(d["area"])
     mean = np.bincount(b, weights=p * a, minlength=nb) / np.maximum(np.bincount(b, weights=a, minlength=nb), 1e-300)
-    x0, x1 = frame(ax, d)
-    keep = (d["cx"] > x0 - 0.01) & (d["cx"] < x1 + 0.01)
-    pc = PolyCollection(d["poly"][keep], array=mean[b[keep]], cmap="inferno", edgecolors="face", linewidths=0.0,
-                        antialiased=False)
-    pc.set_clim(0, vmax)
-    ax.add_collection(pc)
-    outlines(ax, d, x0, x1)
-    ax.set_title(f"grain-averaged pressure at t = {t - R.t0:.2f} us (each body its area-weighted mean)", fontsize=10)
-    plt.colorbar(pc, ax=ax, label="p (GPa)", fraction=0.03, pad=0.01)
+    return fill_zones(ax, d, mean[b], vmax,
+                      f"grain-averaged pressure at t = {t - R.t0:.2f} us (each body its area-weighted mean)")
 
 
 def solid_fraction(R, times, cell=0.02):
