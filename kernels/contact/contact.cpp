@@ -119,6 +119,10 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   node_.py = zeros<Real>("contact_py", nb_);
   node_.predx = zeros<Real>("contact_pred_x", nb_);
   node_.predy = zeros<Real>("contact_pred_y", nb_);
+  for (View1<Real>* v : {&node_.x0, &node_.y0, &node_.u0, &node_.v0, &node_.minv, &node_.ax, &node_.ay, &node_.u1,
+                         &node_.v1, &node_.ub, &node_.vb})
+    *v = zeros<Real>("contact_node_gathered", nb_);
+  node_.kind = zeros<int>("contact_node_kind", nb_);
   cand_.master_off = zeros<int>("contact_mi_off", nb_ + 1);
   cand_.master_list = zeros<int>("contact_mi_list", 0);
   cand_.seg_id = zeros<int>("contact_sorted_seg", nseg_);

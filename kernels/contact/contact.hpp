@@ -176,8 +176,14 @@ class Contact : public NodeForceContributor {
     View1<int> pairs, bounce, nodes;
   } rebound_;
   // Per boundary node: the impulse sums, the start-of-step velocity and the predicted position.
+  // What the phases read of each boundary node, gathered once a step into arrays in boundary order
+  // (the mesh's are indexed through boundary_nodes: scattered): where it starts (position,
+  // velocity), its response to an impulse (NodeResponse), and after the advance its end and mean
+  // velocities (the rebound's).
   struct NodeWork {
     View1<Real> dux, duy, px, py, predx, predy;
+    View1<Real> x0, y0, u0, v0, minv, ax, ay, u1, v1, ub, vb;
+    View1<int> kind;
     View1<Real> spring_dt;  // penalty: each node's smallest spring bound 1 / sqrt(K w) this step
   } node_;
   DtVote vote_;

@@ -51,6 +51,26 @@ struct VoteMin {
     }
   }
 };
+// How a boundary node responds to an impulse under its boundary condition, from what the predict
+// pass gathered: node_impulse_response's cases, bit for bit (free: p / m; slide: the in-plane part
+// over m; fixed or prescribed: none).
+enum NodeKind : int { kNodeFree = 0, kNodeSlide = 1, kNodeHeld = 2 };
+KOKKOS_INLINE_FUNCTION int node_kind(int bc) {
+  return bc == kBcSlide ? kNodeSlide : ((bc == kBcFixed || bc == kBcVelocity) ? kNodeHeld : kNodeFree);
+}
+KOKKOS_INLINE_FUNCTION void gathered_response(int kind, Real minv, Real ax, Real ay, Real px, Real py, Real& dx,
+                                              Real& dy) {
+  if (kind == kNodeSlide) {
+    const Real pn = px * ax + py * ay;
+    dx = (px - pn * ax) * minv;
+    dy = (py - pn * ay) * minv;
+  } else if (kind == kNodeHeld) {
+    dx = dy = 0.0;
+  } else {
+    dx = px * minv, dy = py * minv;
+  }
+}
+
 // The impulse boundary node i receives from the selected pairs it is in (its compact incidences,
 // build_pairs), p one per pair along the pair's normal: +p as the slave, -(1 - xi) p and -xi p as
 // the segment's start and end node. Each incidence carries its pair, its signed weight (1, -(1 - xi)

@@ -13,6 +13,79 @@ namespace crush {
 
 using namespace contact_detail;
 
+namespace {
+// What the enforcement reports of a step: the pairs that pushed, the deepest overlap left, and the
+// dt vote (the smallest dt, ties to the smaller slave id, whatever order the threads join in).
+struct ContactTally {
+  int active;
+  Real pen, dt;
+  Gid id;
+};
+KOKKOS_INLINE_FUNCTION void tally_init(ContactTally& a) {
+  a.active = 0, a.pen = 0.0;
+  a.dt = 1.7976931348623157e308;
+  a.id = 9223372036854775807LL;
+}
+KOKKOS_INLINE_FUNCTION void tally_join(ContactTally& a, const ContactTally& b) {
+  a.active += b.active;
+  a.pen = b.pen > a.pen ? b.pen : a.pen;
+  if (VoteMin::better(b.dt, b.id, a.dt, a.id)) a.dt = b.dt, a.id = b.id;
+}
+// one selected pair's part: its overlap after the impulses, and its vote from the start of the step
+KOKKOS_INLINE_FUNCTION void tally_pair(ContactTally& r, Real over, Real vrel, Real lx, Real ly, Real frac, Gid id) {
+  r.pen = over > r.pen ? over : r.pen;
+  if (!(vrel < 0.0)) return;  // not closing
+  const Real d = frac * kmath::sqrt(lx * lx + ly * ly) / -vrel;
+  if (VoteMin::better(d, id, r.dt, r.id)) r.dt = d, r.id = id;
+}
+#define CRUSH_TALLY_REDUCER                                                                   \
+  using value_type = ContactTally;                                                            \
+  KOKKOS_INLINE_FUNCTION void init(value_type& a) const { tally_init(a); }                   \
+  KOKKOS_INLINE_FUNCTION void join(value_type& a, const value_type& b) const { tally_join(a, b); } \
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type& a, const volatile value_type& b) const { \
+    ContactTally x{a.active, a.pen, a.dt, a.id};                                              \
+    const ContactTally y{b.active, b.pen, b.dt, b.id};                                        \
+    tally_join(x, y);                                                                         \
+    a.active = x.active, a.pen = x.pen, a.dt = x.dt, a.id = x.id;                             \
+  }
+// over the pairs (built when any pair pushed), reading what the predict pass gathered
+struct PairTally {
+  CRUSH_TALLY_REDUCER
+  View1<int> slave, ia, ib;
+  View1<Real> xi, nx, ny, gs, imp, dux, duy, x0, y0, u0, v0;
+  View1<int> bnodes;
+  Gid gid0;
+  Real frac, dt;
+  KOKKOS_INLINE_FUNCTION void operator()(const int k, value_type& r) const {
+    const int i = slave(k), a = ia(k), b = ib(k);
+    if (imp(k) > 0.0) ++r.active;
+    const Real e = xi(k);
+    const Real drel = (dux(i) - (1.0 - e) * dux(a) - e * dux(b)) * nx(k) + (duy(i) - (1.0 - e) * duy(a) - e * duy(b)) * ny(k);
+    const Real vrel = (u0(i) - (1.0 - e) * u0(a) - e * u0(b)) * nx(k) + (v0(i) - (1.0 - e) * v0(a) - e * v0(b)) * ny(k);
+    tally_pair(r, -(gs(k) + dt * drel), vrel, x0(b) - x0(a), y0(b) - y0(a), frac, gid0 + bnodes(i));
+  }
+};
+// over the selected slots, when no pair pushed (every impulse 0: the overlap is the predicted one)
+struct SlotTally {
+  CRUSH_TALLY_REDUCER
+  View1<int> first, cand, sel, n0, n1, bidx;
+  View1<Real> xi, nx, ny, gstar, x0, y0, u0, v0;
+  View1<int> bnodes;
+  Gid gid0;
+  Real frac;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type& r) const {
+    for (int slot = first(i); slot < first(i + 1); ++slot) {
+      if (!sel(slot)) continue;
+      const int g = cand(slot), a = bidx(n0(g)), b = bidx(n1(g));
+      const Real e = xi(slot);
+      const Real vrel = (u0(i) - (1.0 - e) * u0(a) - e * u0(b)) * nx(slot) + (v0(i) - (1.0 - e) * v0(a) - e * v0(b)) * ny(slot);
+      tally_pair(r, -gstar(slot), vrel, x0(b) - x0(a), y0(b) - y0(a), frac, gid0 + bnodes(i));
+    }
+  }
+};
+#undef CRUSH_TALLY_REDUCER
+}  // namespace
+
 void Contact::build_pairs() {
   const auto first = cand_.first, moff = cand_.master_off, mlist = cand_.master_list, sel = slots_.sel;
   const auto pc = pairs_.count_scratch, ic = inc_.count_scratch, pfirst = pairs_.first, ioff = inc_.off, act = pairs_.active_nodes;
@@ -25,31 +98,50 @@ void Contact::build_pairs() {
         for (int q = moff(i); q < moff(i + 1); ++q) nm += sel(mlist(q) >> 1) ? 1 : 0;
         pc(i) = ns, ic(i) = ns + nm;
       });
+  // one scan for both offsets: the pair count in the high 32 bits, the incidence count in the low
+  // (each total is below 2^31: they index Views of int)
+  using I64 = long long;
+  I64 totals = 0;
   Kokkos::parallel_scan(
-      "crush::contact_pair_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
-        if (final) pfirst(i) = acc;
-        if (i < nb) acc += pc(i);
-      });
+      "crush::contact_pair_scan", RangePolicy(0, nb + 1),
+      KOKKOS_LAMBDA(const int i, I64& acc, const bool final) {
+        if (final) pfirst(i) = static_cast<int>(acc >> 32), ioff(i) = static_cast<int>(acc & 0xffffffffLL);
+        if (i < nb) acc += (static_cast<I64>(pc(i)) << 32) + static_cast<I64>(ic(i));
+      },
+      totals);
+  int num_active = 0;
   Kokkos::parallel_scan(
-      "crush::contact_inc_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
-        if (final) ioff(i) = acc;
-        if (i < nb) acc += ic(i);
-      });
-  Kokkos::parallel_scan(
-      "crush::contact_active_scan", RangePolicy(0, nb + 1), KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
-        if (final && i < nb && ic(i) > 0) act(acc) = i;
-        if (final && i == nb) act(nb) = acc;  // the count, read back below
-        if (i < nb) acc += ic(i) > 0 ? 1 : 0;
-      });
+      "crush::contact_active_scan", RangePolicy(0, nb),
+      KOKKOS_LAMBDA(const int i, int& acc, const bool final) {
+        if (final && ic(i) > 0) act(acc) = i;
+        acc += ic(i) > 0 ? 1 : 0;
+      },
+      num_active);
+  pairs_.count = static_cast<int>(totals >> 32), pairs_.num_active = num_active;
+  // the pairs in slave order, with what the sweeps read copied from their slots (contiguous: the
+  // slot arrays are gathered once, not every sweep), and slot -> pair
   const auto pos = pairs_.of_slot;
+  const auto cand = cand_.seg, bidx = topo_.bidx;
+  const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
+  const auto xi = slots_.xi, nx = slots_.nx, ny = slots_.ny, gstar = slots_.gstar, gt = slots_.gt, w = slots_.w;
+  const auto pia = pairs_.ia, pib = pairs_.ib;
+  const auto pxi = pairs_.xi, pnx = pairs_.nx, pny = pairs_.ny, pgs = pairs_.gs, pgt = pairs_.gt, pw = pairs_.w;
+  const auto pimp = pairs_.imp;
   Kokkos::parallel_for(
       "crush::contact_pair_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
-        int p = pfirst(i);
-        for (int slot = first(i); slot < first(i + 1); ++slot)
-          if (sel(slot)) pslot(p) = slot, pslave(p) = i, pos(slot) = p, ++p;
+        int k = pfirst(i);
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
+          if (!sel(slot)) continue;
+          const int g = cand(slot);
+          pslot(k) = slot, pslave(k) = i, pos(slot) = k;
+          pia(k) = bidx(n0(g)), pib(k) = bidx(n1(g));
+          pxi(k) = xi(slot), pnx(k) = nx(slot), pny(k) = ny(slot);
+          pgs(k) = gstar(slot), pgt(k) = gt(slot), pw(k) = w(slot);
+          pimp(k) = 0.0;
+          ++k;
+        }
       });
   const auto iw = inc_.w, inx = inc_.nx, iny = inc_.ny;
-  const auto xi = slots_.xi, nx = slots_.nx, ny = slots_.ny;
   Kokkos::parallel_for(
       "crush::contact_incidence_fill", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
         int q = ioff(i);
@@ -63,24 +155,6 @@ void Contact::build_pairs() {
           }
         }
       });
-  auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(pfirst, std::make_pair(nb, nb + 1)));
-  auto h2 = Kokkos::create_mirror_view_and_copy(HostSpace(), Kokkos::subview(act, std::make_pair(nb, nb + 1)));
-  pairs_.count = h1(0), pairs_.num_active = h2(0);
-  // the pairs' data in pair order
-  const auto cand = cand_.seg, bidx = topo_.bidx;
-  const auto n0 = s_.seg_node0, n1 = s_.seg_node1;
-  const auto gstar = slots_.gstar, gt = slots_.gt, w = slots_.w;
-  const auto pia = pairs_.ia, pib = pairs_.ib;
-  const auto pxi = pairs_.xi, pnx = pairs_.nx, pny = pairs_.ny, pgs = pairs_.gs, pgt = pairs_.gt, pw = pairs_.w;
-  const auto pimp = pairs_.imp;
-  Kokkos::parallel_for(
-      "crush::contact_pair_pack", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) {
-        const int slot = pslot(k), g = cand(slot);
-        pia(k) = bidx(n0(g)), pib(k) = bidx(n1(g));
-        pxi(k) = xi(slot), pnx(k) = nx(slot), pny(k) = ny(slot);
-        pgs(k) = gstar(slot), pgt(k) = gt(slot), pw(k) = w(slot);
-        pimp(k) = 0.0;
-      });
 }
 
 void Contact::enforce(const Mesh& mesh, Real dt) {
@@ -93,6 +167,9 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
     // 1. where each boundary node would be at the end of the step without contact, and how far that
     //    is from where the last search saw it (squared; and from where it is now)
     const auto xs = cand_.xs, ys = cand_.ys;
+    const auto x0 = node_.x0, y0 = node_.y0, u0 = node_.u0, v0 = node_.v0;
+    const auto minv = node_.minv, rax = node_.ax, ray = node_.ay;
+    const auto kind = node_.kind;
     Real from_search = 0.0, this_step = 0.0;
     Kokkos::parallel_reduce(
         "crush::contact_predict", RangePolicy(0, nb),
@@ -103,6 +180,13 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           predx(i) = st.node_x(n) + dt * (0.5 * (st.node_u(n) + u1));
           predy(i) = st.node_y(n) + dt * (0.5 * (st.node_v(n) + v1));
           dux(i) = duy(i) = px(i) = py(i) = 0.0;
+          // what the later phases read of this node, in boundary order
+          x0(i) = st.node_x(n), y0(i) = st.node_y(n), u0(i) = st.node_u(n), v0(i) = st.node_v(n);
+          const int bc = st.node_bc(n);
+          kind(i) = node_kind(bc);
+          minv(i) = 1.0 / st.node_mass_a(n);
+          rax(i) = bc == kBcSlide ? st.node_bc_ax(n) : 0.0;
+          ray(i) = bc == kBcSlide ? st.node_bc_ay(n) : 0.0;
           const Real ax = predx(i) - xs(i), ay = predy(i) - ys(i);
           const Real bx = predx(i) - st.node_x(n), by = predy(i) - st.node_y(n);
           d2s = ax * ax + ay * ay > d2s ? ax * ax + ay * ay : d2s;
@@ -124,25 +208,25 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const auto bnodes = s_.boundary_nodes;
   const auto n0 = s_.seg_node0, n1 = s_.seg_node1, sbody = s_.seg_body;
   const auto cand = cand_.seg, first = cand_.first, bidx = topo_.bidx, segq = topo_.seg_q, segc = topo_.seg_c;
-  const auto xi = slots_.xi, nx = slots_.nx, ny = slots_.ny, gstar = slots_.gstar, gt = slots_.gt, w = slots_.w, imp = slots_.imp;
+  const auto xi = slots_.xi, nx = slots_.nx, ny = slots_.ny, gstar = slots_.gstar, gt = slots_.gt, w = slots_.w;
   const auto sel = slots_.sel;
   const auto dux = node_.dux, duy = node_.duy, px = node_.px, py = node_.py, predx = node_.predx, predy = node_.predy;
   const auto moff = cand_.master_off, mlist = cand_.master_list;
   const int nb = nb_;
   const Real capture = capture_, omega = p_.relaxation, back = p_.recovery_speed * dt;
+  const auto x0 = node_.x0, y0 = node_.y0, minv = node_.minv, rax = node_.ax, ray = node_.ay;
+  const auto kind = node_.kind;
 
   // 2. project each candidate; per master body keep the nearest (ties: the lower segment id)
   int pushing = 0;  // selected pairs whose predicted gap is below their target: the only ones that push
   Kokkos::parallel_reduce(
       "crush::contact_project", zone_policy(nb), KOKKOS_LAMBDA(const int i, int& need) {
-        const int s = bnodes(i);
         for (int slot = first(i); slot < first(i + 1); ++slot) {
           const int g = cand(slot);
           const int ia = bidx(n0(g)), ib = bidx(n1(g)), iq = segq(g), ic = segc(g);
           const SegmentProjection pr = project_on_segment(predx(i), predy(i), predx(iq), predy(iq), predx(ia),
                                                           predy(ia), predx(ib), predy(ib), predx(ic), predy(ic));
           xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
-          imp(slot) = 0.0;
           // beyond the capture distance a candidate is never selected, nor compared with one that
           // is (below): its target and inverse mass are not needed (the mesoscale case: 2/3 of them)
           if (!(pr.gap < capture && pr.gap > -capture)) {
@@ -150,19 +234,18 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
             continue;
           }
           // the gap at the start of the step, at the same point and along the same normal
-          const int a = n0(g), b = n1(g);
-          const Real cx = st.node_x(a) + pr.xi * (st.node_x(b) - st.node_x(a));
-          const Real cy = st.node_y(a) + pr.xi * (st.node_y(b) - st.node_y(a));
-          const Real g0 = (st.node_x(s) - cx) * pr.nx + (st.node_y(s) - cy) * pr.ny;
+          const Real cx = x0(ia) + pr.xi * (x0(ib) - x0(ia));
+          const Real cy = y0(ia) + pr.xi * (y0(ib) - y0(ia));
+          const Real g0 = (x0(i) - cx) * pr.nx + (y0(i) - cy) * pr.ny;
           // an overlap left over is taken out at no more than recovery_speed (0: kept, never grown)
           gt(slot) = g0 < 0.0 ? (g0 + back < 0.0 ? g0 + back : 0.0) : 0.0;
           // effective inverse mass along the normal, each node under its boundary condition
           Real rx, ry, ws, wa, wb;
-          node_impulse_response(st, s, pr.nx, pr.ny, rx, ry);
+          gathered_response(kind(i), minv(i), rax(i), ray(i), pr.nx, pr.ny, rx, ry);
           ws = rx * pr.nx + ry * pr.ny;
-          node_impulse_response(st, a, pr.nx, pr.ny, rx, ry);
+          gathered_response(kind(ia), minv(ia), rax(ia), ray(ia), pr.nx, pr.ny, rx, ry);
           wa = rx * pr.nx + ry * pr.ny;
-          node_impulse_response(st, b, pr.nx, pr.ny, rx, ry);
+          gathered_response(kind(ib), minv(ib), rax(ib), ray(ib), pr.nx, pr.ny, rx, ry);
           wb = rx * pr.nx + ry * pr.ny;
           w(slot) = ws + (1.0 - pr.xi) * (1.0 - pr.xi) * wa + pr.xi * pr.xi * wb;
         }
@@ -217,7 +300,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           incidence_impulse_sum(i, ioff, inc, iw, inx, iny, pimp, sx, sy);
           px(i) = sx, py(i) = sy;
           Real rx, ry;
-          node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
+          gathered_response(kind(i), minv(i), rax(i), ray(i), sx, sy, rx, ry);
           dux(i) = rx, duy(i) = ry;
         });
     if (tol > 0.0 && moved <= tol) break;
@@ -226,9 +309,6 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
     stats_.sweeps += swept, ++stats_.sweep_steps;
     stats_.max_sweeps = swept > stats_.max_sweeps ? swept : stats_.max_sweeps;
   }
-  if (sweeps > 0)  // the pairs' impulses back to their slots (the statistics, the rebound read them)
-    Kokkos::parallel_for(
-        "crush::contact_impulse_slots", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) { imp(pslot(k)) = pimp(k); });
   // 4. the impulses as node forces: u changes by 2P/m over the step, the positions' ubar by P/m
   const Real two_over_dt = 2.0 / dt;
   Kokkos::parallel_for(
@@ -237,34 +317,24 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
         nfx(n) += two_over_dt * px(i);
         nfy(n) += two_over_dt * py(i);
       });
-  // 5. statistics: pairs that pushed, the deepest overlap left
-  int active = 0;
-  Real pen = 0.0;
-  Kokkos::parallel_reduce(
-      "crush::contact_stats", RangePolicy(0, nb),
-      KOKKOS_LAMBDA(const int i, int& a, Real& m) {
-        for (int slot = first(i); slot < first(i + 1); ++slot) {
-          if (!sel(slot)) continue;
-          if (imp(slot) > 0.0) ++a;
-          const int g = cand(slot), ia = bidx(n0(g)), ib = bidx(n1(g));
-          const Real e = xi(slot);
-          const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * nx(slot) +
-                            (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * ny(slot);
-          const Real over = -(gstar(slot) + dt * drel);
-          m = over > m ? over : m;
-        }
-      },
-      Kokkos::Sum<int>(active), Kokkos::Max<Real>(pen));
-  stats_.active = active;
-  stats_.max_active = active > stats_.max_active ? active : stats_.max_active;
-  stats_.max_penetration = pen > stats_.max_penetration ? pen : stats_.max_penetration;
-  // 6. the dt vote for the next step: no pair may close more than dt_fraction of its segment
-  VoteMin f{bnodes, first, cand, sel, n0, n1, bidx, xi, nx, ny, mesh.node_x, mesh.node_y, mesh.node_u, mesh.node_v,
-            mesh.node_gid_offset, p_.dt_fraction};
-  VoteMin::value_type best;
-  Kokkos::parallel_reduce("crush::contact_dt", RangePolicy(0, nb), f, best);
+  // 5. statistics (pairs that pushed, the deepest overlap left) and 6. the dt vote for the next step
+  //    (no pair may close more than dt_fraction of its segment): over the pairs when they were
+  //    built, else over the selected slots (no pair pushed: none has an impulse)
+  ContactTally r;
+  if (sweeps > 0) {
+    PairTally f{pslave, pia, pib, pxi, pnx, pny, pgs, pimp, dux, duy, x0, y0, node_.u0, node_.v0, bnodes,
+                mesh.node_gid_offset, p_.dt_fraction, dt};
+    Kokkos::parallel_reduce("crush::contact_stats_dt", RangePolicy(0, pairs_.count), f, r);
+  } else {
+    SlotTally f{first, cand, sel, n0, n1, bidx, xi, nx, ny, gstar, x0, y0, node_.u0, node_.v0, bnodes,
+                mesh.node_gid_offset, p_.dt_fraction};
+    Kokkos::parallel_reduce("crush::contact_stats_dt", RangePolicy(0, nb), f, r);
+  }
+  stats_.active = r.active;
+  stats_.max_active = r.active > stats_.max_active ? r.active : stats_.max_active;
+  stats_.max_penetration = r.pen > stats_.max_penetration ? r.pen : stats_.max_penetration;
   vote_ = DtVote{};
-  if (best.dt < 1.0e300) vote_ = DtVote{best.dt, cause_, best.id};
+  if (r.dt < 1.0e300) vote_ = DtVote{r.dt, cause_, r.id};
   stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -23,9 +23,12 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // 1. the work of the contact forces with the step's final ubar: dt sum (2P/dt) . ubar (exact: the
   //    compatible update charges it to the kinetic energy)
   //    In rz each node's share is weighted by node_work_weight (its kinetic energy moves by that).
+  const auto u1 = node_.u1, v1 = node_.v1, ub = node_.ub, vb = node_.vb;
   const Real work = sum_("crush::contact_work", nb, KOKKOS_LAMBDA(const int i)->Real {
     const int n = bnodes(i);
     dux(i) = duy(i) = 0.0;
+    // the end and mean velocities, in boundary order, for the rebound
+    u1(i) = st.node_u(n), v1(i) = st.node_v(n), ub(i) = st.node_ubar(n), vb(i) = st.node_vbar(n);
     return node_work_weight(st, n) * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
   });
   // 2. A pair that pushed this step closed its gap in ubar; the end velocity u = 2 ubar - u_0 then
@@ -43,8 +46,6 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   const auto iw = inc_.w, inx = inc_.nx, iny = inc_.ny;
   const auto pia = pairs_.ia, pib = pairs_.ib;
   const auto pxi = pairs_.xi, pnx = pairs_.nx, pny = pairs_.ny, pw = pairs_.w, pimp = pairs_.imp, kimp = pairs_.kimp;
-  Kokkos::parallel_for(
-      "crush::contact_k_init", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) { kimp(k) = 0.0; });
   // the pairs that bounce, once (the sweeps used to test every pair every sweep): a pair that
   // pushed and was closing at the step start (u_0 = 2 ubar - u); one that was at rest or opening is
   // released by its own stress (the release wave), never held. In pair order: the same sweeps.
@@ -53,15 +54,14 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   int nreb = 0;
   Kokkos::parallel_scan(
       "crush::contact_rebound_pairs", RangePolicy(0, np), KOKKOS_LAMBDA(const int k, int& acc, const bool final) {
-        const int i = pslave(k), s = bnodes(i);
+        const int i = pslave(k);
+        kimp(k) = 0.0;
         bool yes = pimp(k) > 0.0;
         if (yes) {
-          const int a = bnodes(pia(k)), b = bnodes(pib(k));
+          const int a = pia(k), b = pib(k);
           const Real e = pxi(k);
-          const Real ox = 2.0 * (st.node_ubar(s) - (1.0 - e) * st.node_ubar(a) - e * st.node_ubar(b)) -
-                          (st.node_u(s) - (1.0 - e) * st.node_u(a) - e * st.node_u(b));
-          const Real oy = 2.0 * (st.node_vbar(s) - (1.0 - e) * st.node_vbar(a) - e * st.node_vbar(b)) -
-                          (st.node_v(s) - (1.0 - e) * st.node_v(a) - e * st.node_v(b));
+          const Real ox = 2.0 * (ub(i) - (1.0 - e) * ub(a) - e * ub(b)) - (u1(i) - (1.0 - e) * u1(a) - e * u1(b));
+          const Real oy = 2.0 * (vb(i) - (1.0 - e) * vb(a) - e * vb(b)) - (v1(i) - (1.0 - e) * v1(a) - e * v1(b));
           yes = ox * pnx(k) + oy * pny(k) < 0.0;
         }
         if (final && yes) reb(acc) = k;
@@ -72,6 +72,8 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // the nodes with an incidence on a bouncing pair: the only ones whose rebound sums can be nonzero
   // (every other node's change stays the 0 it was given in 1)
   const auto rnodes = rebound_.nodes;
+  const auto kind = node_.kind;
+  const auto minv = node_.minv, rax = node_.ax, ray = node_.ay;
   int nrn = 0;
   Kokkos::parallel_scan(
       "crush::contact_rebound_nodes", RangePolicy(0, pairs_.num_active), KOKKOS_LAMBDA(const int j, int& acc, const bool final) {
@@ -89,11 +91,11 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // one bouncing pair's update; returns its residual (a separating pair not yet at its cap, or one
   // held back that is closing)
   const auto rebound_update = KOKKOS_LAMBDA(const int j)->Real {
-    const int k = reb(j), i = pslave(k), s = bnodes(i);
-    const int ia = pia(k), ib = pib(k), a = bnodes(ia), b = bnodes(ib);
+    const int k = reb(j), i = pslave(k);
+    const int ia = pia(k), ib = pib(k);
     const Real e = pxi(k);
-    const Real vx = st.node_u(s) + dux(i) - (1.0 - e) * (st.node_u(a) + dux(ia)) - e * (st.node_u(b) + dux(ib));
-    const Real vy = st.node_v(s) + duy(i) - (1.0 - e) * (st.node_v(a) + duy(ia)) - e * (st.node_v(b) + duy(ib));
+    const Real vx = u1(i) + dux(i) - (1.0 - e) * (u1(ia) + dux(ia)) - e * (u1(ib) + dux(ib));
+    const Real vy = v1(i) + duy(i) - (1.0 - e) * (v1(ia) + duy(ia)) - e * (v1(ib) + duy(ib));
     const Real vn = vx * pnx(k) + vy * pny(k), k0 = kimp(k);
     const Real cap = 2.0 * pimp(k);
     const Real r = dt * (vn > 0.0 ? (k0 < cap ? vn : 0.0) : (k0 > 0.0 ? -vn : 0.0));
@@ -111,7 +113,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
           incidence_impulse_sum(i, ioff, inc, iw, inx, iny, kimp, sx, sy);
           sx = -sx, sy = -sy;
           Real rx, ry;
-          node_impulse_response(st, bnodes(i), sx, sy, rx, ry);
+          gathered_response(kind(i), minv(i), rax(i), ray(i), sx, sy, rx, ry);
           dux(i) = rx, duy(i) = ry;
         });
     if (tol > 0.0 && moved <= tol) break;
@@ -120,10 +122,10 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // (a node in no pair has no rebound: its velocity stays as it is)
   const Real dke = sum_("crush::contact_rebound_apply", pairs_.num_active, KOKKOS_LAMBDA(const int j)->Real {
     const int i = act(j), n = bnodes(i);
-    const Real u0 = st.node_u(n), v0 = st.node_v(n), u1 = u0 + dux(i), v1 = v0 + duy(i);
-    st.node_u(n) = u1;
-    st.node_v(n) = v1;
-    return 0.5 * st.node_mass(n) * ((u1 * u1 - u0 * u0) + (v1 * v1 - v0 * v0));
+    const Real a0 = u1(i), b0 = v1(i), a1 = a0 + dux(i), b1 = b0 + duy(i);
+    st.node_u(n) = a1;
+    st.node_v(n) = b1;
+    return 0.5 * st.node_mass(n) * ((a1 * a1 - a0 * a0) + (b1 * b1 - b0 * b0));
   });
   work_ = work + dke;
   stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
