@@ -315,12 +315,17 @@ std::vector<KeySpec> build() {
                       "relaxed Jacobi sweeps over the pairs per cycle, at most (fewer once converged: sweep_tolerance)"));
   k.push_back(real("contact.sweep_tolerance", "", "0", 0, 1,
                    "the sweeps stop once every pair is within this fraction of the capture distance of its target "
-                   "(a pushing pair's gap at its target, an idle one not short of it; the rebound's: its residual "
-                   "normal velocity times dt); 0 = always `iterations` sweeps (the results before it existed, bit for "
+                   "(a pushing pair's gap at its target, an idle one not short of it; the rebound has its own: "
+                   "rebound_tolerance); 0 = always `iterations` sweeps (the results before it existed, bit for "
                    "bit), the default: measured on the mesoscale case (12 us), 1e-3 stops the rebound after ~3.6 "
                    "sweeps but the Jacobi sweeps still need all 12 on average (11.4) and a node sinks 6.5 um into "
                    "a grain by 12 us (0.12 um with 12 sweeps); 1e-4 keeps the overlap (0.13 um) and saves nothing "
                    "(12 and 8 sweeps)"));
+  k.push_back(real("contact.rebound_tolerance", "", "0", 0, 1,
+                   "the rebound's sweeps stop once no bouncing pair's residual normal velocity would move its gap by "
+                   "more than this fraction of the capture distance in a step; 0 = always `iterations` sweeps, the "
+                   "default: on the mesoscale case 1e-3 takes 3.4 rebound sweeps a step and 7% off the run but moves "
+                   "the transmitted onset 0.08 us and the late overlaps (docs/contact.md)"));
   k.push_back(real("contact.relaxation", "", "0.5", 0, 1,
                    "Jacobi relaxation (0.5 splits a contact seen from both bodies exactly in one sweep)", true));
   k.push_back(real("contact.recovery_speed", "cm/us", "0", 0, inf,

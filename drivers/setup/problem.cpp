@@ -590,6 +590,7 @@ void read_contact(const DeckNode& root, Problem& P) {
   cp.search_every = c.integer("search_every");
   cp.iterations = c.integer("iterations");
   cp.sweep_tolerance = c.real("sweep_tolerance");
+  cp.rebound_tolerance = c.real("rebound_tolerance");
   cp.relaxation = c.real("relaxation");
   cp.recovery_speed = c.real("recovery_speed");
   cp.max_candidates = c.integer("max_candidates");

@@ -86,7 +86,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
       nrn);
   // converged as the main sweeps: no pair's residual normal velocity would move its gap by more
   // than tol in a step
-  const Real tol = p_.sweep_tolerance * capture_;
+  const Real tol = p_.rebound_tolerance * capture_;
   int swept = 0;
   // one bouncing pair's update; returns its residual (a separating pair not yet at its cap, or one
   // held back that is closing)

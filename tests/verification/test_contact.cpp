@@ -307,6 +307,25 @@ TEST(ContactProblems, SweepToleranceStopsEarlyWithTheSameImpedanceMatch) {
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
 
+TEST(ContactProblems, ReboundToleranceStopsOnlyTheReboundEarlyWithTheSameImpedanceMatch) {
+  // contact.rebound_tolerance > 0: the rebound's sweeps stop once no bouncing pair's residual
+  // normal velocity would move its gap by more than that in a step; the impulse sweeps keep theirs
+  double u_m, p_m;
+  kelf_on_pmma(u_m, p_m);
+  const std::vector<std::string> sets = {"time.end=1.5", "contact.rebound_tolerance=1e-3"};
+  const RunOut r = run_deck("verification/contact_impact.yaml", sets);
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
+  std::string dir = run_dir("verification/contact_impact.yaml");  // and the overrides' tags (helpers.cpp)
+  for (const auto& o : sets) dir += "_" + std::to_string(std::hash<std::string>{}(o) % 100000);
+  EXPECT_LT(contact_number(dir, "rebound_sweeps_mean"), 6.0);
+  EXPECT_GE(contact_number(dir, "rebound_sweeps_mean"), 1.0);
+  EXPECT_EQ(contact_number(dir, "sweeps_mean"), 12.0);
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+  EXPECT_LE(contact_number(dir, "work"), 0.0);  // the rebound only dissipates
+}
+
 TEST(ContactProblems, GrainsCompactedBetweenPlatesFasterThanTheSnowplowBound) {
   const RunOut r = run_deck("verification/contact_grains.yaml");
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
