@@ -1,6 +1,5 @@
 // crush: the contact search -- a uniform grid over surface segments (sort + scan, no atomics) and
 // each boundary node's candidate segments of other bodies, in fixed slots. See contact.hpp.
-#include <Kokkos_Sort.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -12,37 +11,63 @@ namespace crush {
 namespace {
 using I64 = std::int64_t;
 
-// For a sorted key array whose values are bin * stride + item, start(c) = first index of bin >= c,
-// for c in [0, nbins]: each c is written by exactly one index, so no atomics are needed.
-void bin_starts(const View1<I64>& keys, I64 stride, int nbins, const View1<int>& start) {
+// Sort unique keys ascending by their bucket (key / stride, in [0, nbuckets)) and within it, and
+// give each bucket's first index: start(c) for c in [0, nbuckets], start(nbuckets) = n. A counting
+// sort: the buckets' sizes (integer atomics), a scan, each key to a free place of its bucket
+// (integer atomics: the order within a bucket is the threads'), then each bucket sorted by key, so
+// the result is the keys' order whatever the threads did. Kokkos's BinSort took 70% of the search at
+// 10^4 grains, and grew faster than the pack (1.8x the time per grain from 10^3 to 10^4).
+void bucket_sort(View1<I64>& keys, I64 stride, int nbuckets, const View1<int>& start) {
   const int n = static_cast<int>(keys.extent(0));
+  View1<int> size("contact_bucket_size", static_cast<size_t>(nbuckets) + 1);
   Kokkos::parallel_for(
-      "crush::contact_bin_starts", RangePolicy(0, n + 1), KOKKOS_LAMBDA(const int i) {
-        const I64 prev = i > 0 ? keys(i - 1) / stride : -1;
-        const I64 cur = i < n ? keys(i) / stride : nbins;
-        for (I64 c = prev + 1; c <= cur; ++c) start(static_cast<int>(c)) = i;
+      "crush::contact_bucket_count", RangePolicy(0, n),
+      KOKKOS_LAMBDA(const int i) { Kokkos::atomic_add(&size(static_cast<int>(keys(i) / stride)), 1); });
+  Kokkos::parallel_scan(
+      "crush::contact_bucket_scan", RangePolicy(0, nbuckets + 1), KOKKOS_LAMBDA(const int c, int& acc, const bool final) {
+        const int here = c < nbuckets ? size(c) : 0;
+        if (final) start(c) = acc, size(c) = acc;  // size(c) becomes the bucket's next free place
+        acc += here;
       });
-}
-
-// Sort unique keys ascending, in parallel: Kokkos's bin sort (bins of equal key range, the entries of
-// each bin then sorted by key, so the order is the keys' whatever the threads did). Kokkos::sort on a
-// host View calls std::sort, serial: 60% of the search at 10^4 grains (its 1.9 M master keys).
-void sort_unique_keys(const View1<I64>& keys) {
-  const int n = static_cast<int>(keys.extent(0));
-  if (n < 2) return;
-  I64 lo = 0, hi = 0;
-  Kokkos::parallel_reduce(
-      "crush::contact_key_extent", RangePolicy(0, n),
-      KOKKOS_LAMBDA(const int i, I64& a, I64& b) {
-        a = keys(i) < a ? keys(i) : a;
-        b = keys(i) > b ? keys(i) : b;
-      },
-      Kokkos::Min<I64>(lo), Kokkos::Max<I64>(hi));
-  if (lo == hi) return;
-  using Op = Kokkos::BinOp1D<View1<I64>>;
-  Kokkos::BinSort<View1<I64>, Op> bs(keys, Op(n / 2, lo, hi), true);
-  bs.create_permute_vector();
-  bs.sort(keys);
+  View1<I64> out(Kokkos::view_alloc("contact_sorted_keys", Kokkos::WithoutInitializing), n);
+  Kokkos::parallel_for(
+      "crush::contact_bucket_fill", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+        const int c = static_cast<int>(keys(i) / stride);
+        out(Kokkos::atomic_fetch_add(&size(c), 1)) = keys(i);
+      });
+  Kokkos::parallel_for(
+      "crush::contact_bucket_order", RangePolicy(0, nbuckets), KOKKOS_LAMBDA(const int c) {
+        const int lo = start(c), m = start(c + 1) - lo;
+        if (m < 2) return;
+        if (m <= 32) {  // insertion
+          for (int a = lo + 1; a < lo + m; ++a) {
+            const I64 k = out(a);
+            int b = a;
+            for (; b > lo && out(b - 1) > k; --b) out(b) = out(b - 1);
+            out(b) = k;
+          }
+          return;
+        }
+        // heap sort (a crowded bucket: no quadratic cost)
+        const auto sift = [&](int root, int end) {
+          while (true) {
+            int child = 2 * root + 1;
+            if (child >= end) return;
+            if (child + 1 < end && out(lo + child) < out(lo + child + 1)) ++child;
+            if (!(out(lo + root) < out(lo + child))) return;
+            const I64 t = out(lo + root);
+            out(lo + root) = out(lo + child), out(lo + child) = t;
+            root = child;
+          }
+        };
+        for (int r = m / 2 - 1; r >= 0; --r) sift(r, m);
+        for (int e = m - 1; e > 0; --e) {
+          const I64 t = out(lo);
+          out(lo) = out(lo + e), out(lo + e) = t;
+          sift(0, e);
+        }
+      });
+  keys = out;
 }
 }  // namespace
 
@@ -122,9 +147,8 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
         cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
         keys(g) = (cy * GX + cx) * nseg + g;
       });
-  sort_unique_keys(keys);
   View1<int> cell_start(Kokkos::view_alloc("contact_cell_start", Kokkos::WithoutInitializing), ncells + 1);
-  bin_starts(keys, nseg, ncells, cell_start);
+  bucket_sort(keys, nseg, ncells, cell_start);
   // the segments in that order, with what the candidate test reads (id, body, start, tangent):
   // each cell's segments are then contiguous in memory instead of scattered over the node arrays
   const auto sg = cand_.seg_id, sb = cand_.seg_body;
@@ -236,10 +260,9 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
           mkeys(e + 1) = bidx(n1(g)) * stride + 2 * slot + 1;
         }
       });
-  sort_unique_keys(mkeys);
   cand_.master_off = View1<int>(Kokkos::view_alloc("contact_mi_off", Kokkos::WithoutInitializing), nb + 1);
   cand_.master_list = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing), 2 * ncand);
-  bin_starts(mkeys, stride, nb, cand_.master_off);
+  bucket_sort(mkeys, stride, nb, cand_.master_off);
   const auto mlist = cand_.master_list;
   Kokkos::parallel_for(
       "crush::contact_master_list", RangePolicy(0, 2 * ncand),
