@@ -102,6 +102,7 @@ add_library(crush_drivers STATIC
   drivers/setup/problem.cpp
   drivers/setup/mesh_deck.cpp
   drivers/setup/overlap.cpp
+  drivers/setup/partition.cpp
   drivers/setup/probes.cpp
   drivers/io/output.cpp
   drivers/io/histories.cpp

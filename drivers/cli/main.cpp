@@ -26,6 +26,7 @@
 
 #include "deck/deck.hpp"
 #include "setup/packing.hpp"
+#include "setup/partition.hpp"
 #include "setup/problem.hpp"
 #include "io/checkpoint.hpp"
 #include "io/h5io.hpp"
@@ -59,8 +60,9 @@ const char* command_help(const std::string& cmd) {
            "                  machine use no more than the free cores: a busy core stalls every step)\n"
            "  --quiet         no progress lines\n";
   if (cmd == "check")
-    return "crush check DECK [--set key.path=value ...] [--threads N]\n"
-           "  Validates a deck and its initial state (t = 0) without writing anything; exit 2 names file:line and key.\n";
+    return "crush check DECK [--set key.path=value ...] [--threads N] [--ranks N]\n"
+           "  Validates a deck and its initial state (t = 0) without writing anything; exit 2 names file:line and key.\n"
+           "  --ranks N       also print the partition over N ranks: zones, nodes and ghosts per rank, the imbalance\n";
   if (cmd == "keys")
     return "crush keys [--markdown] [FILTER]\n"
            "  Every deck key (type, units, default, range, meaning), or only those whose path holds FILTER\n"
@@ -68,6 +70,10 @@ const char* command_help(const std::string& cmd) {
   if (cmd == "fields") return "crush fields\n  Every state field: entity, units, checkpoint name, snapshot name, meaning.\n";
   if (cmd == "columns") return "crush columns\n  The columns of final_zones.csv, with units and meaning.\n";
   if (cmd == "exit-codes") return "crush exit-codes\n  What each exit status of every command means.\n";
+  if (cmd == "verify")
+    return "crush verify FILE ...\n"
+           "  Reads every dataset of HDF5 files crush wrote (snapshots, checkpoints, histories.h5) and checks it\n"
+           "  against the checksum the file carries; exit 2 naming the file and dataset on a mismatch.\n";
   if (cmd == "pack")
     return "crush pack SPEC [--out DIR]\n"
            "  A grain packing by simulated dry pluviation (Box2D): packing.csv, packing.json, packing.png in DIR\n"
@@ -79,7 +85,7 @@ void usage_to(std::FILE* to) {
   std::fprintf(to,
                "usage: crush run DECK [--out DIR] [--set key.path=value ...] [--threads N] [--quiet]\n"
                "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--threads N] [--quiet]\n"
-               "       crush check DECK [--set key.path=value ...] [--threads N]\n"
+               "       crush check DECK [--set key.path=value ...] [--threads N] [--ranks N]\n"
                "       crush keys [--markdown] [FILTER]                (every deck key, or those whose path holds FILTER)\n"
                "       crush pack SPEC --out DIR                (a grain packing: packing.csv/json/png; see inputs/packing/)\n"
                "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
@@ -88,6 +94,7 @@ void usage_to(std::FILE* to) {
                "       crush extract MESO_RUN [--ensemble RUN ...] [--out DIR]   (continuum parameters from a mesoscale run)\n"
                "       crush columns                            (the columns of final_zones.csv)\n"
                "       crush exit-codes                         (what each exit status means)\n"
+               "       crush verify FILE ...                    (an HDF5 output's datasets against its checksums)\n"
                "       crush COMMAND --help                     (a command's options)\n");
   std::fprintf(to, "exit status:");
   int n = 0;
@@ -188,6 +195,25 @@ int info_command(const std::string& cmd, const std::vector<std::string>& own) {
     std::fputs(text.c_str(), stdout);
     return 0;
   }
+  if (cmd == "verify") {  // every dataset of crush's HDF5 files against the checksums they carry
+    if (own.size() < 2) return usage("verify: name the files to check (snapshots, checkpoints, histories.h5)");
+    int bad = 0;
+    for (size_t i = 1; i < own.size(); ++i) {
+      const std::string& f = own[i];
+      std::error_code ec;
+      try {
+        if (!fs::is_regular_file(f, ec)) throw std::runtime_error(f + ": not a regular file");
+        H5In h(f);
+        if (!h.has_checksums()) throw std::runtime_error(f + ": has no checksums (crush did not write it, or it was altered)");
+        h.verify_all();
+        std::printf("%s: ok\n", f.c_str());
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "crush verify: %s\n", e.what());
+        bad = 1;
+      }
+    }
+    return bad ? kExitBadInput : 0;
+  }
   if ((cmd == "fields" || cmd == "columns" || cmd == "exit-codes") && own.size() > 1)
     return usage((cmd + " takes no arguments ('" + own[1] + "')").c_str());
   if (cmd == "fields") {  // the field registry (kernels/mesh/fields.hpp) as a markdown table
@@ -220,6 +246,7 @@ struct RunArgs {
   bool quiet = false;
   bool allow_new = false;  // --allow-new: a --set may create a named entity the deck lacks
   int threads = 0;  // --threads (0: Kokkos' default, OMP_NUM_THREADS or every core)
+  int ranks = 0;    // crush check --ranks N: print the partition over N ranks
 };
 
 // Parse crush run/check's options; 0, or the usage's exit status after its message.
@@ -244,7 +271,16 @@ int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
         return usage(("--threads " + v + ": a number of threads from 1 to 1024").c_str());
       r.threads = static_cast<int>(n);
     }
-    else if (a == "--out" || a == "--set" || a == "--threads" || (a == "--restart" && r.cmd == "run"))
+    else if (a == "--ranks" && i + 1 < own.size() && r.cmd == "check") {
+      const std::string& v = own[++i];
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 1000000)
+        return usage(("--ranks " + v + ": a number of ranks from 1 to 1000000").c_str());
+      r.ranks = static_cast<int>(n);
+    }
+    else if (a == "--out" || a == "--set" || a == "--threads" || (a == "--restart" && r.cmd == "run") ||
+             (a == "--ranks" && r.cmd == "check"))
       return usage(("option '" + a + "' needs a value").c_str());
     else if (!a.empty() && a[0] == '-') return usage(("unknown option '" + a + "'").c_str());
     else if (r.deck_file.empty()) r.deck_file = a;
@@ -309,6 +345,18 @@ int check_problem(const RunArgs& a, Problem& P) {
     throw DeckError(a.deck_file + ": the initial state fails at t = 0: " + failure_name(v0.cause) + " in zone " +
                     std::to_string(v0.id));
   std::printf("%s: ok (%d zones, %d nodes)\n", a.deck_file.c_str(), P.mesh.num_zones, P.mesh.num_nodes);
+  if (a.ranks > 0) {  // the domain decomposition a run over that many ranks would use
+    auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_x);
+    auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_y);
+    auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
+    auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_body);
+    std::vector<double> x(hx.data(), hx.data() + hx.extent(0)), y(hy.data(), hy.data() + hy.extent(0));
+    std::vector<int> zn(4 * static_cast<size_t>(P.mesh.num_zones)), zb(hb.data(), hb.data() + hb.extent(0));
+    for (int z = 0; z < P.mesh.num_zones; ++z)
+      for (int k = 0; k < 4; ++k) zn[4 * z + k] = hz(z, k);
+    const Partition part = partition_mesh(x, y, zn, zb, P.mesh.num_bodies, a.ranks);
+    std::fputs(partition_table(part).c_str(), stdout);
+  }
   return 0;
 }
 
@@ -340,6 +388,10 @@ int run_into_directory(RunArgs& a, RunInput& in, const Deck& deck, Problem& P, R
               R.zone_cycles_per_s, R.energy_rel_change, R.energy_change, R.energy_scale,
               P.hp.geometry == kRz ? "Mbar cm^3 per radian" : "Mbar cm^3/cm");
   std::printf("crush: output in %s\n", written.c_str());
+  if (!R.overlap_message.empty() && R.exit_code == 0) {  // the outputs stand, but the contact did not hold
+    std::fprintf(stderr, "crush: run FAILED its overlap check: %s\n", R.overlap_message.c_str());
+    return kExitRunFailed;
+  }
   return R.exit_code;
 }
 

@@ -50,6 +50,12 @@ int quiet_status(std::vector<std::string> argv) {
 }
 
 void set_pythonpath() {
+  // the tools call back into this executable (crush verify, crush run) unless told another
+  if (!std::getenv("CRUSH_EXE")) {
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n > 0) self[n] = 0, setenv("CRUSH_EXE", self, 1);
+  }
   const std::string d = tools_dir();
   if (d.empty()) return;
   const char* old = std::getenv("PYTHONPATH");

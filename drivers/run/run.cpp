@@ -300,7 +300,17 @@ void Run::write_summary(const Json& fj, double e_end) {
   if (!P_.tracers.empty()) s["histories"] = tracers_json(P_, tracers_.history());
   if (!P_.contact_note.empty()) s["contact"] = P_.contact_note;
   if (P_.mesh.num_bodies > 1) s["bodies"] = body_groups_json(P_);
-  if (contact_) s["overlap"] = snapshot_overlap_json(P_, opt_.dir, snaps_.snaps());
+  if (contact_) {
+    s["overlap"] = snapshot_overlap_json(P_, opt_.dir, snaps_.snaps());
+    const Json& o = s["overlap"];
+    if (o.contains("within_tolerance") && !o["within_tolerance"].get<bool>() && R_.exit_code == 0) {
+      char b[256];
+      std::snprintf(b, sizeof b, "a node is %.3g cm inside another body at t = %.6g, more than the overlap tolerance %.3g cm "
+                    "(summary.json \"overlap\")", o["max_depth_cm"].get<double>(), o["at_t"].get<double>(),
+                    o["tolerance_cm"].get<double>());
+      R_.overlap_message = b;
+    }
+  }
   if (contact_) s["contact"] = to_json(*contact_, rs_.work["contact_work"]);
   s["porous_max_iterations"] = porous_max_iterations(P_.zs);
   write_file_atomic(opt_.dir + "/summary.json", s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

@@ -29,6 +29,9 @@ struct RunResult {
   // absolute (Mbar cm^3 per cm of depth) and the total it is relative to: for a problem at rest
   // the relative change is round-off over round-off
   double energy_change = 0.0, energy_scale = 0.0;
+  // the run's own overlap check at its snapshots failed (a contact run): what it found; the run is
+  // kept as it is, and `crush run` says so and exits 3
+  std::string overlap_message;
 };
 
 // A fresh run, or (restart != nullptr) the continuation of the state read from a checkpoint

@@ -281,9 +281,11 @@ std::string RunDirectory::stage(fs::path& src_dir, std::string& ckpt, const std:
 
 fs::path RunDirectory::commit(const RunResult& R, bool restarted, bool* kept_previous) {
   // a completed earlier run survives a new run that fails or is interrupted: the new one then
-  // stays beside it (DIR.partial, from which --restart continues), named in the message
+  // stays beside it (DIR.partial, from which --restart continues), named in the message. So does a
+  // completed run that a restart extends (its time.end raised) and that extension fails or is
+  // interrupted; only an interrupted or failed run is replaced by its own continuation.
   const bool keep_previous = fs::exists(dir_) && is_crush_run_dir(dir_) && fs::exists(dir_ / "summary.json") &&
-                             R.exit_code != 0 && !restarted;
+                             R.exit_code != 0 && (!restarted || run_status_of(dir_) == "completed");
   *kept_previous = keep_previous;
   if (keep_previous) return stage_;
   if (fs::exists(dir_)) {

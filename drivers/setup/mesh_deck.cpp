@@ -327,6 +327,7 @@ HostMesh rectangle(int region, double L, double H, int nx, int ny) {
 std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const std::string& deck_file) {
   std::vector<Piece> pieces;
   std::set<std::string> names;
+  double total = 0.0;  // zones of the assembled mesh so far
   for (const auto& pn : a.child("pieces").list()) {
     Piece pc;
     pc.name = pn.str("name");
@@ -356,6 +357,9 @@ std::vector<Piece> assembly_pieces(const DeckNode& a, const Problem& P, const st
     }
     pc.at.insert(pc.at.end(), packed.begin(), packed.end());
     if (pc.at.empty()) pn.fail("placements", "the piece has no placements (placements, placements_file or packing_file)");
+    // the whole mesh, every copy of every piece so far, before it is assembled
+    total += static_cast<double>(r.integer("nx")) * r.integer("ny") * static_cast<double>(pc.at.size());
+    mesh_budget(pn, "placements", total);
     pieces.push_back(std::move(pc));
   }
   if (pieces.empty()) a.fail("pieces", "needs at least one piece");
@@ -374,6 +378,7 @@ std::vector<Piece> layer_pieces(const DeckNode& L, const Problem& P, const std::
                                 std::vector<LayerInfo>& info) {
   const double W = L.real("width"), gap = L.real("gap");
   double x = L.real("x0");
+  double total = 0.0;  // zones of the layers so far
   std::vector<Piece> pieces;
   std::set<std::string> names;
   for (const auto& ln : L.child("stack").list()) {
@@ -411,6 +416,8 @@ std::vector<Piece> layer_pieces(const DeckNode& L, const Problem& P, const std::
       }
       for (auto& a : at) a.x += x;  // the packing's floor x = 0 on the layer's start
       const int n = ln.integer("zones_per_side");
+      total += static_cast<double>(n) * n * static_cast<double>(at.size());
+      mesh_budget(ln, "zones_per_side", total);  // every grain's zones and every layer's so far
       pc.mesh = rectangle(region, side, side, n, n);
       pc.at = std::move(at);
       li.x1 = x + length;
@@ -418,7 +425,10 @@ std::vector<Piece> layer_pieces(const DeckNode& L, const Problem& P, const std::
     } else {
       if (!ln.has("length")) ln.fail("length", "missing required key (the layer's length along x)");
       const double len = ln.real("length"), h = ln.real("zone");
-      const int nx = std::max(1, static_cast<int>(std::lround(len / h))), ny = std::max(1, static_cast<int>(std::lround(W / h)));
+      const double fx = std::max(1.0, std::round(len / h)), fy = std::max(1.0, std::round(W / h));
+      total += fx * fy;
+      mesh_budget(ln, "zone", total);  // before a count that may not fit an int is taken as one
+      const int nx = static_cast<int>(fx), ny = static_cast<int>(fy);
       pc.mesh = rectangle(region, len, W, nx, ny);
       pc.at = {Placement{x + 0.5 * len, 0.5 * W, 0.0}};
       li.x1 = x + len;
@@ -436,7 +446,10 @@ std::vector<Piece> layer_pieces(const DeckNode& L, const Problem& P, const std::
     if (g0 > g1) w.fail("", "side walls need a packed layer to hold");
     const double t = w.real("thickness"), h = w.real("zone");
     const double a = g0 - w.real("overhang"), b = g1 + w.real("overhang"), len = b - a;
-    const int nx = std::max(1, static_cast<int>(std::lround(len / h))), ny = std::max(1, static_cast<int>(std::lround(t / h)));
+    const double fx = std::max(1.0, std::round(len / h)), fy = std::max(1.0, std::round(t / h));
+    total += 2.0 * fx * fy;
+    mesh_budget(w, "zone", total);
+    const int nx = static_cast<int>(fx), ny = static_cast<int>(fy);
     const int region = region_index(P, w, "region");
     for (const char* side : {"wall_low", "wall_high"}) {
       Piece pc;

@@ -15,6 +15,7 @@ struct OverlapReport {
   // each other's corners
   int centres_inside = 0;
   int worst_centre_zone = -1, centre_in_zone = -1;
+  long long zone_tests = 0;  // point-in-zone tests done: the work, linear in the mesh whatever its zone sizes
 };
 
 // x, y: node coordinates; zn: 4 nodes per zone (counter-clockwise); zone_body / node_body: body ids.

@@ -406,8 +406,11 @@ PackSpec read_pack_spec(const std::string& file) {
                                     "range_3d", "range_2d", "friction", "restitution", "press", "contact_gap",
                                     "seed", "max_steps"};
   PackSpec s;
+  std::set<std::string> seen;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.Scalar();
+    // a key given twice is refused, as in a deck (yaml-cpp would keep the first without a word)
+    if (!seen.insert(k).second) throw DeckError(where(it->first, k) + ": duplicate key");
     if (!known.count(k)) {
       std::string all;
       for (const auto& x : known) all += " " + x;

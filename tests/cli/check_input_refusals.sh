@@ -8,7 +8,10 @@
 #     that would rain millions of bodies, a placements_file that is /dev/zero, 10^4+ gauges;
 #  6. a grain placed twice (every node on the other's nodes and edges, none inside) is refused;
 #  7. a packing_file grain outside its box, or of side 0, is refused naming it;
-#  8. a restart from another folder finds the deck's relative packing_file where the deck is.
+#  8. a restart from another folder finds the deck's relative packing_file where the deck is;
+#  9. the memory budget counts the whole mesh (every assembly copy, every layer) before allocating it;
+# 10. a run whose own overlap check fails says so on stderr and exits 3 (its outputs kept);
+# 11. a pack spec with a key twice is refused at the second (yaml-cpp kept the first).
 #   check_input_refusals.sh CRUSH SOURCE_DIR SCRATCH
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -76,4 +79,24 @@ sed 's/with_header.csv/zero.csv/' h.yaml > zero.yaml
 "$exe" run h.yaml --out rel --quiet --set time.end=0.05 --set checkpoint.at_end=true >/dev/null 2>e11 || bad "rel run: $(tail -1 e11)"
 mkdir -p elsewhere && (cd elsewhere && "$exe" run --restart ../rel --out ../rel2 --quiet --set time.end=0.1 >/dev/null 2>../e12); rc=$?
 [ $rc -eq 0 ] && ok "a restart from another folder finds the deck's packing_file" || bad "restart from elsewhere: rc $rc $(tail -1 e12)"
+# 9
+mkdir -p copies && cp "$src/inputs/verification/contact_grains.yaml" copies/
+for i in $(seq 0 19999); do echo "$(( i % 200 )).5e-1, $(( 10 + i / 200 )).5e-1"; done > copies/contact_grains.csv
+CRUSH_MAX_MEMORY_GB=0.05 timeout 60 "$exe" check copies/contact_grains.yaml >/dev/null 2>e13; rc=$?
+[ $rc -eq 2 ] && grep -q "placements.*3.2e+05 zones" e13 && ok "20,000 copies of a grain over the cap: exit 2 before assembly" \
+  || bad "assembly copies: rc $rc $(tail -1 e13)"
+CRUSH_MAX_MEMORY_GB=0.1 timeout 60 "$exe" check "$src/inputs/sugar_mesoscale.yaml" --set mesh.layers.stack.0.zone=5e-5 >/dev/null 2>e14; rc=$?
+[ $rc -eq 2 ] && grep -q "stack\[0\].zone.*CRUSH_MAX_MEMORY_GB" e14 && ok "a layer's zones over the cap: exit 2" || bad "layer cap: rc $rc $(tail -1 e14)"
+timeout 60 "$exe" check "$src/inputs/sugar_mesoscale.yaml" --set mesh.layers.stack.0.zone=1e-7 >/dev/null 2>e15; rc=$?
+[ $rc -eq 2 ] && grep -q "zones need" e15 && ok "a layer of 3.6e13 zones: exit 2, nothing allocated" || bad "layer huge: rc $rc $(tail -1 e15)"
+# 10
+"$exe" run "$src/inputs/verification/contact_grains.yaml" --out ov --quiet --set time.end=2.0 --set 'output.snapshot_times=[2.0]' \
+  --set 'contact.pairs=[{a: grain, b: grain}, {a: grain, b: wall}, {a: grain, b: floor}, {a: grain, b: lid}]' >/dev/null 2>e16; rc=$?
+[ $rc -eq 3 ] && grep -q "FAILED its overlap check" e16 && [ -f ov/summary.json ] && ok "a run through its own overlap check: exit 3, said, kept" \
+  || bad "overlap check: rc $rc $(tail -1 e16)"
+# 11
+printf 'length: 0.06\nwidth: 0.06\ngrain: 0.012\nporosity: 0.4\nporosity: 0.5\n' > dupspec.yaml
+"$exe" pack dupspec.yaml --out pd >/dev/null 2>e17; rc=$?
+[ $rc -eq 2 ] && grep -q "dupspec.yaml:5:1: key 'porosity': duplicate key" e17 && [ ! -e pd ] && ok "a pack spec key twice: exit 2 at file:line" \
+  || bad "pack spec duplicate: rc $rc $(tail -1 e17)"
 exit $fail

@@ -9,7 +9,9 @@
 #     (the run identity is in the marker and in every checkpoint) and never deleted;
 #  6. the swap goes through a name crush made: a user's DIR.old beside a rerun is never touched;
 #  7. a user's DIR.partial (no marker, or files crush did not write) is refused, never wiped;
-#  8. --out DIR/ (tab completion) is DIR; a folder name too long for DIR.partial is exit 2 up front.
+#  8. --out DIR/ (tab completion) is DIR; a folder name too long for DIR.partial is exit 2 up front;
+#  9. a completed run that a restart extends survives the extension being interrupted: the
+#     continuation stays in DIR.partial, and --restart DIR.partial goes on from it.
 set -uo pipefail
 exe=$1; src=$2; work=$3
 export OMP_PROC_BIND=false OMP_NUM_THREADS=1
@@ -97,4 +99,17 @@ long=$(printf 'x%.0s' $(seq 1 250))
 "$exe" run "$deck" --out "$work/$long" --quiet >/dev/null 2>"$work/e8b"; rc=$?
 [ $rc -eq 2 ] && grep -q "folder name is 250 bytes" "$work/e8b" && ! grep -q "internal error" "$work/e8b" \
   && ok "a 250-byte folder name: exit 2 before the run" || bad "long name: rc $rc $(cat "$work/e8b")"
+# 9. extending a completed run, interrupted
+"$exe" run "$src/inputs/sugar_continuum.yaml" --out "$work/ext" --quiet --set time.end=1 --set checkpoint.at_end=true >/dev/null 2>&1 \
+  || bad "the run to extend"
+"$exe" run --restart "$work/ext" --quiet --set time.end=5000 >/dev/null 2>"$work/e9" &
+pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?
+st=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'], json.load(open(sys.argv[1]))['final_time'])" "$work/ext/summary.json" 2>/dev/null)
+[ $rc -eq 130 ] && [ "$st" = "completed 1.0" ] && [ -f "$work/ext.partial/summary.json" ] && grep -q "is kept" "$work/e9" \
+  && ok "an interrupted extension of a completed run: the run kept, the extension in DIR.partial" \
+  || bad "extension interrupted: rc $rc, DIR now '$st', $(tail -2 "$work/e9")"
+"$exe" run --restart "$work/ext.partial" --quiet --set time.end=60 >/dev/null 2>"$work/e10"; rc=$?
+st=$(/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(j['status'], j['final_time'])" "$work/ext/summary.json" 2>/dev/null)
+[ $rc -eq 0 ] && [ "$st" = "completed 60.0" ] && [ ! -e "$work/ext.partial" ] && ok "--restart DIR.partial completes the extension into DIR" \
+  || bad "restart from the partial extension: rc $rc, DIR '$st', $(tail -1 "$work/e10")"
 exit $fail

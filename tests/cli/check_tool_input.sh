@@ -2,8 +2,8 @@
 # The Python commands on bad input: exit 2 (6 for an output that cannot be written) with one line
 # naming the file and the key, never a traceback and never a hang: malformed sweep specs, a
 # calibrate spec that is /dev/zero or has a key twice, a history reference with a NaN, a misspelt
-# target metric, revolve writing over its own snapshot, and post-processors given truncated or
-# crafted snapshots. Usage: check_tool_input.sh CRUSH SOURCE_DIR SCRATCH
+# target metric, revolve writing over its own snapshot, and post-processors given truncated,
+# crafted or edited snapshots (checksums). Usage: check_tool_input.sh CRUSH SOURCE_DIR SCRATCH
 set -u
 exe=$1 src=$2 dir=$3
 rm -rf "$dir" && mkdir -p "$dir" && cd "$dir"
@@ -77,5 +77,19 @@ with h5py.File(sys.argv[2], "r+") as h:
     h.create_dataset("p", shape=(4_000_000_000,), dtype="f8", chunks=(1024,))  # declared, never written
 PY
 expect revolve_crafted 2 /usr/bin/python3 "$src/tools/crush_tools/revolve.py" crafted.h5 --out c.xdmf
+# one value of a snapshot edited, every shape as it was: its checksum says so (crush verify, which the
+# post-processors call), and the intact snapshot passes
+/usr/bin/python3 - "$snap" edited.h5 <<'PY'
+import shutil, sys, h5py
+shutil.copy(sys.argv[1], sys.argv[2])
+with h5py.File(sys.argv[2], "r+") as h:
+    h["p"][0] = h["p"][0] + 1.0e-3
+PY
+expect verify_edited 2 "$exe" verify edited.h5
+grep -q "dataset 'p' fails its checksum" verify_edited.out || bad "crush verify on an edited snapshot: $(tail -1 verify_edited.out)"
+expect verify_intact 0 "$exe" verify "$snap"
+expect revolve_edited 2 env CRUSH_EXE="$exe" /usr/bin/python3 "$src/tools/crush_tools/revolve.py" edited.h5 --out e.xdmf
+grep -q "fails its checksum" revolve_edited.out || bad "revolve on an edited snapshot: $(tail -1 revolve_edited.out)"
+expect revolve_intact 0 env CRUSH_EXE="$exe" /usr/bin/python3 "$src/tools/crush_tools/revolve.py" "$snap" --out intact.xdmf
 [ $fail = 0 ] && echo "tool input ok"
 exit $fail

@@ -133,6 +133,38 @@ TEST(OverlapCheck, DepthIsTheDistanceToTheOtherBodysSurfaceNotToItsZone) {
   EXPECT_NEAR(s.max_depth, 0.1, 1e-12);
 }
 
+TEST(OverlapCheck, WorkIsLinearWhateverTheZoneSizes) {
+  // one coarse zone (100 x 100) beside a fine body of 60 x 60 zones of 0.01: with one bucket grid
+  // sized by the largest zone, every fine zone shared a bucket and each node tested all of them
+  // (~1.3e7 tests); binned by size class each point tests a few zones of each class
+  std::vector<double> x, y;
+  std::vector<int> zn, zb, nb;
+  const double cx[4] = {0, 100, 100, 0}, cy[4] = {0, 0, 100, 100};
+  for (int k = 0; k < 4; ++k) x.push_back(cx[k]), y.push_back(cy[k]), nb.push_back(0);
+  zn.insert(zn.end(), {0, 1, 2, 3});
+  zb.push_back(0);
+  const int m = 60, f0 = static_cast<int>(x.size());
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= m; ++i) x.push_back(100.5 + 0.01 * i), y.push_back(50.0 + 0.01 * j), nb.push_back(1);
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      const int a = f0 + j * (m + 1) + i;
+      zn.insert(zn.end(), {a, a + 1, a + m + 2, a + m + 1});
+      zb.push_back(1);
+    }
+  const double items = static_cast<double>(x.size() + zb.size());
+  OverlapReport r = measure_overlap(x, y, zn, zb, nb, 1e-12);
+  EXPECT_EQ(r.nodes_inside, 0);
+  EXPECT_EQ(r.centres_inside, 0);
+  EXPECT_LT(static_cast<double>(r.zone_tests), 40.0 * items) << r.zone_tests << " tests for " << items << " nodes and zones";
+  // and it still finds the fine body pushed 0.2 into the coarse one
+  for (int k = f0; k < static_cast<int>(x.size()); ++k) x[k] -= 0.7;
+  r = measure_overlap(x, y, zn, zb, nb, 1e-12);
+  EXPECT_EQ(r.nodes_inside, 20 * (m + 1));  // the 20 columns at 99.8 <= x < 100
+  EXPECT_NEAR(r.max_depth, 0.2, 1e-9);
+  EXPECT_GT(r.centres_inside, 0);
+}
+
 TEST(ContactKernel, RecoverySpeedTakesAnOverlapOutAtThatSpeedNeverBeyondTouching) {
   // Two blocks at rest, the second's face moved into the first by d0, one step with no force but the
   // contact's: the pair's target is min(g0 + recovery_speed dt, 0), so the overlap left after the

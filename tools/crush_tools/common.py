@@ -168,10 +168,43 @@ def check_snapshot(h, path, tool):
         d = h[k]
         if hasattr(d, "shape") and d.shape and d.shape[0] not in (n, z) and d.size > 64 * 1024 * 1024:
             fail(tool, f"{path}: dataset {k} of {d.shape} is neither per node ({n}) nor per zone ({z})")
+    verify_checksums(h, path, tool)
     conn = q[:]
     if conn.min() < 0 or conn.max() >= n:
         fail(tool, f"{path}: connectivity holds node ids outside [0, {n}) ({conn.min()} .. {conn.max()})")
     return conn
+
+
+_unverified_said = set()
+
+
+def verify_checksums(h, path, tool):
+    """Every dataset of a file crush wrote against the checksums it carries, by `crush verify`
+    (FNV-1a over each dataset's bytes: C++, where Python would take minutes on a large snapshot).
+    Exit 2 naming the dataset on a mismatch. A file with no checksums (not written by crush run,
+    e.g. revolve's output) is read as it is, and said so once."""
+    import shutil
+    import subprocess
+    if "checksums" not in h:
+        if tool not in _unverified_said:
+            _unverified_said.add(tool)
+            print(f"{tool}: note: {path} carries no checksums (not written by crush run): read unverified",
+                  file=sys.stderr)
+        return
+    exe = os.environ.get("CRUSH_EXE") or shutil.which("crush")
+    if not exe:
+        if tool not in _unverified_said:
+            _unverified_said.add(tool)
+            print(f"{tool}: note: no crush executable to verify checksums with (set CRUSH_EXE): "
+                  f"{path} read unverified", file=sys.stderr)
+        return
+    try:
+        p = subprocess.run([exe, "verify", path], capture_output=True, text=True)
+    except OSError as e:
+        fail(tool, f"cannot run {exe} verify: {e.strerror or e}")
+    if p.returncode != 0:
+        lines = [l for l in p.stderr.strip().splitlines() if l.strip()]
+        fail(tool, lines[-1].replace("crush verify: ", "") if lines else f"{path}: fails its checksums")
 
 
 def run_main(tool, main):

@@ -1,0 +1,176 @@
+// crush: domain decomposition by recursive coordinate bisection (see partition.hpp).
+#include "setup/partition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <stdexcept>
+
+namespace crush {
+
+namespace {
+
+struct Item {
+  double x, y;   // its centre
+  double w;      // its zones
+  int id;        // ties: the lower id (so the order never depends on the sort's)
+};
+
+// Assign items[idx] to parts [p0, p1): split the part range in two halves, the items along the
+// longer side of their box at the weight that matches the halves' share, and recurse.
+void bisect(std::vector<Item>& items, std::vector<int> idx, int p0, int p1, std::vector<int>& part) {
+  if (idx.empty()) return;
+  if (p1 - p0 == 1) {
+    for (int i : idx) part[i] = p0;
+    return;
+  }
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, total = 0.0;
+  for (int i : idx) {
+    x0 = std::min(x0, items[i].x), x1 = std::max(x1, items[i].x);
+    y0 = std::min(y0, items[i].y), y1 = std::max(y1, items[i].y);
+    total += items[i].w;
+  }
+  const bool along_x = (x1 - x0) >= (y1 - y0);
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+    const double ka = along_x ? items[a].x : items[a].y, kb = along_x ? items[b].x : items[b].y;
+    return ka < kb || (ka == kb && items[a].id < items[b].id);
+  });
+  const int nl = (p1 - p0) / 2;
+  const double target = total * nl / (p1 - p0);
+  // the cut after `s` items whose weight is closest to the target, each side keeping one item when
+  // it can
+  double acc = 0.0, best = 1e300;
+  size_t s = 1;
+  for (size_t k = 0; k + 1 < idx.size(); ++k) {
+    acc += items[idx[k]].w;
+    const double d = std::fabs(acc - target);
+    if (d < best) best = d, s = k + 1;
+  }
+  if (idx.size() == 1) s = 1;
+  std::vector<int> left(idx.begin(), idx.begin() + static_cast<long>(s)), right(idx.begin() + static_cast<long>(s), idx.end());
+  bisect(items, left, p0, p0 + nl, part);
+  bisect(items, right, p0 + nl, p1, part);
+}
+
+}  // namespace
+
+Partition partition_mesh(const std::vector<double>& x, const std::vector<double>& y,
+                         const std::vector<int>& zn, const std::vector<int>& zone_body, int num_bodies, int ranks) {
+  if (ranks < 1) throw std::invalid_argument("partition: the rank count must be at least 1");
+  const int nz = static_cast<int>(zone_body.size()), nn = static_cast<int>(x.size());
+  Partition P;
+  P.ranks = ranks;
+  P.zone_rank.assign(nz, 0);
+  std::vector<double> zx(nz), zy(nz);
+  for (int z = 0; z < nz; ++z) {
+    zx[z] = zy[z] = 0.0;
+    for (int k = 0; k < 4; ++k) zx[z] += 0.25 * x[zn[4 * z + k]], zy[z] += 0.25 * y[zn[4 * z + k]];
+  }
+  std::vector<std::vector<int>> body_zones(num_bodies);
+  for (int z = 0; z < nz; ++z) body_zones[zone_body[z]].push_back(z);
+  const double share = static_cast<double>(nz) / ranks;
+  // the items: a body of at most an eighth of a rank's share whole, at its centre with its zones'
+  // weight; a larger one zone by zone, so the cuts fall anywhere inside it. Whole bodies quantise
+  // the balance by their size: the mesoscale case's plates (a quarter to a half of a share on 2
+  // ranks) kept whole left 21% imbalance; an eighth bounds a cut's error by an eighth of a share
+  // and in practice by a few per cent, and grains are far below it (9 zones in a 10,000-zone share
+  // of the mesoscale case on 4 ranks). (A plate cut into share-sized pieces first would be placed
+  // whole, two pieces on one rank.)
+  std::vector<Item> items;
+  std::vector<std::vector<int>> item_zones;
+  for (int b = 0; b < num_bodies; ++b) {
+    const auto& zs = body_zones[b];
+    if (zs.empty()) continue;
+    if (static_cast<double>(zs.size()) > share / 8.0) {
+      for (int z : zs) {
+        items.push_back(Item{zx[z], zy[z], 1.0, static_cast<int>(items.size())});
+        item_zones.push_back({z});
+      }
+      continue;
+    }
+    double cx = 0.0, cy = 0.0;
+    for (int z : zs) cx += zx[z], cy += zy[z];
+    items.push_back(Item{cx / zs.size(), cy / zs.size(), static_cast<double>(zs.size()), static_cast<int>(items.size())});
+    item_zones.push_back(zs);
+  }
+  std::vector<int> item_rank(items.size(), 0);
+  std::vector<int> all(items.size());
+  std::iota(all.begin(), all.end(), 0);
+  bisect(items, all, 0, ranks, item_rank);
+  for (size_t i = 0; i < items.size(); ++i)
+    for (int z : item_zones[i]) P.zone_rank[z] = item_rank[i];
+  // owners, ghosts, counts
+  P.node_rank.assign(nn, ranks);
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) P.node_rank[zn[4 * z + k]] = std::min(P.node_rank[zn[4 * z + k]], P.zone_rank[z]);
+  P.share.assign(ranks, RankShare{});
+  for (int n = 0; n < nn; ++n)
+    if (P.node_rank[n] < ranks) ++P.share[P.node_rank[n]].nodes;
+  for (int z = 0; z < nz; ++z) ++P.share[P.zone_rank[z]].zones;
+  std::vector<std::vector<int>> ghost_z(ranks), ghost_n(ranks);
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) {
+      const int o = P.node_rank[zn[4 * z + k]];
+      if (o != P.zone_rank[z]) ghost_z[o].push_back(z);  // a zone of another rank at a node rank o owns
+    }
+  for (int r = 0; r < ranks; ++r) {
+    auto& g = ghost_z[r];
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+    P.share[r].ghost_zones = static_cast<long long>(g.size());
+  }
+  for (int z = 0; z < nz; ++z)  // nodes of a rank's own zones owned elsewhere
+    for (int k = 0; k < 4; ++k) {
+      const int n = zn[4 * z + k];
+      if (P.node_rank[n] != P.zone_rank[z]) ghost_n[P.zone_rank[z]].push_back(n);
+    }
+  for (int r = 0; r < ranks; ++r)
+    for (int z : ghost_z[r])
+      for (int k = 0; k < 4; ++k) {
+        const int n = zn[4 * z + k];
+        if (P.node_rank[n] != r) ghost_n[r].push_back(n);
+      }
+  for (int r = 0; r < ranks; ++r) {
+    auto& g = ghost_n[r];
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+    P.share[r].ghost_nodes = static_cast<long long>(g.size());
+  }
+  std::vector<std::vector<int>> ranks_of_body(num_bodies);
+  for (int z = 0; z < nz; ++z) ranks_of_body[zone_body[z]].push_back(P.zone_rank[z]);
+  for (int b = 0; b < num_bodies; ++b) {
+    auto& v = ranks_of_body[b];
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    if (v.size() > 1) ++P.split_bodies;
+    for (int r : v) ++P.share[r].bodies;
+  }
+  long long most = 0;
+  for (const auto& s : P.share) most = std::max(most, s.zones);
+  P.imbalance = nz > 0 ? static_cast<double>(most) / share : 1.0;
+  return P;
+}
+
+std::string partition_table(const Partition& p) {
+  std::string out = "partition over " + std::to_string(p.ranks) +
+                    " ranks (recursive coordinate bisection, whole bodies; docs/architecture.md):\n"
+                    "  rank      zones      nodes  ghost zones  ghost nodes  bodies\n";
+  char b[512];
+  long long tz = 0, tn = 0, gz = 0, gn = 0;
+  for (int r = 0; r < p.ranks; ++r) {
+    const RankShare& s = p.share[r];
+    std::snprintf(b, sizeof b, "  %4d %10lld %10lld %12lld %12lld %7d\n", r, s.zones, s.nodes, s.ghost_zones,
+                  s.ghost_nodes, s.bodies);
+    out += b;
+    tz += s.zones, tn += s.nodes, gz += s.ghost_zones, gn += s.ghost_nodes;
+  }
+  std::snprintf(b, sizeof b,
+                "  all  %10lld %10lld %12lld %12lld\n  imbalance %.3f (most zones on a rank over the mean), "
+                "%d bodies split across ranks, ghosts %.2f%% of the zones\n",
+                tz, tn, gz, gn, p.imbalance, p.split_bodies, tz > 0 ? 100.0 * gz / tz : 0.0);
+  out += b;
+  return out;
+}
+
+}  // namespace crush

@@ -1,0 +1,42 @@
+// crush: the domain decomposition of a mesh over ranks -- a setup step, deterministic (the same mesh
+// and rank count always give the same partition). Whole bodies are balanced by zone count where
+// there are many of them (grains are never split); a body larger than an eighth of a rank's share
+// (a plate, a continuum strip, a polar mesh) is cut through its zones. Both at once, by recursive
+// coordinate bisection of weighted points: a small body's centre weighted by its zones, and each
+// zone of a large body on its own, so a cut falls between grains or anywhere inside a plate. Why RCB rather than Scotch or METIS: the bodies of a contact problem are
+// not connected (a graph partitioner sees 620 separate graphs), what couples them is geometric
+// (contact within the capture distance), a whole-body item is natural to RCB, and RCB's cuts are
+// reproducible to the bit from coordinates alone, with no library's seed or version in the way.
+// Each rank then holds its zones, the nodes it owns (a node belongs to the lowest rank among its
+// zones) and one layer of ghosts: the zones of other ranks that touch a node it owns, so every
+// owned node gathers all its corners on its own rank, and those zones' nodes.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace crush {
+
+struct RankShare {
+  long long zones = 0, nodes = 0;              // owned
+  long long ghost_zones = 0, ghost_nodes = 0;  // the one layer it receives
+  int bodies = 0;                              // bodies with a zone on this rank
+};
+
+struct Partition {
+  int ranks = 1;
+  std::vector<int> zone_rank;  // per zone: its rank
+  std::vector<int> node_rank;  // per node: its owner (the lowest rank among its zones)
+  std::vector<RankShare> share;
+  double imbalance = 1.0;      // the most zones on a rank over the mean
+  int split_bodies = 0;        // bodies whose zones are on more than one rank
+};
+
+// x, y: node coordinates; zone_nodes: 4 per zone; zone_body: per zone, in [0, num_bodies).
+Partition partition_mesh(const std::vector<double>& x, const std::vector<double>& y,
+                         const std::vector<int>& zone_nodes, const std::vector<int>& zone_body, int num_bodies,
+                         int ranks);
+
+// The partition as `crush check --ranks N` prints it: a line per rank, then the totals.
+std::string partition_table(const Partition& p);
+
+}  // namespace crush

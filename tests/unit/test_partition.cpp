@@ -1,0 +1,83 @@
+// The domain decomposition (drivers/setup/partition.hpp): whole bodies balanced, large bodies cut,
+// one layer of ghosts, the same partition every time.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "setup/partition.hpp"
+
+namespace {
+using crush::Partition;
+using crush::partition_mesh;
+
+// n x m unit zones from (x0, y0), as body b, appended
+void add_block(std::vector<double>& x, std::vector<double>& y, std::vector<int>& zn, std::vector<int>& zb, int b,
+               double x0, double y0, int n, int m, double h) {
+  const int base = static_cast<int>(x.size());
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= n; ++i) x.push_back(x0 + h * i), y.push_back(y0 + h * j);
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = base + j * (n + 1) + i;
+      zn.insert(zn.end(), {a, a + 1, a + n + 2, a + n + 1});
+      zb.push_back(b);
+    }
+}
+}  // namespace
+
+TEST(Partition, GrainsStayWholeAPlateIsCutAndTheLoadBalances) {
+  // a plate of 40 x 20 zones (800) and 200 grains of 3 x 3 zones (1800) beside it, on 4 ranks:
+  // a share is 650 zones, so the plate is cut (650 on one rank, the rest with grains), every
+  // grain stays on one rank
+  std::vector<double> x, y;
+  std::vector<int> zn, zb;
+  add_block(x, y, zn, zb, 0, 0.0, 0.0, 40, 20, 0.01);
+  for (int g = 0; g < 200; ++g) add_block(x, y, zn, zb, 1 + g, 0.41 + 0.031 * (g % 20), 0.031 * (g / 20), 3, 3, 0.01);
+  const Partition p = partition_mesh(x, y, zn, zb, 201, 4);
+  std::map<int, std::set<int>> ranks_of;
+  for (size_t z = 0; z < zb.size(); ++z) ranks_of[zb[z]].insert(p.zone_rank[z]);
+  for (int g = 1; g <= 200; ++g) EXPECT_EQ(ranks_of[g].size(), 1u) << "grain " << g << " split";
+  EXPECT_EQ(ranks_of[0].size(), 2u);  // the plate, more than a share: cut in two
+  EXPECT_EQ(p.split_bodies, 1);
+  EXPECT_LT(p.imbalance, 1.03);  // 9-zone grains quantise a 650-zone share to within ~1.4%
+  long long zones = 0;
+  for (const auto& s : p.share) {
+    zones += s.zones;
+    EXPECT_GT(s.zones, 0);
+  }
+  EXPECT_EQ(zones, static_cast<long long>(zb.size()));
+  // the same partition every time
+  const Partition q = partition_mesh(x, y, zn, zb, 201, 4);
+  EXPECT_EQ(p.zone_rank, q.zone_rank);
+}
+
+TEST(Partition, OneBlockIsCutIntoCompactSlabsWithOneLayerOfGhosts) {
+  // 120 x 10 zones on 3 ranks: three 40 x 10 slabs along x; each inner cut has a row of 10 ghost
+  // zones on the side of the node owner (the lower rank owns the shared nodes)
+  std::vector<double> x, y;
+  std::vector<int> zn, zb;
+  add_block(x, y, zn, zb, 0, 0.0, 0.0, 120, 10, 1.0);
+  const Partition p = partition_mesh(x, y, zn, zb, 1, 3);
+  for (int r = 0; r < 3; ++r) EXPECT_EQ(p.share[r].zones, 400);
+  EXPECT_DOUBLE_EQ(p.imbalance, 1.0);
+  for (int z = 0; z < 1200; ++z) EXPECT_EQ(p.zone_rank[z], (z % 120) / 40) << "zone " << z;
+  // rank 0 owns the nodes on the cut x = 40 and so receives rank 1's first column of zones; rank 1
+  // likewise rank 2's; rank 2 owns no shared node
+  EXPECT_EQ(p.share[0].ghost_zones, 10);
+  EXPECT_EQ(p.share[1].ghost_zones, 10);
+  EXPECT_EQ(p.share[2].ghost_zones, 0);
+  EXPECT_EQ(p.share[0].nodes, 41 * 11);
+  EXPECT_EQ(p.share[1].nodes, 40 * 11);
+  EXPECT_EQ(p.share[2].nodes, 40 * 11);
+  // ghost nodes: rank 0 the far side of its ghost column (11); rank 1 the cut it does not own (11)
+  // and its ghost column's far side (11); rank 2 the cut nodes rank 1 owns (11)
+  EXPECT_EQ(p.share[0].ghost_nodes, 11);
+  EXPECT_EQ(p.share[1].ghost_nodes, 22);
+  EXPECT_EQ(p.share[2].ghost_nodes, 11);
+  // one rank: everything on it, no ghosts
+  const Partition one = partition_mesh(x, y, zn, zb, 1, 1);
+  EXPECT_EQ(one.share[0].zones, 1200);
+  EXPECT_EQ(one.share[0].ghost_zones, 0);
+  EXPECT_EQ(one.split_bodies, 0);
+}
