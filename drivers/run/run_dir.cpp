@@ -188,6 +188,13 @@ fs::path unique_sibling(const fs::path& dir, const char* what) {
 
 RunDirectory::RunDirectory(const std::string& out) : out_(out), dir_(normalised_run_dir(out)) {
   const fs::path& dir = dir_;
+  {  // a link is the user's: replacing it by a folder would put the run on the link's side and leave
+     // its target stale (and crush replaces only what it wrote)
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(dir, ec)))
+      throw DeckError("--out " + out + ": is a symbolic link (to " + fs::read_symlink(dir, ec).string() +
+                      "): crush writes only into a real folder; give the folder itself");
+  }
   if (fs::exists(dir) && !fs::is_directory(dir)) throw DeckError("--out " + out + ": exists and is not a directory");
   if (fs::exists(dir) && !fs::is_empty(dir) && !is_crush_run_dir(dir))
     throw DeckError("--out " + out + ": exists, is not empty and is not a crush run directory (no " + kRunMarker +

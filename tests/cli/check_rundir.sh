@@ -11,7 +11,8 @@
 #  7. a user's DIR.partial (no marker, or files crush did not write) is refused, never wiped;
 #  8. --out DIR/ (tab completion) is DIR; a folder name too long for DIR.partial is exit 2 up front;
 #  9. a completed run that a restart extends survives the extension being interrupted: the
-#     continuation stays in DIR.partial, and --restart DIR.partial goes on from it.
+#     continuation stays in DIR.partial, and --restart DIR.partial goes on from it;
+# 10. an --out that is a symbolic link (to a run directory) is refused, the link and its target kept.
 set -uo pipefail
 exe=$1; src=$2; work=$3
 export OMP_PROC_BIND=false OMP_NUM_THREADS=1
@@ -112,4 +113,10 @@ st=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['s
 st=$(/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(j['status'], j['final_time'])" "$work/ext/summary.json" 2>/dev/null)
 [ $rc -eq 0 ] && [ "$st" = "completed 60.0" ] && [ ! -e "$work/ext.partial" ] && ok "--restart DIR.partial completes the extension into DIR" \
   || bad "restart from the partial extension: rc $rc, DIR '$st', $(tail -1 "$work/e10")"
+# 10. --out a link to a run directory
+"$exe" run "$deck" --out "$work/real" --quiet >/dev/null 2>&1 || bad "the run behind the link"
+ln -s "$work/real" "$work/link"
+"$exe" run "$deck" --out "$work/link" --quiet >/dev/null 2>"$work/e11"; rc=$?
+[ $rc -eq 2 ] && grep -q "is a symbolic link" "$work/e11" && [ -L "$work/link" ] && [ -f "$work/real/summary.json" ] \
+  && ok "--out a symbolic link: exit 2, the link and its run kept" || bad "--out a link: rc $rc $(tail -1 "$work/e11")"
 exit $fail
