@@ -131,11 +131,19 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
         const int n = zn[4 * z + k];
         if (P.node_rank[n] != r) ghost_n[r].push_back(n);
       }
+  std::vector<std::vector<int>> peers(ranks);  // r receives from the owner of each ghost node
   for (int r = 0; r < ranks; ++r) {
     auto& g = ghost_n[r];
     std::sort(g.begin(), g.end());
     g.erase(std::unique(g.begin(), g.end()), g.end());
     P.share[r].ghost_nodes = static_cast<long long>(g.size());
+    for (int n : g) peers[r].push_back(P.node_rank[n]), peers[P.node_rank[n]].push_back(r);
+  }
+  for (int r = 0; r < ranks; ++r) {
+    auto& v = peers[r];
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    P.share[r].neighbours = static_cast<int>(v.size());
   }
   std::vector<std::vector<int>> ranks_of_body(num_bodies);
   for (int z = 0; z < nz; ++z) ranks_of_body[zone_body[z]].push_back(P.zone_rank[z]);
@@ -155,20 +163,28 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
 std::string partition_table(const Partition& p) {
   std::string out = "partition over " + std::to_string(p.ranks) +
                     " ranks (recursive coordinate bisection, whole bodies; docs/architecture.md):\n"
-                    "  rank      zones      nodes  ghost zones  ghost nodes  bodies\n";
+                    "  rank      zones      nodes  ghost zones  ghost nodes  bodies  neighbours  halo kB/cycle\n";
   char b[512];
-  long long tz = 0, tn = 0, gz = 0, gn = 0;
+  long long tz = 0, tn = 0, gz = 0, gn = 0, most_halo = 0;
+  int most_peers = 0;
   for (int r = 0; r < p.ranks; ++r) {
     const RankShare& s = p.share[r];
-    std::snprintf(b, sizeof b, "  %4d %10lld %10lld %12lld %12lld %7d\n", r, s.zones, s.nodes, s.ghost_zones,
-                  s.ghost_nodes, s.bodies);
+    std::snprintf(b, sizeof b, "  %4d %10lld %10lld %12lld %12lld %7d %11d %14.1f\n", r, s.zones, s.nodes,
+                  s.ghost_zones, s.ghost_nodes, s.bodies, s.neighbours, 1e-3 * kHaloBytesPerNode * s.ghost_nodes);
     out += b;
+    most_peers = std::max(most_peers, s.neighbours);
+    most_halo = std::max(most_halo, s.ghost_nodes);
     tz += s.zones, tn += s.nodes, gz += s.ghost_zones, gn += s.ghost_nodes;
   }
   std::snprintf(b, sizeof b,
                 "  all  %10lld %10lld %12lld %12lld\n  imbalance %.3f (most zones on a rank over the mean), "
                 "%d bodies split across ranks, ghosts %.2f%% of the zones\n",
                 tz, tn, gz, gn, p.imbalance, p.split_bodies, tz > 0 ? 100.0 * gz / tz : 0.0);
+  out += b;
+  std::snprintf(b, sizeof b,
+                "  the busiest rank's exchange: %d messages and %.1f kB a cycle (the ghost nodes' position and "
+                "velocity, %d B a node; the contact's ghosts not counted)\n",
+                most_peers, 1e-3 * kHaloBytesPerNode * most_halo, kHaloBytesPerNode);
   out += b;
   return out;
 }

@@ -20,6 +20,7 @@ struct RankShare {
   long long zones = 0, nodes = 0;              // owned
   long long ghost_zones = 0, ghost_nodes = 0;  // the one layer it receives
   int bodies = 0;                              // bodies with a zone on this rank
+  int neighbours = 0;  // ranks it exchanges with: those owning a node it holds, or holding one it owns
 };
 
 struct Partition {
@@ -35,6 +36,10 @@ struct Partition {
 Partition partition_mesh(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<int>& zone_nodes, const std::vector<int>& zone_body, int num_bodies,
                          int ranks);
+
+// What one exchange a cycle of the ghost nodes' state (position and velocity, 4 doubles) costs a
+// rank: bytes received, and messages (one from each neighbour).
+constexpr int kHaloBytesPerNode = 32;
 
 // The partition as `crush check --ranks N` prints it: a line per rank, then the totals.
 std::string partition_table(const Partition& p);

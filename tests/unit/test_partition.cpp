@@ -75,9 +75,14 @@ TEST(Partition, OneBlockIsCutIntoCompactSlabsWithOneLayerOfGhosts) {
   EXPECT_EQ(p.share[0].ghost_nodes, 11);
   EXPECT_EQ(p.share[1].ghost_nodes, 22);
   EXPECT_EQ(p.share[2].ghost_nodes, 11);
+  // slabs in a row: the end ones exchange with one neighbour, the middle one with two
+  EXPECT_EQ(p.share[0].neighbours, 1);
+  EXPECT_EQ(p.share[1].neighbours, 2);
+  EXPECT_EQ(p.share[2].neighbours, 1);
   // one rank: everything on it, no ghosts
   const Partition one = partition_mesh(x, y, zn, zb, 1, 1);
   EXPECT_EQ(one.share[0].zones, 1200);
   EXPECT_EQ(one.share[0].ghost_zones, 0);
   EXPECT_EQ(one.split_bodies, 0);
+  EXPECT_EQ(one.share[0].neighbours, 0);
 }
