@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
@@ -158,6 +159,64 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
   for (const auto& s : P.share) most = std::max(most, s.zones);
   P.imbalance = nz > 0 ? static_cast<double>(most) / share : 1.0;
   return P;
+}
+
+std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zn) {
+  const int R = p.ranks, nz = static_cast<int>(p.zone_rank.size());
+  // each rank's zones: its own, and the others' that touch a node it owns (ascending, unique)
+  std::vector<std::vector<int>> zones(R);
+  for (int z = 0; z < nz; ++z) {
+    zones[p.zone_rank[z]].push_back(z);
+    for (int k = 0; k < 4; ++k) {
+      const int o = p.node_rank[zn[4 * z + k]];
+      if (o != p.zone_rank[z]) zones[o].push_back(z);
+    }
+  }
+  std::vector<RankMesh> out(R);
+  // per rank, per peer: the global ids it receives from that peer / sends to it (ascending)
+  std::vector<std::map<int, std::vector<int>>> recv(R), send(R);
+  for (int r = 0; r < R; ++r) {
+    RankMesh& m = out[r];
+    m.rank = r;
+    auto& zs = zones[r];
+    std::sort(zs.begin(), zs.end());
+    zs.erase(std::unique(zs.begin(), zs.end()), zs.end());
+    m.zones = zs;
+    for (int z : zs) {
+      m.zone_owned.push_back(p.zone_rank[z] == r ? 1 : 0);
+      for (int k = 0; k < 4; ++k) m.nodes.push_back(zn[4 * z + k]);
+    }
+    std::sort(m.nodes.begin(), m.nodes.end());
+    m.nodes.erase(std::unique(m.nodes.begin(), m.nodes.end()), m.nodes.end());
+    for (int n : m.nodes) {
+      const int o = p.node_rank[n];
+      m.node_owned.push_back(o == r ? 1 : 0);
+      if (o != r) recv[r][o].push_back(n), send[o][r].push_back(n);  // ascending: nodes are
+    }
+    for (int z : zs)
+      for (int k = 0; k < 4; ++k)
+        m.zone_nodes.push_back(static_cast<int>(std::lower_bound(m.nodes.begin(), m.nodes.end(), zn[4 * z + k]) -
+                                                m.nodes.begin()));
+  }
+  for (int r = 0; r < R; ++r) {
+    RankMesh& m = out[r];
+    std::vector<int> peers;
+    for (const auto& kv : recv[r]) peers.push_back(kv.first);
+    for (const auto& kv : send[r]) peers.push_back(kv.first);
+    std::sort(peers.begin(), peers.end());
+    peers.erase(std::unique(peers.begin(), peers.end()), peers.end());
+    m.peers = peers;
+    auto local = [&](const std::vector<int>& ids) {
+      std::vector<int> l;
+      for (int g : ids) l.push_back(static_cast<int>(std::lower_bound(m.nodes.begin(), m.nodes.end(), g) - m.nodes.begin()));
+      return l;
+    };
+    for (int q : peers) {
+      m.recv.push_back(recv[r].count(q) ? local(recv[r][q]) : std::vector<int>{});
+      m.send.push_back(send[r].count(q) ? local(send[r][q]) : std::vector<int>{});
+    }
+  }
+  return out;
 }
 
 std::string partition_table(const Partition& p) {

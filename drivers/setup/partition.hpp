@@ -37,6 +37,21 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
                          const std::vector<int>& zone_nodes, const std::vector<int>& zone_body, int num_bodies,
                          int ranks);
 
+// One rank's part of the mesh and its exchange. Its zones and nodes are kept in ascending global id,
+// so any per-node list built in zone order (the corner CSR the node forces gather through) is in
+// the one-process run's order; flags say which it owns. The exchange, per peer rank: the owned
+// nodes it sends and the ghost nodes it receives, both as local ids in ascending global id, so a
+// sender's list and its receiver's are the same nodes in the same order.
+struct RankMesh {
+  int rank = 0;
+  std::vector<int> zones, nodes;            // global ids, ascending
+  std::vector<char> zone_owned, node_owned;
+  std::vector<int> zone_nodes;              // 4 per local zone: local node ids
+  std::vector<int> peers;                   // ranks it exchanges with, ascending
+  std::vector<std::vector<int>> send, recv;  // per peer: local node ids
+};
+std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zone_nodes);
+
 // What one exchange a cycle of the ghost nodes' state (position and velocity, 4 doubles) costs a
 // rank: bytes received, and messages (one from each neighbour).
 constexpr int kHaloBytesPerNode = 32;

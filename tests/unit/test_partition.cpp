@@ -4,6 +4,7 @@
 
 #include <map>
 #include <set>
+#include <algorithm>
 
 #include "setup/partition.hpp"
 
@@ -85,4 +86,61 @@ TEST(Partition, OneBlockIsCutIntoCompactSlabsWithOneLayerOfGhosts) {
   EXPECT_EQ(one.share[0].ghost_zones, 0);
   EXPECT_EQ(one.split_bodies, 0);
   EXPECT_EQ(one.share[0].neighbours, 0);
+}
+
+TEST(Partition, EachRankHoldsEveryCornerOfItsNodesAndTheExchangeListsAgree) {
+  // the grains and the plate on 5 ranks, and the block on 3: every owned node has every zone
+  // around it on its rank (so its force gather is complete, in the one-process order: the local
+  // zones are in ascending global id), every zone and node is owned once, and what a rank sends
+  // a peer is what that peer receives from it, node for node in the same order
+  struct Case {
+    std::vector<double> x, y;
+    std::vector<int> zn, zb;
+    int bodies, ranks;
+  };
+  std::vector<Case> cases(2);
+  add_block(cases[0].x, cases[0].y, cases[0].zn, cases[0].zb, 0, 0.0, 0.0, 40, 20, 0.01);
+  for (int g = 0; g < 200; ++g)
+    add_block(cases[0].x, cases[0].y, cases[0].zn, cases[0].zb, 1 + g, 0.41 + 0.031 * (g % 20), 0.031 * (g / 20), 3, 3, 0.01);
+  cases[0].bodies = 201, cases[0].ranks = 5;
+  add_block(cases[1].x, cases[1].y, cases[1].zn, cases[1].zb, 0, 0.0, 0.0, 120, 10, 1.0);
+  cases[1].bodies = 1, cases[1].ranks = 3;
+  for (const Case& c : cases) {
+    const Partition p = partition_mesh(c.x, c.y, c.zn, c.zb, c.bodies, c.ranks);
+    const auto meshes = crush::rank_meshes(p, c.zn);
+    ASSERT_EQ(static_cast<int>(meshes.size()), c.ranks);
+    std::vector<std::vector<int>> zones_of(c.x.size());
+    for (size_t z = 0; z < c.zb.size(); ++z)
+      for (int k = 0; k < 4; ++k) zones_of[c.zn[4 * z + k]].push_back(static_cast<int>(z));
+    std::vector<int> zone_owners(c.zb.size(), 0), node_owners(c.x.size(), 0);
+    for (const auto& m : meshes) {
+      EXPECT_TRUE(std::is_sorted(m.zones.begin(), m.zones.end()));
+      EXPECT_EQ(static_cast<int>(m.peers.size()), p.share[m.rank].neighbours);  // what crush check prints
+      const std::set<int> here(m.zones.begin(), m.zones.end());
+      for (size_t l = 0; l < m.zones.size(); ++l) {
+        zone_owners[m.zones[l]] += m.zone_owned[l];
+        for (int k = 0; k < 4; ++k) EXPECT_EQ(m.nodes[m.zone_nodes[4 * l + k]], c.zn[4 * m.zones[l] + k]);
+      }
+      for (size_t l = 0; l < m.nodes.size(); ++l) {
+        if (!m.node_owned[l]) continue;
+        ++node_owners[m.nodes[l]];
+        for (int z : zones_of[m.nodes[l]]) EXPECT_TRUE(here.count(z)) << "rank " << m.rank << " node " << m.nodes[l] << " lacks zone " << z;
+      }
+      for (size_t q = 0; q < m.peers.size(); ++q) {
+        const auto& peer = meshes[m.peers[q]];
+        const auto at = std::find(peer.peers.begin(), peer.peers.end(), m.rank);
+        ASSERT_NE(at, peer.peers.end());
+        const size_t back = static_cast<size_t>(at - peer.peers.begin());
+        std::vector<int> sent, got;
+        for (int l : m.send[q]) {
+          sent.push_back(m.nodes[l]);
+          EXPECT_TRUE(m.node_owned[l]);
+        }
+        for (int l : peer.recv[back]) got.push_back(peer.nodes[l]);
+        EXPECT_EQ(sent, got) << "rank " << m.rank << " -> " << peer.rank;
+      }
+    }
+    for (int o : zone_owners) EXPECT_EQ(o, 1);
+    for (int o : node_owners) EXPECT_EQ(o, 1);
+  }
 }
