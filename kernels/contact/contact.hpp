@@ -36,6 +36,7 @@
 // frictionless wall pushes only along its own normal; the Jacobi relaxation (default 0.5) splits a contact found from both sides between them.
 #pragma once
 #include "core/ordered_sum.hpp"
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,13 @@ class Contact : public NodeForceContributor {
     View1<Real> xs, ys;                  // each boundary node where the search saw it (the Verlet skin)
   } cand_;
   void reserve_candidates(int n);
+  // The search's scratch, grown and never shrunk: two key buffers for the counting sort, its bucket
+  // sizes, the cells' first segments (allocating and first-touching ~70 MB a search at 10^4 grains
+  // was 20% of the search)
+  struct SearchScratch {
+    View1<std::int64_t> a, b;
+    View1<int> size, cells;
+  } scratch_;
   // Per candidate slot, this step: the projection of the predicted position (xi, normal), the
   // predicted and target gaps, the inverse mass, the impulse, and whether it is selected.
   struct Slots {

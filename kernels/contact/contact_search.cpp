@@ -17,9 +17,20 @@ using I64 = std::int64_t;
 // (integer atomics: the order within a bucket is the threads'), then each bucket sorted by key, so
 // the result is the keys' order whatever the threads did. Kokkos's BinSort took 70% of the search at
 // 10^4 grains, and grew faster than the pack (1.8x the time per grain from 10^3 to 10^4).
-void bucket_sort(View1<I64>& keys, I64 stride, int nbuckets, const View1<int>& start) {
+// The first n entries of a scratch View, grown (by a quarter) when it is too small.
+template <class T>
+View1<T> scratch_of(View1<T>& v, size_t n, const char* name) {
+  if (v.extent(0) < n) v = View1<T>(Kokkos::view_alloc(std::string(name), Kokkos::WithoutInitializing), n + n / 4 + 64);
+  return Kokkos::subview(v, std::make_pair(size_t(0), n));
+}
+
+// keys: the keys to sort (on return: the sorted keys, in `spare`'s memory or its own); spare and
+// size_buf: scratch Views of the caller
+void bucket_sort(View1<I64>& keys, View1<I64>& spare, View1<int>& size_buf, I64 stride, int nbuckets,
+                 const View1<int>& start) {
   const int n = static_cast<int>(keys.extent(0));
-  View1<int> size("contact_bucket_size", static_cast<size_t>(nbuckets) + 1);
+  const View1<int> size = scratch_of(size_buf, static_cast<size_t>(nbuckets) + 1, "contact_bucket_size");
+  Kokkos::deep_copy(size, 0);
   Kokkos::parallel_for(
       "crush::contact_bucket_count", RangePolicy(0, n),
       KOKKOS_LAMBDA(const int i) { Kokkos::atomic_add(&size(static_cast<int>(keys(i) / stride)), 1); });
@@ -29,7 +40,7 @@ void bucket_sort(View1<I64>& keys, I64 stride, int nbuckets, const View1<int>& s
         if (final) start(c) = acc, size(c) = acc;  // size(c) becomes the bucket's next free place
         acc += here;
       });
-  View1<I64> out(Kokkos::view_alloc("contact_sorted_keys", Kokkos::WithoutInitializing), n);
+  View1<I64> out = scratch_of(spare, static_cast<size_t>(n), "contact_sorted_keys");
   Kokkos::parallel_for(
       "crush::contact_bucket_fill", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
         const int c = static_cast<int>(keys(i) / stride);
@@ -138,7 +149,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
   const I64 GX = gx, GY = gy;
 
   // segments sorted by (cell, id)
-  View1<I64> keys(Kokkos::view_alloc("contact_seg_keys", Kokkos::WithoutInitializing), nseg);
+  View1<I64> keys = scratch_of(scratch_.a, static_cast<size_t>(nseg), "contact_seg_keys");
   Kokkos::parallel_for(
       "crush::contact_seg_keys", RangePolicy(0, nseg), KOKKOS_LAMBDA(const int g) {
         const Real mx = 0.5 * (nx(n0(g)) + nx(n1(g))), my = 0.5 * (ny(n0(g)) + ny(n1(g)));
@@ -147,8 +158,8 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
         cy = cy < 0 ? 0 : (cy >= GY ? GY - 1 : cy);
         keys(g) = (cy * GX + cx) * nseg + g;
       });
-  View1<int> cell_start(Kokkos::view_alloc("contact_cell_start", Kokkos::WithoutInitializing), ncells + 1);
-  bucket_sort(keys, nseg, ncells, cell_start);
+  const View1<int> cell_start = scratch_of(scratch_.cells, static_cast<size_t>(ncells) + 1, "contact_cell_start");
+  bucket_sort(keys, scratch_.b, scratch_.size, nseg, ncells, cell_start);
   // the segments in that order, with what the candidate test reads (id, body, start, tangent):
   // each cell's segments are then contiguous in memory instead of scattered over the node arrays
   const auto sg = cand_.seg_id, sb = cand_.seg_body;
@@ -251,7 +262,8 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
       });
   const I64 stride = 2 * static_cast<I64>(ncand) + 2;
   const auto bidx = topo_.bidx;
-  View1<I64> mkeys(Kokkos::view_alloc("contact_master_keys", Kokkos::WithoutInitializing), 2 * ncand);
+  // (the segment keys are done with: their buffers serve the master keys)
+  View1<I64> mkeys = scratch_of(scratch_.a, 2 * static_cast<size_t>(ncand), "contact_master_keys");
   Kokkos::parallel_for(
       "crush::contact_master_keys", RangePolicy(0, nb), KOKKOS_LAMBDA(const int i) {
         for (int j = 0; j < count(i); ++j) {
@@ -260,9 +272,10 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
           mkeys(e + 1) = bidx(n1(g)) * stride + 2 * slot + 1;
         }
       });
-  cand_.master_off = View1<int>(Kokkos::view_alloc("contact_mi_off", Kokkos::WithoutInitializing), nb + 1);
-  cand_.master_list = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing), 2 * ncand);
-  bucket_sort(mkeys, stride, nb, cand_.master_off);
+  if (cand_.master_list.extent(0) < 2 * static_cast<size_t>(ncand))
+    cand_.master_list = View1<int>(Kokkos::view_alloc("contact_mi_list", Kokkos::WithoutInitializing),
+                                   2 * static_cast<size_t>(ncand) + static_cast<size_t>(ncand) / 2 + 64);
+  bucket_sort(mkeys, scratch_.b, scratch_.size, stride, nb, cand_.master_off);
   const auto mlist = cand_.master_list;
   Kokkos::parallel_for(
       "crush::contact_master_list", RangePolicy(0, 2 * ncand),
