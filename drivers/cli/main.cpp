@@ -249,6 +249,15 @@ struct RunArgs {
   int ranks = 0;    // crush check --ranks N: print the partition over N ranks
 };
 
+// A whole number in [1, most], all of v; false otherwise.
+bool parse_count(const std::string& v, long most, int& out) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || n < 1 || n > most) return false;
+  out = static_cast<int>(n);
+  return true;
+}
+
 // Parse crush run/check's options; 0, or the usage's exit status after its message.
 int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
   r.cmd = own[0];
@@ -264,20 +273,10 @@ int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
     else if (a == "--quiet") r.quiet = true;
     else if (a == "--allow-new") r.allow_new = true;
     else if (a == "--threads" && i + 1 < own.size()) {
-      const std::string& v = own[++i];
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 1024)
-        return usage(("--threads " + v + ": a number of threads from 1 to 1024").c_str());
-      r.threads = static_cast<int>(n);
+      if (!parse_count(own[++i], 1024, r.threads)) return usage(("--threads " + own[i] + ": a number of threads from 1 to 1024").c_str());
     }
     else if (a == "--ranks" && i + 1 < own.size() && r.cmd == "check") {
-      const std::string& v = own[++i];
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 1000000)
-        return usage(("--ranks " + v + ": a number of ranks from 1 to 1000000").c_str());
-      r.ranks = static_cast<int>(n);
+      if (!parse_count(own[++i], 1000000, r.ranks)) return usage(("--ranks " + own[i] + ": a number of ranks from 1 to 1000000").c_str());
     }
     else if (a == "--out" || a == "--set" || a == "--threads" || (a == "--restart" && r.cmd == "run") ||
              (a == "--ranks" && r.cmd == "check"))

@@ -109,42 +109,12 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
   for (int n = 0; n < nn; ++n)
     if (P.node_rank[n] < ranks) ++P.share[P.node_rank[n]].nodes;
   for (int z = 0; z < nz; ++z) ++P.share[P.zone_rank[z]].zones;
-  std::vector<std::vector<int>> ghost_z(ranks), ghost_n(ranks);
-  for (int z = 0; z < nz; ++z)
-    for (int k = 0; k < 4; ++k) {
-      const int o = P.node_rank[zn[4 * z + k]];
-      if (o != P.zone_rank[z]) ghost_z[o].push_back(z);  // a zone of another rank at a node rank o owns
-    }
-  for (int r = 0; r < ranks; ++r) {
-    auto& g = ghost_z[r];
-    std::sort(g.begin(), g.end());
-    g.erase(std::unique(g.begin(), g.end()), g.end());
-    P.share[r].ghost_zones = static_cast<long long>(g.size());
-  }
-  for (int z = 0; z < nz; ++z)  // nodes of a rank's own zones owned elsewhere
-    for (int k = 0; k < 4; ++k) {
-      const int n = zn[4 * z + k];
-      if (P.node_rank[n] != P.zone_rank[z]) ghost_n[P.zone_rank[z]].push_back(n);
-    }
-  for (int r = 0; r < ranks; ++r)
-    for (int z : ghost_z[r])
-      for (int k = 0; k < 4; ++k) {
-        const int n = zn[4 * z + k];
-        if (P.node_rank[n] != r) ghost_n[r].push_back(n);
-      }
-  std::vector<std::vector<int>> peers(ranks);  // r receives from the owner of each ghost node
-  for (int r = 0; r < ranks; ++r) {
-    auto& g = ghost_n[r];
-    std::sort(g.begin(), g.end());
-    g.erase(std::unique(g.begin(), g.end()), g.end());
-    P.share[r].ghost_nodes = static_cast<long long>(g.size());
-    for (int n : g) peers[r].push_back(P.node_rank[n]), peers[P.node_rank[n]].push_back(r);
-  }
-  for (int r = 0; r < ranks; ++r) {
-    auto& v = peers[r];
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    P.share[r].neighbours = static_cast<int>(v.size());
+  // the ghosts and neighbours are those of each rank's part (one rule: rank_meshes)
+  for (const RankMesh& m : rank_meshes(P, zn)) {
+    RankShare& sh = P.share[m.rank];
+    for (char o : m.zone_owned) sh.ghost_zones += o ? 0 : 1;
+    for (char o : m.node_owned) sh.ghost_nodes += o ? 0 : 1;
+    sh.neighbours = static_cast<int>(m.peers.size());
   }
   std::vector<std::vector<int>> ranks_of_body(num_bodies);
   for (int z = 0; z < nz; ++z) ranks_of_body[zone_body[z]].push_back(P.zone_rank[z]);

@@ -322,39 +322,37 @@ TEST(ContactProblems, PenaltyGivesTheSameImpedanceMatchInOnePass) {
   EXPECT_LT(contact_number(dir, "max_penetration_cm"), 0.25 * 0.002);  // a quarter of the 20 um zone
 }
 
+// The Kel-F/PMMA impact to 1.5 us with one contact key set: the impedance match, no overlap and an
+// exact energy balance, as every setting must keep; the run directory for its contact numbers.
+std::string impact_with(const std::string& key_value) {
+  double u_m, p_m;
+  kelf_on_pmma(u_m, p_m);
+  const std::vector<std::string> sets = {"time.end=1.5", key_value};
+  const RunOut r = run_deck("verification/contact_impact.yaml", sets);
+  EXPECT_EQ(r.result.exit_code, 0) << r.result.message;
+  EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+  std::string dir = run_dir("verification/contact_impact.yaml");  // and the overrides' tags (helpers.cpp)
+  for (const auto& o : sets) dir += "_" + std::to_string(std::hash<std::string>{}(o) % 100000);
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
+  return dir;
+}
+
 TEST(ContactProblems, SweepToleranceStopsEarlyWithTheSameImpedanceMatch) {
   // contact.sweep_tolerance > 0: the Jacobi sweeps stop once every pair is at its target; a planar
   // impact seen from both sides converges in one or two sweeps, not the 12 of iterations
-  double u_m, p_m;
-  kelf_on_pmma(u_m, p_m);
-  const std::vector<std::string> sets = {"time.end=1.5", "contact.sweep_tolerance=1e-3"};
-  const RunOut r = run_deck("verification/contact_impact.yaml", sets);
-  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
-  EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
-  std::string dir = run_dir("verification/contact_impact.yaml");  // and the overrides' tags (helpers.cpp)
-  for (const auto& o : sets) dir += "_" + std::to_string(std::hash<std::string>{}(o) % 100000);
+  const std::string dir = impact_with("contact.sweep_tolerance=1e-3");
   EXPECT_LT(contact_number(dir, "sweeps_mean"), 4.0);
   EXPECT_GE(contact_number(dir, "sweeps_mean"), 1.0);
-  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
-  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
 }
 
 TEST(ContactProblems, ReboundToleranceStopsOnlyTheReboundEarlyWithTheSameImpedanceMatch) {
   // contact.rebound_tolerance > 0: the rebound's sweeps stop once no bouncing pair's residual
   // normal velocity would move its gap by more than that in a step; the impulse sweeps keep theirs
-  double u_m, p_m;
-  kelf_on_pmma(u_m, p_m);
-  const std::vector<std::string> sets = {"time.end=1.5", "contact.rebound_tolerance=1e-3"};
-  const RunOut r = run_deck("verification/contact_impact.yaml", sets);
-  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
-  EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
-  std::string dir = run_dir("verification/contact_impact.yaml");  // and the overrides' tags (helpers.cpp)
-  for (const auto& o : sets) dir += "_" + std::to_string(std::hash<std::string>{}(o) % 100000);
+  const std::string dir = impact_with("contact.rebound_tolerance=1e-3");
   EXPECT_LT(contact_number(dir, "rebound_sweeps_mean"), 6.0);
   EXPECT_GE(contact_number(dir, "rebound_sweeps_mean"), 1.0);
   EXPECT_EQ(contact_number(dir, "sweeps_mean"), 12.0);
-  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
-  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
   EXPECT_LE(contact_number(dir, "work"), 0.0);  // the rebound only dissipates
 }
 
