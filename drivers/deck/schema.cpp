@@ -343,10 +343,13 @@ std::vector<KeySpec> build() {
   k.push_back(real("contact.penalty_scale", "", "1.0", 0, 1,
                    "penalty stiffness K = scale * rho c^2 * L^2 / A of the master zone (segment length L, zone area A): "
                    "<= 1 keeps the spring no stiffer than the zone, so the CFL step stands", true));
-  k.push_back(real("contact.penalty_damping", "", "0.5", 0, 0.7,
-                   "penalty damping as a fraction of critical, 2 zeta sqrt(K m) on the closing speed (removes the "
-                   "node-level ping-pong; explicit damping needs zeta sqrt(K w) dt < 1: 1.0 and 2.0 were measured to "
-                   "blow the flyer-plate impact apart)"));
+  k.push_back(real("contact.penalty_damping", "", "0.5", 0, 2,
+                   "penalty damping as a fraction of critical, 2 zeta sqrt(K m), on the pair's end-of-step closing "
+                   "speed, implicit for the pair (removes the node-level ping-pong; stable for any zeta)"));
+  k.push_back(real("contact.penalty_dt_bound", "", "1.5", 0, 1.9,
+                   "penalty stiffness cap: K <= (bound / (cfl tau))^2 / W, tau the master zone's crossing time, W the "
+                   "pair's Gershgorin sum of inverse masses, so sqrt(K W) dt <= bound whatever the step (the "
+                   "half-step spring is stable below 2; 1.9 was measured to ring on the flyer-plate impact)", true));
   k.push_back(real("contact.overlap_tolerance", "", "0.1", 0, 1,
                    "the overlap summary.json accepts (\"overlap\": every snapshot checked geometrically, independently of "
                    "the contact kernel), as a fraction of the shortest boundary segment at t = 0"));

@@ -598,6 +598,7 @@ void read_contact(const DeckNode& root, Problem& P) {
   cp.method = c.pick<ContactMethod>("method", {{"kinematic", kContactKinematic}, {"penalty", kContactPenalty}});
   cp.penalty_scale = c.real("penalty_scale");
   cp.penalty_damping = c.real("penalty_damping");
+  cp.penalty_dt_bound = c.real("penalty_dt_bound");
   cp.rz = P.hp.geometry == kRz;
   P.overlap_tolerance = c.real("overlap_tolerance");
   if (P.mesh.num_bodies < 2 && !root.child("mesh").has("blocks"))
@@ -767,6 +768,7 @@ Problem build_problem(const Deck& deck) {
   find_specimens(root, P, hm);
   read_contact(root, P);
   read_controls(root, P);
+  P.contact.courant = P.hp.cfl;
   return P;
 }
 

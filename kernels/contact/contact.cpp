@@ -115,7 +115,8 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   node_.dux = zeros<Real>("contact_dux", nb_);
   node_.duy = zeros<Real>("contact_duy", nb_);
   node_.px = zeros<Real>("contact_px", nb_);
-  node_.spring_dt = zeros<Real>("contact_spring_dt", nb_);
+  node_.spring_dt = zeros<Real>("contact_spring_load", nb_);
+  node_.spring_dt_out = zeros<Real>("contact_spring_dt", nb_);
   node_.py = zeros<Real>("contact_py", nb_);
   node_.predx = zeros<Real>("contact_pred_x", nb_);
   node_.predy = zeros<Real>("contact_pred_y", nb_);

@@ -70,6 +70,8 @@ struct ContactParams {
   int method = kContactKinematic;
   Real penalty_scale = 1.0;    // penalty: K = scale * rho c^2 * L^2 / A of the master zone (x r in rz)
   Real penalty_damping = 0.5;  // penalty: the normal damping as a fraction of critical, 2 zeta sqrt(K m)
+  Real penalty_dt_bound = 1.5;  // penalty: K <= (bound / (courant tau))^2 / W: sqrt(K W) dt <= bound (stable below 2)
+  Real courant = 0.6;           // the hydro's cfl (penalty: the step is at most courant x a zone's crossing time)
   bool rz = false;             // rz: a spring's force is per radian, so K carries the contact point's radius
   // which bodies touch: empty = every body against every other; else body -> group and an ng x ng mask
   std::vector<int> body_group;
@@ -193,7 +195,8 @@ class Contact : public NodeForceContributor {
     View1<Real> dux, duy, px, py, predx, predy;
     View1<Real> x0, y0, u0, v0, minv, ax, ay, u1, v1, ub, vb;
     View1<int> kind;
-    View1<Real> spring_dt;  // penalty: each node's smallest spring bound 1 / sqrt(K w) this step
+    View1<Real> spring_dt;      // penalty: each node's load (its selected pairs' weights over its mass)
+    View1<Real> spring_dt_out;  // penalty: each node's smallest spring bound / sqrt(K W) this step
   } node_;
   DtVote vote_;
   Real work_ = 0;

@@ -1,15 +1,14 @@
 // crush: contact by penalty, in one pass (contact.method: penalty). Each selected pair (a boundary
-// node and the nearest segment of another body, as the kinematic method selects them) that
-// overlaps at the start of the step gets a damped spring along the pair's normal:
-//   f = K (-gap) + c (-v_n),  f >= 0 (never tensile),
-//   K = scale * rho c^2 * L^2 / A   (the master zone's rho c^2, segment length L, zone area A; in rz
-//                                    times the contact point's radius: forces are per radian),
-//   c = 2 zeta sqrt(K m),           m = 1 / w, w the pair's inverse mass along the normal.
-// With scale <= 1 the spring is no stiffer than the master zone itself (K ~ rho c^2 L / h), so
-// sqrt(K w) dt stays of order the zone's CFL number: the dt the hydro takes stands. The pair still
-// votes: sqrt(K w) dt <= 1 (well inside the damped leapfrog's bound) and, as every contact, closing
-// speed * dt <= dt_fraction * L. +f n goes to the node, -(1 - xi) f n and -xi f n to the
-// segment's ends: momentum is exact. The sums run through the candidates' own slots and master
+// node and the nearest segment of another body, as the kinematic method selects them) whose gap at
+// the half step is negative gets a damped spring along the pair's normal (section 3 below):
+//   f = (-K g_h - c v_1) / (1 + c W dt) >= 0,  K = min(scale rho c^2 L^2 / A, (bound / (cfl tau))^2 / W),
+// with the master zone's rho c^2, segment length L, zone area A and crossing time tau = (A / L) / c;
+// W the pair's Gershgorin sum of inverse masses over every selected pair at its nodes (a contact
+// seen from both bodies counts twice). The spring sits at the half step and the damping is implicit
+// for the pair, so it is stable for any damping while sqrt(K W) dt < 2, which the cap keeps under
+// `bound` whatever the step; the hydro's step stands. Per step: select, loads, springs, node
+// sums (four launches) and the dt reductions. +f n goes to the node, -(1 - xi) f n and -xi f n to
+// the segment's ends: momentum is exact. The sums run through the candidates' own slots and master
 // incidences (built at the search): no pair list is built per step. The forces' work is tallied
 // with the step's ubar (after_advance), so the energy balance closes with the springs' energy and
 // the damping's loss inside the contact work; summary.json reports the springs' energy apart.
@@ -84,77 +83,117 @@ void Contact::enforce_penalty(const Mesh& mesh, const ZoneState& zs, Real dt) {
   const Real capture = capture_, scale = p_.penalty_scale, zeta = p_.penalty_damping;
   const bool rz = p_.rz;
   const Gid gid0 = mesh.node_gid_offset;
-  // 1. per boundary node: project its candidates at the start-of-step positions, keep per master
-  //    body the nearest within the capture distance (ties: the lower segment id), and the spring
-  //    force of each kept pair that overlaps; the statistics and the penalty's dt vote with it
+  // 1. per boundary node: project its candidates at the start-of-step positions and keep per master
+  //    body the nearest within the capture distance (ties: the lower segment id)
+  const auto hp = node_.spring_dt;  // per boundary node: its Gershgorin load (below), then its dt bound
+  Kokkos::parallel_for(
+      "crush::contact_penalty_select", zone_policy(nb), KOKKOS_LAMBDA(const int i) {
+        const int s = bnodes(i);
+        const Real sx = st.node_x(s), sy = st.node_y(s);
+        for (int slot = first(i); slot < first(i + 1); ++slot) {
+          const int g = cand(slot);
+          const int qa = n0(g), qb = n1(g), qq = bnodes(segq(g)), qc = bnodes(segc(g));
+          const SegmentProjection pr =
+              project_on_segment(sx, sy, st.node_x(qq), st.node_y(qq), st.node_x(qa), st.node_y(qa), st.node_x(qb),
+                                 st.node_y(qb), st.node_x(qc), st.node_y(qc));
+          xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
+          f(slot) = 0.0;
+          w(slot) = 0.0;
+          if (!(pr.gap < capture && pr.gap > -capture)) continue;  // beyond reach: never selected
+          // the pair's inverse mass along its normal, each node under its boundary condition (0:
+          // the normal is one the conditions forbid, as a symmetry plane's own line: not a pair)
+          Real rx, ry;
+          node_impulse_response(st, s, pr.nx, pr.ny, rx, ry);
+          Real wi = rx * pr.nx + ry * pr.ny;
+          node_impulse_response(st, qa, pr.nx, pr.ny, rx, ry);
+          wi += (1.0 - pr.xi) * (1.0 - pr.xi) * (rx * pr.nx + ry * pr.ny);
+          node_impulse_response(st, qb, pr.nx, pr.ny, rx, ry);
+          wi += pr.xi * pr.xi * (rx * pr.nx + ry * pr.ny);
+          w(slot) = wi;
+        }
+        for (int slot = first(i); slot < first(i + 1); ++slot)
+          sel(slot) = nearest_of_its_body(i, slot, first, cand, sbody, w, gstar) ? 1 : 0;
+      });
+  // 2. per boundary node, its load: the weights of the selected pairs it is in (1 as a slave,
+  //    1 - xi and xi as a segment's ends) over its mass (0 if held). A pair's Gershgorin row sum
+  //    W = L(slave) + (1 - xi) L(a) + xi L(b) bounds how strongly every pair that shares its nodes
+  //    moves it: W = w for a pair alone, ~2w for a contact seen from both bodies
+  Kokkos::parallel_for(
+      "crush::contact_penalty_load", zone_policy(nb), KOKKOS_LAMBDA(const int i) {
+        Real load = 0.0;
+        for (int slot = first(i); slot < first(i + 1); ++slot) load += sel(slot) ? 1.0 : 0.0;
+        for (int q = moff(i); q < moff(i + 1); ++q) {
+          const int slot = mlist(q) >> 1;
+          if (sel(slot)) load += (mlist(q) & 1) ? xi(slot) : 1.0 - xi(slot);
+        }
+        const int n = bnodes(i);
+        const bool held = st.node_bc(n) == kBcVelocity || st.node_bc(n) == kBcFixed;
+        hp(i) = held ? 0.0 : load / st.node_mass_a(n);
+      });
+  // 3. per selected pair: a damped spring along its normal,
+  //      f = (-K g_h - c v_1) / (1 + c W dt),  f >= 0 (never tensile),
+  //    g_h the gap the start velocities give at t + dt/2 (the hydro's corner forces are taken at the
+  //    half step too: a spring on the start gap gains energy every step, by 1 + (sqrt(K w) dt)^2 / 2
+  //    undamped), v_1 the end-of-step normal speed the other forces alone give, so the damping is
+  //    backward Euler for the pair (a damping on the start speed is unstable for zeta sqrt(K w) dt
+  //    > 1; one on the step's mean speed leaves the node-level ping-pong u_1 = 2 ubar - u_0 to
+  //    ring). K = scale rho c^2 L^2 / A of the master zone, at most bound^2 / (W (cfl tau)^2), tau
+  //    the zone's crossing time (A / L) / c: the step never exceeds cfl tau, so sqrt(K W) dt <=
+  //    bound < 2, inside the half-step spring's stability bound whatever the step, and the spring
+  //    does not change with it. c = 2 zeta sqrt(K / w). The statistics with it.
+  const Real half_dt = 0.5 * dt, hmax = p_.penalty_dt_bound, courant = p_.courant;
   int active = 0;
   Real pen = 0.0, energy = 0.0;
-  VoteMin::value_type stiff;  // the smallest 1 / sqrt(K w) over the pushing pairs, ties to the lower id
+  VoteMin::value_type stiff;  // the smallest 1.9 / sqrt(K W) over the selected pairs, ties to the lower id
   {
-    const auto dtv = node_.spring_dt;  // allocated once, with the other per-node arrays
+    const auto dtv = node_.spring_dt_out;
     Kokkos::parallel_reduce(
-        "crush::contact_penalty_pairs", zone_policy(nb),
+        "crush::contact_penalty_springs", zone_policy(nb),
         KOKKOS_LAMBDA(const int i, int& pushing, Real& m, Real& e) {
           const int s = bnodes(i);
-          const Real sx = st.node_x(s), sy = st.node_y(s);
-          for (int slot = first(i); slot < first(i + 1); ++slot) {
-            const int g = cand(slot);
-            const int qa = n0(g), qb = n1(g), qq = bnodes(segq(g)), qc = bnodes(segc(g));
-            const SegmentProjection pr =
-                project_on_segment(sx, sy, st.node_x(qq), st.node_y(qq), st.node_x(qa), st.node_y(qa), st.node_x(qb),
-                                   st.node_y(qb), st.node_x(qc), st.node_y(qc));
-            xi(slot) = pr.xi, nx(slot) = pr.nx, ny(slot) = pr.ny, gstar(slot) = pr.gap;
-            f(slot) = 0.0;
-            w(slot) = 0.0;
-            if (!(pr.gap < capture && pr.gap > -capture)) continue;  // beyond reach: never selected
-            // the pair's inverse mass along its normal, each node under its boundary condition (0:
-            // the normal is one the conditions forbid, as a symmetry plane's own line: not a pair)
-            Real rx, ry;
-            node_impulse_response(st, s, pr.nx, pr.ny, rx, ry);
-            Real wi = rx * pr.nx + ry * pr.ny;
-            node_impulse_response(st, qa, pr.nx, pr.ny, rx, ry);
-            wi += (1.0 - pr.xi) * (1.0 - pr.xi) * (rx * pr.nx + ry * pr.ny);
-            node_impulse_response(st, qb, pr.nx, pr.ny, rx, ry);
-            wi += pr.xi * pr.xi * (rx * pr.nx + ry * pr.ny);
-            w(slot) = wi;
-          }
           Real dtmin = 1.7976931348623157e308;
           for (int slot = first(i); slot < first(i + 1); ++slot) {
-            const int g = cand(slot);
-            const bool best = nearest_of_its_body(i, slot, first, cand, sbody, w, gstar);
-            sel(slot) = best ? 1 : 0;
-            if (!best || !(gstar(slot) < 0.0)) continue;
-            // the spring: the master zone's rho c^2 and shape, the pair's inverse mass
-            const int a = n0(g), b = n1(g), z = szone(g);
-            const Real e0 = xi(slot), nnx = nx(slot), nny = ny(slot);
-            const Real lx = st.node_x(b) - st.node_x(a), ly = st.node_y(b) - st.node_y(a);
+            if (!sel(slot)) continue;
+            // the spring: the master zone's rho c^2 and shape
+            const int g = cand(slot), a = n0(g), b = n1(g), z = szone(g);
+            const Real e0 = xi(slot), nnx = nx(slot), nny = ny(slot), g0 = gstar(slot);
+            const Real lx = st.node_x(b) - st.node_x(a), ly = st.node_y(b) - st.node_y(a), l2 = lx * lx + ly * ly;
             const int z0 = zn(z, 0), z1 = zn(z, 1), z2 = zn(z, 2), z3 = zn(z, 3);
             const Real area = 0.5 * kmath::fabs((st.node_x(z2) - st.node_x(z0)) * (st.node_y(z3) - st.node_y(z1)) -
                                                 (st.node_x(z3) - st.node_x(z1)) * (st.node_y(z2) - st.node_y(z0)));
-            Real k = scale * zrho(z) * zcs(z) * zcs(z) * (lx * lx + ly * ly) / area;
+            const Real W = hp(i) + (1.0 - e0) * hp(bidx(a)) + e0 * hp(bidx(b));
+            Real k = scale * zrho(z) * zcs(z) * zcs(z) * l2 / area;
+            const Real step = courant * area / (kmath::sqrt(l2) * zcs(z));  // cfl tau
+            const Real kmax = hmax * hmax / (W * step * step);
+            k = k < kmax ? k : kmax;
             if (rz) k *= st.node_y(s) > 0.0 ? st.node_y(s) : 0.0;
-            const Real wi = w(slot);
             if (!(k > 0.0)) continue;  // on the axis (rz): no area to push through
-            const Real vn = (st.node_u(s) - (1.0 - e0) * st.node_u(a) - e0 * st.node_u(b)) * nnx +
-                            (st.node_v(s) - (1.0 - e0) * st.node_v(a) - e0 * st.node_v(b)) * nny;
-            const Real c = 2.0 * zeta * kmath::sqrt(k / wi);
-            const Real fo = -k * gstar(slot) - c * vn;
+            const Real d = 1.9 / kmath::sqrt(k * W);  // the guard: only a step beyond cfl tau meets it
+            dtmin = d < dtmin ? d : dtmin;
+            const Real vn0 = (st.node_u(s) - (1.0 - e0) * st.node_u(a) - e0 * st.node_u(b)) * nnx +
+                             (st.node_v(s) - (1.0 - e0) * st.node_v(a) - e0 * st.node_v(b)) * nny;
+            const Real gh = g0 + half_dt * vn0;
+            if (!(gh < 0.0)) continue;
+            Real us, vs, ua, va, ub, vb;  // each node's end velocity under the other forces and its condition
+            node_end_velocity(st, s, nfx(s), nfy(s), dt, us, vs);
+            node_end_velocity(st, a, nfx(a), nfy(a), dt, ua, va);
+            node_end_velocity(st, b, nfx(b), nfy(b), dt, ub, vb);
+            const Real vn1 = (us - (1.0 - e0) * ua - e0 * ub) * nnx + (vs - (1.0 - e0) * va - e0 * vb) * nny;
+            const Real c = 2.0 * zeta * kmath::sqrt(k / w(slot));
+            const Real fo = (-k * gh - c * vn1) / (1.0 + dt * c * W);
             f(slot) = fo > 0.0 ? fo : 0.0;
             if (f(slot) > 0.0) ++pushing;
-            m = -gstar(slot) > m ? -gstar(slot) : m;
-            e += 0.5 * k * gstar(slot) * gstar(slot);
-            const Real d = 1.0 / kmath::sqrt(k * wi);
-            dtmin = d < dtmin ? d : dtmin;
+            m = -g0 > m ? -g0 : m;
+            e += g0 < 0.0 ? 0.5 * k * g0 * g0 : 0.0;
           }
           dtv(i) = dtmin;
         },
         Kokkos::Sum<int>(active), Kokkos::Max<Real>(pen), Kokkos::Sum<Real>(energy));
-    // the penalty's dt bound, min-loc over the boundary nodes (ties to the lower id: any threads)
+    // the guard's dt bound, min-loc over the boundary nodes (ties to the lower id: any threads)
     Kokkos::parallel_reduce("crush::contact_penalty_dt", RangePolicy(0, nb), SpringDtMin{dtv, bnodes, gid0}, stiff);
   }
   // 2. per boundary node: its own pairs' forces and the ones it takes as a segment's end (its
   //    master incidences, from the search), in slot order; half a step's impulse kept for the work
-  const Real half_dt = 0.5 * dt;
   Kokkos::parallel_for(
       "crush::contact_penalty_forces", zone_policy(nb), KOKKOS_LAMBDA(const int i) {
         Real sx = 0.0, sy = 0.0;

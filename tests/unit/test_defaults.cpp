@@ -66,6 +66,7 @@ TEST(StructDefaults, ContactParamsEqualTheSchema) {
   EXPECT_DEFAULT(c.dt_fraction, "contact.dt_fraction");
   EXPECT_DEFAULT(c.penalty_scale, "contact.penalty_scale");
   EXPECT_DEFAULT(c.penalty_damping, "contact.penalty_damping");
+  EXPECT_DEFAULT(c.penalty_dt_bound, "contact.penalty_dt_bound");
   EXPECT_EQ(c.method == crush::kContactKinematic ? "kinematic" : "penalty", schema_choice("contact.method"));
   const crush::Problem P;
   EXPECT_DEFAULT(P.overlap_tolerance, "contact.overlap_tolerance");

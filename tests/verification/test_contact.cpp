@@ -52,6 +52,12 @@ std::string run_dir(const std::string& deck_rel) {  // where run_deck wrote (hel
     if (c == '/' || c == '.') c = '_';
   return std::string(CRUSH_TEST_SCRATCH) + "/" + tag;
 }
+// where run_deck wrote a run with overrides (helpers.cpp tags the folder with each override's hash)
+std::string run_dir(const std::string& deck_rel, const std::vector<std::string>& sets) {
+  std::string dir = run_dir(deck_rel);
+  for (const auto& o : sets) dir += "_" + std::to_string(std::hash<std::string>{}(o) % 100000);
+  return dir;
+}
 }  // namespace
 
 TEST(ContactProjection, SpanVertexAndSide) {
@@ -218,11 +224,14 @@ time: {end: 1.0}
   }
 }
 
-TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities) {
-  // two Kel-F blocks at +-0.005 cm/us: while in contact the interface is at rest at rho0 Us up
+// Two Kel-F blocks at +-0.005 cm/us, with the contact keys `sets`: while in contact the interface
+// is at rest at rho0 Us up; then they separate with reversed velocities. Returns the run directory.
+std::string symmetric_impact(const std::vector<std::string>& sets) {
   const double rho0 = 2.02, c0 = 0.1772, s = 0.0, up = 0.005, us = c0 + s * up, ph = rho0 * us * up;
-  const RunOut mid = run_deck("verification/contact_symmetric.yaml", {"time.end=1.0"});
-  ASSERT_EQ(mid.result.exit_code, 0) << mid.result.message;
+  std::vector<std::string> mid_sets = sets;
+  mid_sets.push_back("time.end=1.0");
+  const RunOut mid = run_deck("verification/contact_symmetric.yaml", mid_sets);
+  EXPECT_EQ(mid.result.exit_code, 0) << mid.result.message;
   int n = 0;
   double pm = 0, um = 0;
   for (size_t z = 0; z < mid.zones.cx.size(); ++z) {
@@ -232,11 +241,12 @@ TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities)
       pm += mid.zones.p[z], um += mid.zones.u[z], ++n;
     }
   }
-  ASSERT_GT(n, 30);
+  EXPECT_GT(n, 30);
+  if (n == 0) return "";
   EXPECT_NEAR(pm / n, ph, 0.005 * ph);
   EXPECT_NEAR(um / n, 0.0, 0.002 * up);
-  const RunOut end = run_deck("verification/contact_symmetric.yaml");
-  ASSERT_EQ(end.result.exit_code, 0) << end.result.message;
+  const RunOut end = run_deck("verification/contact_symmetric.yaml", sets);
+  EXPECT_EQ(end.result.exit_code, 0) << end.result.message;
   // separated: the left block's right face (node column 40) behind the right block's left face (41)
   const int ncol = 82;
   for (int j = 0; j < 2; ++j) EXPECT_GT(end.node_x[j * ncol + 41] - end.node_x[j * ncol + 40], 1e-4);
@@ -254,11 +264,24 @@ TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities)
   EXPECT_NEAR(pl / 40.0, -up, 0.03 * up);
   EXPECT_NEAR(pr / 40.0, up, 0.03 * up);
   EXPECT_LT(std::fabs(pl + pr), 1e-12 * ps);  // symmetric: no net momentum
-  // the energy budget closes with the contact's work, which only dissipates; no overlap
+  // the energy budget closes with the contact's work, which only dissipates
   EXPECT_LT(std::fabs(end.result.energy_rel_change), 1e-12);
-  const std::string dir = run_dir("verification/contact_symmetric.yaml");
+  const std::string dir = run_dir("verification/contact_symmetric.yaml", sets);
   EXPECT_LE(contact_number(dir, "work"), 0.0);
-  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
+  return dir;
+}
+
+TEST(ContactProblems, SymmetricImpactStressThenSeparationWithReversedVelocities) {
+  const std::string dir = symmetric_impact({});
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);  // a constraint: no overlap
+}
+
+TEST(ContactProblems, PenaltySymmetricImpactKeepsTheStressTheReboundAndDissipates) {
+  // the penalty: the same bounds (its springs ring no more than the constraint's node-level
+  // collision; the contact work is a loss), and an overlap below a fifth of the 50 um zone
+  const std::string dir = symmetric_impact({"contact.method=penalty"});
+  EXPECT_GT(contact_number(dir, "max_penetration_cm"), 0.0);  // a spring, not a constraint
+  EXPECT_LT(contact_number(dir, "max_penetration_cm"), 0.2 * 0.005);
 }
 
 TEST(ContactProblems, FlyerPlateGivesTheImpedanceMatchThenSeparates) {
@@ -312,12 +335,12 @@ TEST(ContactProblems, PenaltyGivesTheSameImpedanceMatchInOnePass) {
   const int ncol = 302;
   for (int j = 0; j < 3; ++j) EXPECT_GT(r.node_x[j * ncol + 101] - r.node_x[j * ncol + 100], 1e-4) << "row " << j;
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
-  const std::string dir = run_dir("verification/contact_impact.yaml");
-  // an explicit spring engages and releases at different gaps: it gives back a little more than it
-  // took (measured +1.1% of the flyer's kinetic energy here; docs/contact.md says why the penalty is
-  // not the default). Bounded, so that a change which made it worse fails
+  const std::string dir = run_dir("verification/contact_impact.yaml", {"contact.method=penalty"});
+  // the half-step spring with its implicit damping only dissipates (measured -0.13% of the flyer's
+  // kinetic energy here; the spring on the start gap gave back +3.3%: docs/contact.md)
   const double ke0 = 0.5 * 2.02 * 0.2 * 0.004 * 0.0295 * 0.0295;  // the flyer's, per cm of depth
-  EXPECT_LT(std::fabs(contact_number(dir, "work")), 0.02 * ke0);
+  EXPECT_LE(contact_number(dir, "work"), 0.0);
+  EXPECT_GT(contact_number(dir, "work"), -0.01 * ke0);
   EXPECT_GT(contact_number(dir, "max_penetration_cm"), 0.0);  // a spring, not a constraint
   EXPECT_LT(contact_number(dir, "max_penetration_cm"), 0.25 * 0.002);  // a quarter of the 20 um zone
 }
@@ -332,8 +355,7 @@ std::string impact_with(const std::string& key_value) {
   EXPECT_EQ(r.result.exit_code, 0) << r.result.message;
   EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
   EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
-  std::string dir = run_dir("verification/contact_impact.yaml");  // and the overrides' tags (helpers.cpp)
-  for (const auto& o : sets) dir += "_" + std::to_string(std::hash<std::string>{}(o) % 100000);
+  const std::string dir = run_dir("verification/contact_impact.yaml", sets);
   EXPECT_LT(contact_number(dir, "max_penetration_cm"), 1e-9);
   return dir;
 }
