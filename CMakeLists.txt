@@ -114,6 +114,8 @@ add_library(crush_drivers STATIC
   drivers/run/signals.cpp
   drivers/run/summary.cpp
   drivers/run/run_dir.cpp
+  drivers/run/domain.cpp
+  drivers/mpi/comm.cpp
   drivers/io/h5io.cpp
   drivers/io/checkpoint.cpp)
 target_include_directories(crush_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/drivers)
@@ -121,6 +123,24 @@ target_link_libraries(crush_drivers PUBLIC crush_kernels yaml-cpp Eigen3::Eigen 
 target_include_directories(crush_drivers PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(crush_drivers PUBLIC CRUSH_GIT_HASH="${CRUSH_GIT_HASH}"
                            CRUSH_VERSION="${PROJECT_VERSION}")
+# Runs over several processes (MPI ranks; drivers/run/domain.hpp): OpenMPI from Debian. AUTO takes
+# it where it is installed; the one-process run is the same with or without it (crush touches MPI
+# only when mpirun or srun started it with more than one process).
+set(CRUSH_MPI "AUTO" CACHE STRING "build the runs over MPI ranks: ON, OFF or AUTO (where MPI is found)")
+if(NOT CRUSH_MPI STREQUAL "OFF")
+  if(CRUSH_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  if(MPI_CXX_FOUND)
+    target_link_libraries(crush_drivers PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(crush_drivers PUBLIC CRUSH_HAVE_MPI=1)
+    message(STATUS "crush: MPI runs on (${MPI_CXX_LIBRARY_VERSION_STRING})")
+  else()
+    message(STATUS "crush: MPI not found: runs are one process (install libopenmpi-dev for mpirun)")
+  endif()
+endif()
 
 add_executable(crush drivers/cli/main.cpp drivers/cli/tools.cpp)
 target_link_libraries(crush PRIVATE crush_drivers)

@@ -16,7 +16,8 @@ pkgs=(build-essential cmake ninja-build pkg-config git
       libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libbox2d-dev
       python3 python3-numpy python3-scipy python3-matplotlib python3-h5py python3-yaml
       clang libclang-rt-14-dev    # clang + its runtimes: the deck fuzzer (libFuzzer, ASan, UBSan) runs in every test run
-      slurm-wlm munge)            # a single-node Slurm for the tests of --scheduler slurm (ci/slurm-local.sh)
+      slurm-wlm munge             # a single-node Slurm for the tests of --scheduler slurm (ci/slurm-local.sh)
+      libopenmpi-dev openmpi-bin) # runs over MPI ranks (CMake's CRUSH_MPI=AUTO takes it; the tests run mpirun -np 1-4)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

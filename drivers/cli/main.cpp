@@ -7,6 +7,7 @@
 #include <Kokkos_Core.hpp>
 #include <cstdio>
 #include <new>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -36,6 +37,8 @@
 #include "io/zone_columns.hpp"
 #include "cli/tools.hpp"
 #include "run/core_load.hpp"
+#include "run/domain.hpp"
+#include "mpi/comm.hpp"
 #include "run/run_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -117,6 +120,37 @@ bool restart_may_set(const std::string& assignment) {
   return false;
 }
 
+// The error being handled, said once, as its exit status (exit_codes.hpp). Over ranks a deck error
+// is every rank's (each builds the same problem): rank 0 says it; any other error is one rank's,
+// and ends every rank at once with its status, never leaving the others waiting.
+int report_exception() {
+  int code = kExitInternal;
+  bool all_ranks = false;
+  try {
+    throw;
+  } catch (const DeckError& e) {
+    all_ranks = true;
+    if (comm::rank() == 0) std::fprintf(stderr, "crush: error: %s\n", e.what());
+    code = kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr,
+                 "crush: error: %s\ncrush: the run stopped there; what it had written is kept (an earlier "
+                 "completed run in --out is untouched); free space or choose another --out, then rerun or "
+                 "continue with --restart from the last checkpoint\n",
+                 e.what());
+    code = kExitOutput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "crush: error: out of memory: the problem needs more memory than this machine has "
+                         "(make the mesh smaller, or see CRUSH_MAX_MEMORY_GB in docs/reliability.md)\n");
+    code = kExitOutOfMemory;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crush: internal error (a bug: please report the deck and this message): %s\n", e.what());
+    code = kExitInternal;
+  }
+  if (comm::distributed() && !all_ranks) comm::abort_all(code, "stopping every rank");
+  return code;
+}
+
 // crush pack SPEC --out DIR: a grain packing (drivers/setup/packing.hpp). DIR must not exist, be empty,
 // or be a packing crush wrote (its .crush_packing marker and nothing else): written beside it, swapped in.
 int pack_command(const std::vector<std::string>& own) {
@@ -158,15 +192,8 @@ int pack_command(const std::vector<std::string>& own) {
                  r.mean_coordination_before, r.mean_coordination_after, r.mean_coordination_removed, r.wall_seconds);
     std::fprintf(stderr, "crush: output in %s (packing.csv, packing.json, packing.png)\n", folder.dir().c_str());
     return 0;
-  } catch (const DeckError& e) {
-    std::fprintf(stderr, "crush: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "crush: error: %s\n", e.what());
-    return kExitOutput;
-  } catch (const fs::filesystem_error& e) {  // EACCES, ENOSPC, ... on the folder: named, never an abort
-    std::fprintf(stderr, "crush: error: --out %s: %s\n", out.c_str(), e.what());
-    return kExitOutput;
+  } catch (...) {
+    return report_exception();
   }
 }
 
@@ -359,19 +386,36 @@ int check_problem(const RunArgs& a, Problem& P) {
   return 0;
 }
 
-// crush run: into a staging directory of the run directory, swapped in at the end.
+
+// crush run: into a staging directory of the run directory, swapped in at the end. Over ranks rank 0
+// keeps the directory and writes every output; the others step their part.
 int run_into_directory(RunArgs& a, RunInput& in, const Deck& deck, Problem& P, RunState& rs) {
   if (a.out.empty()) a.out = "runs/" + fs::path(a.deck_file).stem().string();
-  RunDirectory rundir(a.out);
+  if (comm::distributed())
+    if (const std::string why = distributed_unsupported(P); !why.empty())
+      throw DeckError(a.deck_file + ": runs over ranks do not support " + why + " yet: run this deck as one "
+                      "process (crush run without mpirun); docs/user-guide.md, \"Runs over ranks\"");
+  std::optional<RunDirectory> rundir;
   RunOptions opt;
-  opt.run_id = rundir.stage(in.src_dir, in.ckpt, a.deck_file, in.meta, rs);
-  opt.dir = rundir.staging().string();
+  int staged = 0;
+  if (comm::rank() == 0) {
+    try {
+      rundir.emplace(a.out);
+      opt.run_id = rundir->stage(in.src_dir, in.ckpt, a.deck_file, in.meta, rs);
+      opt.dir = rundir->staging().string();
+    } catch (...) {
+      if (!comm::distributed()) throw;
+      staged = report_exception();  // a deck error here is rank 0's alone: the others hear below
+    }
+  }
+  if (comm::distributed() && (staged = static_cast<int>(comm::max_all(staged))) != 0) return staged;
   opt.deck_file = a.deck_file;
   opt.quiet = a.quiet;
   opt.overrides = in.all_sets;
   const RunResult R = run_problem(P, deck, opt, in.ckpt.empty() ? nullptr : &rs);
+  if (comm::rank() != 0) return R.exit_code;  // the same on every rank: the failure is decided together
   bool keep_previous = false;
-  const fs::path written = rundir.commit(R, !in.src_dir.empty(), &keep_previous);
+  const fs::path written = rundir->commit(R, !in.src_dir.empty(), &keep_previous);
   if (R.exit_code == kExitRunFailed) {
     std::fprintf(stderr, "crush: run FAILED: %s\ncrush: state at failure written to %s\n", R.message.c_str(),
                  written.c_str());
@@ -381,7 +425,7 @@ int run_into_directory(RunArgs& a, RunInput& in, const Deck& deck, Problem& P, R
   }
   if (keep_previous)
     std::fprintf(stderr, "crush: the previous run in %s (%s) is kept (this run did not complete)\n",
-                 rundir.dir().c_str(), run_status_of(rundir.dir()).c_str());
+                 rundir->dir().c_str(), run_status_of(rundir->dir()).c_str());
   std::printf("crush: %s %s: %lld cycles to t = %.6g in %.2f s (%.3g zone-cycles/s), energy change %.2e (%.2e of %.2e %s)\n",
               P.title.empty() ? a.deck_file.c_str() : P.title.c_str(), R.status.c_str(), R.cycles, R.t, R.wall,
               R.zone_cycles_per_s, R.energy_rel_change, R.energy_change, R.energy_scale,
@@ -403,29 +447,15 @@ int run_or_check(RunArgs& a) {
     RunState rs;
     if (!in.ckpt.empty()) read_restart_state(a, in, P, rs);
     return a.cmd == "check" ? check_problem(a, P) : run_into_directory(a, in, deck, P, rs);
-  } catch (const DeckError& e) {
-    std::fprintf(stderr, "crush: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr,
-                 "crush: error: %s\ncrush: the run stopped there; what it had written is kept (an earlier "
-                 "completed run in --out is untouched); free space or choose another --out, then rerun or "
-                 "continue with --restart from the last checkpoint\n",
-                 e.what());
-    return kExitOutput;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "crush: error: out of memory: the problem needs more memory than this machine has "
-                         "(make the mesh smaller, or see CRUSH_MAX_MEMORY_GB in docs/reliability.md)\n");
-    return kExitOutOfMemory;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "crush: internal error (a bug: please report the deck and this message): %s\n", e.what());
-    return kExitInternal;
+  } catch (...) {
+    return report_exception();
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  comm::init(&argc, &argv);  // only when started by mpirun / srun with more than one process
   // Kokkos options (--kokkos-*) are passed through to Kokkos
   std::vector<std::string> own;
   std::vector<char*> kargv{argv[0]};
@@ -503,5 +533,6 @@ int main(int argc, char** argv) {
   Kokkos::initialize(kargc, kargv.data());
   const int rc = run_or_check(args);
   Kokkos::finalize();
+  comm::finalize();
   return rc;
 }

@@ -18,6 +18,8 @@
 #include "run/gauge_recorder.hpp"
 #include "run/signals.hpp"
 #include "run/core_load.hpp"
+#include "run/domain.hpp"
+#include "mpi/comm.hpp"
 #include "run/summary.hpp"
 #include "run/tracer_recorder.hpp"
 
@@ -33,8 +35,12 @@ std::string backend_name() { return ExecSpace::name(); }
 // energy balance, the failure report and the files.
 class Run {
  public:
-  Run(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart)
-      : P_(P), deck_(deck), opt_(opt), restart_(restart), snaps_(opt.dir), gauges_(P), tracers_(P), specimens_(P), signals_(P.ckpt.on_signal) {}
+  // Over ranks: P is this rank's part (domain.hpp), G the whole problem (rank 0 writes every output
+  // from it, after gathering the ranks' state into it), D the domain.
+  Run(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart, Problem* G = nullptr,
+      const Domain* D = nullptr)
+      : P_(P), G_(G), D_(D), deck_(deck), opt_(opt), restart_(restart), snaps_(opt.dir), gauges_(G ? *G : P),
+        tracers_(G ? *G : P), specimens_(P), signals_(P.ckpt.on_signal) {}
   RunResult execute();
 
  private:
@@ -48,6 +54,24 @@ class Run {
   void write_summary(const Json& failure_record, double e_end);
 
   Problem& P_;
+  Problem* G_;
+  const Domain* D_;
+  // the problem the outputs are written from: the whole one over ranks (gathered first), else P_
+  Problem& out() { return G_ ? *G_ : P_; }
+  bool writes() const { return comm::rank() == 0; }
+  void sync() {
+    if (D_) gather_state(P_, *D_, *G_);
+  }
+  void record_gauges(double t) {
+    if (D_) gather_gauge_nodes(P_, *D_, *G_);
+    if (writes()) gauges_.record(out().mesh, t);
+  }
+  DtVote agreed(const DtVote& v) const { return D_ ? global_vote(v, *D_) : v; }
+  bool tracers_due(long long cycle) const {
+    for (const auto& tr : P_.tracers)
+      if (tr.every > 0 && cycle % tr.every == 0) return true;
+    return false;
+  }
   const Deck& deck_;
   const RunOptions& opt_;
   RunState* restart_;
@@ -60,6 +84,8 @@ class Run {
   SpecimenMeter specimens_;
   HydroCycle hydro_;           // the cycle and its node-force contributors, in order (integrator.hpp)
   Contact* contact_ = nullptr;
+  HaloExchange* halo_ = nullptr;
+  Json ranks_;  // over ranks: the partition and what the exchange cost (summary.json "ranks")
   SignalGuard signals_;
   long long cycle_start_ = 0;
   size_t next_snap_ = 0;       // the next snapshot time to write
@@ -73,13 +99,18 @@ class Run {
 // The contributors, in order: piston work, pressure loads (from a restart's start time), contact.
 void Run::build_cycle() {
   Mesh& mesh = P_.mesh;
-  hydro_.add(std::make_unique<BoundaryWork>(mesh));
+  hydro_.add(std::make_unique<BoundaryWork>(mesh, D_ ? &D_->part.node_owned : nullptr));
   for (const auto& L : P_.pressure_loads)
     hydro_.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart_ ? restart_->t : 0.0));
   if (P_.contact_on) {
     auto c = std::make_unique<Contact>(mesh, P_.surface, P_.contact);
     contact_ = c.get();
     hydro_.add(std::move(c));
+  }
+  if (D_) {  // last: the owners' sums replace the ghosts'
+    auto h = std::make_unique<HaloExchange>(*D_);
+    halo_ = h.get();
+    hydro_.add(std::move(h));
   }
 }
 
@@ -92,7 +123,7 @@ void Run::start() {
     gauges_.restore(rs_.gauges);
     tracers_.restore(rs_.tracers);
     specimens_.restore(rs_.specimens);
-    snaps_.restore(rs_.snaps, P_);
+    snaps_.restore(rs_.snaps, out());
   }
   cycle_start_ = rs_.cycle;
   if (contact_) contact_->set_cycle(rs_.cycle);
@@ -104,8 +135,9 @@ void Run::start() {
   // snapshot times already written (all of them up to rs.t on a restart)
   while (next_snap_ < P_.snapshot_times.size() && rs_.t >= P_.snapshot_times[next_snap_] * (1.0 - 1e-12)) ++next_snap_;
   if (!restart_) {
-    rs_.cand = zone_init(P_.mesh, P_.zs, P_.hp);
-    rs_.e_start = total_kinetic_energy(P_.mesh) + total_internal_energy(P_.zs);
+    rs_.cand = agreed(zone_init(P_.mesh, P_.zs, P_.hp));
+    sync();
+    rs_.e_start = total_kinetic_energy(out().mesh) + total_internal_energy(out().zs);
     rs_.dt_log = "cycle,time,dt,limiter,zone\n";  // which limit and which zone set each dt
     if (rs_.cand.dt < 0.0) {
       fail_.code = rs_.cand.cause, fail_.zone = rs_.cand.id;
@@ -113,13 +145,14 @@ void Run::start() {
       choice_.dt = P_.dt_init > 0.0 ? std::min(P_.dt_init, rs_.cand.dt) : 0.1 * rs_.cand.dt;
       choice_.limiter = kDtInit;
     }
-    for (size_t i = 0; i < next_snap_; ++i) snaps_.write(P_, 0.0, 0);
-    gauges_.record(P_.mesh, 0.0);
-    tracers_.record(P_.mesh, P_.zs, 0, 0.0, true);
+    if (writes())
+      for (size_t i = 0; i < next_snap_; ++i) snaps_.write(out(), 0.0, 0);
+    record_gauges(0.0);
+    if (writes()) tracers_.record(out().mesh, out().zs, 0, 0.0, true);
     specimens_.record(P_.mesh, P_.zs, -1.0, 0.0);
   }
   const std::string ckdir = opt_.dir + "/checkpoints";
-  if (restart_ && std::filesystem::is_directory(ckdir)) {  // those carried over from the earlier segments
+  if (restart_ && writes() && std::filesystem::is_directory(ckdir)) {  // those carried over from the earlier segments
     for (const auto& e : std::filesystem::directory_iterator(ckdir))
       if (checkpoint_cycle_from_name(e.path().filename().string()) >= 0 && e.is_regular_file() && !e.is_symlink())
         periodic_.push_back(e.path().string());
@@ -128,6 +161,8 @@ void Run::start() {
 }
 
 void Run::checkpoint(const std::string& reason, bool is_periodic) {
+  sync();  // over ranks: rank 0 writes the whole state, so a checkpoint restarts on any number of ranks
+  if (!writes()) return;
   const std::string ckdir = opt_.dir + "/checkpoints";
   std::filesystem::create_directories(ckdir);
   rs_.gauges = gauges_.history();
@@ -143,7 +178,7 @@ void Run::checkpoint(const std::string& reason, bool is_periodic) {
   meta.reason = reason;
   meta.run_id = opt_.run_id;
   const std::string path = ckdir + "/" + checkpoint_name(rs_.cycle);
-  write_checkpoint(path, P_, rs_, meta, rs_.wall_before + wall());
+  write_checkpoint(path, out(), rs_, meta, rs_.wall_before + wall());
   R_.last_checkpoint = path;
   last_ckpt_wall_ = wall();
   if (is_periodic) {
@@ -165,6 +200,7 @@ bool Run::before_step() {
     R_.status = "max_cycles";
     return false;
   }
+  if (D_) g_signal = static_cast<int>(comm::max_all(g_signal));  // every rank stops at the same cycle
   if (g_signal != 0) {
     R_.status = "interrupted";
     R_.exit_code = 128 + g_signal;
@@ -174,7 +210,8 @@ bool Run::before_step() {
   }
   if (rs_.cycle > cycle_start_) {
     const bool by_cycle = P_.ckpt.every_cycles > 0 && rs_.cycle % P_.ckpt.every_cycles == 0;
-    const bool by_wall = P_.ckpt.every_seconds > 0.0 && wall() - last_ckpt_wall_ >= P_.ckpt.every_seconds;
+    bool by_wall = P_.ckpt.every_seconds > 0.0 && wall() - last_ckpt_wall_ >= P_.ckpt.every_seconds;
+    if (D_ && P_.ckpt.every_seconds > 0.0) by_wall = comm::max_all(by_wall ? 1 : 0) != 0;  // the ranks' clocks differ
     if (by_cycle || by_wall) checkpoint(by_cycle ? "every_cycles" : "every_seconds", true);
   }
   const double stop = next_snap_ < P_.snapshot_times.size() ? std::min(P_.snapshot_times[next_snap_], P_.t_end) : P_.t_end;
@@ -186,7 +223,7 @@ bool Run::before_step() {
     fail_.zone = choice_.id;
     return false;
   }
-  if (!opt_.quiet && P_.progress_interval > 0.0 && wall() - last_progress_ >= P_.progress_interval) {
+  if (!opt_.quiet && writes() && P_.progress_interval > 0.0 && wall() - last_progress_ >= P_.progress_interval) {
     last_progress_ = wall();
     const double t_seg0 = restart_ ? restart_->t : 0.0;
     const double eta = rs_.t > t_seg0 ? last_progress_ * (P_.t_end - rs_.t) / (rs_.t - t_seg0) : 0.0;
@@ -218,9 +255,10 @@ bool Run::step() {
   rs_.dt_log += dt_line;
   ++rs_.limit_count[choice_.limiter];
   if (choice_.id >= 0) ++rs_.limit_zone[choice_.id];
-  rs_.cand = hydro_.step(mesh, P_.zs, P_.hp, dt);
+  rs_.cand = agreed(hydro_.step(mesh, P_.zs, P_.hp, dt));
   for (const auto& c : hydro_.contributors()) {
-    rs_.work[c->name()] += c->energy_in();
+    if (D_ && std::string(c->name()) == "halo") continue;
+    rs_.work[c->name()] += D_ ? comm::sum_all(c->energy_in()) : c->energy_in();
     if (fail_.msg.empty()) fail_.msg = c->failure();
   }
   rs_.t += dt;
@@ -231,12 +269,28 @@ bool Run::step() {
     fail_.code = rs_.cand.cause, fail_.zone = rs_.cand.id;
     return false;
   }
-  if (P_.fault.nan_cycle > 0 && rs_.cycle == P_.fault.nan_cycle) inject_nan(P_);
-  if (rs_.cycle % P_.gauge_every == 0) gauges_.record(mesh, rs_.t);
-  tracers_.record(mesh, P_.zs, rs_.cycle, rs_.t);
+  if (P_.fault.nan_cycle > 0 && rs_.cycle == P_.fault.nan_cycle) {
+    if (!D_) {
+      inject_nan(P_);
+    } else {  // on the rank that owns the entity, at its local id
+      const bool node = P_.fault.nan_field.rfind("node_", 0) == 0;
+      const std::vector<int>& ids = node ? D_->part.nodes : D_->part.zones;
+      const std::vector<char>& own = node ? D_->part.node_owned : D_->part.zone_owned;
+      const auto it = std::lower_bound(ids.begin(), ids.end(), P_.fault.nan_index);
+      if (it != ids.end() && *it == P_.fault.nan_index && own[it - ids.begin()]) {
+        Problem local = P_;
+        local.fault.nan_index = static_cast<int>(it - ids.begin());
+        inject_nan(local);
+      }
+    }
+  }
+  if (rs_.cycle % P_.gauge_every == 0) record_gauges(rs_.t);
+  if (D_ && tracers_due(rs_.cycle)) sync();  // over ranks: the tracers read rank 0's whole state
+  if (writes()) tracers_.record(out().mesh, out().zs, rs_.cycle, rs_.t);
   specimens_.record(mesh, P_.zs, rs_.t - dt, rs_.t);
   while (next_snap_ < P_.snapshot_times.size() && rs_.t >= P_.snapshot_times[next_snap_] * (1.0 - 1e-12)) {
-    snaps_.write(P_, rs_.t, static_cast<int>(rs_.cycle));
+    sync();
+    if (writes()) snaps_.write(out(), rs_.t, static_cast<int>(rs_.cycle));
     ++next_snap_;
   }
   return true;
@@ -244,18 +298,20 @@ bool Run::step() {
 
 // gauges.csv, final_zones.csv, dt_history.csv and the final (or failure) snapshot, for ParaView.
 void Run::write_files() {
-  snaps_.write(P_, rs_.t, static_cast<int>(rs_.cycle));
-  write_final_zones_csv(opt_.dir + "/final_zones.csv", P_);
-  write_gauges_csv(opt_.dir + "/gauges.csv", P_, gauges_.history());
-  write_histories_h5(opt_.dir + "/histories.h5", P_, tracers_.history());
+  Problem& P = out();
+  snaps_.write(P, rs_.t, static_cast<int>(rs_.cycle));
+  write_final_zones_csv(opt_.dir + "/final_zones.csv", P);
+  write_gauges_csv(opt_.dir + "/gauges.csv", P, gauges_.history());
+  write_histories_h5(opt_.dir + "/histories.h5", P, tracers_.history());
   write_file_atomic(opt_.dir + "/dt_history.csv", rs_.dt_log);
 }
 
 void Run::write_summary(const Json& fj, double e_end) {
-  const Mesh& mesh = P_.mesh;
+  Problem& P = out();
+  const Mesh& mesh = P.mesh;
   Json s;
   s["status"] = R_.status;
-  s["title"] = P_.title;
+  s["title"] = P.title;
   s["deck"] = opt_.deck_file;
   if (!R_.message.empty()) s["message"] = R_.message;
   if (R_.status == "failed") s["failure"] = fj;
@@ -266,13 +322,13 @@ void Run::write_summary(const Json& fj, double e_end) {
   s["restarts"] = rs_.segment;
   if (restart_) s["restarted_at_cycle"] = cycle_start_;
   if (!R_.last_checkpoint.empty()) s["last_checkpoint"] = R_.last_checkpoint.substr(opt_.dir.size() + 1);
-  s["geometry"] = P_.hp.geometry == kRz ? "rz" : "planar";  // rz: energies and masses per radian
+  s["geometry"] = P.hp.geometry == kRz ? "rz" : "planar";  // rz: energies and masses per radian
   s["zones"] = mesh.num_zones;
   {  // the ids of the snapshots' region and material fields, with their names
     Json regions = Json::array(), materials = Json::array();
-    for (size_t r = 0; r < P_.region_names.size(); ++r)
-      regions.push_back({{"id", r}, {"name", P_.region_names[r]}, {"material", P_.material_names[P_.region_material[r]]}});
-    for (size_t m = 0; m < P_.material_names.size(); ++m) materials.push_back({{"id", m}, {"name", P_.material_names[m]}});
+    for (size_t r = 0; r < P.region_names.size(); ++r)
+      regions.push_back({{"id", r}, {"name", P.region_names[r]}, {"material", P.material_names[P.region_material[r]]}});
+    for (size_t m = 0; m < P.material_names.size(); ++m) materials.push_back({{"id", m}, {"name", P.material_names[m]}});
     s["regions"] = regions;
     s["materials"] = materials;
   }
@@ -282,7 +338,7 @@ void Run::write_summary(const Json& fj, double e_end) {
   s["energy_final"] = json_num(e_end);
   for (const auto& c : hydro_.contributors()) s[c->name()] = json_num(rs_.work[c->name()]);  // boundary_work, ...
   s["relative_energy_change"] = json_num(R_.energy_rel_change);
-  const Json momentum = momentum_json(P_);
+  const Json momentum = momentum_json(P);
   for (const auto& [k, v] : momentum.items()) s[k] = v;
   s["energy_change"] = json_num(R_.energy_change);
   Gid top_zone = -1;
@@ -292,16 +348,17 @@ void Run::write_summary(const Json& fj, double e_end) {
   s["crush_version"] = CRUSH_VERSION;
   s["kokkos_backend"] = backend_name();
   s["threads"] = ExecSpace().concurrency();
+  if (D_) s["ranks"] = ranks_;
   s["snapshots"] = snaps_.count();
-  s["analysis_time_zero"] = P_.analysis.time_zero;
-  s["gauge_metrics"] = gauge_metrics_json(P_, gauges_.history(), P_.analysis);
-  s["porosity_profile"] = porosity_profile_json(P_, gather_zone_fields(P_));
-  if (!P_.specimens.empty()) s["specimen_porosity"] = specimen_porosity_json(P_, specimens_.history(), P_.analysis);
-  if (!P_.tracers.empty()) s["histories"] = tracers_json(P_, tracers_.history());
-  if (!P_.contact_note.empty()) s["contact"] = P_.contact_note;
-  if (P_.mesh.num_bodies > 1) s["bodies"] = body_groups_json(P_);
+  s["analysis_time_zero"] = P.analysis.time_zero;
+  s["gauge_metrics"] = gauge_metrics_json(P, gauges_.history(), P.analysis);
+  s["porosity_profile"] = porosity_profile_json(P, gather_zone_fields(P));
+  if (!P.specimens.empty()) s["specimen_porosity"] = specimen_porosity_json(P, specimens_.history(), P.analysis);
+  if (!P.tracers.empty()) s["histories"] = tracers_json(P, tracers_.history());
+  if (!P.contact_note.empty()) s["contact"] = P.contact_note;
+  if (P.mesh.num_bodies > 1) s["bodies"] = body_groups_json(P);
   if (contact_) {
-    s["overlap"] = snapshot_overlap_json(P_, opt_.dir, snaps_.snaps());
+    s["overlap"] = snapshot_overlap_json(P, opt_.dir, snaps_.snaps());
     const Json& o = s["overlap"];
     if (o.contains("within_tolerance") && !o["within_tolerance"].get<bool>() && R_.exit_code == 0) {
       char b[256];
@@ -312,29 +369,32 @@ void Run::write_summary(const Json& fj, double e_end) {
     }
   }
   if (contact_) s["contact"] = to_json(*contact_, rs_.work["contact_work"]);
-  s["porous_max_iterations"] = porous_max_iterations(P_.zs);
+  s["porous_max_iterations"] = porous_max_iterations(P.zs);
   write_file_atomic(opt_.dir + "/summary.json", s.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 RunResult Run::execute() {
-  write_file_atomic(opt_.dir + "/deck.yaml", deck_.text());
-  write_file_atomic(opt_.dir + "/deck_effective.yaml", deck_.dump());
+  if (writes()) {
+    write_file_atomic(opt_.dir + "/deck.yaml", deck_.text());
+    write_file_atomic(opt_.dir + "/deck_effective.yaml", deck_.dump());
+  }
   build_cycle();
   start();
   if (!fail_.failed())
     while (before_step() && step()) {
     }
-  if (rs_.cycle % P_.gauge_every != 0 && fail_.code == 0) gauges_.record(P_.mesh, rs_.t);
+  if (rs_.cycle % P_.gauge_every != 0 && fail_.code == 0) record_gauges(rs_.t);
   Kokkos::fence();
   if (!fail_.failed() && R_.exit_code == 0 && P_.ckpt.at_end) checkpoint("end of run", false);
-  tracers_.finish(P_.mesh, P_.zs, rs_.t);  // after the checkpoint: a restart goes on as the one run
+  sync();
+  if (writes()) tracers_.finish(out().mesh, out().zs, rs_.t);  // after the checkpoint: a restart goes on as the one run
   specimens_.finish(P_.mesh, P_.zs, rs_.t);
   R_.wall = wall();
   R_.cycles = rs_.cycle;
   R_.t = rs_.t;
-  R_.zone_cycles_per_s = R_.wall > 0 ? static_cast<double>(rs_.cycle - cycle_start_) * P_.mesh.num_zones / R_.wall : 0.0;
+  R_.zone_cycles_per_s = R_.wall > 0 ? static_cast<double>(rs_.cycle - cycle_start_) * out().mesh.num_zones / R_.wall : 0.0;
   // the energy balance: what the contributors put in (boundary work, ...) accounted
-  const double e_end = total_kinetic_energy(P_.mesh) + total_internal_energy(P_.zs);
+  const double e_end = total_kinetic_energy(out().mesh) + total_internal_energy(out().zs);
   double w_in = 0.0;
   for (const auto& [name, w] : rs_.work) w_in += w;
   R_.energy_change = e_end - rs_.e_start - w_in;
@@ -344,17 +404,40 @@ RunResult Run::execute() {
   if (fail_.failed()) {
     R_.exit_code = kExitRunFailed;
     R_.status = "failed";
-    R_.message = failure_report(P_, fail_, rs_.cycle, rs_.t, fj);
+    R_.message = failure_report(out(), fail_, rs_.cycle, rs_.t, fj);
   }
-  write_files();
-  write_summary(fj, e_end);
+  if (halo_) {  // every rank's exchange, for summary.json (a collective: every rank takes part)
+    const std::vector<double> mine = {static_cast<double>(halo_->values_received()), static_cast<double>(halo_->messages()),
+                                      halo_->seconds(), static_cast<double>(D_->owned_zones.size()),
+                                      static_cast<double>(D_->part.zones.size() - D_->owned_zones.size())};
+    const std::vector<double> all = comm::allgather(mine);
+    const double steps = std::max<long long>(1, halo_->steps());
+    Json per = Json::array();
+    for (int r = 0; r < comm::size(); ++r)
+      per.push_back({{"rank", r}, {"zones", all[5 * r + 3]}, {"ghost_zones", all[5 * r + 4]},
+                     {"halo_bytes_per_cycle", 8.0 * all[5 * r] / steps}, {"messages_per_cycle", all[5 * r + 1] / steps},
+                     {"exchange_seconds", all[5 * r + 2]}});
+    ranks_ = {{"count", comm::size()}, {"threads_per_rank", ExecSpace().concurrency()}, {"per_rank", per}};
+  }
+  if (writes()) {
+    write_files();
+    write_summary(fj, e_end);
+  }
   return R_;
 }
 
 }  // namespace
 
 RunResult run_problem(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart) {
-  Run run(P, deck, opt, restart);
+  if (!comm::distributed()) {
+    Run run(P, deck, opt, restart);
+    return run.execute();
+  }
+  // over ranks: P is the whole problem (every rank built it, with a restart's state); each rank
+  // steps its part
+  const Domain D = make_domain(P);
+  Problem L = local_problem(P, D);
+  Run run(L, deck, opt, restart, &P, &D);
   return run.execute();
 }
 

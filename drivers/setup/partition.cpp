@@ -131,7 +131,7 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
   return P;
 }
 
-std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zn) {
+std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zn, int layers) {
   const int R = p.ranks, nz = static_cast<int>(p.zone_rank.size());
   // each rank's zones: its own, and the others' that touch a node it owns (ascending, unique)
   std::vector<std::vector<int>> zones(R);
@@ -141,6 +141,24 @@ std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zn
       const int o = p.node_rank[zn[4 * z + k]];
       if (o != p.zone_rank[z]) zones[o].push_back(z);
     }
+  }
+  if (layers > 1) {  // each further layer: every zone that touches a node of the zones held so far
+    const int nn = static_cast<int>(p.node_rank.size());
+    std::vector<int> off(nn + 1, 0), list(4 * static_cast<size_t>(nz));
+    for (int c = 0; c < 4 * nz; ++c) ++off[zn[c] + 1];
+    for (int n = 0; n < nn; ++n) off[n + 1] += off[n];
+    std::vector<int> fill(off.begin(), off.end() - 1);
+    for (int c = 0; c < 4 * nz; ++c) list[fill[zn[c]]++] = c / 4;
+    for (int r = 0; r < R; ++r)
+      for (int l = 1; l < layers; ++l) {
+        std::vector<int> more;
+        for (int z : zones[r])
+          for (int k = 0; k < 4; ++k)
+            for (int j = off[zn[4 * z + k]]; j < off[zn[4 * z + k] + 1]; ++j) more.push_back(list[j]);
+        zones[r].insert(zones[r].end(), more.begin(), more.end());
+        std::sort(zones[r].begin(), zones[r].end());
+        zones[r].erase(std::unique(zones[r].begin(), zones[r].end()), zones[r].end());
+      }
   }
   std::vector<RankMesh> out(R);
   // per rank, per peer: the global ids it receives from that peer / sends to it (ascending)

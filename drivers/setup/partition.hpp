@@ -50,7 +50,9 @@ struct RankMesh {
   std::vector<int> peers;                   // ranks it exchanges with, ascending
   std::vector<std::vector<int>> send, recv;  // per peer: local node ids
 };
-std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zone_nodes);
+// `layers` of ghost zones (2 for the edge viscosity, whose limiter reads the nodes beyond a zone's
+// edges: every zone that acts on an owned node then has those nodes too).
+std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zone_nodes, int layers = 1);
 
 // What one exchange a cycle of the ghost nodes' state (position and velocity, 4 doubles) costs a
 // rank: bytes received, and messages (one from each neighbour).

@@ -6,11 +6,11 @@
 
 namespace crush {
 
-BoundaryWork::BoundaryWork(const Mesh& m) {
+BoundaryWork::BoundaryWork(const Mesh& m, const std::vector<char>* owned) {
   auto bc = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_bc);
   std::vector<int> ids;
   for (int n = 0; n < m.num_nodes; ++n)
-    if (bc(n) == kBcVelocity) ids.push_back(n);
+    if (bc(n) == kBcVelocity && (!owned || (*owned)[n])) ids.push_back(n);
   n_ = static_cast<int>(ids.size());
   nodes_ = View1<int>("piston_nodes", n_);
   auto h = Kokkos::create_mirror_view(nodes_);

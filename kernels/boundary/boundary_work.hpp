@@ -2,6 +2,8 @@
 // nodes (pistons) over each step, for the energy balance. It adds no force: it reads the corner
 // forces of its own nodes (a handful) through the CSR, so the cycle keeps its fused node launch.
 #pragma once
+#include <vector>
+
 #include "core/ordered_sum.hpp"
 #include "hydro/integrator.hpp"
 
@@ -10,8 +12,9 @@ namespace crush {
 class BoundaryWork : public NodeForceContributor {
  public:
   // the mesh's kBcVelocity nodes; rz: each node's work weighted by node_work_weight (the rz cycle
-  // gathers node_w before the contributors act)
-  explicit BoundaryWork(const Mesh& mesh);
+  // gathers node_w before the contributors act). Over ranks, `owned` (per local node) keeps the
+  // nodes this rank owns: a ghost's corners are not all here, and its work is its owner's.
+  explicit BoundaryWork(const Mesh& mesh, const std::vector<char>* owned = nullptr);
   const char* name() const override { return "boundary_work"; }
   bool adds_forces() const override { return false; }
   // W = -dt sum f . ubar over the piston nodes, ubar = (u_0 + u_prescribed)/2, f the corner sum

@@ -144,3 +144,32 @@ TEST(Partition, EachRankHoldsEveryCornerOfItsNodesAndTheExchangeListsAgree) {
     for (int o : node_owners) EXPECT_EQ(o, 1);
   }
 }
+
+TEST(Partition, TwoLayersHoldEveryZoneBesideTheZonesThatActOnOwnedNodes) {
+  // the edge viscosity's limiter reads the nodes beyond a zone's edges, which are nodes of the
+  // zones beside it: with two layers, every zone that touches an owned node (owned or first-layer
+  // ghost) has every zone sharing a node with it on the rank; with one layer some do not
+  std::vector<double> x, y;
+  std::vector<int> zn, zb;
+  add_block(x, y, zn, zb, 0, 0.0, 0.0, 60, 30, 0.01);
+  const int nz = static_cast<int>(zb.size()), nn = static_cast<int>(x.size());
+  std::vector<std::vector<int>> node_zones(nn);
+  for (int z = 0; z < nz; ++z)
+    for (int k = 0; k < 4; ++k) node_zones[zn[4 * z + k]].push_back(z);
+  const Partition p = partition_mesh(x, y, zn, zb, 1, 4);
+  for (int layers : {1, 2}) {
+    int missing = 0;
+    for (const crush::RankMesh& m : crush::rank_meshes(p, zn, layers)) {
+      const std::set<int> held(m.zones.begin(), m.zones.end());
+      for (size_t i = 0; i < m.nodes.size(); ++i) {
+        if (!m.node_owned[i]) continue;
+        for (int z : node_zones[m.nodes[i]])      // a zone acting on the owned node ...
+          for (int k = 0; k < 4; ++k)
+            for (int w : node_zones[zn[4 * z + k]])  // ... and every zone beside it
+              missing += held.count(w) ? 0 : 1;
+      }
+    }
+    if (layers == 1) EXPECT_GT(missing, 0);  // one layer is not enough for the limiter
+    else EXPECT_EQ(missing, 0);
+  }
+}

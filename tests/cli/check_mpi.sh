@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Runs over MPI ranks (mpirun -np N crush run DECK) against the one-process run:
+#  1. gauges.csv, final_zones.csv and dt_history.csv byte-identical on 1 (mpirun -np 1), 2, 3 and 4
+#     ranks for decks of every kind that runs over ranks: shock tubes, blasts (planar and rz),
+#     pistons with strength and porosity, the polar Noh mesh with the edge viscosity (two ghost
+#     layers), the sugar continuum cell (planar and rz) with its tracers;
+#  2. a checkpoint written on 2 ranks restarts on 3 ranks and on one process, byte-identical;
+#  3. a failure that one rank finds (a NaN in one zone) ends every rank with exit 3, the zone
+#     named once, the failure record the one-process run's;
+#  4. a deck that does not run over ranks yet (contact) is exit 2 with one message, nothing run;
+#  5. a rank killed from outside ends the run in bounded time.
+set -uo pipefail
+exe=$1; src=$2; work=$3; mpirun=${4:-mpirun}
+export OMP_PROC_BIND=false OMP_NUM_THREADS=1
+rm -rf "$work"; mkdir -p "$work"
+fail=0
+bad() { echo "FAIL $*"; fail=1; }
+ok() { echo "ok   $*"; }
+mpi=("$mpirun" --oversubscribe)
+[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+one() { "$exe" run "$@" --threads 1 --quiet >/dev/null 2>&1; }
+ranks() { local n=$1; shift; timeout 300 "${mpi[@]}" -np "$n" "$exe" run "$@" --threads 1 --quiet >/dev/null 2>&1; }
+same() {  # same DIR_A DIR_B: the three byte-identical outputs
+  for f in gauges.csv final_zones.csv dt_history.csv; do cmp -s "$1/$f" "$2/$f" || return 1; done
+}
+
+# 1. byte-identical on 1-4 ranks
+for spec in verification/sod verification/sedov verification/saltzman verification/ep_piston \
+            verification/mg_piston_kelf verification/palpha_piston verification/sedov_spherical \
+            verification/noh_cylindrical \
+            sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0; do
+  d=${spec%%:*}; sets=(); [ "$d" != "$spec" ] && sets=(--set "${spec#*:}")
+  name=$(basename "$d")
+  one "$src/inputs/$d.yaml" --out "$work/${name}_one" "${sets[@]}" || { bad "$name: the one-process run failed"; continue; }
+  line=""
+  for n in 1 2 3 4; do
+    ranks "$n" "$src/inputs/$d.yaml" --out "$work/${name}_$n" "${sets[@]}"; rc=$?
+    if [ $rc -ne 0 ]; then line="$line np$n:rc$rc"; continue; fi
+    same "$work/${name}_one" "$work/${name}_$n" && line="$line np$n:same" || line="$line np$n:DIFFERENT"
+  done
+  case "$line" in *rc*|*DIFF*) bad "$name:$line" ;; *) ok "$name:$line" ;; esac
+done
+
+# 2. restart from 2 ranks onto 3, and onto one process
+deck="$src/inputs/verification/sedov.yaml"
+one "$deck" --out "$work/full"
+ranks 2 "$deck" --out "$work/half" --set time.end=0.5 --set checkpoint.at_end=true
+if ranks 3 --restart "$work/half" --out "$work/rest3" --set time.end=1.0 && same "$work/full" "$work/rest3"; then
+  ok "a checkpoint of 2 ranks goes on over 3 ranks, byte-identical"
+else bad "restart 2 -> 3 ranks differs or failed"; fi
+if one --restart "$work/half" --out "$work/rest1" --set time.end=1.0 && same "$work/full" "$work/rest1"; then
+  ok "a checkpoint of 2 ranks goes on as one process, byte-identical"
+else bad "restart 2 ranks -> one process differs or failed"; fi
+
+# 3. a NaN in one zone: every rank stops, exit 3, the zone named once
+nan=(--set debug.inject_nan_cycle=50 --set debug.inject_nan_field=zone_e --set debug.inject_nan_index=1000)
+"$exe" run "$deck" --out "$work/nan_one" --threads 1 "${nan[@]}" >/dev/null 2>&1
+timeout 120 "${mpi[@]}" -np 3 "$exe" run "$deck" --out "$work/nan3" --threads 1 "${nan[@]}" >"$work/nan3.log" 2>&1; rc=$?
+named=$(grep -c "run FAILED: NaN or Inf in the zone state at cycle 51, t = 0.00775576, zone 1000" "$work/nan3.log")
+record() { python3 -c "import json,sys;print(json.load(open(sys.argv[1]))['failure'])" "$1/summary.json"; }
+if [ $rc -eq 3 ] && [ "$named" -eq 1 ] && [ -s "$work/nan3/summary.json" ] \
+   && [ "$(record "$work/nan_one")" = "$(record "$work/nan3")" ]; then
+  ok "a failure one rank finds: exit 3, zone 1000 named once, the one-process failure record"
+else bad "failure over ranks: rc $rc, named $named times: $(grep crush "$work/nan3.log" | head -3)"; fi
+
+# 4. not yet over ranks: one message, exit 2
+timeout 120 "${mpi[@]}" -np 2 "$exe" run "$src/inputs/verification/contact_impact.yaml" --out "$work/contact" \
+  --threads 1 >"$work/contact.log" 2>&1; rc=$?
+said=$(grep -c "runs over ranks do not support contact" "$work/contact.log")
+[ $rc -eq 2 ] && [ "$said" -eq 1 ] && [ ! -e "$work/contact/summary.json" ] \
+  && ok "contact over ranks: exit 2, said once, nothing run" || bad "contact over ranks: rc $rc, said $said times"
+
+# 5. a rank killed from outside: the run ends in bounded time (mpirun ends the others)
+long="$src/inputs/sugar_continuum.yaml"  # to 150 us: ~15 s on 2 ranks
+timeout 120 "${mpi[@]}" -np 2 "$exe" run "$long" --out "$work/killed" --threads 1 --set time.end=150 >"$work/killed.log" 2>&1 &
+launcher=$!
+victim=""
+for _ in $(seq 200); do  # a crush rank (not the launcher, not mpirun: their arguments say the same)
+  for p in $(pgrep -f "crush run $long --out $work/killed"); do [ "$(ps -o comm= -p "$p")" = crush ] && victim=$p; done
+  [ -n "$victim" ] && break; sleep 0.1
+done
+sleep 1
+t0=$(date +%s)
+[ -n "$victim" ] && kill -9 "$victim"
+wait $launcher; rc=$?
+dt=$(( $(date +%s) - t0 ))
+if [ -n "$victim" ] && [ $rc -ne 0 ] && [ $dt -le 30 ]; then ok "a rank killed with SIGKILL ends the run in ${dt} s (rc $rc)"
+else bad "killed rank: victim '${victim}', rc $rc after ${dt} s"; fi
+exit $fail
