@@ -113,12 +113,11 @@ add_test(NAME Slurm.SweepAndCalibrateMatchLocalAndResume
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/slurm)
 set_tests_properties(Slurm.SweepAndCalibrateMatchLocalAndResume PROPERTIES RUN_SERIAL TRUE)
 # Runs over MPI ranks: byte-identical to the one process on 1-4 ranks, restart 2 -> 3 ranks, a
-# failure on one rank, a deck not yet distributed, a rank killed. Only where crush has MPI.
+# failure on one rank, what is not yet distributed, a rank killed. Only where crush has MPI.
 if(MPI_CXX_FOUND)
   add_test(NAME Mpi.RanksGiveTheOneProcessBytes
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mpi.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/scratch/mpi ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(Mpi.RanksGiveTheOneProcessBytes PROPERTIES RUN_SERIAL TRUE)
 endif()
 # The Python commands on bad input: exit 2 naming the file and key, never a traceback or a hang.
 add_test(NAME Cli.ToolInputErrorsExitTwo

@@ -10,9 +10,8 @@
 namespace crush {
 
 std::string distributed_unsupported(const Problem& G) {
-  if (G.contact_on) return "contact (a contact section)";
-  if (!G.pressure_loads.empty()) return "pressure boundaries (boundaries[].type: pressure)";
-  if (!G.specimens.empty()) return "specimen porosity (a packed specimen between plates)";
+  if (G.contact_on && G.contact.method == kContactPenalty)
+    return "the penalty contact (contact.method: penalty reads the master zones' interior nodes)";
   return "";
 }
 
@@ -210,7 +209,10 @@ void HaloExchange::apply(const Mesh& mesh, const ZoneState&, Real) {
 
 DtVote global_vote(const DtVote& v, const Domain& d) {
   DtVote mine = v;
-  if (mine.id >= 0 && mine.id < static_cast<Gid>(d.part.zones.size())) mine.id = d.part.zones[mine.id];
+  // a zone's vote (its CFL, its volume change, a failure) names a local zone; a contributor's
+  // (the contact's, on the whole problem) already names a global node
+  const bool zone = v.dt < 0.0 || v.cause == kDtCfl || v.cause == kDtVolume;
+  if (zone && mine.id >= 0 && mine.id < static_cast<Gid>(d.part.zones.size())) mine.id = d.part.zones[mine.id];
   const std::vector<double> dts = comm::allgather(std::vector<double>{mine.dt});
   const std::vector<std::int64_t> tags = comm::allgather(std::vector<std::int64_t>{mine.cause, mine.id});
   DtVote best;
@@ -232,7 +234,8 @@ void place(V& g, const std::vector<double>& vals, const std::vector<std::int64_t
 }
 template <class S>
 void gather_fields(S local, S& global, const std::vector<int>& owned_nodes, const std::vector<int>& owned_zones,
-                   const std::vector<std::int64_t>& node_gids, const std::vector<std::int64_t>& zone_gids) {
+                   const std::vector<std::int64_t>& node_gids, const std::vector<std::int64_t>& zone_gids,
+                   const std::vector<std::string>* only = nullptr) {
   std::map<std::string, std::pair<View1<Real>, View1<int>>> g;
   for_each_field(global, [&](const FieldInfo& fi, auto& v) {
     using V = std::decay_t<decltype(v)>;
@@ -241,6 +244,7 @@ void gather_fields(S local, S& global, const std::vector<int>& owned_nodes, cons
   });
   for_each_field(local, [&](const FieldInfo& fi, auto& v) {
     using V = std::decay_t<decltype(v)>;
+    if (only && std::find(only->begin(), only->end(), std::string(fi.member)) == only->end()) return;
     const bool empty = v.extent(0) == 0;
     const std::vector<int>& idx = fi.entity == Entity::Node ? owned_nodes : owned_zones;
     const int per = fi.entity == Entity::Corner ? 4 : 1;
@@ -260,16 +264,23 @@ void gather_fields(S local, S& global, const std::vector<int>& owned_nodes, cons
 }
 }  // namespace
 
-void gather_state(const Problem& L, const Domain& d, Problem& G) {
+namespace {
+void gather_some(const Problem& L, const Domain& d, Problem& G, const std::vector<std::string>* only) {
   std::vector<std::int64_t> mn, mz;
   for (int i : d.owned_nodes) mn.push_back(d.part.nodes[i]);
   for (int i : d.owned_zones) mz.push_back(d.part.zones[i]);
   const std::vector<std::int64_t> ng = comm::gather0(mn), zg = comm::gather0(mz);
   NodeState& gn = G.mesh;
   CornerState& gc = G.mesh;
-  gather_fields<NodeState>(L.mesh, gn, d.owned_nodes, d.owned_zones, ng, zg);
-  gather_fields<CornerState>(L.mesh, gc, d.owned_nodes, d.owned_zones, ng, zg);
-  gather_fields<ZoneState>(L.zs, G.zs, d.owned_nodes, d.owned_zones, ng, zg);
+  gather_fields<NodeState>(L.mesh, gn, d.owned_nodes, d.owned_zones, ng, zg, only);
+  gather_fields<CornerState>(L.mesh, gc, d.owned_nodes, d.owned_zones, ng, zg, only);
+  gather_fields<ZoneState>(L.zs, G.zs, d.owned_nodes, d.owned_zones, ng, zg, only);
+}
+}  // namespace
+
+void gather_state(const Problem& L, const Domain& d, Problem& G) { gather_some(L, d, G, nullptr); }
+void gather_fields(const Problem& L, const Domain& d, Problem& G, const std::vector<std::string>& members) {
+  gather_some(L, d, G, &members);
 }
 
 void gather_gauge_nodes(const Problem& L, const Domain& d, Problem& G) {
@@ -285,6 +296,73 @@ void gather_gauge_nodes(const Problem& L, const Domain& d, Problem& G) {
   for (size_t i = 0; i < gids.size(); ++i) gu(gids[i]) = all[2 * i], gv(gids[i]) = all[2 * i + 1];
   Kokkos::deep_copy(G.mesh.node_u, gu);
   Kokkos::deep_copy(G.mesh.node_v, gv);
+}
+
+}  // namespace crush
+
+namespace crush {
+
+ReplicatedContact::ReplicatedContact(const Domain& d, Problem& G, std::unique_ptr<NodeForceContributor> contact)
+    : d_(d), G_(G), c_(std::move(contact)) {
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), G.surface.boundary_nodes);
+  std::vector<char> boundary(G.mesh.num_nodes, 0);
+  for (size_t i = 0; i < hb.extent(0); ++i) boundary[hb(i)] = 1;
+  for (size_t i = 0; i < d.part.nodes.size(); ++i) {
+    const int g = d.part.nodes[i];
+    if (!boundary[g]) continue;
+    local_.push_back(static_cast<int>(i)), global_.push_back(g);
+    if (d.part.node_owned[i]) owned_local_.push_back(static_cast<int>(i)), owned_gid_.push_back(g);
+  }
+  all_gid_ = comm::allgather(owned_gid_);
+}
+
+namespace {
+// every rank's owned boundary nodes' values of `fields` (local views) into the same fields of G
+void share(const std::vector<View1<Real>>& local, const std::vector<View1<Real>>& whole, const std::vector<int>& own,
+           const std::vector<std::int64_t>& all_gid) {
+  const size_t nf = local.size();
+  std::vector<typename View1<Real>::HostMirror> hl, hw;
+  for (size_t f = 0; f < nf; ++f)
+    hl.push_back(Kokkos::create_mirror_view_and_copy(HostSpace(), local[f])),
+        hw.push_back(Kokkos::create_mirror_view_and_copy(HostSpace(), whole[f]));
+  std::vector<double> mine;
+  mine.reserve(nf * own.size());
+  for (int n : own)
+    for (size_t f = 0; f < nf; ++f) mine.push_back(hl[f](n));
+  const std::vector<double> all = comm::allgather(mine);
+  for (size_t i = 0; i < all_gid.size(); ++i)
+    for (size_t f = 0; f < nf; ++f) hw[f](all_gid[i]) = all[nf * i + f];
+  for (size_t f = 0; f < nf; ++f) Kokkos::deep_copy(whole[f], hw[f]);
+}
+// G's values of `fields` at this rank's boundary nodes back into its local views
+void take(const std::vector<View1<Real>>& whole, const std::vector<View1<Real>>& local, const std::vector<int>& lid,
+          const std::vector<int>& gid) {
+  for (size_t f = 0; f < whole.size(); ++f) {
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), whole[f]);
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), local[f]);
+    for (size_t i = 0; i < lid.size(); ++i) hl(lid[i]) = hw(gid[i]);
+    Kokkos::deep_copy(local[f], hl);
+  }
+}
+}  // namespace
+
+void ReplicatedContact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
+  Mesh& g = G_.mesh;
+  std::vector<View1<Real>> l = {mesh.node_x, mesh.node_y, mesh.node_u, mesh.node_v, mesh.node_fx, mesh.node_fy};
+  std::vector<View1<Real>> w = {g.node_x, g.node_y, g.node_u, g.node_v, g.node_fx, g.node_fy};
+  if (d_.rz) l.push_back(mesh.node_mass_a), l.push_back(mesh.node_w), w.push_back(g.node_mass_a), w.push_back(g.node_w);
+  share(l, w, owned_local_, all_gid_);
+  c_->apply(g, G_.zs, dt);
+  take({g.node_fx, g.node_fy}, {mesh.node_fx, mesh.node_fy}, local_, global_);
+}
+
+void ReplicatedContact::after_advance(const Mesh& mesh, Real dt) {
+  Mesh& g = G_.mesh;
+  share({mesh.node_u, mesh.node_v, mesh.node_ubar, mesh.node_vbar}, {g.node_u, g.node_v, g.node_ubar, g.node_vbar},
+        owned_local_, all_gid_);
+  c_->after_advance(g, dt);
+  take({g.node_u, g.node_v, g.node_ubar, g.node_vbar}, {mesh.node_u, mesh.node_v, mesh.node_ubar, mesh.node_vbar},
+       local_, global_);
 }
 
 }  // namespace crush

@@ -10,6 +10,8 @@
 // owned state is gathered into it, so gauges.csv, final_zones.csv, dt_history.csv, the snapshots,
 // the checkpoints and summary.json are written from the same state as a one-process run's.
 #pragma once
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,36 @@ class HaloExchange : public NodeForceContributor {
   double seconds_ = 0.0;
 };
 
+// Contact over ranks, replicated: every rank holds the whole problem's boundary nodes in G and runs
+// the one contact (the same deterministic code on the same data: the same bits on every rank, and
+// the one-process run's). Before the contact each rank's owned boundary nodes' state (position,
+// velocity, the node force whole, the accelerating mass; rz its work weight) is gathered into
+// every rank's G; after it each rank takes the forces of its local boundary nodes back. After the
+// advance the same for the velocities the rebound reads and changes. Two exchanges a cycle,
+// whatever the sweeps; the contact's own work is not divided over ranks (that is next: each rank
+// the pairs of its slave nodes).
+class ReplicatedContact : public NodeForceContributor {
+ public:
+  ReplicatedContact(const Domain& d, Problem& G, std::unique_ptr<NodeForceContributor> contact);
+  const char* name() const override { return c_->name(); }
+  bool adds_forces() const override { return true; }
+  void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
+  void after_advance(const Mesh& mesh, Real dt) override;
+  DtVote dt_vote() const override { return c_->dt_vote(); }
+  std::string failure() const override { return c_->failure(); }
+  Real energy_in() const override { return c_->energy_in(); }  // the same on every rank: not summed
+  NodeForceContributor* inner() const { return c_.get(); }
+
+ private:
+  const Domain& d_;
+  Problem& G_;
+  std::unique_ptr<NodeForceContributor> c_;
+  std::vector<int> owned_local_;        // this rank's owned boundary nodes (local ids) ...
+  std::vector<std::int64_t> owned_gid_;  // ... and their global ids
+  std::vector<int> local_, global_;     // every boundary node it holds: local id, global id
+  std::vector<std::int64_t> all_gid_;   // every rank's owned boundary nodes, rank after rank
+};
+
 // The step's vote over ranks: each rank's (dt, cause, id; the zone id local) made global, then the
 // smallest dt, ties to the lower global id (the one-process rule), on every rank.
 DtVote global_vote(const DtVote& local, const Domain& d);
@@ -61,6 +93,9 @@ DtVote global_vote(const DtVote& local, const Domain& d);
 // Gathers into rank 0's whole problem G (every rank calls them): all node, corner and zone state
 // of the owned entities; or only the gauge nodes' velocities.
 void gather_state(const Problem& L, const Domain& d, Problem& G);
+// only the named fields (member names, fields.hpp): what one output reads, e.g. the specimen
+// porosity's zone areas and node positions
+void gather_fields(const Problem& L, const Domain& d, Problem& G, const std::vector<std::string>& members);
 void gather_gauge_nodes(const Problem& L, const Domain& d, Problem& G);
 
 }  // namespace crush

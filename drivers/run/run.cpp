@@ -40,7 +40,7 @@ class Run {
   Run(Problem& P, const Deck& deck, const RunOptions& opt, RunState* restart, Problem* G = nullptr,
       const Domain* D = nullptr)
       : P_(P), G_(G), D_(D), deck_(deck), opt_(opt), restart_(restart), snaps_(opt.dir), gauges_(G ? *G : P),
-        tracers_(G ? *G : P), specimens_(P), signals_(P.ckpt.on_signal) {}
+        tracers_(G ? *G : P), specimens_(G ? *G : P), signals_(P.ckpt.on_signal) {}
   RunResult execute();
 
  private:
@@ -100,17 +100,37 @@ class Run {
 void Run::build_cycle() {
   Mesh& mesh = P_.mesh;
   hydro_.add(std::make_unique<BoundaryWork>(mesh, D_ ? &D_->part.node_owned : nullptr));
-  for (const auto& L : P_.pressure_loads)
-    hydro_.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart_ ? restart_->t : 0.0));
-  if (P_.contact_on) {
-    auto c = std::make_unique<Contact>(mesh, P_.surface, P_.contact);
-    contact_ = c.get();
-    hydro_.add(std::move(c));
+  for (const auto& L : P_.pressure_loads) {
+    if (!D_) {
+      hydro_.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart_ ? restart_->t : 0.0));
+      continue;
+    }
+    // over ranks: the edges this rank holds whole, as local ids (an owned node has all of its own)
+    std::vector<std::pair<int, int>> mine;
+    const auto& ids = D_->part.nodes;
+    auto local = [&](int g) {
+      const auto it = std::lower_bound(ids.begin(), ids.end(), g);
+      return it != ids.end() && *it == g ? static_cast<int>(it - ids.begin()) : -1;
+    };
+    for (const auto& [a, b] : L.edges)
+      if (local(a) >= 0 && local(b) >= 0) mine.emplace_back(local(a), local(b));
+    hydro_.add(std::make_unique<PressureBoundary>(mine, L.p, L.ramp, restart_ ? restart_->t : 0.0, &D_->part.node_owned));
   }
-  if (D_) {  // last: the owners' sums replace the ghosts'
+  if (D_) {  // over ranks: the owners' sums replace the ghosts' (before the contact, which reads them)
     auto h = std::make_unique<HaloExchange>(*D_);
     halo_ = h.get();
     hydro_.add(std::move(h));
+  }
+  if (P_.contact_on) {
+    if (!D_) {
+      auto c = std::make_unique<Contact>(mesh, P_.surface, P_.contact);
+      contact_ = c.get();
+      hydro_.add(std::move(c));
+    } else {  // the one contact, on the whole problem's boundary, on every rank (domain.hpp)
+      auto c = std::make_unique<Contact>(G_->mesh, G_->surface, G_->contact);
+      contact_ = c.get();
+      hydro_.add(std::make_unique<ReplicatedContact>(*D_, *G_, std::move(c)));
+    }
   }
 }
 
@@ -149,7 +169,7 @@ void Run::start() {
       for (size_t i = 0; i < next_snap_; ++i) snaps_.write(out(), 0.0, 0);
     record_gauges(0.0);
     if (writes()) tracers_.record(out().mesh, out().zs, 0, 0.0, true);
-    specimens_.record(P_.mesh, P_.zs, -1.0, 0.0);
+    if (writes()) specimens_.record(out().mesh, out().zs, -1.0, 0.0);
   }
   const std::string ckdir = opt_.dir + "/checkpoints";
   if (restart_ && writes() && std::filesystem::is_directory(ckdir)) {  // those carried over from the earlier segments
@@ -258,7 +278,8 @@ bool Run::step() {
   rs_.cand = agreed(hydro_.step(mesh, P_.zs, P_.hp, dt));
   for (const auto& c : hydro_.contributors()) {
     if (D_ && std::string(c->name()) == "halo") continue;
-    rs_.work[c->name()] += D_ ? comm::sum_all(c->energy_in()) : c->energy_in();
+    const bool replicated = dynamic_cast<const ReplicatedContact*>(c.get()) != nullptr;  // every rank's is the whole
+    rs_.work[c->name()] += D_ && !replicated ? comm::sum_all(c->energy_in()) : c->energy_in();
     if (fail_.msg.empty()) fail_.msg = c->failure();
   }
   rs_.t += dt;
@@ -285,9 +306,12 @@ bool Run::step() {
     }
   }
   if (rs_.cycle % P_.gauge_every == 0) record_gauges(rs_.t);
-  if (D_ && tracers_due(rs_.cycle)) sync();  // over ranks: the tracers read rank 0's whole state
+  if (D_ && tracers_due(rs_.cycle))  // over ranks: the fields the tracers read, into rank 0's whole state
+    gather_fields(P_, *D_, *G_, {"zone_p", "zone_rho", "zone_e", "zone_q", "zone_chi", "zone_sxx", "zone_syy",
+                                 "zone_sxy", "zone_eps_p", "node_u", "node_v", "node_x", "node_y"});
   if (writes()) tracers_.record(out().mesh, out().zs, rs_.cycle, rs_.t);
-  specimens_.record(mesh, P_.zs, rs_.t - dt, rs_.t);
+  if (D_ && specimens_.due(rs_.t - dt, rs_.t)) gather_fields(P_, *D_, *G_, {"zone_area", "node_x", "node_y"});
+  if (writes()) specimens_.record(out().mesh, out().zs, rs_.t - dt, rs_.t);
   while (next_snap_ < P_.snapshot_times.size() && rs_.t >= P_.snapshot_times[next_snap_] * (1.0 - 1e-12)) {
     sync();
     if (writes()) snaps_.write(out(), rs_.t, static_cast<int>(rs_.cycle));
@@ -388,7 +412,7 @@ RunResult Run::execute() {
   if (!fail_.failed() && R_.exit_code == 0 && P_.ckpt.at_end) checkpoint("end of run", false);
   sync();
   if (writes()) tracers_.finish(out().mesh, out().zs, rs_.t);  // after the checkpoint: a restart goes on as the one run
-  specimens_.finish(P_.mesh, P_.zs, rs_.t);
+  if (writes()) specimens_.finish(out().mesh, out().zs, rs_.t);
   R_.wall = wall();
   R_.cycles = rs_.cycle;
   R_.t = rs_.t;

@@ -106,9 +106,13 @@ double SpecimenMeter::porosity(size_t s, const Mesh& m, const ZoneState& zs) {
   return twice > 0.0 ? 1.0 - 2.0 * grains / twice : 0.0;
 }
 
+bool SpecimenMeter::due(double t_prev, double t) const {
+  if (P_.specimens.empty()) return false;
+  return t_prev < 0.0 || std::floor(t / h_ * (1.0 + 1e-12)) > std::floor(t_prev / h_ * (1.0 + 1e-12));
+}
+
 void SpecimenMeter::record(const Mesh& m, const ZoneState& zs, double t_prev, double t) {
-  if (P_.specimens.empty()) return;
-  if (t_prev >= 0.0 && std::floor(t / h_ * (1.0 + 1e-12)) <= std::floor(t_prev / h_ * (1.0 + 1e-12))) return;
+  if (!due(t_prev, t)) return;
   for (size_t s = 0; s < P_.specimens.size(); ++s) hist_[s].t.push_back(t), hist_[s].porosity.push_back(porosity(s, m, zs));
 }
 

@@ -38,6 +38,7 @@ class SpecimenMeter {
   SpecimenMeter(const Problem& P, int samples = 200);
   double porosity(size_t s, const Mesh& m, const ZoneState& zs);
   void record(const Mesh& m, const ZoneState& zs, double t_prev, double t);  // t_prev < 0: always
+  bool due(double t_prev, double t) const;  // would record(t_prev, t) take a sample?
   void finish(const Mesh& m, const ZoneState& zs, double t);
   const std::vector<SpecimenHistory>& history() const { return hist_; }
   void restore(const std::vector<SpecimenHistory>& h) { hist_ = h; }

@@ -17,7 +17,8 @@ View1<int> to_view(const std::vector<int>& v, const char* name) {
 }
 }  // namespace
 
-PressureBoundary::PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0)
+PressureBoundary::PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0,
+                                   const std::vector<char>* owned)
     : p_(p), ramp_(ramp), t_(t0) {
   ne_ = static_cast<int>(edges.size());
   std::vector<int> a(ne_), b(ne_);
@@ -38,6 +39,10 @@ PressureBoundary::PressureBoundary(const std::vector<std::pair<int, int>>& edges
   nodes_ = to_view(nodes, "pressure_nodes"), off_ = to_view(off, "pressure_node_offset");
   list_ = to_view(list, "pressure_node_edges");
   fx_ = View1<Real>("pressure_fx", nn_), fy_ = View1<Real>("pressure_fy", nn_);
+  counted_ = View1<Real>("pressure_counted", nn_);
+  auto hc = Kokkos::create_mirror_view(counted_);
+  for (int i = 0; i < nn_; ++i) hc(i) = (!owned || (*owned)[nodes[i]]) ? 1.0 : 0.0;
+  Kokkos::deep_copy(counted_, hc);
 }
 
 void PressureBoundary::apply(const Mesh& mesh, const ZoneState&, Real dt) {
@@ -68,11 +73,11 @@ void PressureBoundary::apply(const Mesh& mesh, const ZoneState&, Real dt) {
 
 void PressureBoundary::after_advance(const Mesh& mesh, Real dt) {
   const auto nodes = nodes_;
-  const auto fx = fx_, fy = fy_;
+  const auto fx = fx_, fy = fy_, counted = counted_;
   const NodeState st = mesh;
   work_ = sum_("crush::pressure_work", nn_, KOKKOS_LAMBDA(const int i)->Real {
     const int n = nodes(i);
-    return node_work_weight(st, n) * (dt * (fx(i) * st.node_ubar(n) + fy(i) * st.node_vbar(n)));
+    return counted(i) * (node_work_weight(st, n) * (dt * (fx(i) * st.node_ubar(n) + fy(i) * st.node_vbar(n))));
   });
 }
 

@@ -14,8 +14,10 @@ namespace crush {
 
 class PressureBoundary : public NodeForceContributor {
  public:
-  // edges: (a, b) pairs; t0: the time the run starts at (a restart's)
-  PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0);
+  // edges: (a, b) pairs; t0: the time the run starts at (a restart's). Over ranks, `owned` (per
+  // local node) keeps the work to the nodes this rank owns (a ghost's is its owner's).
+  PressureBoundary(const std::vector<std::pair<int, int>>& edges, Real p, Real ramp, Real t0,
+                   const std::vector<char>* owned = nullptr);
   const char* name() const override { return "pressure_work"; }
   bool adds_forces() const override { return true; }
   void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
@@ -29,6 +31,7 @@ class PressureBoundary : public NodeForceContributor {
   View1<int> ea_, eb_;             // the edges' nodes
   View1<int> nodes_, off_, list_;  // the loaded nodes, and each node's edges (CSR, ascending)
   View1<Real> fx_, fy_;            // each loaded node's force this step
+  View1<Real> counted_;            // 1 where the node's work is this rank's (always, on one process)
   Real p_ = 0.0, ramp_ = 0.0, t_ = 0.0, work_ = 0.0;
   OrderedSum sum_;  // the work, the same on any number of threads
 };

@@ -3,11 +3,12 @@
 #  1. gauges.csv, final_zones.csv and dt_history.csv byte-identical on 1 (mpirun -np 1), 2, 3 and 4
 #     ranks for decks of every kind that runs over ranks: shock tubes, blasts (planar and rz),
 #     pistons with strength and porosity, the polar Noh mesh with the edge viscosity (two ghost
-#     layers), the sugar continuum cell (planar and rz) with its tracers;
+#     layers), a pressure-loaded sphere, contact (flyer on plate, the 10 x 10 grains), the sugar
+#     continuum cell (planar and rz) with its tracers, and the mesoscale case to 2 us;
 #  2. a checkpoint written on 2 ranks restarts on 3 ranks and on one process, byte-identical;
 #  3. a failure that one rank finds (a NaN in one zone) ends every rank with exit 3, the zone
 #     named once, the failure record the one-process run's;
-#  4. a deck that does not run over ranks yet (contact) is exit 2 with one message, nothing run;
+#  4. what does not run over ranks yet (the penalty contact) is exit 2 with one message, nothing run;
 #  5. a rank killed from outside ends the run in bounded time.
 set -uo pipefail
 exe=$1; src=$2; work=$3; mpirun=${4:-mpirun}
@@ -27,8 +28,9 @@ same() {  # same DIR_A DIR_B: the three byte-identical outputs
 # 1. byte-identical on 1-4 ranks
 for spec in verification/sod verification/sedov verification/saltzman verification/ep_piston \
             verification/mg_piston_kelf verification/palpha_piston verification/sedov_spherical \
-            verification/noh_cylindrical \
-            sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0; do
+            verification/noh_cylindrical verification/lame_sphere verification/contact_impact \
+            verification/contact_grains sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0 \
+            sugar_mesoscale:time.end=2.0; do
   d=${spec%%:*}; sets=(); [ "$d" != "$spec" ] && sets=(--set "${spec#*:}")
   name=$(basename "$d")
   one "$src/inputs/$d.yaml" --out "$work/${name}_one" "${sets[@]}" || { bad "$name: the one-process run failed"; continue; }
@@ -41,16 +43,22 @@ for spec in verification/sod verification/sedov verification/saltzman verificati
   case "$line" in *rc*|*DIFF*) bad "$name:$line" ;; *) ok "$name:$line" ;; esac
 done
 
-# 2. restart from 2 ranks onto 3, and onto one process
+# 2. restart from 2 ranks onto 3, and onto one process: a periodic checkpoint (cycle 200) of a run
+#    over 2 ranks, continued to the end (the contact's search cadence and state are rebuilt)
+for spec in verification/sedov verification/contact_grains:time.end=1.0; do
+  d=${spec%%:*}; sets=(); [ "$d" != "$spec" ] && sets=(--set "${spec#*:}")
+  name=$(basename "$d")
+  one "$src/inputs/$d.yaml" --out "$work/${name}_full" "${sets[@]}"
+  ranks 2 "$src/inputs/$d.yaml" --out "$work/${name}_ck" "${sets[@]}" --set checkpoint.every_cycles=100 --set checkpoint.keep=9
+  ck="$work/${name}_ck/checkpoints/ckpt_000000200.h5"
+  if [ -f "$ck" ] && ranks 3 --restart "$ck" --out "$work/${name}_r3" && same "$work/${name}_full" "$work/${name}_r3"; then
+    ok "$name: a checkpoint of 2 ranks goes on over 3 ranks, byte-identical"
+  else bad "$name: restart 2 -> 3 ranks differs or failed"; fi
+  if [ -f "$ck" ] && one --restart "$ck" --out "$work/${name}_r1" && same "$work/${name}_full" "$work/${name}_r1"; then
+    ok "$name: a checkpoint of 2 ranks goes on as one process, byte-identical"
+  else bad "$name: restart 2 ranks -> one process differs or failed"; fi
+done
 deck="$src/inputs/verification/sedov.yaml"
-one "$deck" --out "$work/full"
-ranks 2 "$deck" --out "$work/half" --set time.end=0.5 --set checkpoint.at_end=true
-if ranks 3 --restart "$work/half" --out "$work/rest3" --set time.end=1.0 && same "$work/full" "$work/rest3"; then
-  ok "a checkpoint of 2 ranks goes on over 3 ranks, byte-identical"
-else bad "restart 2 -> 3 ranks differs or failed"; fi
-if one --restart "$work/half" --out "$work/rest1" --set time.end=1.0 && same "$work/full" "$work/rest1"; then
-  ok "a checkpoint of 2 ranks goes on as one process, byte-identical"
-else bad "restart 2 ranks -> one process differs or failed"; fi
 
 # 3. a NaN in one zone: every rank stops, exit 3, the zone named once
 nan=(--set debug.inject_nan_cycle=50 --set debug.inject_nan_field=zone_e --set debug.inject_nan_index=1000)
@@ -65,10 +73,10 @@ else bad "failure over ranks: rc $rc, named $named times: $(grep crush "$work/na
 
 # 4. not yet over ranks: one message, exit 2
 timeout 120 "${mpi[@]}" -np 2 "$exe" run "$src/inputs/verification/contact_impact.yaml" --out "$work/contact" \
-  --threads 1 >"$work/contact.log" 2>&1; rc=$?
-said=$(grep -c "runs over ranks do not support contact" "$work/contact.log")
+  --threads 1 --set contact.method=penalty >"$work/contact.log" 2>&1; rc=$?
+said=$(grep -c "runs over ranks do not support the penalty contact" "$work/contact.log")
 [ $rc -eq 2 ] && [ "$said" -eq 1 ] && [ ! -e "$work/contact/summary.json" ] \
-  && ok "contact over ranks: exit 2, said once, nothing run" || bad "contact over ranks: rc $rc, said $said times"
+  && ok "the penalty contact over ranks: exit 2, said once, nothing run" || bad "penalty over ranks: rc $rc, said $said times"
 
 # 5. a rank killed from outside: the run ends in bounded time (mpirun ends the others)
 long="$src/inputs/sugar_continuum.yaml"  # to 150 us: ~15 s on 2 ranks
