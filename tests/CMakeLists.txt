@@ -118,6 +118,8 @@ if(MPI_CXX_FOUND)
   add_test(NAME Mpi.RanksGiveTheOneProcessBytes
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mpi.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/scratch/mpi ${MPIEXEC_EXECUTABLE})
+  # its ranks take both cores: nothing else beside it (ctest -j2 would oversubscribe them 2x)
+  set_tests_properties(Mpi.RanksGiveTheOneProcessBytes PROPERTIES PROCESSORS 2)
 endif()
 # The Python commands on bad input: exit 2 naming the file and key, never a traceback or a hang.
 add_test(NAME Cli.ToolInputErrorsExitTwo

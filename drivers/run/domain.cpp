@@ -5,6 +5,7 @@
 #include <map>
 #include <type_traits>
 
+#include "core/ordered_sum.hpp"
 #include "mpi/comm.hpp"
 
 namespace crush {
@@ -363,6 +364,35 @@ void ReplicatedContact::after_advance(const Mesh& mesh, Real dt) {
   c_->after_advance(g, dt);
   take({g.node_u, g.node_v, g.node_ubar, g.node_vbar}, {mesh.node_u, mesh.node_v, mesh.node_ubar, mesh.node_vbar},
        local_, global_);
+}
+
+}  // namespace crush
+
+namespace crush {
+
+double one_process_sum(const View1<Real>& terms, const View1<int>& nodes, const Domain& d,
+                       const std::vector<Gid>& global) {
+  auto ht = Kokkos::create_mirror_view_and_copy(HostSpace(), terms);
+  auto hn = Kokkos::create_mirror_view_and_copy(HostSpace(), nodes);
+  std::vector<double> mine;
+  for (size_t i = 0; i < hn.extent(0); ++i) {
+    const int l = hn(i);
+    if (!d.part.node_owned[l]) continue;
+    const Gid g = d.part.nodes[l];
+    const auto it = std::lower_bound(global.begin(), global.end(), g);
+    mine.push_back(static_cast<double>(it - global.begin())), mine.push_back(ht(i));
+  }
+  const std::vector<double> all = comm::allgather(mine);
+  std::vector<double> t(global.size(), 0.0);
+  for (size_t k = 0; k + 1 < all.size(); k += 2) t[static_cast<size_t>(all[k])] = all[k + 1];
+  const int n = static_cast<int>(t.size()), B = OrderedSum::kBlock;
+  double s = 0.0;
+  for (int b = 0; b * B < n; ++b) {
+    double p = 0.0;
+    for (int i = b * B; i < std::min(n, (b + 1) * B); ++i) p += t[i];
+    s += p;
+  }
+  return s;
 }
 
 }  // namespace crush

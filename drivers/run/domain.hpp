@@ -86,6 +86,13 @@ class ReplicatedContact : public NodeForceContributor {
   std::vector<std::int64_t> all_gid_;   // every rank's owned boundary nodes, rank after rank
 };
 
+// A work over ranks in the one-process order: `terms` per node of a contributor's list (`nodes`,
+// local ids; only those this rank owns count), `global` the one-process run's list (global ids,
+// ascending): every rank's owned terms placed at their one-process index and summed as OrderedSum
+// sums them (blocks of 256 in order, then the blocks in order), the same bits on any rank count.
+double one_process_sum(const View1<Real>& terms, const View1<int>& nodes, const Domain& d,
+                       const std::vector<Gid>& global);
+
 // The step's vote over ranks: each rank's (dt, cause, id; the zone id local) made global, then the
 // smallest dt, ties to the lower global id (the one-process rule), on every rank.
 DtVote global_vote(const DtVote& local, const Domain& d);

@@ -85,6 +85,7 @@ class Run {
   HydroCycle hydro_;           // the cycle and its node-force contributors, in order (integrator.hpp)
   Contact* contact_ = nullptr;
   HaloExchange* halo_ = nullptr;
+  std::map<const NodeForceContributor*, std::vector<Gid>> exact_;  // over ranks: works summed in the one-process order
   Json ranks_;  // over ranks: the partition and what the exchange cost (summary.json "ranks")
   SignalGuard signals_;
   long long cycle_start_ = 0;
@@ -100,6 +101,13 @@ class Run {
 void Run::build_cycle() {
   Mesh& mesh = P_.mesh;
   hydro_.add(std::make_unique<BoundaryWork>(mesh, D_ ? &D_->part.node_owned : nullptr));
+  if (D_) {  // the one-process list of piston nodes, for the work in its order (domain.hpp)
+    auto bc = Kokkos::create_mirror_view_and_copy(HostSpace(), G_->mesh.node_bc);
+    std::vector<Gid> g;
+    for (int n = 0; n < G_->mesh.num_nodes; ++n)
+      if (bc(n) == kBcVelocity) g.push_back(n);
+    exact_[hydro_.contributors().back().get()] = g;
+  }
   for (const auto& L : P_.pressure_loads) {
     if (!D_) {
       hydro_.add(std::make_unique<PressureBoundary>(L.edges, L.p, L.ramp, restart_ ? restart_->t : 0.0));
@@ -115,6 +123,11 @@ void Run::build_cycle() {
     for (const auto& [a, b] : L.edges)
       if (local(a) >= 0 && local(b) >= 0) mine.emplace_back(local(a), local(b));
     hydro_.add(std::make_unique<PressureBoundary>(mine, L.p, L.ramp, restart_ ? restart_->t : 0.0, &D_->part.node_owned));
+    std::vector<Gid> g;  // the one-process list of loaded nodes
+    for (const auto& [a, b] : L.edges) g.push_back(a), g.push_back(b);
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+    exact_[hydro_.contributors().back().get()] = g;
   }
   if (D_) {  // over ranks: the owners' sums replace the ghosts' (before the contact, which reads them)
     auto h = std::make_unique<HaloExchange>(*D_);
@@ -279,7 +292,17 @@ bool Run::step() {
   for (const auto& c : hydro_.contributors()) {
     if (D_ && std::string(c->name()) == "halo") continue;
     const bool replicated = dynamic_cast<const ReplicatedContact*>(c.get()) != nullptr;  // every rank's is the whole
-    rs_.work[c->name()] += D_ && !replicated ? comm::sum_all(c->energy_in()) : c->energy_in();
+    double w = c->energy_in();
+    if (D_ && !replicated) {
+      const auto it = exact_.find(c.get());
+      if (const auto* b = dynamic_cast<const BoundaryWork*>(c.get()); b && it != exact_.end())
+        w = one_process_sum(b->terms(), b->nodes(), *D_, it->second);
+      else if (const auto* p = dynamic_cast<const PressureBoundary*>(c.get()); p && it != exact_.end())
+        w = one_process_sum(p->terms(), p->nodes(), *D_, it->second);
+      else
+        w = comm::sum_all(w);
+    }
+    rs_.work[c->name()] += w;
     if (fail_.msg.empty()) fail_.msg = c->failure();
   }
   rs_.t += dt;
@@ -360,7 +383,8 @@ void Run::write_summary(const Json& fj, double e_end) {
   s["zone_cycles_per_second"] = R_.zone_cycles_per_s;
   s["energy_initial"] = json_num(rs_.e_start);
   s["energy_final"] = json_num(e_end);
-  for (const auto& c : hydro_.contributors()) s[c->name()] = json_num(rs_.work[c->name()]);  // boundary_work, ...
+  for (const auto& c : hydro_.contributors())  // boundary_work, ... (the halo does no work: not a term)
+    if (c.get() != halo_) s[c->name()] = json_num(rs_.work[c->name()]);
   s["relative_energy_change"] = json_num(R_.energy_rel_change);
   const Json momentum = momentum_json(P);
   for (const auto& [k, v] : momentum.items()) s[k] = v;

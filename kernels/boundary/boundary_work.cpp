@@ -16,6 +16,7 @@ BoundaryWork::BoundaryWork(const Mesh& m, const std::vector<char>* owned) {
   auto h = Kokkos::create_mirror_view(nodes_);
   for (int i = 0; i < n_; ++i) h(i) = ids[i];
   Kokkos::deep_copy(nodes_, h);
+  terms_ = View1<Real>("piston_work_terms", n_);
 }
 
 void BoundaryWork::apply(const Mesh& m, const ZoneState&, Real dt) {
@@ -26,12 +27,15 @@ void BoundaryWork::apply(const Mesh& m, const ZoneState&, Real dt) {
   const auto cfx = m.corner_fx, cfy = m.corner_fy, nu = m.node_u, nv = m.node_v;
   const auto bax = m.node_bc_ax, bay = m.node_bc_ay;
   const NodeState st = m;
+  const auto terms = terms_;
   work_ = sum_("crush::boundary_work", n_, KOKKOS_LAMBDA(const int i)->Real {
     const int n = nodes(i);
     Real fx = 0, fy = 0;
     for (int j = off(n); j < off(n + 1); ++j) fx += cfx(list(j)), fy += cfy(list(j));
     const Real ub = 0.5 * (nu(n) + bax(n)), vb = 0.5 * (nv(n) + bay(n));  // the advance's ubar
-    return -(node_work_weight(st, n) * (dt * (fx * ub + fy * vb)));
+    const Real w = -(node_work_weight(st, n) * (dt * (fx * ub + fy * vb)));
+    terms(i) = w;
+    return w;
   });
 }
 

@@ -21,10 +21,15 @@ class BoundaryWork : public NodeForceContributor {
   void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
   Real energy_in() const override { return work_; }
   int num_nodes() const { return n_; }
+  // each piston node's term of the last step's work, and the nodes (over ranks the work is summed
+  // from these in the one-process order: drivers/run/domain.hpp)
+  const View1<Real>& terms() const { return terms_; }
+  const View1<int>& nodes() const { return nodes_; }
 
  private:
   int n_ = 0;
   View1<int> nodes_;
+  View1<Real> terms_;
   Real work_ = 0.0;
   OrderedSum sum_;  // the work, the same on any number of threads
 };

@@ -40,6 +40,7 @@ PressureBoundary::PressureBoundary(const std::vector<std::pair<int, int>>& edges
   list_ = to_view(list, "pressure_node_edges");
   fx_ = View1<Real>("pressure_fx", nn_), fy_ = View1<Real>("pressure_fy", nn_);
   counted_ = View1<Real>("pressure_counted", nn_);
+  terms_ = View1<Real>("pressure_work_terms", nn_);
   auto hc = Kokkos::create_mirror_view(counted_);
   for (int i = 0; i < nn_; ++i) hc(i) = (!owned || (*owned)[nodes[i]]) ? 1.0 : 0.0;
   Kokkos::deep_copy(counted_, hc);
@@ -73,11 +74,13 @@ void PressureBoundary::apply(const Mesh& mesh, const ZoneState&, Real dt) {
 
 void PressureBoundary::after_advance(const Mesh& mesh, Real dt) {
   const auto nodes = nodes_;
-  const auto fx = fx_, fy = fy_, counted = counted_;
+  const auto fx = fx_, fy = fy_, counted = counted_, terms = terms_;
   const NodeState st = mesh;
   work_ = sum_("crush::pressure_work", nn_, KOKKOS_LAMBDA(const int i)->Real {
     const int n = nodes(i);
-    return counted(i) * (node_work_weight(st, n) * (dt * (fx(i) * st.node_ubar(n) + fy(i) * st.node_vbar(n))));
+    const Real w = counted(i) * (node_work_weight(st, n) * (dt * (fx(i) * st.node_ubar(n) + fy(i) * st.node_vbar(n))));
+    terms(i) = w;
+    return w;
   });
 }
 

@@ -25,6 +25,9 @@ class PressureBoundary : public NodeForceContributor {
   Real energy_in() const override { return work_; }
   // the pressure at time t
   Real pressure(Real t) const { return ramp_ > 0.0 && t < ramp_ ? p_ * t / ramp_ : p_; }
+  // each loaded node's term of the last step's work (0 where not counted), and the nodes
+  const View1<Real>& terms() const { return terms_; }
+  const View1<int>& nodes() const { return nodes_; }
 
  private:
   int ne_ = 0, nn_ = 0;
@@ -32,6 +35,7 @@ class PressureBoundary : public NodeForceContributor {
   View1<int> nodes_, off_, list_;  // the loaded nodes, and each node's edges (CSR, ascending)
   View1<Real> fx_, fy_;            // each loaded node's force this step
   View1<Real> counted_;            // 1 where the node's work is this rank's (always, on one process)
+  View1<Real> terms_;              // each loaded node's work term this step
   Real p_ = 0.0, ramp_ = 0.0, t_ = 0.0, work_ = 0.0;
   OrderedSum sum_;  // the work, the same on any number of threads
 };

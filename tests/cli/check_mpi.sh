@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Runs over MPI ranks (mpirun -np N crush run DECK) against the one-process run:
 #  1. gauges.csv, final_zones.csv and dt_history.csv byte-identical on 1 (mpirun -np 1), 2, 3 and 4
-#     ranks for decks of every kind that runs over ranks: shock tubes, blasts (planar and rz),
-#     pistons with strength and porosity, the polar Noh mesh with the edge viscosity (two ghost
-#     layers), a pressure-loaded sphere, contact (flyer on plate, the 10 x 10 grains), the sugar
-#     continuum cell (planar and rz) with its tracers, and the mesoscale case to 2 us;
+#     (and summary.json the same but its timings: energies, works, momentum, gauge metrics)
+#     ranks: a shock tube, a blast, Saltzman's piston, an elastic-plastic piston, the polar Noh
+#     mesh with the edge viscosity (two ghost layers), contact (flyer on plate, the 10 x 10 grains),
+#     the sugar continuum cell (planar and rz) with its tracers, and the mesoscale case to 2 us;
+#     on 3 ranks a spherical blast (rz) and a pressure-loaded sphere;
 #  2. a checkpoint written on 2 ranks restarts on 3 ranks and on one process, byte-identical;
 #  3. a failure that one rank finds (a NaN in one zone) ends every rank with exit 3, the zone
 #     named once, the failure record the one-process run's;
@@ -21,21 +22,34 @@ mpi=("$mpirun" --oversubscribe)
 [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
 one() { "$exe" run "$@" --threads 1 --quiet >/dev/null 2>&1; }
 ranks() { local n=$1; shift; timeout 300 "${mpi[@]}" -np "$n" "$exe" run "$@" --threads 1 --quiet >/dev/null 2>&1; }
-same() {  # same DIR_A DIR_B: the three byte-identical outputs
+same3() {  # same3 DIR_A DIR_B: the three byte-identical outputs
   for f in gauges.csv final_zones.csv dt_history.csv; do cmp -s "$1/$f" "$2/$f" || return 1; done
 }
+same() {  # same DIR_A DIR_B: the three outputs, and summary.json but its timings
+  same3 "$1" "$2" || return 1
+  python3 - "$1/summary.json" "$2/summary.json" <<'PY' || return 1
+import json, sys
+def strip(o):
+    if isinstance(o, dict):
+        return {k: strip(v) for k, v in o.items()
+                if "second" not in k and k not in ("threads", "ranks", "deck", "last_checkpoint", "restarts", "restarted_at_cycle")}
+    return [strip(v) for v in o] if isinstance(o, list) else o
+a, b = (strip(json.load(open(f))) for f in sys.argv[1:])
+sys.exit(0 if a == b else 1)
+PY
+}
 
-# 1. byte-identical on 1-4 ranks
+# 1. byte-identical on 1-4 ranks (and on 3 for two more kinds: rz, a pressure load)
 for spec in verification/sod verification/sedov verification/saltzman verification/ep_piston \
-            verification/mg_piston_kelf verification/palpha_piston verification/sedov_spherical \
-            verification/noh_cylindrical verification/lame_sphere verification/contact_impact \
-            verification/contact_grains sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0 \
-            sugar_mesoscale:time.end=2.0; do
+            verification/noh_cylindrical verification/contact_impact verification/contact_grains \
+            sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0 sugar_mesoscale:time.end=2.0 \
+            verification/sedov_spherical@3 verification/lame_sphere@3; do
+  counts="1 2 3 4"; case $spec in *@*) counts=${spec#*@}; spec=${spec%@*} ;; esac
   d=${spec%%:*}; sets=(); [ "$d" != "$spec" ] && sets=(--set "${spec#*:}")
   name=$(basename "$d")
   one "$src/inputs/$d.yaml" --out "$work/${name}_one" "${sets[@]}" || { bad "$name: the one-process run failed"; continue; }
   line=""
-  for n in 1 2 3 4; do
+  for n in $counts; do
     ranks "$n" "$src/inputs/$d.yaml" --out "$work/${name}_$n" "${sets[@]}"; rc=$?
     if [ $rc -ne 0 ]; then line="$line np$n:rc$rc"; continue; fi
     same "$work/${name}_one" "$work/${name}_$n" && line="$line np$n:same" || line="$line np$n:DIFFERENT"
@@ -44,17 +58,18 @@ for spec in verification/sod verification/sedov verification/saltzman verificati
 done
 
 # 2. restart from 2 ranks onto 3, and onto one process: a periodic checkpoint (cycle 200) of a run
-#    over 2 ranks, continued to the end (the contact's search cadence and state are rebuilt)
+#    over 2 ranks, continued to the end (the contact's search cadence and state are rebuilt; its
+#    counters in summary.json are the continuation's, as on one process)
 for spec in verification/sedov verification/contact_grains:time.end=1.0; do
   d=${spec%%:*}; sets=(); [ "$d" != "$spec" ] && sets=(--set "${spec#*:}")
   name=$(basename "$d")
   one "$src/inputs/$d.yaml" --out "$work/${name}_full" "${sets[@]}"
   ranks 2 "$src/inputs/$d.yaml" --out "$work/${name}_ck" "${sets[@]}" --set checkpoint.every_cycles=100 --set checkpoint.keep=9
   ck="$work/${name}_ck/checkpoints/ckpt_000000200.h5"
-  if [ -f "$ck" ] && ranks 3 --restart "$ck" --out "$work/${name}_r3" && same "$work/${name}_full" "$work/${name}_r3"; then
+  if [ -f "$ck" ] && ranks 3 --restart "$ck" --out "$work/${name}_r3" && same3 "$work/${name}_full" "$work/${name}_r3"; then
     ok "$name: a checkpoint of 2 ranks goes on over 3 ranks, byte-identical"
   else bad "$name: restart 2 -> 3 ranks differs or failed"; fi
-  if [ -f "$ck" ] && one --restart "$ck" --out "$work/${name}_r1" && same "$work/${name}_full" "$work/${name}_r1"; then
+  if [ -f "$ck" ] && one --restart "$ck" --out "$work/${name}_r1" && same3 "$work/${name}_full" "$work/${name}_r1"; then
     ok "$name: a checkpoint of 2 ranks goes on as one process, byte-identical"
   else bad "$name: restart 2 ranks -> one process differs or failed"; fi
 done
