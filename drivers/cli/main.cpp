@@ -499,7 +499,24 @@ int main(int argc, char** argv) {
   // Threads on a shared machine: with none asked for (no --threads, no OMP_NUM_THREADS), a run
   // takes the cores that are free; asked for more than are free, it says so (the results are the
   // same on any thread count, only the time differs).
-  if (args.cmd == "run") {
+  if (args.cmd == "run" && comm::distributed()) {
+    // over ranks: with no threads asked for, the ranks on this machine share its cores evenly (each
+    // rank taking them all would oversubscribe them; the free-core reading would race the others)
+    const char* env = std::getenv("OMP_NUM_THREADS");
+    const int asked = args.threads > 0 ? args.threads : (env && *env ? std::atoi(env) : 0);
+    if (asked <= 0) {
+      int here = 0;
+      for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "SLURM_NTASKS_PER_NODE"})
+        if (const char* e = std::getenv(v); e && std::atoi(e) > 0 && here == 0) here = std::atoi(e);
+      if (here <= 0) here = comm::size();
+      const int cores = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+      const int mine = CoreLoad().cores();  // the cores this rank may run on (the launcher's binding)
+      args.threads = std::max(1, std::min(mine, cores / here));
+      if (comm::rank() == 0)
+        std::fprintf(stderr, "[crush] %d ranks, %d on this machine (%d cores): %d thread%s each (--threads N to choose)\n",
+                     comm::size(), here, cores, args.threads, args.threads > 1 ? "s" : "");
+    }
+  } else if (args.cmd == "run") {
     const char* env = std::getenv("OMP_NUM_THREADS");
     const int asked = args.threads > 0 ? args.threads : (env && *env ? std::atoi(env) : 0);
     if (asked != 1) {

@@ -290,7 +290,7 @@ bool Run::step() {
   if (choice_.id >= 0) ++rs_.limit_zone[choice_.id];
   rs_.cand = agreed(hydro_.step(mesh, P_.zs, P_.hp, dt));
   for (const auto& c : hydro_.contributors()) {
-    if (D_ && std::string(c->name()) == "halo") continue;
+    if (c.get() == halo_) continue;  // it moves forces, not energy
     const bool replicated = dynamic_cast<const ReplicatedContact*>(c.get()) != nullptr;  // every rank's is the whole
     double w = c->energy_in();
     if (D_ && !replicated) {
