@@ -380,7 +380,7 @@ int check_problem(const RunArgs& a, Problem& P) {
     std::vector<int> zn(4 * static_cast<size_t>(P.mesh.num_zones)), zb(hb.data(), hb.data() + hb.extent(0));
     for (int z = 0; z < P.mesh.num_zones; ++z)
       for (int k = 0; k < 4; ++k) zn[4 * z + k] = hz(z, k);
-    const Partition part = partition_mesh(x, y, zn, zb, P.mesh.num_bodies, a.ranks);
+    const Partition part = partition_mesh(x, y, zn, zb, P.mesh.num_bodies, a.ranks, ghost_layers(P));
     std::fputs(partition_table(part).c_str(), stdout);
   }
   return 0;

@@ -16,6 +16,8 @@ std::string distributed_unsupported(const Problem& G) {
   return "";
 }
 
+int ghost_layers(const Problem& G) { return G.hp.viscosity == kViscosityEdge ? 2 : 1; }
+
 Domain make_domain(const Problem& G) {
   const Mesh& m = G.mesh;
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
@@ -26,10 +28,10 @@ Domain make_domain(const Problem& G) {
   std::vector<int> zn(4 * static_cast<size_t>(m.num_zones)), zb(hb.data(), hb.data() + m.num_zones);
   for (int z = 0; z < m.num_zones; ++z)
     for (int k = 0; k < 4; ++k) zn[4 * z + k] = hz(z, k);
-  const Partition p = partition_mesh(x, y, zn, zb, m.num_bodies, comm::size());
-  Domain d;
   // the edge viscosity's limiter reads the nodes beyond each edge: a second layer holds them
-  const int layers = G.hp.viscosity == kViscosityEdge ? 2 : 1;
+  const int layers = ghost_layers(G);
+  const Partition p = partition_mesh(x, y, zn, zb, m.num_bodies, comm::size(), layers);
+  Domain d;
   d.part = std::move(rank_meshes(p, zn, layers)[comm::rank()]);
   d.rz = G.hp.geometry == kRz;
   for (size_t i = 0; i < d.part.nodes.size(); ++i)

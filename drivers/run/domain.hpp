@@ -32,6 +32,10 @@ struct Domain {
 // Why a deck cannot run over ranks yet ("" if it can): the parts that are not distributed.
 std::string distributed_unsupported(const Problem& G);
 
+// The ghost layers a run of G needs: 2 with the edge viscosity (its limiter reads the nodes beyond
+// each edge), else 1.
+int ghost_layers(const Problem& G);
+
 // This rank's domain (the partition of G over comm::size() ranks) and its part of the problem.
 Domain make_domain(const Problem& G);
 Problem local_problem(const Problem& G, const Domain& d);

@@ -57,7 +57,8 @@ void bisect(std::vector<Item>& items, std::vector<int> idx, int p0, int p1, std:
 }  // namespace
 
 Partition partition_mesh(const std::vector<double>& x, const std::vector<double>& y,
-                         const std::vector<int>& zn, const std::vector<int>& zone_body, int num_bodies, int ranks) {
+                         const std::vector<int>& zn, const std::vector<int>& zone_body, int num_bodies, int ranks,
+                         int layers) {
   if (ranks < 1) throw std::invalid_argument("partition: the rank count must be at least 1");
   const int nz = static_cast<int>(zone_body.size()), nn = static_cast<int>(x.size());
   Partition P;
@@ -110,7 +111,7 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
     if (P.node_rank[n] < ranks) ++P.share[P.node_rank[n]].nodes;
   for (int z = 0; z < nz; ++z) ++P.share[P.zone_rank[z]].zones;
   // the ghosts and neighbours are those of each rank's part (one rule: rank_meshes)
-  for (const RankMesh& m : rank_meshes(P, zn)) {
+  for (const RankMesh& m : rank_meshes(P, zn, layers)) {
     RankShare& sh = P.share[m.rank];
     for (char o : m.zone_owned) sh.ghost_zones += o ? 0 : 1;
     for (char o : m.node_owned) sh.ghost_nodes += o ? 0 : 1;
@@ -229,8 +230,8 @@ std::string partition_table(const Partition& p) {
                 tz, tn, gz, gn, p.imbalance, p.split_bodies, tz > 0 ? 100.0 * gz / tz : 0.0);
   out += b;
   std::snprintf(b, sizeof b,
-                "  the busiest rank's exchange: %d messages and %.1f kB a cycle (the ghost nodes' position and "
-                "velocity, %d B a node; the contact's ghosts not counted)\n",
+                "  the busiest rank's exchange: %d messages and %.1f kB a cycle (the ghost nodes' forces, %d B "
+                "a node, twice that in rz; the contact's gathers not counted)\n",
                 most_peers, 1e-3 * kHaloBytesPerNode * most_halo, kHaloBytesPerNode);
   out += b;
   return out;

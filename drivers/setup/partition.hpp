@@ -32,10 +32,11 @@ struct Partition {
   int split_bodies = 0;        // bodies whose zones are on more than one rank
 };
 
-// x, y: node coordinates; zone_nodes: 4 per zone; zone_body: per zone, in [0, num_bodies).
+// x, y: node coordinates; zone_nodes: 4 per zone; zone_body: per zone, in [0, num_bodies); layers:
+// the ghost layers the statistics count (rank_meshes).
 Partition partition_mesh(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<int>& zone_nodes, const std::vector<int>& zone_body, int num_bodies,
-                         int ranks);
+                         int ranks, int layers = 1);
 
 // One rank's part of the mesh and its exchange. Its zones and nodes are kept in ascending global id,
 // so any per-node list built in zone order (the corner CSR the node forces gather through) is in
@@ -54,9 +55,10 @@ struct RankMesh {
 // edges: every zone that acts on an owned node then has those nodes too).
 std::vector<RankMesh> rank_meshes(const Partition& p, const std::vector<int>& zone_nodes, int layers = 1);
 
-// What one exchange a cycle of the ghost nodes' state (position and velocity, 4 doubles) costs a
-// rank: bytes received, and messages (one from each neighbour).
-constexpr int kHaloBytesPerNode = 32;
+// What one exchange a cycle of the ghost nodes costs a rank: bytes received, and messages (one
+// from each neighbour). A ghost node receives its owner's force, 2 doubles (drivers/run/domain.hpp;
+// in rz 4: also its accelerating mass and work weight).
+constexpr int kHaloBytesPerNode = 16;
 
 // The partition as `crush check --ranks N` prints it: a line per rank, then the totals.
 std::string partition_table(const Partition& p);
