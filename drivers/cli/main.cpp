@@ -499,11 +499,11 @@ int main(int argc, char** argv) {
   // Threads on a shared machine: with none asked for (no --threads, no OMP_NUM_THREADS), a run
   // takes the cores that are free; asked for more than are free, it says so (the results are the
   // same on any thread count, only the time differs).
+  const char* omp_env = std::getenv("OMP_NUM_THREADS");
+  const int asked = args.threads > 0 ? args.threads : (omp_env && *omp_env ? std::atoi(omp_env) : 0);
   if (args.cmd == "run" && comm::distributed()) {
     // over ranks: with no threads asked for, the ranks on this machine share its cores evenly (each
     // rank taking them all would oversubscribe them; the free-core reading would race the others)
-    const char* env = std::getenv("OMP_NUM_THREADS");
-    const int asked = args.threads > 0 ? args.threads : (env && *env ? std::atoi(env) : 0);
     if (asked <= 0) {
       int here = 0;
       for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "SLURM_NTASKS_PER_NODE"})
@@ -517,8 +517,6 @@ int main(int argc, char** argv) {
                      comm::size(), here, cores, args.threads, args.threads > 1 ? "s" : "");
     }
   } else if (args.cmd == "run") {
-    const char* env = std::getenv("OMP_NUM_THREADS");
-    const int asked = args.threads > 0 ? args.threads : (env && *env ? std::atoi(env) : 0);
     if (asked != 1) {
       CoreLoad load;
       const int cores = load.cores();

@@ -47,6 +47,7 @@ Domain make_domain(const Problem& G) {
       seen[n] = 1;
       if (auto it = local.find(n); it != local.end()) d.gauge_nodes.push_back(it->second), d.gauge_gids.push_back(n);
     }
+  d.gauge_gids_all = comm::gather0(d.gauge_gids);
   return d;
 }
 
@@ -216,11 +217,12 @@ DtVote global_vote(const DtVote& v, const Domain& d) {
   // (the contact's, on the whole problem) already names a global node
   const bool zone = v.dt < 0.0 || v.cause == kDtCfl || v.cause == kDtVolume;
   if (zone && mine.id >= 0 && mine.id < static_cast<Gid>(d.part.zones.size())) mine.id = d.part.zones[mine.id];
-  const std::vector<double> dts = comm::allgather(std::vector<double>{mine.dt});
-  const std::vector<std::int64_t> tags = comm::allgather(std::vector<std::int64_t>{mine.cause, mine.id});
+  // one message a cycle: the cause and the id travel as doubles (exact below 2^53)
+  const std::vector<double> all =
+      comm::allgather(std::vector<double>{mine.dt, static_cast<double>(mine.cause), static_cast<double>(mine.id)});
   DtVote best;
-  for (size_t r = 0; r < dts.size(); ++r) {
-    DtVote o{dts[r], static_cast<int>(tags[2 * r]), tags[2 * r + 1]};
+  for (size_t r = 0; 3 * r < all.size(); ++r) {
+    DtVote o{all[3 * r], static_cast<int>(all[3 * r + 1]), static_cast<Gid>(all[3 * r + 2])};
     if (r == 0 || dt_vote_better(o, best)) best = o;
   }
   return best;
@@ -292,7 +294,7 @@ void gather_gauge_nodes(const Problem& L, const Domain& d, Problem& G) {
   std::vector<double> mine;
   for (int n : d.gauge_nodes) mine.push_back(u(n)), mine.push_back(v(n));
   const std::vector<double> all = comm::gather0(mine);
-  const std::vector<std::int64_t> gids = comm::gather0(d.gauge_gids);
+  const std::vector<std::int64_t>& gids = d.gauge_gids_all;  // gathered once, at the domain's making
   if (comm::rank() != 0) return;
   auto gu = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_u);
   auto gv = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_v);

@@ -27,6 +27,7 @@ struct Domain {
   std::vector<int> owned_nodes, owned_zones;  // local ids of what this rank owns
   std::vector<int> gauge_nodes;               // local ids of the gauge nodes it owns (their global ids below)
   std::vector<std::int64_t> gauge_gids;
+  std::vector<std::int64_t> gauge_gids_all;   // rank 0: every rank's, rank after rank (the gather's order)
 };
 
 // Why a deck cannot run over ranks yet ("" if it can): the parts that are not distributed.

@@ -330,8 +330,7 @@ bool Run::step() {
   }
   if (rs_.cycle % P_.gauge_every == 0) record_gauges(rs_.t);
   if (D_ && tracers_due(rs_.cycle))  // over ranks: the fields the tracers read, into rank 0's whole state
-    gather_fields(P_, *D_, *G_, {"zone_p", "zone_rho", "zone_e", "zone_q", "zone_chi", "zone_sxx", "zone_syy",
-                                 "zone_sxy", "zone_eps_p", "node_u", "node_v", "node_x", "node_y"});
+    gather_fields(P_, *D_, *G_, TracerRecorder::fields_read());
   if (writes()) tracers_.record(out().mesh, out().zs, rs_.cycle, rs_.t);
   if (D_ && specimens_.due(rs_.t - dt, rs_.t)) gather_fields(P_, *D_, *G_, {"zone_area", "node_x", "node_y"});
   if (writes()) specimens_.record(out().mesh, out().zs, rs_.t - dt, rs_.t);

@@ -36,6 +36,13 @@ KOKKOS_INLINE_FUNCTION Real tracer_value(int f, int i, const NodeState& n, const
 
 }  // namespace
 
+const std::vector<std::string>& TracerRecorder::fields_read() {  // tracer_value's fields and the positions
+  static const std::vector<std::string> f = {"zone_p",   "zone_rho", "zone_e",     "zone_q", "zone_chi",
+                                             "zone_sxx", "zone_syy", "zone_sxy",   "zone_eps_p",
+                                             "node_u",   "node_v",   "node_x",     "node_y"};
+  return f;
+}
+
 TracerRecorder::TracerRecorder(const Problem& P) : P_(P), hist_(P.tracers.size()) {
   size_t most = 1;
   for (const auto& T : P.tracers) {

@@ -1,5 +1,6 @@
 // crush: the tracer histories (deck `histories`) and the specimens' porosity, sampled on the device.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "core/ordered_sum.hpp"
@@ -13,6 +14,8 @@ namespace crush {
 class TracerRecorder {
  public:
   explicit TracerRecorder(const Problem& P);
+  // the state fields a sample reads (registry member names): over ranks only these are gathered
+  static const std::vector<std::string>& fields_read();
   // the tracers due at this cycle (all of them with force)
   void record(const Mesh& m, const ZoneState& zs, long long cycle, double t, bool force = false);
   // the end of a run: a sample of every tracer whose last one is not at t
