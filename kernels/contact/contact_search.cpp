@@ -133,10 +133,12 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
         });
   }
   // a cell holds a segment's midpoint; a node within `reach` of a segment is within L/2 + reach of
-  // its midpoint, so the cells within R = ceil((L/2 + reach) / h) of the node's see it. Cells of
-  // half the longest segment (the (2R+1)^2 stencil then covers ~2x the disc it must, where 3 x 3
-  // cells of L + reach covered ~6x), and never more cells than O(segments)
-  Real h = 0.5 * lmax > reach ? 0.5 * lmax : reach;
+  // its midpoint, so the cells within R = ceil((L/2 + reach) / h) of the node's see it. Cells of a
+  // third of that radius: the (2R+1)^2 stencil then covers 49/9 r^2, 1.7x the disc of radius r it
+  // must (cells of half the longest segment, R = 2, covered 3.8x on the mesoscale case, where the
+  // plates' segments are twice the grains'; the candidates are the same: the test is the distance),
+  // and never more cells than O(segments)
+  Real h = (0.5 * lmax + reach) / 3.0;
   I64 gx = static_cast<I64>((xmax - xmin) / h) + 1, gy = static_cast<I64>((ymax - ymin) / h) + 1;
   const I64 cap = 16 * static_cast<I64>(nseg) + 1024;  // memory O(segments) whatever the extent
   while (gx * gy > cap) {
