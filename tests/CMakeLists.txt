@@ -69,6 +69,8 @@ add_test(NAME Determinism.OneVsTwoThreads
                  ${CMAKE_CURRENT_BINARY_DIR}/scratch/determinism ${CRUSH_SHIPPED_DECKS})
 # The sugar mesoscale case over its first 3 us: 1 vs 2 threads, restart, energy, momentum, overlap.
 crush_script_test(Mesoscale.DeterminismRestartConservation integration/check_meso.sh meso)
+# The overlap check's tolerance comes from the mesh at t = 0, not from the first snapshot written.
+crush_script_test(Output.OverlapToleranceFromTheMeshAtTimeZero integration/check_overlap_tolerance.py overlap_tolerance)
 # An rz snapshot revolved about the axis into hexahedra for ParaView (tools/crush_tools/revolve.py).
 crush_script_test(Rz.RevolvedViewForParaView integration/check_revolve.sh revolve)
 # Run directories: never replace what crush did not write, keep a completed run, lock.

@@ -33,9 +33,9 @@ Json snapshot_overlap_json(const Problem& P, const std::string& dir, const std::
   std::vector<int> zbv(zb.data(), zb.data() + nz), nbv(nb.data(), nb.data() + nn), znv(4 * static_cast<size_t>(nz));
   for (int z = 0; z < nz; ++z)
     for (int k = 0; k < 4; ++k) znv[4 * z + k] = zn(z, k);
-  auto s0 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node0);
-  auto s1 = Kokkos::create_mirror_view_and_copy(HostSpace(), P.surface.seg_node1);
-  double tol = -1.0;  // overlap_tolerance x the shortest boundary segment of the first snapshot
+  // overlap_tolerance x the shortest boundary segment at t = 0 (it was the first snapshot's: a run
+  // whose first snapshot came late in a crushed pack measured against a crushed segment)
+  const double tol = P.overlap_tolerance * P.overlap_length;
   Json per = Json::array();
   double worst = 0.0, worst_t = 0.0;
   int worst_nodes = 0, worst_centres = 0;
@@ -54,11 +54,6 @@ Json snapshot_overlap_json(const Problem& P, const std::string& dir, const std::
     }
     std::vector<double> x(nn), y(nn);
     for (int n = 0; n < nn; ++n) x[n] = xy[2 * n], y[n] = xy[2 * n + 1];
-    if (tol < 0) {
-      double hmin = 1e300;
-      for (int g = 0; g < P.surface.num_segments; ++g) hmin = std::min(hmin, std::hypot(x[s1(g)] - x[s0(g)], y[s1(g)] - y[s0(g)]));
-      tol = P.overlap_tolerance * hmin;
-    }
     const OverlapReport r = measure_overlap(x, y, znv, zbv, nbv, 1e-9 * tol);
     Json e = {{"t", sn.t}, {"nodes_inside", r.nodes_inside}, {"max_depth_cm", r.max_depth},
               {"zone_centres_inside", r.centres_inside}};

@@ -585,8 +585,10 @@ void read_contact(const DeckNode& root, Problem& P) {
   P.contact_on = true;
   ContactParams& cp = P.contact;
   cp.capture = c.real("capture");
-  // the default from the mesh at t = 0 (this mesh, before a restart's state is read into it)
-  if (!(cp.capture > 0.0)) cp.capture = 0.5 * shortest_surface_segment(P.mesh, P.surface);
+  // the default from the mesh at t = 0 (this mesh, before a restart's state is read into it); the
+  // overlap tolerance's length too
+  P.overlap_length = shortest_surface_segment(P.mesh, P.surface);
+  if (!(cp.capture > 0.0)) cp.capture = 0.5 * P.overlap_length;
   cp.search_every = c.integer("search_every");
   cp.iterations = c.integer("iterations");
   cp.sweep_tolerance = c.real("sweep_tolerance");

@@ -85,6 +85,7 @@ struct Problem {
   std::string contact_note;                            // why a `contact` section is inactive
   ContactParams contact;
   double overlap_tolerance = 0.1;    // contact.overlap_tolerance: allowed overlap, x the shortest segment
+  double overlap_length = 0.0;       // ... the shortest boundary segment at t = 0, cm (a restart's too)
   double momentum0[2] = {0.0, 0.0};  // initial momentum x, y (g cm/us per cm of depth)
   HydroParams hp;
   StepControl sc;
