@@ -258,7 +258,8 @@ def main():
             report.append(f"\n![{name}]({os.path.basename(png)})\n")
     if a.update_reference:
         with open(os.path.join(REF, "CHANGELOG.md"), "a") as f:
-            f.write(f"- {datetime.date.today()} commit {git_hash()} ({'quick set' if a.quick else 'all decks'}): "
+            which = (", ".join(a.deck) + " only") if a.deck else ("quick set" if a.quick else "all decks")
+            f.write(f"- {datetime.date.today()} commit {git_hash()} ({which}): "
                     f"{a.reason.strip()}\n")
         print("nightly: references updated; reason recorded in tests/data/reference/CHANGELOG.md")
         return 0

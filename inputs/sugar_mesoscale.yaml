@@ -11,16 +11,18 @@
 # key; docs/validation.md "The sugar mesoscale case" says why and shows the studies they come from):
 #  - specimen width 2.4 mm (mesh.layers.width: 20 grains across; the width study 1.2 / 2.4 / 4.8 mm,
 #    inputs/sweeps/meso_width.yaml);
-#  - 3 x 3 zones per grain (zones_per_side; the resolution study 2 to 8, meso_resolution.yaml: the
-#    transmitted onset converges at 5-6, 0.45 us earlier; 3 x 3 runs the 12 us case in ~35 s on
-#    2 threads, 5 x 5 is 2.8x its zone-cycles; 3 x 3 grains also interpenetrate at their corners, 7% of
-#    their area by 12 us, 2% at 5 x 5: docs/validation.md, "Specimen porosity");
-#  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones (the
-#    grains' zone size where they touch it), flyer and backing in 50 um zones (they carry the wave);
+#  - 5 x 5 zones per grain (zones_per_side): the coarsest resolution whose transmitted onset is
+#    within 0.05 us of the next finer one (the resolution study 2 to 8, meso_resolution.yaml; 3 x 3,
+#    the default until 2026-12-24, is 0.45 us late and its plateau 10% low; its grains also
+#    interpenetrate at their corners, 7% of their area by 12 us, 2% at 5 x 5: docs/validation.md);
+#  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones
+#    (coarser than the grains' 24 um: the contact is node-to-face either way; against a face that
+#    follows the grains, 21 um, the input onset moves 0.02 us, the transmitted gauge no more than
+#    round-off moves it, and the run takes 9% less), flyer and backing in 50 um zones (they carry the wave);
 #  - contact: candidates up to 128 per node (crushed pore corners gather many short segments),
 #    overlaps left by the Jacobi sweeps taken out at 50 m/s (contact.recovery_speed; without it they
-#    ratchet up), and an overlap tolerance of 0.25 x the shortest segment (8 um; measured
-#    2026-12-23: the deepest node 0.12 um inside, at 10 us);
+#    ratchet up), and an overlap tolerance of 0.25 x the shortest segment (5.3 um at 5 x 5; measured
+#    2026-12-24: the deepest node 0.10 um inside at a snapshot);
 #  - layers 1 um apart at t = 0 (mesh.layers.gap; the flyer closes it in 0.003 us: time zero is the
 #    impact, analysis.time_zero = gap / 295 m/s);
 #  - the side walls: fixed Kel-F strips 1 um outside the specimen, frictionless through contact, so
@@ -33,10 +35,10 @@ mesh:
     gap: 1.0e-4
     stack:
       - {name: flyer, region: flyer, length: 1.5, zone: 0.005}
-      - {name: face, region: face, length: 0.5, zone: 0.0035}   # ~ the grains' zones (0.106 mm / 3)
+      - {name: face, region: face, length: 0.5, zone: 0.0035}   # 35 um: see above
       - name: sugar
         region: grains
-        zones_per_side: 3
+        zones_per_side: 5
         packing: {length: 0.4, grain: 0.012, equivalent: area, porosity: 0.27, seed: 1}
       - {name: backing, region: backing, length: 1.0, zone: 0.005}
     side_walls: {region: wall, thickness: 0.01, zone: 0.005}

@@ -7,16 +7,19 @@
 #     momentum to 1e-10 (nothing but contact acts along x), no overlap at any snapshot beyond the
 #     deck's contact tolerance (summary.json "overlap", checked geometrically from the snapshots);
 #  4. the wave has reached the grains: the input gauge has arrived and moves at 100-400 m/s;
-#  5. to 6 us (the wave half across the specimen, grains crushed into pores, reflex corners), every
-#     0.5 us: no node deeper than a tenth of the contact tolerance in another grain (0.8 um; the
-#     deepest is ~0.1 um). Before the projection knew a vertex's angle, a node past a crushed
-#     grain's reflex corner read as outside: 1.0-1.8 um from 4 us, 9-25 um after 9 us.
+#  5. at the deck's own resolution (5 x 5), to 6 us (the wave half across the specimen, grains
+#     crushed into pores, reflex corners), every 0.5 us: no node deeper than a tenth of the contact
+#     tolerance in another grain (0.53 um; the deepest is ~0.1 um). Before the projection knew a
+#     vertex's angle, a node past a crushed grain's reflex corner read as outside (at 3 x 3:
+#     1.0-1.8 um from 4 us, 9-25 um after 9 us).
 set -uo pipefail
 exe=$1; src=$2; work=$3
 export OMP_PROC_BIND=false
 rm -rf "$work"; mkdir -p "$work"
 deck="$src/inputs/sugar_mesoscale.yaml"
-S=(--set time.end=3.0 --set "output.snapshot_times=[1.0,2.5,3.0]")
+# 1-4 at 3 x 3 zones a grain (the deck's is 5 x 5): the same kernels and code paths at less than
+# half the cost; 5 at the deck's own
+S=(--set time.end=3.0 --set "output.snapshot_times=[1.0,2.5,3.0]" --set mesh.layers.stack.sugar.zones_per_side=3)
 fail=0
 bad() { echo "FAIL $*"; fail=1; }
 OMP_NUM_THREADS=2 "$exe" run "$deck" --out "$work/t2" --quiet "${S[@]}" --set checkpoint.every_cycles=250 \
