@@ -39,13 +39,15 @@ sys.exit(0 if a == b else 1)
 PY
 }
 
-# 1. byte-identical on 1-4 ranks (and on 3 for two more kinds: rz, a pressure load)
+# 1. byte-identical on 1-4 ranks (and on 3 for two more kinds: rz, a pressure load); the mesoscale
+#    case at 3 x 3 zones a grain (its deck's 5 x 5 has the same code paths at 2x the cost)
 for spec in verification/sod verification/sedov verification/saltzman verification/ep_piston \
             verification/noh_cylindrical verification/contact_impact verification/contact_grains \
-            sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0 sugar_mesoscale:time.end=2.0 \
+            sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0 sugar_mesoscale:time.end=2.0:mesh.layers.stack.sugar.zones_per_side=3 \
             verification/sedov_spherical@3 verification/lame_sphere@3; do
   counts="1 2 3 4"; case $spec in *@*) counts=${spec#*@}; spec=${spec%@*} ;; esac
-  d=${spec%%:*}; sets=(); [ "$d" != "$spec" ] && sets=(--set "${spec#*:}")
+  d=${spec%%:*}; sets=()
+  if [ "$d" != "$spec" ]; then IFS=':' read -ra kv <<< "${spec#*:}"; for x in "${kv[@]}"; do sets+=(--set "$x"); done; fi
   name=$(basename "$d")
   one "$src/inputs/$d.yaml" --out "$work/${name}_one" "${sets[@]}" || { bad "$name: the one-process run failed"; continue; }
   line=""
