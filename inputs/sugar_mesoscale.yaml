@@ -13,7 +13,7 @@
 #    inputs/sweeps/meso_width.yaml);
 #  - 5 x 5 zones per grain (zones_per_side): the coarsest resolution whose transmitted onset is
 #    within 0.05 us of the next finer one (the resolution study 2 to 8, meso_resolution.yaml; 3 x 3,
-#    the default until 2026-12-24, is 0.45 us late and its plateau 10% low; its grains also
+#    the default until 2026-12-24, is 0.47 us late, its plateau 17% below the extrapolated; its grains also
 #    interpenetrate at their corners, 7% of their area by 12 us, 2% at 5 x 5: docs/validation.md);
 #  - flyer, face, backing as in the continuum deck (15 / 5 / 10 mm), the face in 35 um zones
 #    (coarser than the grains' 24 um: the contact is node-to-face either way; against a face that

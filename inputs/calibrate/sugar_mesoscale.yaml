@@ -34,5 +34,5 @@ ensemble: {key: mesh.layers.stack.sugar.packing.seed, seeds: [1, 2, 3]}
 # calibrate takes, 0.2 decades, keeps that noise to about half a difference quotient, and a smaller
 # one would read the noise.
 fd_step: 0.2
-max_iterations: 6
+max_iterations: 12
 profiles: false   # each profile point is another ensemble of runs
