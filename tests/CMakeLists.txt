@@ -38,7 +38,8 @@ add_executable(crush_tests
   integration/test_mesoscale.cpp
   unit/test_relaxation.cpp
   unit/test_defaults.cpp
-  unit/test_partition.cpp)
+  unit/test_partition.cpp
+  unit/test_ordered_sum.cpp)
 target_include_directories(crush_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crush_tests PRIVATE crush_drivers GTest::gtest)
 target_compile_definitions(crush_tests PRIVATE CRUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

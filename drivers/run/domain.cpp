@@ -389,14 +389,7 @@ double one_process_sum(const View1<Real>& terms, const View1<int>& nodes, const 
   const std::vector<double> all = comm::allgather(mine);
   std::vector<double> t(global.size(), 0.0);
   for (size_t k = 0; k + 1 < all.size(); k += 2) t[static_cast<size_t>(all[k])] = all[k + 1];
-  const int n = static_cast<int>(t.size()), B = OrderedSum::kBlock;
-  double s = 0.0;
-  for (int b = 0; b * B < n; ++b) {
-    double p = 0.0;
-    for (int i = b * B; i < std::min(n, (b + 1) * B); ++i) p += t[i];
-    s += p;
-  }
-  return s;
+  return OrderedSum::host(t.data(), static_cast<int>(t.size()));
 }
 
 }  // namespace crush

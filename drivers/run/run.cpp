@@ -295,10 +295,8 @@ bool Run::step() {
     double w = c->energy_in();
     if (D_ && !replicated) {
       const auto it = exact_.find(c.get());
-      if (const auto* b = dynamic_cast<const BoundaryWork*>(c.get()); b && it != exact_.end())
-        w = one_process_sum(b->terms(), b->nodes(), *D_, it->second);
-      else if (const auto* p = dynamic_cast<const PressureBoundary*>(c.get()); p && it != exact_.end())
-        w = one_process_sum(p->terms(), p->nodes(), *D_, it->second);
+      if (c->work_terms() && it != exact_.end())
+        w = one_process_sum(*c->work_terms(), *c->work_nodes(), *D_, it->second);
       else
         w = comm::sum_all(w);
     }

@@ -23,8 +23,8 @@ class BoundaryWork : public NodeForceContributor {
   int num_nodes() const { return n_; }
   // each piston node's term of the last step's work, and the nodes (over ranks the work is summed
   // from these in the one-process order: drivers/run/domain.hpp)
-  const View1<Real>& terms() const { return terms_; }
-  const View1<int>& nodes() const { return nodes_; }
+  const View1<Real>* work_terms() const override { return &terms_; }
+  const View1<int>* work_nodes() const override { return &nodes_; }
 
  private:
   int n_ = 0;

@@ -26,8 +26,8 @@ class PressureBoundary : public NodeForceContributor {
   // the pressure at time t
   Real pressure(Real t) const { return ramp_ > 0.0 && t < ramp_ ? p_ * t / ramp_ : p_; }
   // each loaded node's term of the last step's work (0 where not counted), and the nodes
-  const View1<Real>& terms() const { return terms_; }
-  const View1<int>& nodes() const { return nodes_; }
+  const View1<Real>* work_terms() const override { return &terms_; }
+  const View1<int>* work_nodes() const override { return &nodes_; }
 
  private:
   int ne_ = 0, nn_ = 0;

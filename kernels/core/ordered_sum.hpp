@@ -33,6 +33,17 @@ class OrderedSum {
     for (int b = 0; b < nb; ++b) s += host_(b);
     return s;
   }
+  // the same sum of n host values t[0..n), in the same order: the same bits as operator()
+  static Real host(const Real* t, int n) {
+    Real s = 0.0;
+    for (int b = 0; b * kBlock < n; ++b) {
+      const int i1 = (b + 1) * kBlock < n ? (b + 1) * kBlock : n;
+      Real p = 0.0;
+      for (int i = b * kBlock; i < i1; ++i) p += t[i];
+      s += p;
+    }
+    return s;
+  }
 
  private:
   View1<Real> part_;

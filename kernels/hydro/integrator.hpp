@@ -42,6 +42,10 @@ class NodeForceContributor {
   virtual std::string failure() const { return ""; }
   // energy it put into the system over the last step (Mbar cm^3 per cm of depth)
   virtual Real energy_in() const { return 0.0; }
+  // that energy as one term per node, terms(i) at node nodes(i) (over ranks it is summed in the
+  // one-process order from these: drivers/run/domain.hpp); null where it is not kept per node
+  virtual const View1<Real>* work_terms() const { return nullptr; }
+  virtual const View1<int>* work_nodes() const { return nullptr; }
 };
 
 class HydroCycle {
