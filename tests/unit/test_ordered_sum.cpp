@@ -4,12 +4,20 @@
 // change the bits of summary.json's energies.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "core/ordered_sum.hpp"
 
 using namespace crush;
+
+namespace crush_test_ordered_sum {
+struct Term {  // a functor, not a lambda: a CUDA build takes no device lambda in a gtest body
+  View1<Real> v;
+  KOKKOS_INLINE_FUNCTION Real operator()(const int i) const { return v(i); }
+};
+}  // namespace crush_test_ordered_sum
 
 TEST(OrderedSum, HostAndDeviceSumsAreTheSameBitsInBlockOrder) {
   std::mt19937_64 rng(7);
@@ -22,7 +30,7 @@ TEST(OrderedSum, HostAndDeviceSumsAreTheSameBitsInBlockOrder) {
     auto h = Kokkos::create_mirror_view(v);
     for (int i = 0; i < n; ++i) h(i) = t[i];
     Kokkos::deep_copy(v, h);
-    const Real d = dev("test_ordered_sum", n, KOKKOS_LAMBDA(const int i) { return v(i); });
+    const Real d = dev("test_ordered_sum", n, crush_test_ordered_sum::Term{v});
     EXPECT_EQ(d, OrderedSum::host(t.data(), n)) << n << " terms";
   }
   // 1 at index 0, then 511 terms of 2^-53, each lost against 1 in a left-to-right sum; in block
