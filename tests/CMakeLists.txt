@@ -140,6 +140,10 @@ add_test(NAME Fuzz.SpecFilesNeverATraceback
 add_test(NAME Calibrate.EnsembleTargetsAddTheirStandardError
          COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_calibrate_ensemble.py $<TARGET_FILE:crush>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/calibrate_ensemble)
+# crush calibrate where a derivative step's run fails: the step the other way, not the penalty.
+add_test(NAME Calibrate.FailedStepTakesTheBackwardDifference
+         COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_calibrate_backward.py $<TARGET_FILE:crush>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scratch/calibrate_backward)
 # The specimen porosity of a grain bed against an independent computation from the snapshots.
 add_test(NAME Output.SpecimenPorosityFromGrainAreas
          COMMAND ${CRUSH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_specimen_porosity.py $<TARGET_FILE:crush>

@@ -34,5 +34,11 @@ ensemble: {key: mesh.layers.stack.sugar.packing.seed, seeds: [1, 2, 3]}
 # calibrate takes, 0.2 decades, keeps that noise to about half a difference quotient, and a smaller
 # one would read the noise.
 fd_step: 0.2
+# the stopping rules at the objective's noise: the interval's residual carries ~0.4 sigma of
+# round-off (0.076 us x sqrt(2/3) against its 0.15 us sigma), so chi2 itself moves ~25% between
+# neighbouring points; the fit stops once a step changes chi2 by under 5%, or moves the parameters
+# by under 0.01 decade (an eighth of the sigma of the combination the timings determine)
+ftol: 0.05
+xtol: 3.0e-3
 max_iterations: 12
 profiles: false   # each profile point is another ensemble of runs

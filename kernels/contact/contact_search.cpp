@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 #include "contact/contact.hpp"
 
@@ -237,9 +238,30 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
       },
       Kokkos::Max<int>(overflow));
   if (overflow > K) {
+    // what makes the margin wide: the fastest boundary node (a node flung by a collapsing zone
+    // widens every node's margin; a crowded but slow contact is what max_candidates is for)
+    const auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), bnodes);
+    const auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), nu);
+    const auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), nv);
+    const auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), nx);
+    const auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), ny);
+    const auto hbody = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_body);
+    int fast = 0;
+    Real vmax2 = -1.0;
+    for (int i = 0; i < nb; ++i) {
+      const int n = hb(i);
+      const Real v2 = hu(n) * hu(n) + hv(n) * hv(n);
+      if (v2 > vmax2) vmax2 = v2, fast = n;
+    }
+    char where[256];
+    std::snprintf(where, sizeof where,
+                  "; the search margin is %.3g cm (the capture distance %.3g cm); the fastest boundary node is node %d "
+                  "of body %d at (%.6g, %.6g) cm, moving at %.3g cm/us",
+                  reach - capture_, capture_, fast, static_cast<int>(hbody(fast)), hx(fast), hy(fast),
+                  std::sqrt(vmax2));
     failure_ = "contact: a boundary node has " + std::to_string(overflow) +
                " candidate segments within the capture distance plus the search margin, more than "
-               "contact.max_candidates = " + std::to_string(K) + " (raise it, or search more often)";
+               "contact.max_candidates = " + std::to_string(K) + " (raise it, or search more often)" + where;
   }
 
   // the master incidences: for every candidate slot, its segment's two nodes (role 0: the start

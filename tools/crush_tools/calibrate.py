@@ -30,6 +30,8 @@ SPEC (YAML; every key checked, errors name file:line and the key, exit 2):
     - {key: materials.sugar.strength.shear_modulus, mean: 0.1, sigma: 0.05}
   fd_step: 0.01                          # finite-difference step in the scaled parameter (docs/user-guide.md)
   max_iterations: 30
+  ftol: 1.0e-8                           # stop when a step changes chi2 by less than this, relative (SciPy's ftol)
+  xtol: 1.0e-6                           # ... or moves the scaled parameters by less than this, relative (xtol)
   jobs: 2                                # runs at a time
   profiles: true                         # 1-D profiles of the objective and the 2-D contour
   profile_points: 9
@@ -39,7 +41,7 @@ SPEC (YAML; every key checked, errors name file:line and the key, exit 2):
 
 The optimiser is SciPy's least_squares (trust-region reflective, bounds); the Jacobian is forward
 finite differences in the scaled parameters (log10 or value / |start|), its runs made `jobs` at a
-time. A run that fails is a penalty (every residual 100 sigma), never a crash.
+time; a step whose run fails is taken the other way (a backward difference). A run that fails is a penalty (every residual 100 sigma), never a crash.
 
 Writes OUT/calibration.json (best, std, covariance, correlation, singular values of the scaled
 Jacobian, the undetermined combinations, chi2), OUT/residuals.csv, OUT/iterations.csv,
@@ -114,7 +116,8 @@ class Spec:
         if not isinstance(d, dict):
             self.fail("", "must be a map with keys base, parameters, targets")
         self.keys(d, "", {"base", "set", "parameters", "targets", "priors", "fd_step", "max_iterations", "jobs",
-                          "profiles", "profile_points", "title", "scheduler", "ensemble"}, {"base", "parameters", "targets"})
+                          "profiles", "profile_points", "title", "scheduler", "ensemble",
+                          "ftol", "xtol"}, {"base", "parameters", "targets"})
         self.base = os.path.normpath(os.path.join(self.dir, self.string(d["base"], "base")))
         if not os.path.exists(self.base):
             self.fail("base", f"the deck {self.base} does not exist")
@@ -211,6 +214,13 @@ class Spec:
         if self.fd_step > 0.2:
             self.fail("fd_step", f"{self.fd_step:g} is not a derivative step (at most 0.2 in the scaled parameter)")
         self.max_iter = self.integer(d.get("max_iterations", 30), "max_iterations", 1, 1000)
+        # the optimiser's stopping rules (SciPy's): a noisy objective (a chaotic case's ensemble
+        # mean) needs them at its noise, or the fit spends its budget reading round-off
+        self.ftol = self.positive(d.get("ftol", 1e-8), "ftol")
+        self.xtol = self.positive(d.get("xtol", 1e-6), "xtol")
+        for k in ("ftol", "xtol"):
+            if getattr(self, k) >= 0.5:
+                self.fail(k, f"{getattr(self, k):g} is not a tolerance (a relative change below 0.5)")
         self.jobs = self.integer(d.get("jobs", 2), "jobs", 1, 64)
         self.scheduler = d.get("scheduler")  # checked by scheduler.options
         self.ensemble = None  # {key, seeds}: every evaluation over these values of key (packing seeds)
@@ -471,6 +481,23 @@ def jacobian(model, th, lo, hi, h, tag):
     pts = fd_points(model, th, lo, hi, h)
     runs = model.batch([th] + [p for p, _ in pts], tag)
     r0 = runs[0]["r"]
+    # a step whose run failed (a packing that fails past some strength) says nothing about the
+    # slope at th: the step the other way instead, when the centre ran and the bound allows it
+    if runs[0]["ok"]:
+        back = [j for j, ((p, step), rr) in enumerate(zip(pts, runs[1:]))
+                if not rr["ok"] and lo[j] <= th[j] - step <= hi[j]]
+        if back:
+            alt = []
+            for j in back:
+                p = np.array(th, dtype=float)
+                p[j] -= pts[j][1]
+                alt.append((p, -pts[j][1]))
+            alt_runs = model.batch([p for p, _ in alt], tag)
+            for j, (p, step), rr in zip(back, alt, alt_runs):
+                print(f"  (the step in {model.s.params[j]['key']} failed: {runs[1 + j].get('error', '')}; "
+                      f"the {'backward' if step < 0 else 'forward'} difference instead)", flush=True)
+                pts[j] = (p, step)
+                runs[1 + j] = rr
     J = np.zeros((len(r0), len(th)))
     for j, ((p, step), rr) in enumerate(zip(pts, runs[1:])):
         J[:, j] = (rr["r"] - r0) / step
@@ -686,7 +713,7 @@ def calibrate(a, spec, model, out):
                 raise SpecError(f"{spec.path}: the start point's run ({first['dir']}) completed but has no value for "
                                 f"the target(s) {', '.join(miss)}: a misspelt metric or gauge name?")
         fit = least_squares(fun, np.clip(th0, lo, hi), jac=jac, bounds=(lo, hi), method="trf", x_scale=1.0,
-                            max_nfev=spec.max_iter, xtol=1e-6, ftol=1e-8, gtol=1e-8)
+                            max_nfev=spec.max_iter, xtol=spec.xtol, ftol=spec.ftol, gtol=1e-8)
     except SpecError as e:
         print(f"crush calibrate: error: {e}", file=sys.stderr)
         return 2
