@@ -326,6 +326,11 @@ std::vector<KeySpec> build() {
                    "more than this fraction of the capture distance in a step; 0 = always `iterations` sweeps, the "
                    "default: on the mesoscale case 1e-3 takes 3.4 rebound sweeps a step and 7% off the run but moves "
                    "the transmitted onset 0.08 us and the late overlaps (docs/contact.md)"));
+  k.push_back(choice("contact.solver", "jacobi|accelerated", "jacobi",
+                     "kinematic method: how its sweeps iterate. jacobi: relaxed Jacobi on each pair's own inverse "
+                     "mass (relaxation); accelerated: projected steps on each pair's Gershgorin row sum with "
+                     "Nesterov's momentum between sweeps (FISTA), which reaches a given residual in fewer sweeps "
+                     "on a dense pack (docs/contact.md)"));
   k.push_back(real("contact.relaxation", "", "0.5", 0, 1,
                    "Jacobi relaxation (0.5 splits a contact seen from both bodies exactly in one sweep)", true));
   k.push_back(real("contact.recovery_speed", "cm/us", "0", 0, inf,

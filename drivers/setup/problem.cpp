@@ -598,6 +598,7 @@ void read_contact(const DeckNode& root, Problem& P) {
   cp.max_candidates = c.integer("max_candidates");
   cp.dt_fraction = c.real("dt_fraction");
   cp.method = c.pick<ContactMethod>("method", {{"kinematic", kContactKinematic}, {"penalty", kContactPenalty}});
+  cp.solver = c.pick<ContactSolver>("solver", {{"jacobi", kSweepJacobi}, {"accelerated", kSweepAccelerated}});
   cp.penalty_scale = c.real("penalty_scale");
   cp.penalty_damping = c.real("penalty_damping");
   cp.penalty_dt_bound = c.real("penalty_dt_bound");

@@ -116,6 +116,7 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   node_.duy = zeros<Real>("contact_duy", nb_);
   node_.px = zeros<Real>("contact_px", nb_);
   node_.spring_dt = zeros<Real>("contact_spring_load", nb_);
+  node_.load = zeros<Real>("contact_node_load", p_.solver == kSweepAccelerated ? nb_ : 0);
   node_.spring_dt_out = zeros<Real>("contact_spring_dt", nb_);
   node_.py = zeros<Real>("contact_py", nb_);
   node_.predx = zeros<Real>("contact_pred_x", nb_);
@@ -165,6 +166,8 @@ void Contact::reserve_candidates(int n) {
   pairs_.w = zeros<Real>("contact_pair_w", c);
   pairs_.imp = zeros<Real>("contact_pair_impulse", c);
   pairs_.kimp = zeros<Real>("contact_pair_rebound_impulse", c);
+  pairs_.wg = zeros<Real>("contact_pair_row_sum", p_.solver == kSweepAccelerated ? c : 0);
+  pairs_.pold = zeros<Real>("contact_pair_last_iterate", p_.solver == kSweepAccelerated ? c : 0);
   slots_.sel = zeros<int>("contact_selected", c);
   pairs_.slot = zeros<int>("contact_pair_slot", c);
   pairs_.slave = zeros<int>("contact_pair_slave", c);

@@ -52,6 +52,10 @@ Real shortest_surface_segment(const Mesh& mesh, const Surface& s);
 // by relaxed Jacobi sweeps with a rebound pass; or a one-pass penalty (a damped spring per pair no
 // stiffer than the master zone, computed from the start-of-step state).
 enum ContactMethod : int { kContactKinematic = 0, kContactPenalty = 1 };
+// How the kinematic method's sweeps iterate (contact.solver): relaxed Jacobi (each pair's own
+// inverse mass, the relaxation factor), or accelerated (FISTA: projected Jacobi steps scaled by each
+// pair's Gershgorin row sum, with Nesterov's momentum between sweeps; docs/contact.md).
+enum ContactSolver : int { kSweepJacobi = 0, kSweepAccelerated = 1 };
 
 struct ContactParams {
   // cm: pairs within this distance are candidates; 0 = 0.5 x the shortest segment of the mesh the
@@ -68,6 +72,7 @@ struct ContactParams {
   int max_candidates = 8;   // candidate segments per node
   Real dt_fraction = 0.25;  // dt vote: closing speed * dt <= dt_fraction * segment length
   int method = kContactKinematic;
+  int solver = kSweepJacobi;  // kinematic: how the sweeps iterate (ContactSolver)
   Real penalty_scale = 1.0;    // penalty: K = scale * rho c^2 * L^2 / A of the master zone (x r in rz)
   Real penalty_damping = 0.5;  // penalty: the normal damping as a fraction of critical, 2 zeta sqrt(K m)
   Real penalty_dt_bound = 1.5;  // penalty: K <= (bound / (courant tau))^2 / W: sqrt(K W) dt <= bound (stable below 2)
@@ -120,6 +125,8 @@ class Contact : public NodeForceContributor {
   // the selected pairs compacted (enforce calls it; public only because CUDA's extended lambdas
   // cannot live in a private member function)
   void build_pairs();
+  // accelerated sweeps: each pair's Gershgorin row sum of the constraint matrix (public for CUDA)
+  void pair_row_sums();
 
  private:
   ContactParams p_;
@@ -173,6 +180,7 @@ class Contact : public NodeForceContributor {
     View1<int> first, slot, slave, active_nodes, count_scratch;
     View1<int> of_slot, ia, ib;
     View1<Real> xi, nx, ny, gs, gt, w, imp, kimp;
+    View1<Real> wg, pold;  // accelerated sweeps: the Gershgorin row sum, the last projected iterate
     int count = 0, num_active = 0;
   } pairs_;
   // Per boundary node its incidences (the pair; its weight: 1 as the slave, -(1 - xi) the segment's
@@ -195,6 +203,7 @@ class Contact : public NodeForceContributor {
     View1<Real> dux, duy, px, py, predx, predy;
     View1<Real> x0, y0, u0, v0, minv, ax, ay, u1, v1, ub, vb;
     View1<int> kind;
+    View1<Real> load;           // accelerated sweeps: each node's incidence weights over its mass
     View1<Real> spring_dt;      // penalty: each node's load (its selected pairs' weights over its mass)
     View1<Real> spring_dt_out;  // penalty: each node's smallest spring bound / sqrt(K W) this step
   } node_;

@@ -86,6 +86,25 @@ KOKKOS_INLINE_FUNCTION void incidence_impulse_sum(int i, const View1<int>& ioff,
   }
 }
 
+// The second half of a sweep: each listed boundary node's impulse sum (times sign: the rebound's
+// pull), kept in px/py when keep_sum, and its response to it in dux/duy.
+struct NodeSums {
+  View1<int> nodes, ioff, inc, kind;
+  View1<Real> iw, inx, iny, p, minv, rax, ray, px, py, dux, duy;
+  Real sign;
+  bool keep_sum;
+  KOKKOS_INLINE_FUNCTION void operator()(const int j) const {
+    const int i = nodes(j);
+    Real sx, sy;
+    incidence_impulse_sum(i, ioff, inc, iw, inx, iny, p, sx, sy);
+    sx *= sign, sy *= sign;
+    if (keep_sum) px(i) = sx, py(i) = sy;
+    Real rx, ry;
+    gathered_response(kind(i), minv(i), rax(i), ray(i), sx, sy, rx, ry);
+    dux(i) = rx, duy(i) = ry;
+  }
+};
+
 // One Jacobi sweep of n independent updates, f(k) returning update k's residual (at the iterate it
 // started from): the residuals' max when a tolerance asks for it (a reduction, exact, so the same on
 // any number of threads; on a GPU a host sync), else a plain launch and 0. The impulse sweeps and the

@@ -86,6 +86,7 @@ struct SlotTally {
 #undef CRUSH_TALLY_REDUCER
 }  // namespace
 
+
 void Contact::build_pairs() {
   const auto first = cand_.first, moff = cand_.master_off, mlist = cand_.master_list, sel = slots_.sel;
   const auto pc = pairs_.count_scratch, ic = inc_.count_scratch, pfirst = pairs_.first, ioff = inc_.off, act = pairs_.active_nodes;
@@ -154,6 +155,33 @@ void Contact::build_pairs() {
             inx(q) = nx(slot), iny(q) = ny(slot), ++q;
           }
         }
+      });
+}
+
+void Contact::pair_row_sums() {
+  // A bound on each row sum of |A|, A the pairs' coupling (the gap change of pair k per unit impulse
+  // of pair l: sum over the nodes they share of c_k c_l n_k . R n_l, c the incidence weight, R the
+  // node's response under its condition, |R| <= 1/m): per node its incidences' |c| over its mass,
+  // then per pair its nodes' loads times its own |c|. D - A is then diagonally dominant, so steps
+  // of 1/D never overshoot (the preconditioned Lipschitz constant is at most 1), whatever the pack.
+  const auto act = pairs_.active_nodes, ioff = inc_.off;
+  const auto iw = inc_.w;
+  const auto kind = node_.kind;
+  const auto minv = node_.minv, load = node_.load;
+  Kokkos::parallel_for(
+      "crush::contact_node_loads", RangePolicy(0, pairs_.num_active), KOKKOS_LAMBDA(const int j) {
+        const int i = act(j);
+        Real s = 0.0;
+        for (int q = ioff(i); q < ioff(i + 1); ++q) s += kmath::fabs(iw(q));
+        load(i) = kind(i) == kNodeHeld ? 0.0 : s * minv(i);
+      });
+  const auto pslave = pairs_.slave, pia = pairs_.ia, pib = pairs_.ib;
+  const auto pxi = pairs_.xi, wg = pairs_.wg, pold = pairs_.pold;
+  Kokkos::parallel_for(
+      "crush::contact_pair_row_sums", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) {
+        const Real e = pxi(k);
+        wg(k) = load(pslave(k)) + (1.0 - e) * load(pia(k)) + e * load(pib(k));
+        pold(k) = 0.0;
       });
 }
 
@@ -266,7 +294,9 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   //    The sweeps stream the selected pairs and the nodes in them alone (build_pairs); a node in no
   //    selected pair keeps the zero impulse it was given in 1.
   const int sweeps = pushing > 0 ? p_.iterations : 0;
+  const bool accel = p_.solver == kSweepAccelerated;
   if (sweeps > 0) build_pairs();
+  if (sweeps > 0 && accel) pair_row_sums();
   const auto pslot = pairs_.slot, pslave = pairs_.slave, ioff = inc_.off, inc = inc_.pair, act = pairs_.active_nodes;
   const auto iw = inc_.w, inx = inc_.nx, iny = inc_.ny;
   const auto pia = pairs_.ia, pib = pairs_.ib;
@@ -290,20 +320,49 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
     pimp(k) = p > 0.0 ? p : 0.0;
     return r;
   };
+  // accelerated (FISTA): the projected step from the extrapolated iterate y (what pimp holds and
+  // the node sums read), scaled by the row sum, then y = p + beta (p - p_last); the last sweep's
+  // beta is 0, so the impulses the forces take are the projected ones, never a pull
+  const auto wg = pairs_.wg, pold = pairs_.pold;
+  Real beta = 0.0;
+  const NodeSums node_sums_f{act, ioff, inc, kind, iw, inx, iny, pimp, minv, rax, ray, px, py, dux, duy, 1.0, true};
+  const int num_active = pairs_.num_active;
+  const auto node_sums = [&node_sums_f, num_active]() {
+    Kokkos::parallel_for("crush::contact_node_sums", zone_policy(num_active), node_sums_f);
+  };
+  Real tk = 1.0;
   for (int it = 0; it < sweeps; ++it) {
-    const Real moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update);
+    Real moved;
+    if (accel) {
+      const Real tn = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * tk * tk));
+      beta = it + 1 < sweeps ? (tk - 1.0) / tn : 0.0;
+      tk = tn;
+      const auto pair_update_accel = KOKKOS_LAMBDA(const int k)->Real {  // (beta: this sweep's, by value)
+        const int i = pslave(k), ia = pia(k), ib = pib(k);
+        const Real e = pxi(k);
+        const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
+                          (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
+        const Real gap = pgs(k) + dt * drel;
+        const Real y = pimp(k);
+        const Real r = y > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
+        Real p = y + (pgt(k) - gap) / (dt * wg(k));
+        p = p > 0.0 ? p : 0.0;
+        pimp(k) = p + beta * (p - pold(k));
+        pold(k) = p;
+        return r;
+      };
+      moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update_accel);
+    } else {
+      moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update);
+    }
     ++swept;
-    Kokkos::parallel_for(
-        "crush::contact_node_sums", zone_policy(pairs_.num_active), KOKKOS_LAMBDA(const int j) {
-          const int i = act(j);
-          Real sx, sy;
-          incidence_impulse_sum(i, ioff, inc, iw, inx, iny, pimp, sx, sy);
-          px(i) = sx, py(i) = sy;
-          Real rx, ry;
-          gathered_response(kind(i), minv(i), rax(i), ray(i), sx, sy, rx, ry);
-          dux(i) = rx, duy(i) = ry;
-        });
+    node_sums();
     if (tol > 0.0 && moved <= tol) break;
+  }
+  if (accel && beta != 0.0) {  // stopped early: the last projected iterate, not the extrapolated one
+    Kokkos::parallel_for(
+        "crush::contact_projected", RangePolicy(0, pairs_.count), KOKKOS_LAMBDA(const int k) { pimp(k) = pold(k); });
+    node_sums();
   }
   if (swept > 0) {
     stats_.sweeps += swept, ++stats_.sweep_steps;

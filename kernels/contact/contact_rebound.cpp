@@ -51,11 +51,14 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // released by its own stress (the release wave), never held. In pair order: the same sweeps.
   const auto reb = rebound_.pairs, bounce = rebound_.bounce;
   const int np = pairs_.count;
+  const bool accel = p_.solver == kSweepAccelerated;
+  const auto wg = pairs_.wg, kold = pairs_.pold;  // accelerated: the row sums, the last projected iterate
   int nreb = 0;
   Kokkos::parallel_scan(
       "crush::contact_rebound_pairs", RangePolicy(0, np), KOKKOS_LAMBDA(const int k, int& acc, const bool final) {
         const int i = pslave(k);
         kimp(k) = 0.0;
+        if (accel) kold(k) = 0.0;
         bool yes = pimp(k) > 0.0;
         if (yes) {
           const int a = pia(k), b = pib(k);
@@ -103,20 +106,50 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
     kimp(k) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
     return r;
   };
+  // accelerated: as the main sweeps (contact_enforce.cpp), the box [0, 2P] for the projection
+  Real beta = 0.0;
+  // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
+  const NodeSums rebound_f{rnodes, ioff, inc, kind, iw, inx, iny, kimp, minv, rax, ray, px, py, dux, duy, -1.0, false};
+  const auto rebound_sums = [&rebound_f, nrn]() {
+    Kokkos::parallel_for("crush::contact_rebound_sums", RangePolicy(0, nrn), rebound_f);
+  };
+  Real tk = 1.0;
   for (int it = 0; it < p_.iterations; ++it) {
-    const Real moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
+    Real moved;
+    if (accel) {
+      const Real tn = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * tk * tk));
+      beta = it + 1 < p_.iterations ? (tk - 1.0) / tn : 0.0;
+      tk = tn;
+      const auto rebound_update_accel = KOKKOS_LAMBDA(const int j)->Real {  // (beta: this sweep's)
+        const int k = reb(j), i = pslave(k);
+        const int ia = pia(k), ib = pib(k);
+        const Real e = pxi(k);
+        const Real vx = u1(i) + dux(i) - (1.0 - e) * (u1(ia) + dux(ia)) - e * (u1(ib) + dux(ib));
+        const Real vy = v1(i) + duy(i) - (1.0 - e) * (v1(ia) + duy(ia)) - e * (v1(ib) + duy(ib));
+        const Real vn = vx * pnx(k) + vy * pny(k), y = kimp(k);
+        const Real cap = 2.0 * pimp(k);
+        const Real r = dt * (vn > 0.0 ? (y < cap ? vn : 0.0) : (y > 0.0 ? -vn : 0.0));
+        Real kn = y + vn / wg(k);
+        kn = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
+        kimp(k) = kn + beta * (kn - kold(k));
+        kold(k) = kn;
+        return r;
+      };
+      moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update_accel);
+    } else {
+      moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
+    }
     ++swept;
-    Kokkos::parallel_for(
-        "crush::contact_rebound_sums", RangePolicy(0, nrn), KOKKOS_LAMBDA(const int j) {
-          const int i = rnodes(j);
-          Real sx, sy;  // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
-          incidence_impulse_sum(i, ioff, inc, iw, inx, iny, kimp, sx, sy);
-          sx = -sx, sy = -sy;
-          Real rx, ry;
-          gathered_response(kind(i), minv(i), rax(i), ray(i), sx, sy, rx, ry);
-          dux(i) = rx, duy(i) = ry;
-        });
+    rebound_sums();
     if (tol > 0.0 && moved <= tol) break;
+  }
+  if (accel && beta != 0.0) {  // stopped early: the last projected iterate
+    Kokkos::parallel_for(
+        "crush::contact_rebound_projected", RangePolicy(0, nreb), KOKKOS_LAMBDA(const int j) {
+          const int k = reb(j);
+          kimp(k) = kold(k);
+        });
+    rebound_sums();
   }
   stats_.rebound_sweeps += swept, ++stats_.rebound_steps;
   // (a node in no pair has no rebound: its velocity stays as it is)

@@ -224,6 +224,58 @@ time: {end: 1.0}
   }
 }
 
+// Two blocks whose faces do not match (3 zones against 11 along the interface), the second closing
+// on the first at a speed that grows along the face, with no force but the contact's, one step: each
+// slave node pushes on a segment whose nodes other pairs push too, so the pairs form a chain along
+// the face (information crosses one pair a Jacobi sweep). Returns the deepest overlap the sweeps
+// leave (the contact's own measure, on the predicted positions), as a fraction of the approach.
+double face_chain_overlap_left(int solver, int iterations) {
+  const std::string deck = R"(title: face chain
+mesh:
+  assembly:
+    pieces:
+      - {name: a, region: r, rectangle: {length: 0.002, height: 0.02, nx: 1, ny: 3}, placements: [{x: 0.001, y: 0.01}]}
+      - {name: b, region: r, rectangle: {length: 0.002, height: 0.015, nx: 1, ny: 11}, placements: [{x: 0.003, y: 0.01}]}
+materials:
+  m: {eos: {mie_gruneisen: {rho0: 2.0, c0: 0.2, s: 1.5, gamma0: 1.0}}}
+regions:
+  r: {material: m, rho: 2.0, p: 0.0}
+contact: {}
+time: {end: 1.0}
+)";
+  const double v = 1.0e-3, dt = 1.0e-3;
+  Problem P = build_problem(Deck::from_string(deck, "face chain"));
+  ContactParams cp = P.contact;
+  cp.solver = solver, cp.iterations = iterations;
+  auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.mesh.node_u);
+  auto hy = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.mesh.node_y);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.mesh.node_body);
+  for (size_t n = 0; n < hu.extent(0); ++n) hu(n) = hb(n) == 1 ? -v * (1.0 + 4.0 * hy(n) / 0.02) : 0.0;
+  Kokkos::deep_copy(P.mesh.node_u, hu);
+  Contact c(P.mesh, P.surface, cp);
+  Kokkos::deep_copy(P.mesh.node_fx, 0.0);
+  Kokkos::deep_copy(P.mesh.node_fy, 0.0);
+  c.apply(P.mesh, P.zs, dt);
+  EXPECT_GT(c.stats().active, 10) << "the face's pairs should push";
+  return c.stats().max_penetration / (dt * v);
+}
+
+TEST(ContactKernel, AcceleratedSweepsCloseAChainOfContactsInFewerSweepsThanJacobi) {
+  // measured (2026-12-24), overlap left / approach, Jacobi vs accelerated: 2 sweeps 0.62 / 0.21,
+  // 4 sweeps 0.11 / 0.011, 12 sweeps 0.0081 / 0.0079, 100 sweeps 0.0081 / 0.00051, 1000 sweeps
+  // 5e-4 / 0 (a slow mode both share up to ~50 sweeps, which the momentum then takes out)
+  const double jac4 = face_chain_overlap_left(kSweepJacobi, 4), acc4 = face_chain_overlap_left(kSweepAccelerated, 4);
+  EXPECT_GT(jac4, 0.05) << "4 Jacobi sweeps should not close the face: the test would not tell";
+  EXPECT_LT(acc4, 0.25 * jac4) << "accelerated " << acc4 << " vs Jacobi " << jac4;
+  EXPECT_LT(face_chain_overlap_left(kSweepAccelerated, 12), 0.02);
+  // the same constraint: given enough sweeps each closes every pair (the accelerated to round-off)
+  const double jac1000 = face_chain_overlap_left(kSweepJacobi, 1000);
+  const double acc1000 = face_chain_overlap_left(kSweepAccelerated, 1000);
+  EXPECT_LT(jac1000, 1e-3);
+  EXPECT_LT(acc1000, 1e-9);
+  EXPECT_LT(acc1000, 0.01 * jac1000);
+}
+
 // Two Kel-F blocks at +-0.005 cm/us, with the contact keys `sets`: while in contact the interface
 // is at rest at rho0 Us up; then they separate with reversed velocities. Returns the run directory.
 std::string symmetric_impact(const std::vector<std::string>& sets) {
@@ -376,6 +428,29 @@ TEST(ContactProblems, ReboundToleranceStopsOnlyTheReboundEarlyWithTheSameImpedan
   EXPECT_GE(contact_number(dir, "rebound_sweeps_mean"), 1.0);
   EXPECT_EQ(contact_number(dir, "sweeps_mean"), 12.0);
   EXPECT_LE(contact_number(dir, "work"), 0.0);  // the rebound only dissipates
+}
+
+TEST(ContactProblems, AcceleratedSweepsGiveTheSameImpedanceMatch) {
+  const std::string dir = impact_with("contact.solver=accelerated");
+  EXPECT_LE(contact_number(dir, "work"), 0.0);
+}
+
+TEST(ContactProblems, AcceleratedSweepsCompactTheGrainsWithTwoThirdsOfTheSweeps) {
+  // 8 + 8 accelerated sweeps against the default 12 + 12 Jacobi: the same energy budget, a
+  // dissipating contact, and an overlap no deeper (measured 2026-12-24: 0.76 um against 0.84 um)
+  const std::vector<std::string> sets = {"contact.solver=accelerated", "contact.iterations=8"};
+  const RunOut r = run_deck("verification/contact_grains.yaml", sets);
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  EXPECT_LT(std::fabs(r.result.energy_rel_change), 1e-12);
+  const std::string dir = run_dir("verification/contact_grains.yaml", sets);
+  EXPECT_LE(contact_number(dir, "work"), 0.0);
+  EXPECT_EQ(contact_number(dir, "sweeps_mean"), 8.0);
+  // (its own folder: the default run's belongs to the test above, which may run beside this one)
+  const std::vector<std::string> jsets = {"contact.solver=jacobi"};
+  const RunOut rj = run_deck("verification/contact_grains.yaml", jsets);
+  const std::string jac = run_dir("verification/contact_grains.yaml", jsets);
+  ASSERT_EQ(rj.result.exit_code, 0);
+  EXPECT_LE(contact_number(dir, "max_penetration_cm"), contact_number(jac, "max_penetration_cm"));
 }
 
 TEST(ContactProblems, GrainsCompactedBetweenPlatesFasterThanTheSnowplowBound) {
