@@ -26,7 +26,7 @@ namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: crush_phases pack N [CYCLES] [kinematic|penalty] [iterations=N sweep_tolerance=X relaxation=X]\n"
+               "usage: crush_phases pack N [CYCLES] [kinematic|penalty] [iterations=N sweep_tolerance=X relaxation=X accelerated=1]\n"
                "       crush_phases deck FILE CYCLES [key=value ...]\n");
   return 2;
 }
@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
       if (k == "iterations") params.iterations = static_cast<int>(v);
       else if (k == "sweep_tolerance") params.sweep_tolerance = v;
       else if (k == "relaxation") params.relaxation = v;
+      else if (k == "accelerated") params.solver = v != 0.0 ? crush::kSweepAccelerated : crush::kSweepJacobi;
       else return usage();
     }
     auto owned = std::make_unique<crush::Contact>(g.P.mesh, g.P.surface, params);
