@@ -70,12 +70,12 @@ void BM_Contact_Enforce(benchmark::State& st) {
 // The whole cycle with contact as its force contributor (its searches every contact.search_every = 4);
 // method: contact.method (the kinematic default, or the one-pass penalty); solver and iterations:
 // the kinematic sweeps' (0: the deck's)
-void cycle_contact_grains(benchmark::State& st, int method, int solver = crush::kSweepJacobi, int iterations = 0) {
+void cycle_contact_grains(benchmark::State& st, int method, int solver = -1, int iterations = 0) {
   GrainPack& g = grains(static_cast<int>(st.range(0)));
   crush::HydroCycle cycle;
   crush::ContactParams params = g.P.contact;
   params.method = method;
-  params.solver = solver;
+  if (solver >= 0) params.solver = solver;
   if (iterations > 0) params.iterations = iterations;
   auto owned = std::make_unique<crush::Contact>(g.P.mesh, g.P.surface, params);
   const crush::Contact* contact = owned.get();
@@ -106,9 +106,9 @@ void cycle_contact_grains(benchmark::State& st, int method, int solver = crush::
 }
 void BM_Cycle_ContactGrains(benchmark::State& st) { cycle_contact_grains(st, crush::kContactKinematic); }
 void BM_Cycle_ContactGrainsPenalty(benchmark::State& st) { cycle_contact_grains(st, crush::kContactPenalty); }
-// the accelerated sweeps at 8 + 8 (what reaches the 12 + 12 Jacobi sweeps' overlap on the grain decks)
-void BM_Cycle_ContactGrainsAccelerated8(benchmark::State& st) {
-  cycle_contact_grains(st, crush::kContactKinematic, crush::kSweepAccelerated, 8);
+// the relaxed Jacobi sweeps at 12 + 12 (the default before the accelerated solver's 8 + 8)
+void BM_Cycle_ContactGrainsJacobi12(benchmark::State& st) {
+  cycle_contact_grains(st, crush::kContactKinematic, crush::kSweepJacobi, 12);
 }
 
 }  // namespace
@@ -118,4 +118,4 @@ BENCHMARK(BM_Contact_Enforce)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMill
 // at least 3 s: the 10^4-grain cycle takes ~1 s, and a search falls on every 4th
 BENCHMARK(BM_Cycle_ContactGrains)->Arg(10)->Arg(32)->Arg(100)->MinTime(3.0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Cycle_ContactGrainsPenalty)->Arg(10)->Arg(32)->Arg(100)->MinTime(3.0)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Cycle_ContactGrainsAccelerated8)->Arg(10)->Arg(32)->Arg(100)->MinTime(3.0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Cycle_ContactGrainsJacobi12)->Arg(10)->Arg(32)->Arg(100)->MinTime(3.0)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -311,8 +311,11 @@ std::vector<KeySpec> build() {
                       "the diagonal of the nodes' velocity box), and a search also runs at once when a node has moved "
                       "half the margin since the last (a Verlet skin: no contact is missed). Default 4: bit-identical "
                       "results to every cycle on the grain compaction, 3.3x less search time"));
-  k.push_back(integer("contact.iterations", "12", 1, 1000,
-                      "relaxed Jacobi sweeps over the pairs per cycle, at most (fewer once converged: sweep_tolerance)"));
+  k.push_back(integer("contact.iterations", "8", 1, 1000,
+                      "sweeps over the pairs per cycle, at most, for the impulses and again for the rebound (fewer "
+                      "once converged: sweep_tolerance, rebound_tolerance). 8 with the accelerated solver leaves the "
+                      "grain decks' overlaps no deeper than 12 Jacobi sweeps did (the default before the accelerated "
+                      "solver; docs/contact.md)"));
   k.push_back(real("contact.sweep_tolerance", "", "0", 0, 1,
                    "the sweeps stop once every pair is within this fraction of the capture distance of its target "
                    "(a pushing pair's gap at its target, an idle one not short of it; the rebound has its own: "
@@ -326,11 +329,12 @@ std::vector<KeySpec> build() {
                    "more than this fraction of the capture distance in a step; 0 = always `iterations` sweeps, the "
                    "default: on the mesoscale case 1e-3 takes 3.4 rebound sweeps a step and 7% off the run but moves "
                    "the transmitted onset 0.08 us and the late overlaps (docs/contact.md)"));
-  k.push_back(choice("contact.solver", "jacobi|accelerated", "jacobi",
+  k.push_back(choice("contact.solver", "jacobi|accelerated", "accelerated",
                      "kinematic method: how its sweeps iterate. jacobi: relaxed Jacobi on each pair's own inverse "
                      "mass (relaxation); accelerated: projected steps on each pair's Gershgorin row sum with "
                      "Nesterov's momentum between sweeps (FISTA), which reaches a given residual in fewer sweeps "
-                     "on a dense pack (docs/contact.md)"));
+                     "(the default: 8 + 8 of them hold the mesoscale case's overlaps and onsets as 12 + 12 Jacobi "
+                     "sweeps did, 12% faster; docs/contact.md)"));
   k.push_back(real("contact.relaxation", "", "0.5", 0, 1,
                    "Jacobi relaxation (0.5 splits a contact seen from both bodies exactly in one sweep)", true));
   k.push_back(real("contact.recovery_speed", "cm/us", "0", 0, inf,

@@ -64,7 +64,7 @@ struct ContactParams {
   // packing selected other pairs)
   Real capture = 0.0;
   int search_every = 4;     // cycles between searches (the margin covers the motion in between)
-  int iterations = 12;      // Jacobi sweeps per cycle, at most
+  int iterations = 8;       // sweeps per cycle (the impulses', and the rebound's), at most
   Real sweep_tolerance = 0.0;  // sweeps stop once every pair is within this x capture of its target (0: never early)
   Real rebound_tolerance = 0.0;  // the rebound's sweeps likewise (its residual normal velocity x dt; 0: never early)
   Real relaxation = 0.5;    // Jacobi relaxation factor
@@ -72,7 +72,7 @@ struct ContactParams {
   int max_candidates = 8;   // candidate segments per node
   Real dt_fraction = 0.25;  // dt vote: closing speed * dt <= dt_fraction * segment length
   int method = kContactKinematic;
-  int solver = kSweepJacobi;  // kinematic: how the sweeps iterate (ContactSolver)
+  int solver = kSweepAccelerated;  // kinematic: how the sweeps iterate (ContactSolver)
   Real penalty_scale = 1.0;    // penalty: K = scale * rho c^2 * L^2 / A of the master zone (x r in rz)
   Real penalty_damping = 0.5;  // penalty: the normal damping as a fraction of critical, 2 zeta sqrt(K m)
   Real penalty_dt_bound = 1.5;  // penalty: K <= (bound / (courant tau))^2 / W: sqrt(K W) dt <= bound (stable below 2)

@@ -399,10 +399,11 @@ TEST(ContactProblems, PenaltyGivesTheSameImpedanceMatchInOnePass) {
 
 // The Kel-F/PMMA impact to 1.5 us with one contact key set: the impedance match, no overlap and an
 // exact energy balance, as every setting must keep; the run directory for its contact numbers.
-std::string impact_with(const std::string& key_value) {
+std::string impact_with(const std::vector<std::string>& keys) {
   double u_m, p_m;
   kelf_on_pmma(u_m, p_m);
-  const std::vector<std::string> sets = {"time.end=1.5", key_value};
+  std::vector<std::string> sets = {"time.end=1.5"};
+  sets.insert(sets.end(), keys.begin(), keys.end());
   const RunOut r = run_deck("verification/contact_impact.yaml", sets);
   EXPECT_EQ(r.result.exit_code, 0) << r.result.message;
   EXPECT_NEAR(median_between(r.gauges.t, r.gauges.u[0], 0.2, 1.5), u_m, 0.005 * u_m);
@@ -415,7 +416,7 @@ std::string impact_with(const std::string& key_value) {
 TEST(ContactProblems, SweepToleranceStopsEarlyWithTheSameImpedanceMatch) {
   // contact.sweep_tolerance > 0: the Jacobi sweeps stop once every pair is at its target; a planar
   // impact seen from both sides converges in one or two sweeps, not the 12 of iterations
-  const std::string dir = impact_with("contact.sweep_tolerance=1e-3");
+  const std::string dir = impact_with({"contact.sweep_tolerance=1e-3"});
   EXPECT_LT(contact_number(dir, "sweeps_mean"), 4.0);
   EXPECT_GE(contact_number(dir, "sweeps_mean"), 1.0);
 }
@@ -423,20 +424,21 @@ TEST(ContactProblems, SweepToleranceStopsEarlyWithTheSameImpedanceMatch) {
 TEST(ContactProblems, ReboundToleranceStopsOnlyTheReboundEarlyWithTheSameImpedanceMatch) {
   // contact.rebound_tolerance > 0: the rebound's sweeps stop once no bouncing pair's residual
   // normal velocity would move its gap by more than that in a step; the impulse sweeps keep theirs
-  const std::string dir = impact_with("contact.rebound_tolerance=1e-3");
+  const std::string dir = impact_with({"contact.rebound_tolerance=1e-3"});
   EXPECT_LT(contact_number(dir, "rebound_sweeps_mean"), 6.0);
   EXPECT_GE(contact_number(dir, "rebound_sweeps_mean"), 1.0);
-  EXPECT_EQ(contact_number(dir, "sweeps_mean"), 12.0);
+  EXPECT_EQ(contact_number(dir, "sweeps_mean"), static_cast<double>(ContactParams{}.iterations));
   EXPECT_LE(contact_number(dir, "work"), 0.0);  // the rebound only dissipates
 }
 
-TEST(ContactProblems, AcceleratedSweepsGiveTheSameImpedanceMatch) {
-  const std::string dir = impact_with("contact.solver=accelerated");
+TEST(ContactProblems, JacobiSweepsGiveTheSameImpedanceMatch) {
+  // the other solver (the default before the accelerated one), at its 12 sweeps
+  const std::string dir = impact_with({"contact.solver=jacobi", "contact.iterations=12"});
   EXPECT_LE(contact_number(dir, "work"), 0.0);
 }
 
 TEST(ContactProblems, AcceleratedSweepsCompactTheGrainsWithTwoThirdsOfTheSweeps) {
-  // 8 + 8 accelerated sweeps against the default 12 + 12 Jacobi: the same energy budget, a
+  // 8 + 8 accelerated sweeps (the default) against 12 + 12 Jacobi (the default before): the same energy budget, a
   // dissipating contact, and an overlap no deeper (measured 2026-12-24: 0.76 um against 0.84 um)
   const std::vector<std::string> sets = {"contact.solver=accelerated", "contact.iterations=8"};
   const RunOut r = run_deck("verification/contact_grains.yaml", sets);
@@ -446,7 +448,7 @@ TEST(ContactProblems, AcceleratedSweepsCompactTheGrainsWithTwoThirdsOfTheSweeps)
   EXPECT_LE(contact_number(dir, "work"), 0.0);
   EXPECT_EQ(contact_number(dir, "sweeps_mean"), 8.0);
   // (its own folder: the default run's belongs to the test above, which may run beside this one)
-  const std::vector<std::string> jsets = {"contact.solver=jacobi"};
+  const std::vector<std::string> jsets = {"contact.solver=jacobi", "contact.iterations=12"};
   const RunOut rj = run_deck("verification/contact_grains.yaml", jsets);
   const std::string jac = run_dir("verification/contact_grains.yaml", jsets);
   ASSERT_EQ(rj.result.exit_code, 0);
