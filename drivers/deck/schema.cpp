@@ -320,7 +320,7 @@ std::vector<KeySpec> build() {
                    "the sweeps stop once every pair is within this fraction of the capture distance of its target "
                    "(a pushing pair's gap at its target, an idle one not short of it; the rebound has its own: "
                    "rebound_tolerance); 0 = always `iterations` sweeps (the results before it existed, bit for "
-                   "bit), the default: measured on the mesoscale case (12 us), 1e-3 stops the rebound after ~3.6 "
+                   "bit), the default: measured with the Jacobi sweeps on the mesoscale case (12 us, 3 x 3, 2026-12-21), 1e-3 stops the rebound after ~3.6 "
                    "sweeps but the Jacobi sweeps still need all 12 on average (11.4) and a node sinks 6.5 um into "
                    "a grain by 12 us (0.12 um with 12 sweeps); 1e-4 keeps the overlap (0.13 um) and saves nothing "
                    "(12 and 8 sweeps)"));
@@ -346,8 +346,8 @@ std::vector<KeySpec> build() {
   k.push_back(real("contact.dt_fraction", "", "0.25", 0, 1,
                    "contact dt vote: no pair closes more than this fraction of its segment in one step", true));
   k.push_back(choice("contact.method", "kinematic|penalty", "kinematic",
-                     "kinematic: impulses that put each pair at its target gap on the predicted positions, relaxed "
-                     "Jacobi sweeps (iterations) and a rebound pass; penalty: one pass, a damped spring per "
+                     "kinematic: impulses that put each pair at its target gap on the predicted positions, sweeps "
+                     "(solver, iterations) and a rebound pass; penalty: one pass, a damped spring per "
                      "overlapping pair no stiffer than the master zone (penalty_scale, penalty_damping; docs/contact.md)"));
   k.push_back(real("contact.penalty_scale", "", "1.0", 0, 1,
                    "penalty stiffness K = scale * rho c^2 * L^2 / A of the master zone (segment length L, zone area A): "

@@ -19,9 +19,10 @@
 // apart, and never pulls (tension releases). With recovery_speed > 0 an overlap the Jacobi sweeps
 // left behind is taken out at that speed (a speed, not a fraction: a fraction per step would fling
 // nodes out of a deep overlap at its depth over dt), so it cannot ratchet up over thousands of
-// cycles in a dense pack; the work that does (positive, small) is in the contact work. Pairs are coupled by a fixed number of relaxed Jacobi sweeps (every
+// cycles in a dense pack; the work that does (positive, small) is in the contact work. Pairs are coupled by a fixed number of sweeps (every
 // pair from the same iterate, sums per node through a sorted CSR), so the result is the same on any
-// number of threads. The impulse enters as node forces 2P/dt n (u changes by 2P/m, the positions'
+// number of threads: accelerated (FISTA on each pair's Gershgorin row sum, the default) or relaxed
+// Jacobi (contact.solver). The impulse enters as node forces 2P/dt n (u changes by 2P/m, the positions'
 // ubar by P/m), equal and opposite with the segment's shape weights (1 - xi, xi): linear momentum
 // exactly, and the compatible energy identity still holds, so the work the contact does,
 // dt sum F.ubar, is exact; it is -P g0 per pair, never positive.
