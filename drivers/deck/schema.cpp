@@ -324,11 +324,12 @@ std::vector<KeySpec> build() {
                    "sweeps but the Jacobi sweeps still need all 12 on average (11.4) and a node sinks 6.5 um into "
                    "a grain by 12 us (0.12 um with 12 sweeps); 1e-4 keeps the overlap (0.13 um) and saves nothing "
                    "(12 and 8 sweeps)"));
-  k.push_back(real("contact.rebound_tolerance", "", "0", 0, 1,
+  k.push_back(real("contact.rebound_tolerance", "", "1e-3", 0, 1,
                    "the rebound's sweeps stop once no bouncing pair's residual normal velocity would move its gap by "
-                   "more than this fraction of the capture distance in a step; 0 = always `iterations` sweeps, the "
-                   "default: on the mesoscale case 1e-3 takes 3.4 rebound sweeps a step and 7% off the run but moves "
-                   "the transmitted onset 0.08 us and the late overlaps (docs/contact.md)"));
+                   "more than this fraction of the capture distance in a step; 0 = always `iterations` sweeps. "
+                   "Default 1e-3: with the accelerated sweeps the mesoscale case takes 3.5 rebound sweeps a step, "
+                   "as many cycles and no deeper overlap, 11% faster (with the Jacobi sweeps it cost cycles and "
+                   "moved the transmitted onset 0.08 us; docs/contact.md)"));
   k.push_back(choice("contact.solver", "jacobi|accelerated", "accelerated",
                      "kinematic method: how its sweeps iterate. jacobi: relaxed Jacobi on each pair's own inverse "
                      "mass (relaxation); accelerated: projected steps on each pair's Gershgorin row sum with "

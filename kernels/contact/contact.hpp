@@ -67,7 +67,7 @@ struct ContactParams {
   int search_every = 4;     // cycles between searches (the margin covers the motion in between)
   int iterations = 8;       // sweeps per cycle (the impulses', and the rebound's), at most
   Real sweep_tolerance = 0.0;  // sweeps stop once every pair is within this x capture of its target (0: never early)
-  Real rebound_tolerance = 0.0;  // the rebound's sweeps likewise (its residual normal velocity x dt; 0: never early)
+  Real rebound_tolerance = 1.0e-3;  // the rebound's sweeps likewise (its residual normal velocity x dt; 0: never early)
   Real relaxation = 0.5;    // Jacobi relaxation factor
   Real recovery_speed = 0.0;  // cm/us: how fast an overlap left at a step's start is taken out
   int max_candidates = 8;   // candidate segments per node

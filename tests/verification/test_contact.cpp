@@ -433,7 +433,7 @@ TEST(ContactProblems, ReboundToleranceStopsOnlyTheReboundEarlyWithTheSameImpedan
 
 TEST(ContactProblems, JacobiSweepsGiveTheSameImpedanceMatch) {
   // the other solver (the default before the accelerated one), at its 12 sweeps
-  const std::string dir = impact_with({"contact.solver=jacobi", "contact.iterations=12"});
+  const std::string dir = impact_with({"contact.solver=jacobi", "contact.iterations=12", "contact.rebound_tolerance=0"});
   EXPECT_LE(contact_number(dir, "work"), 0.0);
 }
 
@@ -448,7 +448,7 @@ TEST(ContactProblems, AcceleratedSweepsCompactTheGrainsWithTwoThirdsOfTheSweeps)
   EXPECT_LE(contact_number(dir, "work"), 0.0);
   EXPECT_EQ(contact_number(dir, "sweeps_mean"), 8.0);
   // (its own folder: the default run's belongs to the test above, which may run beside this one)
-  const std::vector<std::string> jsets = {"contact.solver=jacobi", "contact.iterations=12"};
+  const std::vector<std::string> jsets = {"contact.solver=jacobi", "contact.iterations=12", "contact.rebound_tolerance=0"};
   const RunOut rj = run_deck("verification/contact_grains.yaml", jsets);
   const std::string jac = run_dir("verification/contact_grains.yaml", jsets);
   ASSERT_EQ(rj.result.exit_code, 0);
