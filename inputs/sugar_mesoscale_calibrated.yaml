@@ -11,7 +11,7 @@
 # The fit at these values, the mean of seeds 1-3 to 9.5 us: input onset 2.59 us (+0.73 sigma),
 # transmitted onset 7.18 us (+1.39), interval 4.59 us (+1.33), plateau 134 m/s (-1.02); chi2 5.30
 # for 4 residuals and 2 parameters. The calibration's runs used the contact's Jacobi sweeps (12 + 12,
-# the default then); the accelerated default since moves seed 1's line onsets by <= 0.006 us and its
+# the default then); the accelerated default since (with the rebound's stop) moves seed 1's line onsets by <= 0.031 us and its
 # transmitted plateau by 0.8 m/s (docs/contact.md), far inside the targets' sigma.
 # Otherwise identical to sugar_mesoscale.yaml:
 # The sugar mesoscale case (Seo, Luscher & Daphalapurkar, ../shared/paper, Figs. 2c, 2e, 5 and
