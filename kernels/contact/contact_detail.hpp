@@ -1,6 +1,7 @@
 // crush: what the contact's phases share inside kernels/contact/ (not a public interface): the dt
 // vote's deterministic reduction, the incidence sums through the CSR, one Jacobi sweep.
 #pragma once
+#include <cmath>
 #include <string>
 
 #include "contact/contact.hpp"
@@ -85,6 +86,18 @@ KOKKOS_INLINE_FUNCTION void incidence_impulse_sum(int i, const View1<int>& ioff,
     sx += wp * inx(q), sy += wp * iny(q);
   }
 }
+
+// Nesterov's momentum schedule of the accelerated sweeps (FISTA): t_{k+1} = (1 + sqrt(1 + 4 t_k^2)) / 2,
+// beta_k = (t_k - 1) / t_{k+1}; 0 on the last sweep, so that its iterate is the projected one.
+struct Momentum {
+  Real t = 1.0;
+  Real next(bool last) {
+    const Real tn = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * t * t));
+    const Real beta = last ? 0.0 : (t - 1.0) / tn;
+    t = tn;
+    return beta;
+  }
+};
 
 // The second half of a sweep: each listed boundary node's impulse sum (times sign: the rebound's
 // pull), kept in px/py when keep_sum, and its response to it in dux/duy.

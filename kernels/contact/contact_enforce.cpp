@@ -307,54 +307,43 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   // max is exact, so the number of sweeps is the same on any number of threads)
   const Real tol = p_.sweep_tolerance * capture_;
   int swept = 0;
-  // one pair's update; returns the iterate's residual (a pushing pair off its target, or an idle
-  // one short of it)
-  const auto pair_update = KOKKOS_LAMBDA(const int k)->Real {
-    const int i = pslave(k), ia = pia(k), ib = pib(k);
-    const Real e = pxi(k);
-    const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
-                      (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
-    const Real gap = pgs(k) + dt * drel;
-    const Real r = pimp(k) > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
-    const Real p = pimp(k) + omega * (pgt(k) - gap) / (dt * pw(k));
-    pimp(k) = p > 0.0 ? p : 0.0;
-    return r;
-  };
-  // accelerated (FISTA): the projected step from the extrapolated iterate y (what pimp holds and
-  // the node sums read), scaled by the row sum, then y = p + beta (p - p_last); the last sweep's
-  // beta is 0, so the impulses the forces take are the projected ones, never a pull
-  const auto wg = pairs_.wg, pold = pairs_.pold;
-  Real beta = 0.0;
+  // one pair's update from the iterate y that pimp holds (and the node sums read): the step to its
+  // target, scaled by c / d, projected on p >= 0; returns y's residual (a pushing pair off its
+  // target, or an idle one short of it). Jacobi: c the relaxation, d the pair's own inverse mass,
+  // and p is the next iterate. Accelerated (FISTA): c = 1, d the row sum, and the next iterate is
+  // extrapolated, y = p + beta (p - p_last); the last sweep's beta is 0, so the impulses the forces
+  // take are the projected ones, never a pull.
+  const auto pold = pairs_.pold;
+  const auto pd = accel ? pairs_.wg : pw;
+  const Real c = accel ? 1.0 : omega;
   const NodeSums node_sums_f{act, ioff, inc, kind, iw, inx, iny, pimp, minv, rax, ray, px, py, dux, duy, 1.0, true};
   const int num_active = pairs_.num_active;
   const auto node_sums = [&node_sums_f, num_active]() {
     Kokkos::parallel_for("crush::contact_node_sums", zone_policy(num_active), node_sums_f);
   };
-  Real tk = 1.0;
+  Momentum momentum;
+  Real beta = 0.0;
   for (int it = 0; it < sweeps; ++it) {
-    Real moved;
-    if (accel) {
-      const Real tn = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * tk * tk));
-      beta = it + 1 < sweeps ? (tk - 1.0) / tn : 0.0;
-      tk = tn;
-      const auto pair_update_accel = KOKKOS_LAMBDA(const int k)->Real {  // (beta: this sweep's, by value)
-        const int i = pslave(k), ia = pia(k), ib = pib(k);
-        const Real e = pxi(k);
-        const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
-                          (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
-        const Real gap = pgs(k) + dt * drel;
-        const Real y = pimp(k);
-        const Real r = y > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
-        Real p = y + (pgt(k) - gap) / (dt * wg(k));
-        p = p > 0.0 ? p : 0.0;
+    beta = accel ? momentum.next(it + 1 == sweeps) : 0.0;
+    const auto pair_update = KOKKOS_LAMBDA(const int k)->Real {  // (beta: this sweep's, by value)
+      const int i = pslave(k), ia = pia(k), ib = pib(k);
+      const Real e = pxi(k);
+      const Real drel = (dux(i) - (1.0 - e) * dux(ia) - e * dux(ib)) * pnx(k) +
+                        (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
+      const Real gap = pgs(k) + dt * drel;
+      const Real y = pimp(k);
+      const Real r = y > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
+      Real p = y + c * (pgt(k) - gap) / (dt * pd(k));
+      p = p > 0.0 ? p : 0.0;
+      if (accel) {
         pimp(k) = p + beta * (p - pold(k));
         pold(k) = p;
-        return r;
-      };
-      moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update_accel);
-    } else {
-      moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update);
-    }
+      } else {
+        pimp(k) = p;
+      }
+      return r;
+    };
+    const Real moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update);
     ++swept;
     node_sums();
     if (tol > 0.0 && moved <= tol) break;

@@ -91,54 +91,41 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   // than tol in a step
   const Real tol = p_.rebound_tolerance * capture_;
   int swept = 0;
-  // one bouncing pair's update; returns its residual (a separating pair not yet at its cap, or one
-  // held back that is closing)
-  const auto rebound_update = KOKKOS_LAMBDA(const int j)->Real {
-    const int k = reb(j), i = pslave(k);
-    const int ia = pia(k), ib = pib(k);
-    const Real e = pxi(k);
-    const Real vx = u1(i) + dux(i) - (1.0 - e) * (u1(ia) + dux(ia)) - e * (u1(ib) + dux(ib));
-    const Real vy = v1(i) + duy(i) - (1.0 - e) * (v1(ia) + duy(ia)) - e * (v1(ib) + duy(ib));
-    const Real vn = vx * pnx(k) + vy * pny(k), k0 = kimp(k);
-    const Real cap = 2.0 * pimp(k);
-    const Real r = dt * (vn > 0.0 ? (k0 < cap ? vn : 0.0) : (k0 > 0.0 ? -vn : 0.0));
-    const Real kn = k0 + omega * vn / pw(k);
-    kimp(k) = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
-    return r;
-  };
-  // accelerated: as the main sweeps (contact_enforce.cpp), the box [0, 2P] for the projection
-  Real beta = 0.0;
+  // one bouncing pair's update from the iterate kimp holds, in the box [0, 2P], as the impulse
+  // sweeps' (contact_enforce.cpp: c / d the relaxation over the pair's inverse mass for Jacobi, 1
+  // over the row sum with the momentum for the accelerated sweeps); returns its residual (a
+  // separating pair not yet at its cap, or one held back that is closing)
+  const auto pd = accel ? wg : pw;
+  const Real c = accel ? 1.0 : omega;
   // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
   const NodeSums rebound_f{rnodes, ioff, inc, kind, iw, inx, iny, kimp, minv, rax, ray, px, py, dux, duy, -1.0, false};
   const auto rebound_sums = [&rebound_f, nrn]() {
     Kokkos::parallel_for("crush::contact_rebound_sums", RangePolicy(0, nrn), rebound_f);
   };
-  Real tk = 1.0;
+  Momentum momentum;
+  Real beta = 0.0;
   for (int it = 0; it < p_.iterations; ++it) {
-    Real moved;
-    if (accel) {
-      const Real tn = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * tk * tk));
-      beta = it + 1 < p_.iterations ? (tk - 1.0) / tn : 0.0;
-      tk = tn;
-      const auto rebound_update_accel = KOKKOS_LAMBDA(const int j)->Real {  // (beta: this sweep's)
-        const int k = reb(j), i = pslave(k);
-        const int ia = pia(k), ib = pib(k);
-        const Real e = pxi(k);
-        const Real vx = u1(i) + dux(i) - (1.0 - e) * (u1(ia) + dux(ia)) - e * (u1(ib) + dux(ib));
-        const Real vy = v1(i) + duy(i) - (1.0 - e) * (v1(ia) + duy(ia)) - e * (v1(ib) + duy(ib));
-        const Real vn = vx * pnx(k) + vy * pny(k), y = kimp(k);
-        const Real cap = 2.0 * pimp(k);
-        const Real r = dt * (vn > 0.0 ? (y < cap ? vn : 0.0) : (y > 0.0 ? -vn : 0.0));
-        Real kn = y + vn / wg(k);
-        kn = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
+    beta = accel ? momentum.next(it + 1 == p_.iterations) : 0.0;
+    const auto rebound_update = KOKKOS_LAMBDA(const int j)->Real {  // (beta: this sweep's, by value)
+      const int k = reb(j), i = pslave(k);
+      const int ia = pia(k), ib = pib(k);
+      const Real e = pxi(k);
+      const Real vx = u1(i) + dux(i) - (1.0 - e) * (u1(ia) + dux(ia)) - e * (u1(ib) + dux(ib));
+      const Real vy = v1(i) + duy(i) - (1.0 - e) * (v1(ia) + duy(ia)) - e * (v1(ib) + duy(ib));
+      const Real vn = vx * pnx(k) + vy * pny(k), y = kimp(k);
+      const Real cap = 2.0 * pimp(k);
+      const Real r = dt * (vn > 0.0 ? (y < cap ? vn : 0.0) : (y > 0.0 ? -vn : 0.0));
+      Real kn = y + c * vn / pd(k);
+      kn = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
+      if (accel) {
         kimp(k) = kn + beta * (kn - kold(k));
         kold(k) = kn;
-        return r;
-      };
-      moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update_accel);
-    } else {
-      moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
-    }
+      } else {
+        kimp(k) = kn;
+      }
+      return r;
+    };
+    const Real moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
     ++swept;
     rebound_sums();
     if (tol > 0.0 && moved <= tol) break;
