@@ -10,11 +10,7 @@
 
 namespace crush_bench {
 
-GrainPack& grains(int n) {
-  // never destroyed: its Views must not outlive Kokkos::finalize (the other fixtures do the same)
-  static auto* cache = new std::map<int, std::unique_ptr<GrainPack>>;
-  auto& g = (*cache)[n];
-  if (g) return *g;
+std::string dense_pack_deck(int n) {
   const double side = 0.012, pitch = side * (1.0 + 1e-9);  // touching: every neighbour pair pushes
   const double span = pitch * n, wall = 0.1 * side;  // the pack's extent; the walls: one grain zone thick
   auto num = [](double v) {  // every digit (std::to_string keeps 6 decimals: the gaps would vanish)
@@ -68,6 +64,15 @@ regions:
 contact: {}
 time: {end: 1.0}
 )";
+  return d;
+}
+
+GrainPack& grains(int n) {
+  // never destroyed: its Views must not outlive Kokkos::finalize (the other fixtures do the same)
+  static auto* cache = new std::map<int, std::unique_ptr<GrainPack>>;
+  auto& g = (*cache)[n];
+  if (g) return *g;
+  const std::string d = dense_pack_deck(n);
   g = std::make_unique<GrainPack>();
   g->P = crush::build_problem(crush::Deck::from_string(d, "bench_contact_grains"));
   g->contact = std::make_unique<crush::Contact>(g->P.mesh, g->P.surface, g->P.contact);

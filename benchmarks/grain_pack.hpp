@@ -5,6 +5,7 @@
 // whatever n, so rates compare across 10^2, ~10^3 (32^2) and 10^4 grains.
 #pragma once
 #include <memory>
+#include <string>
 
 #include "contact/contact.hpp"
 #include "setup/problem.hpp"
@@ -16,6 +17,9 @@ struct GrainPack {
   std::unique_ptr<crush::Contact> contact;
   double dt = 0.0;
 };
+
+// the pack's deck text (crush_phases pack-deck N prints it: a whole run of the pack, over ranks too)
+std::string dense_pack_deck(int n);
 
 // the pack of n x n grains, built once per n and kept (its Views are never destroyed: they must not
 // outlive Kokkos::finalize), after 10 warm-up cycles so the grains press on each other

@@ -27,7 +27,8 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: crush_phases pack N [CYCLES] [kinematic|penalty] [iterations=N sweep_tolerance=X relaxation=X accelerated=1]\n"
-               "       crush_phases deck FILE CYCLES [key=value ...]\n");
+               "       crush_phases deck FILE CYCLES [key=value ...]\n"
+               "       crush_phases pack-deck N   (the pack's deck on stdout: a whole run of it, over ranks too)\n");
   return 2;
 }
 
@@ -56,6 +57,12 @@ void report(const char* what, long long cycles, double wall, long long zones) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "pack-deck") {  // the deck only, before Kokkos (which prints)
+    const int n = std::atoi(argv[2]);
+    if (n < 1) return usage();
+    std::fputs(crush_bench::dense_pack_deck(n).c_str(), stdout);
+    return 0;
+  }
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) return usage();
   const std::string mode = argv[1];
