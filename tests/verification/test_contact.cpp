@@ -171,13 +171,22 @@ TEST(OverlapCheck, WorkIsLinearWhateverTheZoneSizes) {
   EXPECT_GT(r.centres_inside, 0);
 }
 
+// the kernel tests' bodies: one solid, every body in contact with every other, one step's deck
+const std::string kOneSolidInContact = R"(materials:
+  m: {eos: {mie_gruneisen: {rho0: 2.0, c0: 0.2, s: 1.5, gamma0: 1.0}}}
+regions:
+  r: {material: m, rho: 2.0, p: 0.0}
+contact: {}
+time: {end: 1.0}
+)";
+
 TEST(ContactKernel, RecoverySpeedTakesAnOverlapOutAtThatSpeedNeverBeyondTouching) {
   // Two blocks at rest, the second's face moved into the first by d0, one step with no force but the
   // contact's: the pair's target is min(g0 + recovery_speed dt, 0), so the overlap left after the
   // step is d0 - recovery_speed dt (0: kept as it was, never grown), and never a gap (a node is not
   // pushed apart from what it overlapped). Seen from both bodies (the symmetric two-pass, relaxation
   // 0.5), the Jacobi sweeps meet the target exactly; momentum stays zero.
-  const std::string deck = R"(title: recovery
+  const std::string deck = std::string(R"(title: recovery
 mesh:
   blocks:
     height: 0.01
@@ -185,13 +194,7 @@ mesh:
     stack:
       - {name: a, region: r, length: 0.01, nx: 2, body: 0}
       - {name: b, region: r, length: 0.01, nx: 2, body: 1}
-materials:
-  m: {eos: {mie_gruneisen: {rho0: 2.0, c0: 0.2, s: 1.5, gamma0: 1.0}}}
-regions:
-  r: {material: m, rho: 2.0, p: 0.0}
-contact: {}
-time: {end: 1.0}
-)";
+)") + kOneSolidInContact;
   const double d0 = 1.0e-4, dt = 1.0e-3;
   for (const double ratio : {0.0, 0.25, 0.5, 2.0}) {  // recovery_speed dt / d0
     Problem P = build_problem(Deck::from_string(deck, "recovery"));
@@ -230,19 +233,13 @@ time: {end: 1.0}
 // the face (information crosses one pair a Jacobi sweep). Returns the deepest overlap the sweeps
 // leave (the contact's own measure, on the predicted positions), as a fraction of the approach.
 double face_chain_overlap_left(int solver, int iterations) {
-  const std::string deck = R"(title: face chain
+  const std::string deck = std::string(R"(title: face chain
 mesh:
   assembly:
     pieces:
       - {name: a, region: r, rectangle: {length: 0.002, height: 0.02, nx: 1, ny: 3}, placements: [{x: 0.001, y: 0.01}]}
       - {name: b, region: r, rectangle: {length: 0.002, height: 0.015, nx: 1, ny: 11}, placements: [{x: 0.003, y: 0.01}]}
-materials:
-  m: {eos: {mie_gruneisen: {rho0: 2.0, c0: 0.2, s: 1.5, gamma0: 1.0}}}
-regions:
-  r: {material: m, rho: 2.0, p: 0.0}
-contact: {}
-time: {end: 1.0}
-)";
+)") + kOneSolidInContact;
   const double v = 1.0e-3, dt = 1.0e-3;
   Problem P = build_problem(Deck::from_string(deck, "face chain"));
   ContactParams cp = P.contact;
