@@ -372,15 +372,7 @@ int check_problem(const RunArgs& a, Problem& P) {
                     std::to_string(v0.id));
   std::printf("%s: ok (%d zones, %d nodes)\n", a.deck_file.c_str(), P.mesh.num_zones, P.mesh.num_nodes);
   if (a.ranks > 0) {  // the domain decomposition a run over that many ranks would use
-    auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_x);
-    auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_y);
-    auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
-    auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_body);
-    std::vector<double> x(hx.data(), hx.data() + hx.extent(0)), y(hy.data(), hy.data() + hy.extent(0));
-    std::vector<int> zn(4 * static_cast<size_t>(P.mesh.num_zones)), zb(hb.data(), hb.data() + hb.extent(0));
-    for (int z = 0; z < P.mesh.num_zones; ++z)
-      for (int k = 0; k < 4; ++k) zn[4 * z + k] = hz(z, k);
-    const Partition part = partition_mesh(x, y, zn, zb, P.mesh.num_bodies, a.ranks, ghost_layers(P));
+    const Partition part = partition_of(P, a.ranks);
     std::fputs(partition_table(part).c_str(), stdout);
   }
   return 0;

@@ -70,6 +70,16 @@ long long max_all(long long v) {
   MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
   return r;
 }
+void max_all(std::vector<double>& v) {
+  if (!g_init || v.empty()) return;
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+}
+long long sum_all(long long v) {
+  if (!g_init) return v;
+  long long r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return r;
+}
 double sum_all(double v) {
   if (!g_init) return v;
   std::vector<double> all = allgather(std::vector<double>{v});
@@ -117,6 +127,8 @@ void exchange(const std::vector<int>& peers, const std::vector<std::vector<doubl
 }
 #else
 long long max_all(long long v) { return v; }
+void max_all(std::vector<double>&) {}
+long long sum_all(long long v) { return v; }
 double sum_all(double v) { return v; }
 std::vector<double> allgather(const std::vector<double>& mine) { return mine; }
 std::vector<std::int64_t> allgather(const std::vector<std::int64_t>& mine) { return mine; }

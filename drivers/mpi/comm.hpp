@@ -25,6 +25,8 @@ bool built_with_mpi();
 // The largest / the sum over ranks (sum: added in rank order on rank 0, then broadcast: the same
 // on every rank).
 long long max_all(long long v);
+void max_all(std::vector<double>& v);  // each entry its largest over the ranks, in place
+long long sum_all(long long v);        // exact
 double sum_all(double v);
 // every rank's n values, rank after rank (the same result on every rank)
 std::vector<double> allgather(const std::vector<double>& mine);

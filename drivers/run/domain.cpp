@@ -1,9 +1,13 @@
 #include "run/domain.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <chrono>
 #include <map>
 #include <type_traits>
+#include <unordered_map>
 
 #include "core/ordered_sum.hpp"
 #include "mpi/comm.hpp"
@@ -18,7 +22,15 @@ std::string distributed_unsupported(const Problem& G) {
 
 int ghost_layers(const Problem& G) { return G.hp.viscosity == kViscosityEdge ? 2 : 1; }
 
-Domain make_domain(const Problem& G) {
+std::vector<double> partition_segments(const Problem& G) {
+  if (!G.contact_on) return {};
+  std::vector<double> c(G.mesh.num_zones, 0.0);
+  auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), G.surface.seg_zone);
+  for (int k = 0; k < G.surface.num_segments; ++k) c[hz(k)] += 1.0;
+  return c;
+}
+
+Partition partition_of(const Problem& G, int ranks) {
   const Mesh& m = G.mesh;
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_x);
   auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), m.node_y);
@@ -28,12 +40,22 @@ Domain make_domain(const Problem& G) {
   std::vector<int> zn(4 * static_cast<size_t>(m.num_zones)), zb(hb.data(), hb.data() + m.num_zones);
   for (int z = 0; z < m.num_zones; ++z)
     for (int k = 0; k < 4; ++k) zn[4 * z + k] = hz(z, k);
+  return partition_mesh(x, y, zn, zb, m.num_bodies, ranks, ghost_layers(G), partition_segments(G));
+}
+
+Domain make_domain(const Problem& G) {
+  const Mesh& m = G.mesh;
+  auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), m.zone_nodes);
+  std::vector<int> zn(4 * static_cast<size_t>(m.num_zones));
+  for (int z = 0; z < m.num_zones; ++z)
+    for (int k = 0; k < 4; ++k) zn[4 * z + k] = hz(z, k);
   // the edge viscosity's limiter reads the nodes beyond each edge: a second layer holds them
   const int layers = ghost_layers(G);
-  const Partition p = partition_mesh(x, y, zn, zb, m.num_bodies, comm::size(), layers);
+  const Partition p = partition_of(G, comm::size());
   Domain d;
   d.part = std::move(rank_meshes(p, zn, layers)[comm::rank()]);
   d.rz = G.hp.geometry == kRz;
+  d.node_rank = p.node_rank;
   for (size_t i = 0; i < d.part.nodes.size(); ++i)
     if (d.part.node_owned[i]) d.owned_nodes.push_back(static_cast<int>(i));
   for (size_t i = 0; i < d.part.zones.size(); ++i)
@@ -307,67 +329,371 @@ void gather_gauge_nodes(const Problem& L, const Domain& d, Problem& G) {
 
 namespace crush {
 
-ReplicatedContact::ReplicatedContact(const Domain& d, Problem& G, std::unique_ptr<NodeForceContributor> contact)
-    : d_(d), G_(G), c_(std::move(contact)) {
-  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), G.surface.boundary_nodes);
-  std::vector<char> boundary(G.mesh.num_nodes, 0);
-  for (size_t i = 0; i < hb.extent(0); ++i) boundary[hb(i)] = 1;
-  for (size_t i = 0; i < d.part.nodes.size(); ++i) {
-    const int g = d.part.nodes[i];
-    if (!boundary[g]) continue;
-    local_.push_back(static_cast<int>(i)), global_.push_back(g);
-    if (d.part.node_owned[i]) owned_local_.push_back(static_cast<int>(i)), owned_gid_.push_back(g);
+DividedContact::DividedContact(const Domain& d, Problem& G, std::unique_ptr<Contact> contact)
+    : d_(d), G_(G), c_(std::move(contact)), me_(comm::rank()) {
+  const Surface& s = G.surface;
+  auto h0 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_node0);
+  auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_node1);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_body);
+  auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_zone);
+  auto hn = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_body);
+  seg0_.assign(h0.data(), h0.data() + s.num_segments);
+  seg1_.assign(h1.data(), h1.data() + s.num_segments);
+  seg_body_.assign(hb.data(), hb.data() + s.num_segments);
+  seg_zone_.assign(hz.data(), hz.data() + s.num_segments);
+  node_body_.assign(hn.data(), hn.data() + G.mesh.num_nodes);
+  local_of_.assign(G.mesh.num_nodes, -1);
+  for (size_t i = 0; i < d.part.nodes.size(); ++i) local_of_[d.part.nodes[i]] = static_cast<int>(i);
+  auto hbn = Kokkos::create_mirror_view_and_copy(HostSpace(), s.boundary_nodes);
+  for (int i = 0; i < s.num_boundary_nodes; ++i)
+    if (d.node_rank[hbn(i)] == me_) owned_bnodes_.push_back(hbn(i));
+  {  // every rank's owned boundary nodes, rank after rank: their places in the whole boundary
+    std::vector<std::int64_t> mine(owned_bnodes_.begin(), owned_bnodes_.end());
+    const std::vector<std::int64_t> all = comm::gather0(mine);
+    std::vector<int> whole(hbn.data(), hbn.data() + s.num_boundary_nodes);
+    for (std::int64_t n : all)
+      place_.push_back(static_cast<int>(std::lower_bound(whole.begin(), whole.end(), static_cast<int>(n)) - whole.begin()));
   }
-  all_gid_ = comm::allgather(owned_gid_);
+  // the pieces the surfaces are held by: a body of at most 64 segments (a grain) whole; a larger one
+  // (a plate, a continuum strip) cut by a grid of 8 of its mean segments, from where it starts,
+  // so a rank holds the part of a plate near its own nodes, not the whole plate
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_y);
+  const int nbody = G.mesh.num_bodies > 0 ? G.mesh.num_bodies : 1;
+  std::vector<int> nseg(nbody, 0);
+  std::vector<double> len(nbody, 0.0);
+  for (size_t k = 0; k < seg0_.size(); ++k)
+    ++nseg[seg_body_[k]], len[seg_body_[k]] += std::hypot(hx(seg1_[k]) - hx(seg0_[k]), hy(seg1_[k]) - hy(seg0_[k]));
+  std::map<std::array<long long, 3>, int> ids;
+  piece_of_.resize(seg0_.size());
+  for (size_t k = 0; k < seg0_.size(); ++k) {
+    const int b = seg_body_[k];
+    std::array<long long, 3> key{b, 0, 0};
+    if (nseg[b] > 64) {
+      const double cell = 8.0 * len[b] / nseg[b];
+      key[1] = static_cast<long long>(std::floor(0.5 * (hx(seg0_[k]) + hx(seg1_[k])) / cell));
+      key[2] = static_cast<long long>(std::floor(0.5 * (hy(seg0_[k]) + hy(seg1_[k])) / cell));
+    }
+    const auto it = ids.emplace(key, static_cast<int>(ids.size())).first;
+    piece_of_[k] = it->second;
+  }
+  held_.assign(ids.size(), 0);
 }
 
-namespace {
-// every rank's owned boundary nodes' values of `fields` (local views) into the same fields of G
-void share(const std::vector<View1<Real>>& local, const std::vector<View1<Real>>& whole, const std::vector<int>& own,
-           const std::vector<std::int64_t>& all_gid) {
-  const size_t nf = local.size();
-  std::vector<typename View1<Real>::HostMirror> hl, hw;
-  for (size_t f = 0; f < nf; ++f)
-    hl.push_back(Kokkos::create_mirror_view_and_copy(HostSpace(), local[f])),
-        hw.push_back(Kokkos::create_mirror_view_and_copy(HostSpace(), whole[f]));
-  std::vector<double> mine;
-  mine.reserve(nf * own.size());
-  for (int n : own)
-    for (size_t f = 0; f < nf; ++f) mine.push_back(hl[f](n));
-  const std::vector<double> all = comm::allgather(mine);
-  for (size_t i = 0; i < all_gid.size(); ++i)
-    for (size_t f = 0; f < nf; ++f) hw[f](all_gid[i]) = all[nf * i + f];
-  for (size_t f = 0; f < nf; ++f) Kokkos::deep_copy(whole[f], hw[f]);
+void DividedContact::max(std::vector<double>& v) {
+  const auto t0 = std::chrono::steady_clock::now();
+  comm::max_all(v);
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
-// G's values of `fields` at this rank's boundary nodes back into its local views
-void take(const std::vector<View1<Real>>& whole, const std::vector<View1<Real>>& local, const std::vector<int>& lid,
-          const std::vector<int>& gid) {
-  for (size_t f = 0; f < whole.size(); ++f) {
-    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), whole[f]);
-    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), local[f]);
-    for (size_t i = 0; i < lid.size(); ++i) hl(lid[i]) = hw(gid[i]);
-    Kokkos::deep_copy(local[f], hl);
-  }
+long long DividedContact::sum(long long v) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const long long r = comm::sum_all(v);
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
 }
-}  // namespace
 
-void ReplicatedContact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
+template <class At>
+void DividedContact::exchange(const std::vector<View1<Real>>& fields, const At& at) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const size_t nf = fields.size();
+  std::vector<typename View1<Real>::HostMirror> h;
+  for (const auto& f : fields) h.push_back(Kokkos::create_mirror_view_and_copy(HostSpace(), f));
+  std::vector<std::vector<double>> send(peers_.size()), recv(peers_.size());
+  for (size_t p = 0; p < peers_.size(); ++p) {
+    send[p].reserve(nf * send_[p].size());
+    for (int b : send_[p])
+      for (size_t f = 0; f < nf; ++f) send[p].push_back(h[f](at(b)));
+    recv[p].resize(nf * recv_[p].size());
+  }
+  comm::exchange(peers_, send, recv);
+  for (size_t p = 0; p < peers_.size(); ++p) {
+    for (size_t i = 0; i < recv_[p].size(); ++i)
+      for (size_t f = 0; f < nf; ++f) h[f](at(recv_[p][i])) = recv[p][nf * i + f];
+    values_ += static_cast<long long>(recv[p].size());
+    messages_ += 2;
+  }
+  for (size_t f = 0; f < nf; ++f) Kokkos::deep_copy(fields[f], h[f]);
+  ++exchanges_;
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void DividedContact::from_owners(const std::vector<View1<Real>>& fields) {
+  exchange(fields, [](int b) { return b; });
+}
+
+// Which pieces of surface this rank holds (a grain whole, a plate in pieces), chosen again at each
+// search that falls due: every piece with a boundary node in its mesh, and every piece whose box
+// comes within H of the part of one of those on this rank. H covers two reaches and two segments
+// (a slave whose pair touches an owned node, and that slave's own candidates, with the segments
+// beside theirs that the projection reads); the surfaces are held for twice that, and chosen anew
+// only when a piece needed comes from beyond them (on any rank: the exchange lists are every rank's).
+void DividedContact::choose_surfaces(const Mesh& mesh) {
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_y);
+  const int nbody = static_cast<int>(held_.size());  // (pieces)
+  const double lo = -1.0e300;
+  // every piece's box, from the boundary nodes on each rank (as maxima: -xmin, xmax, -ymin, ymax;
+  // a ghost's position is its owner's, to the bit)
+  std::vector<double> box(4 * static_cast<size_t>(nbody), lo);
+  // the pieces with a boundary node on this rank (owned, or a ghost of a body cut by the partition,
+  // whose forces and velocities must follow its owner's): that part's box
+  for (size_t k = 0; k < seg0_.size(); ++k)
+    for (const int g : {seg0_[k], seg1_[k]}) {
+      const int l = local_of_[g];
+      if (l < 0) continue;
+      const double x = hx(l), y = hy(l);
+      double* q = &box[4 * static_cast<size_t>(piece_of_[k])];
+      q[0] = std::max(q[0], -x), q[1] = std::max(q[1], x), q[2] = std::max(q[2], -y), q[3] = std::max(q[3], y);
+    }
+  std::vector<std::pair<int, std::array<double, 4>>> part;  // (before the reduction: this rank's parts)
+  for (int b = 0; b < nbody; ++b)
+    if (box[4 * static_cast<size_t>(b) + 1] != lo)
+      part.push_back({b, {box[4 * static_cast<size_t>(b)], box[4 * static_cast<size_t>(b) + 1],
+                          box[4 * static_cast<size_t>(b) + 2], box[4 * static_cast<size_t>(b) + 3]}});
+  // the longest segment that has a node owned here (its other end local: a plate's cut) and the reach
+  double lmax = 0.0;
+  for (size_t k = 0; k < seg0_.size(); ++k) {
+    const int a = seg0_[k], b = seg1_[k];
+    if (d_.node_rank[a] != me_ || local_of_[b] < 0) continue;
+    const int la = local_of_[a], lb = local_of_[b];
+    lmax = std::max(lmax, std::hypot(hx(lb) - hx(la), hy(lb) - hy(la)));
+  }
+  box.push_back(lmax);
+  box.push_back(c_->reach());
+  comm::max_all(box);
+  lmax = box[4 * static_cast<size_t>(nbody)];
+  const Real reach = box[4 * static_cast<size_t>(nbody) + 1];
+  const Real capture = c_->capture();
+  // the reach the choice must cover until the next: half as much again as the last search's (at
+  // least 1.5 capture distances, before the first), checked after every search
+  const Real rb = 1.5 * std::max(reach, 1.5 * capture);
+  const double need = 2.0 * rb + 2.0 * lmax, hold = need + 2.0 * lmax;
+  // the bodies within h of a part owned here: a grid of the parts' boxes, grown by h
+  const auto within = [&](double h) {
+    std::vector<char> in(nbody, 0);
+    for (const auto& pr : part) in[pr.first] = 1;
+    if (part.empty()) return in;
+    double ext = 0.0;
+    for (const auto& pr : part) ext = std::max(ext, std::max(pr.second[1] + pr.second[0], pr.second[3] + pr.second[2]));
+    const double cell = h + std::min(ext, 8.0 * h + lmax);
+    std::unordered_map<long long, std::vector<std::array<double, 4>>> grid;
+    const auto key = [](long long i, long long j) { return i * 2654435761LL + j; };
+    for (const auto& pr : part) {
+      const auto& r = pr.second;
+      const std::array<double, 4> g{-r[0] - h, r[1] + h, -r[2] - h, r[3] + h};  // xmin, xmax, ymin, ymax
+      for (long long i = static_cast<long long>(std::floor(g[0] / cell)); i <= static_cast<long long>(std::floor(g[1] / cell)); ++i)
+        for (long long j = static_cast<long long>(std::floor(g[2] / cell)); j <= static_cast<long long>(std::floor(g[3] / cell)); ++j)
+          grid[key(i, j)].push_back(g);
+    }
+    for (int b = 0; b < nbody; ++b) {
+      const double* q = &box[4 * static_cast<size_t>(b)];
+      if (in[b] || q[1] == lo) continue;  // (a body with no boundary node: none)
+      const double x0 = -q[0], x1 = q[1], y0 = -q[2], y1 = q[3];
+      for (long long i = static_cast<long long>(std::floor(x0 / cell)); i <= static_cast<long long>(std::floor(x1 / cell)) && !in[b]; ++i)
+        for (long long j = static_cast<long long>(std::floor(y0 / cell)); j <= static_cast<long long>(std::floor(y1 / cell)) && !in[b]; ++j) {
+          const auto it = grid.find(key(i, j));
+          if (it == grid.end()) continue;
+          for (const auto& g : it->second)
+            if (x0 <= g[1] && x1 >= g[0] && y0 <= g[3] && y1 >= g[2]) {
+              in[b] = 1;
+              break;
+            }
+        }
+    }
+    return in;
+  };
+  const std::vector<char> needed = within(need);
+  bool short_of = bnodes_.empty() && choices_ == 0;
+  for (int b = 0; b < nbody && !short_of; ++b) short_of = needed[b] && !held_[b];
+  held_reach_ = rb;
+  if (comm::max_all(static_cast<long long>(short_of)) == 0) return;
+  held_ = within(hold);
+  ++choices_;
+  bind_held();
+}
+
+// Bind the contact to the held bodies' surfaces, and make the exchange lists: each rank's held
+// boundary nodes that others own, from every rank, so a sender's list and its receiver's are the
+// same nodes in the same (ascending) order.
+void DividedContact::bind_held() {
+  const Surface& S = G_.surface;
+  const int nn = G_.mesh.num_nodes;
+  std::vector<int> segs;
+  for (size_t k = 0; k < seg0_.size(); ++k)
+    if (held_[piece_of_[k]]) segs.push_back(static_cast<int>(k));
+  std::vector<char> body(node_body_.empty() ? 1 : *std::max_element(node_body_.begin(), node_body_.end()) + 1, 0);
+  for (int k : segs) body[seg_body_[k]] = 1;
+  held_count_ = 0;
+  for (char h : body) held_count_ += h ? 1 : 0;
+  Surface sub;
+  sub.num_segments = static_cast<int>(segs.size());
+  sub.seg_node0 = View1<int>("held_seg_node0", segs.size());
+  sub.seg_node1 = View1<int>("held_seg_node1", segs.size());
+  sub.seg_zone = View1<int>("held_seg_zone", segs.size());
+  sub.seg_body = View1<int>("held_seg_body", segs.size());
+  auto s0 = Kokkos::create_mirror_view(sub.seg_node0);
+  auto s1 = Kokkos::create_mirror_view(sub.seg_node1);
+  auto sz = Kokkos::create_mirror_view(sub.seg_zone);
+  auto sb = Kokkos::create_mirror_view(sub.seg_body);
+  std::vector<int> count(nn + 1, 0);
+  for (size_t j = 0; j < segs.size(); ++j) {
+    const int k = segs[j];
+    s0(j) = seg0_[k], s1(j) = seg1_[k], sz(j) = seg_zone_[k], sb(j) = seg_body_[k];
+    ++count[seg0_[k] + 1], ++count[seg1_[k] + 1];
+  }
+  sub.node_seg_offset = View1<int>("held_node_seg_offset", nn + 1);
+  auto off = Kokkos::create_mirror_view(sub.node_seg_offset);
+  off(0) = 0;
+  bnodes_.clear();
+  for (int n = 0; n < nn; ++n) {
+    off(n + 1) = off(n) + count[n + 1];
+    if (count[n + 1] > 0) bnodes_.push_back(n);
+  }
+  sub.node_seg_list = View1<int>("held_node_seg_list", off(nn));
+  auto lst = Kokkos::create_mirror_view(sub.node_seg_list);
+  std::vector<int> fill(off.data(), off.data() + nn);
+  for (size_t j = 0; j < segs.size(); ++j) {  // ascending segment per node, as build_surface's
+    lst(fill[seg0_[segs[j]]]++) = static_cast<int>(j);
+    if (seg1_[segs[j]] != seg0_[segs[j]]) lst(fill[seg1_[segs[j]]]++) = static_cast<int>(j);
+  }
+  sub.num_boundary_nodes = static_cast<int>(bnodes_.size());
+  sub.boundary_nodes = View1<int>("held_boundary_nodes", bnodes_.size());
+  auto hbn = Kokkos::create_mirror_view(sub.boundary_nodes);
+  for (size_t i = 0; i < bnodes_.size(); ++i) hbn(i) = bnodes_[i];
+  Kokkos::deep_copy(sub.seg_node0, s0);
+  Kokkos::deep_copy(sub.seg_node1, s1);
+  Kokkos::deep_copy(sub.seg_zone, sz);
+  Kokkos::deep_copy(sub.seg_body, sb);
+  Kokkos::deep_copy(sub.node_seg_offset, off);
+  Kokkos::deep_copy(sub.node_seg_list, lst);
+  Kokkos::deep_copy(sub.boundary_nodes, hbn);
+  (void)S;
+  c_->bind(G_.mesh, sub);
+  std::vector<char> owned(bnodes_.size());
+  std::vector<std::int64_t> ask;  // (this rank << 40) | node, for each held node another rank owns
+  ghosts_ = 0;
+  for (size_t i = 0; i < bnodes_.size(); ++i) {
+    owned[i] = d_.node_rank[bnodes_[i]] == me_;
+    if (!owned[i]) ask.push_back((static_cast<std::int64_t>(me_) << 40) | bnodes_[i]), ++ghosts_;
+  }
+  const auto index = [&](int n) {
+    return static_cast<int>(std::lower_bound(bnodes_.begin(), bnodes_.end(), n) - bnodes_.begin());
+  };
+  c_->set_ranks(this, owned);
+  owned_b_.clear();
+  for (int n : owned_bnodes_) owned_b_.push_back(index(n));
+  const std::vector<std::int64_t> all = comm::allgather(ask);
+  std::map<int, std::pair<std::vector<int>, std::vector<int>>> lists;  // peer -> (send, recv)
+  for (std::int64_t e : all) {
+    const int who = static_cast<int>(e >> 40), n = static_cast<int>(e & ((std::int64_t(1) << 40) - 1));
+    if (who == me_) lists[d_.node_rank[n]].second.push_back(index(n));
+    else if (d_.node_rank[n] == me_) lists[who].first.push_back(index(n));
+  }
+  peers_.clear(), send_.clear(), recv_.clear();
+  for (auto& [p, sr] : lists) peers_.push_back(p), send_.push_back(sr.first), recv_.push_back(sr.second);
+}
+
+void DividedContact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (c_->search_due()) choose_surfaces(mesh);
+  const auto t1 = std::chrono::steady_clock::now();
+  choose_seconds_ += std::chrono::duration<double>(t1 - t0).count();
   Mesh& g = G_.mesh;
   std::vector<View1<Real>> l = {mesh.node_x, mesh.node_y, mesh.node_u, mesh.node_v, mesh.node_fx, mesh.node_fy};
   std::vector<View1<Real>> w = {g.node_x, g.node_y, g.node_u, g.node_v, g.node_fx, g.node_fy};
   if (d_.rz) l.push_back(mesh.node_mass_a), l.push_back(mesh.node_w), w.push_back(g.node_mass_a), w.push_back(g.node_w);
-  share(l, w, owned_local_, all_gid_);
+  // the owned boundary nodes' state into G, then the held ones' from their owners
+  for (size_t f = 0; f < l.size(); ++f) {
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), l[f]);
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), w[f]);
+    for (int n : owned_bnodes_) hw(n) = hl(local_of_[n]);
+    Kokkos::deep_copy(w[f], hw);
+  }
+  const auto node = [this](int b) { return bnodes_[b]; };
+  exchange(w, node);
+  const auto t2 = std::chrono::steady_clock::now();
   c_->apply(g, G_.zs, dt);
-  take({g.node_fx, g.node_fy}, {mesh.node_fx, mesh.node_fy}, local_, global_);
+  const auto t3 = std::chrono::steady_clock::now();
+  if (failure_.empty() && c_->reach() > held_reach_) {
+    char m[200];
+    std::snprintf(m, sizeof m,
+                  "contact over ranks: the search reached %.3g cm, beyond the %.3g cm the surfaces held on each rank "
+                  "cover (a motion far faster than the last search's)",
+                  c_->reach(), held_reach_);
+    failure_ = m;
+  }
+  // the held nodes' forces, their owners', then this rank's boundary nodes' back into its mesh
+  exchange({g.node_fx, g.node_fy}, node);
+  for (const auto& [gl, lo] : std::vector<std::pair<View1<Real>, View1<Real>>>{{g.node_fx, mesh.node_fx}, {g.node_fy, mesh.node_fy}}) {
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), gl);
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), lo);
+    for (int n : bnodes_)
+      if (local_of_[n] >= 0) hl(local_of_[n]) = hw(n);
+    Kokkos::deep_copy(lo, hl);
+  }
+  outside_seconds_ += std::chrono::duration<double>(t2 - t1).count() +
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
 }
 
-void ReplicatedContact::after_advance(const Mesh& mesh, Real dt) {
+void DividedContact::after_advance(const Mesh& mesh, Real dt) {
+  const auto t0 = std::chrono::steady_clock::now();
   Mesh& g = G_.mesh;
-  share({mesh.node_u, mesh.node_v, mesh.node_ubar, mesh.node_vbar}, {g.node_u, g.node_v, g.node_ubar, g.node_vbar},
-        owned_local_, all_gid_);
+  const std::vector<View1<Real>> l = {mesh.node_u, mesh.node_v, mesh.node_ubar, mesh.node_vbar};
+  const std::vector<View1<Real>> w = {g.node_u, g.node_v, g.node_ubar, g.node_vbar};
+  for (size_t f = 0; f < l.size(); ++f) {
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), l[f]);
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), w[f]);
+    for (int n : owned_bnodes_) hw(n) = hl(local_of_[n]);
+    Kokkos::deep_copy(w[f], hw);
+  }
+  const auto node = [this](int b) { return bnodes_[b]; };
+  exchange(w, node);
+  const auto t1 = std::chrono::steady_clock::now();
   c_->after_advance(g, dt);
-  take({g.node_u, g.node_v, g.node_ubar, g.node_vbar}, {mesh.node_u, mesh.node_v, mesh.node_ubar, mesh.node_vbar},
-       local_, global_);
+  const auto t2 = std::chrono::steady_clock::now();
+  exchange({g.node_u, g.node_v}, node);  // the rebound's velocities, their owners'
+  for (const auto& [gl, lo] : std::vector<std::pair<View1<Real>, View1<Real>>>{{g.node_u, mesh.node_u}, {g.node_v, mesh.node_v}}) {
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), gl);
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), lo);
+    for (int n : bnodes_)
+      if (local_of_[n] >= 0) hl(local_of_[n]) = hw(n);
+    Kokkos::deep_copy(lo, hl);
+  }
+  // the contact work in the one-process order: the owners' terms at their places in the whole
+  // boundary (ascending node id), OrderedSum's blocks over it, and the rebound's over the nodes in
+  // a pushing pair
+  auto ht = Kokkos::create_mirror_view_and_copy(HostSpace(), c_->work_by_node());
+  auto he = Kokkos::create_mirror_view_and_copy(HostSpace(), c_->rebound_by_node());
+  auto hp = Kokkos::create_mirror_view_and_copy(HostSpace(), c_->paired_nodes());
+  // (each rank's owned boundary nodes are a fixed list, so only the values travel: rank after rank,
+  // placed by the lists every rank has)
+  std::vector<double> mine;
+  mine.reserve(3 * owned_bnodes_.size());
+  for (const int b : owned_b_) {
+    mine.push_back(ht(b)), mine.push_back(hp(b) ? he(b) : 0.0), mine.push_back(hp(b) ? 1.0 : 0.0);
+  }
+  const auto tg = std::chrono::steady_clock::now();
+  const std::vector<double> all = comm::gather0(mine);
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - tg).count();
+  if (me_ != 0) {  // (rank 0 writes every output: the others need no total)
+    work_ = 0.0;
+    outside_seconds_ += std::chrono::duration<double>(t1 - t0).count() +
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+    return;
+  }
+  std::vector<double> t(place_.size()), flag(place_.size()), v(place_.size());
+  for (size_t k = 0; k < place_.size(); ++k) {
+    const int at = place_[k];
+    t[at] = all[3 * k], v[at] = all[3 * k + 1], flag[at] = all[3 * k + 2];
+  }
+  std::vector<double> e;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (flag[k] != 0.0) e.push_back(v[k]);
+  work_ = OrderedSum::host(t.data(), static_cast<int>(t.size()));
+  outside_seconds_ += std::chrono::duration<double>(t1 - t0).count() +
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+  if (c_->stats().active > 0 && c_->params().method != kContactPenalty)
+    work_ += OrderedSum::host(e.data(), static_cast<int>(e.size()));
 }
 
 }  // namespace crush

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/contact.hpp"
 #include "hydro/integrator.hpp"
 #include "setup/partition.hpp"
 #include "setup/problem.hpp"
@@ -23,6 +24,7 @@ namespace crush {
 
 struct Domain {
   RankMesh part;          // this rank's zones and nodes (global ids) and its exchange lists
+  std::vector<int> node_rank;  // every node of the whole problem: the rank that owns it
   bool rz = false;
   std::vector<int> owned_nodes, owned_zones;  // local ids of what this rank owns
   std::vector<int> gauge_nodes;               // local ids of the gauge nodes it owns (their global ids below)
@@ -36,6 +38,12 @@ std::string distributed_unsupported(const Problem& G);
 // The ghost layers a run of G needs: 2 with the edge viscosity (its limiter reads the nodes beyond
 // each edge), else 1.
 int ghost_layers(const Problem& G);
+
+// The partition's second balance (partition_mesh): with contact, each zone's surface segments (the
+// contact's work goes with them, the hydro's with the zones); without contact, none.
+std::vector<double> partition_segments(const Problem& G);
+// The partition of G over `ranks` ranks, as a run would make it (crush check --ranks prints it).
+Partition partition_of(const Problem& G, int ranks);
 
 // This rank's domain (the partition of G over comm::size() ranks) and its part of the problem.
 Domain make_domain(const Problem& G);
@@ -58,37 +66,77 @@ class HaloExchange : public NodeForceContributor {
  private:
   const Domain& d_;
   long long values_ = 0, messages_ = 0, steps_ = 0;
-  double seconds_ = 0.0;
+  double seconds_ = 0.0, choose_seconds_ = 0.0, outside_seconds_ = 0.0;
 };
 
-// Contact over ranks, replicated: every rank holds the whole problem's boundary nodes in G and runs
-// the one contact (the same deterministic code on the same data: the same bits on every rank, and
-// the one-process run's). Before the contact each rank's owned boundary nodes' state (position,
-// velocity, the node force whole, the accelerating mass; rz its work weight) is gathered into
-// every rank's G; after it each rank takes the forces of its local boundary nodes back. After the
-// advance the same for the velocities the rebound reads and changes. Two exchanges a cycle,
-// whatever the sweeps; the contact's own work is not divided over ranks (that is next: each rank
-// the pairs of its slave nodes).
-class ReplicatedContact : public NodeForceContributor {
+// Contact over ranks, divided: each rank computes the pairs near its own bodies. At each search
+// that falls due it holds the surfaces of every body within reach of the bodies it owns (their boxes
+// from every rank, so the choice follows the motion), two reaches deep: the slaves whose pairs touch
+// a node it owns then have all their candidates, and so its owned nodes' pairs are the
+// one-process run's. The held nodes that other ranks own get their state from their owners each
+// cycle (position, velocity, the whole node force, the accelerating mass; rz its work weight) and
+// their impulse sums after every sweep (ContactRanks::from_owners): one exchange a sweep with
+// each rank it shares surfaces with, the impulses' and the rebound's. The step's decisions
+// (search, sweep, stop), its statistics and its dt vote count each pair on the rank that owns its
+// slave; the contact work is summed from the owners' per-node terms in the one-process order. So
+// gauges, zones and dt are the one-process bits on any rank count. A reach wider than the held
+// surfaces cover stops the run with exit 3 and a message (it never silently differs).
+class DividedContact : public NodeForceContributor, public ContactRanks {
  public:
-  ReplicatedContact(const Domain& d, Problem& G, std::unique_ptr<NodeForceContributor> contact);
+  DividedContact(const Domain& d, Problem& G, std::unique_ptr<Contact> contact);
   const char* name() const override { return c_->name(); }
   bool adds_forces() const override { return true; }
   void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
   void after_advance(const Mesh& mesh, Real dt) override;
-  DtVote dt_vote() const override { return c_->dt_vote(); }
-  std::string failure() const override { return c_->failure(); }
-  Real energy_in() const override { return c_->energy_in(); }  // the same on every rank: not summed
-  NodeForceContributor* inner() const { return c_.get(); }
+  DtVote dt_vote() const override { return c_->dt_vote(); }  // this rank's pairs (the run takes the global one)
+  std::string failure() const override { return failure_.empty() ? c_->failure() : failure_; }
+  Real energy_in() const override { return work_; }  // the whole run's on rank 0 (which writes it), else 0
+  Contact* inner() const { return c_.get(); }
+  // ContactRanks
+  void max(std::vector<double>& v) override;
+  long long sum(long long v) override;
+  void from_owners(const std::vector<View1<Real>>& fields) override;
+  // what it cost this rank: the boundary nodes it holds and of those the ones others own, the
+  // bodies held, the surface choices made, doubles received, messages, exchanges, wall seconds
+  int held_nodes() const { return static_cast<int>(bnodes_.size()); }
+  int held_ghosts() const { return ghosts_; }
+  int held_bodies() const { return held_count_; }
+  long long choices() const { return choices_; }
+  long long values_received() const { return values_; }
+  long long messages() const { return messages_; }
+  long long exchanges() const { return exchanges_; }
+  double seconds() const { return seconds_; }
+  // wall seconds choosing the surfaces, and moving state between the rank's mesh and G around the
+  // contact (its exchanges included)
+  double choose_seconds() const { return choose_seconds_; }
+  double outside_seconds() const { return outside_seconds_; }
 
  private:
+  void choose_surfaces(const Mesh& mesh);
+  void bind_held();
+  // per held boundary node b, fields indexed by at(b): the owners' values into the ghosts
+  template <class At>
+  void exchange(const std::vector<View1<Real>>& fields, const At& at);
   const Domain& d_;
   Problem& G_;
-  std::unique_ptr<NodeForceContributor> c_;
-  std::vector<int> owned_local_;        // this rank's owned boundary nodes (local ids) ...
-  std::vector<std::int64_t> owned_gid_;  // ... and their global ids
-  std::vector<int> local_, global_;     // every boundary node it holds: local id, global id
-  std::vector<std::int64_t> all_gid_;   // every rank's owned boundary nodes, rank after rank
+  std::unique_ptr<Contact> c_;
+  int me_ = 0;
+  std::vector<int> seg0_, seg1_, seg_body_, seg_zone_, node_body_;  // the whole surface, host
+  std::vector<int> local_of_;        // node of G -> its local id on this rank (-1: none)
+  std::vector<int> owned_bnodes_;    // this rank's owned boundary nodes (ids of G)
+  std::vector<int> place_;           // rank 0: every rank's, rank after rank: its place in the whole boundary
+  std::vector<int> piece_of_;        // per segment of the whole surface: its piece (a grain, or part of a plate)
+  std::vector<char> held_;           // per piece: its surface held here
+  int held_count_ = 0, ghosts_ = 0;
+  Real held_reach_ = 0.0;            // the reach the held surfaces are known to cover
+  std::vector<int> bnodes_;          // the bound surface's boundary nodes (ids of G, ascending)
+  std::vector<int> owned_b_;         // owned_bnodes_' indices in it
+  std::vector<int> peers_;
+  std::vector<std::vector<int>> send_, recv_;  // per peer: boundary indices, in ascending node id
+  Real work_ = 0.0;
+  std::string failure_;
+  long long choices_ = 0, values_ = 0, messages_ = 0, exchanges_ = 0;
+  double seconds_ = 0.0, choose_seconds_ = 0.0, outside_seconds_ = 0.0;
 };
 
 // A work over ranks in the one-process order: `terms` per node of a contributor's list (`nodes`,

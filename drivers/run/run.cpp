@@ -139,10 +139,10 @@ void Run::build_cycle() {
       auto c = std::make_unique<Contact>(mesh, P_.surface, P_.contact);
       contact_ = c.get();
       hydro_.add(std::move(c));
-    } else {  // the one contact, on the whole problem's boundary, on every rank (domain.hpp)
+    } else {  // divided: each rank the pairs near its own bodies, on the whole problem's storage (domain.hpp)
       auto c = std::make_unique<Contact>(G_->mesh, G_->surface, G_->contact);
       contact_ = c.get();
-      hydro_.add(std::make_unique<ReplicatedContact>(*D_, *G_, std::move(c)));
+      hydro_.add(std::make_unique<DividedContact>(*D_, *G_, std::move(c)));
     }
   }
 }
@@ -291,9 +291,9 @@ bool Run::step() {
   rs_.cand = agreed(hydro_.step(mesh, P_.zs, P_.hp, dt));
   for (const auto& c : hydro_.contributors()) {
     if (c.get() == halo_) continue;  // it moves forces, not energy
-    const bool replicated = dynamic_cast<const ReplicatedContact*>(c.get()) != nullptr;  // every rank's is the whole
+    const bool whole = dynamic_cast<const DividedContact*>(c.get()) != nullptr;  // rank 0's is the whole already
     double w = c->energy_in();
-    if (D_ && !replicated) {
+    if (D_ && !whole) {
       const auto it = exact_.find(c.get());
       if (c->work_terms() && it != exact_.end())
         w = one_process_sum(*c->work_terms(), *c->work_nodes(), *D_, it->second);
@@ -457,11 +457,32 @@ RunResult Run::execute() {
                                       static_cast<double>(D_->part.zones.size() - D_->owned_zones.size())};
     const std::vector<double> all = comm::allgather(mine);
     const double steps = std::max<long long>(1, halo_->steps());
+    // the divided contact's: the boundary nodes it held (and of those the ones others own), the
+    // bodies, the surface choices, and per cycle its doubles received, messages and exchanges
+    const DividedContact* dc = nullptr;
+    for (const auto& c : hydro_.contributors())
+      if (!dc) dc = dynamic_cast<const DividedContact*>(c.get());
+    std::vector<double> cm(10, 0.0);
+    if (dc)
+      cm = {static_cast<double>(dc->held_nodes()), static_cast<double>(dc->held_ghosts()),
+            static_cast<double>(dc->held_bodies()), static_cast<double>(dc->choices()),
+            static_cast<double>(dc->values_received()), static_cast<double>(dc->messages()),
+            static_cast<double>(dc->exchanges()), dc->seconds(), dc->choose_seconds(), dc->outside_seconds()};
+    const std::vector<double> call = comm::allgather(cm);
     Json per = Json::array();
-    for (int r = 0; r < comm::size(); ++r)
-      per.push_back({{"rank", r}, {"zones", all[5 * r + 3]}, {"ghost_zones", all[5 * r + 4]},
-                     {"halo_bytes_per_cycle", 8.0 * all[5 * r] / steps}, {"messages_per_cycle", all[5 * r + 1] / steps},
-                     {"exchange_seconds", all[5 * r + 2]}});
+    for (int r = 0; r < comm::size(); ++r) {
+      Json e = {{"rank", r}, {"zones", all[5 * r + 3]}, {"ghost_zones", all[5 * r + 4]},
+                {"halo_bytes_per_cycle", 8.0 * all[5 * r] / steps}, {"messages_per_cycle", all[5 * r + 1] / steps},
+                {"exchange_seconds", all[5 * r + 2]}};
+      if (dc) {
+        const double* c = &call[10 * static_cast<size_t>(r)];
+        e["contact"] = {{"boundary_nodes_held", c[0]}, {"of_them_other_ranks", c[1]}, {"bodies_held", c[2]},
+                        {"surface_choices", c[3]}, {"bytes_per_cycle", 8.0 * c[4] / steps},
+                        {"messages_per_cycle", c[5] / steps}, {"exchanges_per_cycle", c[6] / steps},
+                        {"exchange_seconds", c[7]}, {"choose_seconds", c[8]}, {"sync_seconds", c[9]}};
+      }
+      per.push_back(e);
+    }
     ranks_ = {{"count", comm::size()}, {"threads_per_rank", ExecSpace().concurrency()}, {"per_rank", per}};
   }
   if (writes()) {

@@ -15,41 +15,69 @@ namespace {
 struct Item {
   double x, y;   // its centre
   double w;      // its zones
+  double c;      // its surface segments (the contact's work; 0 without contact)
   int id;        // ties: the lower id (so the order never depends on the sort's)
 };
 
-// Assign items[idx] to parts [p0, p1): split the part range in two halves, the items along the
-// longer side of their box at the weight that matches the halves' share, and recurse.
+// Where to cut items idx, sorted along one axis, into a left part of nl / n of the weight: the cut
+// after `s` items, and how far off it leaves the worse of the two balances (the zones', and the
+// segments' when any item has one), as a fraction of each total.
+struct Cut {
+  size_t s = 1;
+  double off = 1e300;
+};
+Cut best_cut(const std::vector<Item>& items, const std::vector<int>& idx, double frac) {
+  double tw = 0.0, tc = 0.0;
+  for (int i : idx) tw += items[i].w, tc += items[i].c;
+  Cut cut;
+  double aw = 0.0, ac = 0.0;
+  for (size_t k = 0; k + 1 < idx.size(); ++k) {
+    aw += items[idx[k]].w, ac += items[idx[k]].c;
+    const double ew = std::fabs(aw - frac * tw) / tw;
+    const double ec = tc > 0.0 ? std::fabs(ac - frac * tc) / tc : 0.0;
+    const double e = std::max(ew, ec);
+    if (e < cut.off) cut.off = e, cut.s = k + 1;
+  }
+  return cut;
+}
+
+// Assign items[idx] to parts [p0, p1): split the part range in two halves, the items along one axis
+// at the weight that matches the halves' share, and recurse. The axis is the longer side of their
+// box, unless the other balances the zones and the segments together better by more than 1% of
+// the totals: a layered problem (plates, then grains, then a plate) cut across its layers gives one
+// rank the plates' zones and the other the grains' contact, and each phase of the cycle waits on
+// the rank that has more of it; cut along them, every rank has its share of both.
 void bisect(std::vector<Item>& items, std::vector<int> idx, int p0, int p1, std::vector<int>& part) {
   if (idx.empty()) return;
   if (p1 - p0 == 1) {
     for (int i : idx) part[i] = p0;
     return;
   }
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, total = 0.0;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (int i : idx) {
     x0 = std::min(x0, items[i].x), x1 = std::max(x1, items[i].x);
     y0 = std::min(y0, items[i].y), y1 = std::max(y1, items[i].y);
-    total += items[i].w;
   }
-  const bool along_x = (x1 - x0) >= (y1 - y0);
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-    const double ka = along_x ? items[a].x : items[a].y, kb = along_x ? items[b].x : items[b].y;
-    return ka < kb || (ka == kb && items[a].id < items[b].id);
-  });
   const int nl = (p1 - p0) / 2;
-  const double target = total * nl / (p1 - p0);
-  // the cut after `s` items whose weight is closest to the target, each side keeping one item when
-  // it can
-  double acc = 0.0, best = 1e300;
-  size_t s = 1;
-  for (size_t k = 0; k + 1 < idx.size(); ++k) {
-    acc += items[idx[k]].w;
-    const double d = std::fabs(acc - target);
-    if (d < best) best = d, s = k + 1;
+  const double frac = static_cast<double>(nl) / (p1 - p0);
+  const auto sorted = [&](bool along_x) {
+    std::vector<int> v = idx;
+    std::sort(v.begin(), v.end(), [&](int a, int b) {
+      const double ka = along_x ? items[a].x : items[a].y, kb = along_x ? items[b].x : items[b].y;
+      return ka < kb || (ka == kb && items[a].id < items[b].id);
+    });
+    return v;
+  };
+  const bool longer_x = (x1 - x0) >= (y1 - y0);
+  std::vector<int> a = sorted(longer_x);
+  Cut ca = best_cut(items, a, frac);
+  {
+    std::vector<int> b = sorted(!longer_x);
+    const Cut cb = best_cut(items, b, frac);
+    if (cb.off + 0.01 < ca.off) a.swap(b), ca = cb;
   }
-  if (idx.size() == 1) s = 1;
-  std::vector<int> left(idx.begin(), idx.begin() + static_cast<long>(s)), right(idx.begin() + static_cast<long>(s), idx.end());
+  const size_t s = idx.size() == 1 ? 1 : ca.s;
+  std::vector<int> left(a.begin(), a.begin() + static_cast<long>(s)), right(a.begin() + static_cast<long>(s), a.end());
   bisect(items, left, p0, p0 + nl, part);
   bisect(items, right, p0 + nl, p1, part);
 }
@@ -58,9 +86,10 @@ void bisect(std::vector<Item>& items, std::vector<int> idx, int p0, int p1, std:
 
 Partition partition_mesh(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<int>& zn, const std::vector<int>& zone_body, int num_bodies, int ranks,
-                         int layers) {
+                         int layers, const std::vector<double>& zone_segments) {
   if (ranks < 1) throw std::invalid_argument("partition: the rank count must be at least 1");
   const int nz = static_cast<int>(zone_body.size()), nn = static_cast<int>(x.size());
+  const auto cz = [&](int z) { return zone_segments.empty() ? 0.0 : zone_segments[z]; };
   Partition P;
   P.ranks = ranks;
   P.zone_rank.assign(nz, 0);
@@ -86,14 +115,14 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
     if (zs.empty()) continue;
     if (static_cast<double>(zs.size()) > share / 8.0) {
       for (int z : zs) {
-        items.push_back(Item{zx[z], zy[z], 1.0, static_cast<int>(items.size())});
+        items.push_back(Item{zx[z], zy[z], 1.0, cz(z), static_cast<int>(items.size())});
         item_zones.push_back({z});
       }
       continue;
     }
-    double cx = 0.0, cy = 0.0;
-    for (int z : zs) cx += zx[z], cy += zy[z];
-    items.push_back(Item{cx / zs.size(), cy / zs.size(), static_cast<double>(zs.size()), static_cast<int>(items.size())});
+    double cx = 0.0, cy = 0.0, c = 0.0;
+    for (int z : zs) cx += zx[z], cy += zy[z], c += cz(z);
+    items.push_back(Item{cx / zs.size(), cy / zs.size(), static_cast<double>(zs.size()), c, static_cast<int>(items.size())});
     item_zones.push_back(zs);
   }
   std::vector<int> item_rank(items.size(), 0);
@@ -109,7 +138,7 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
   P.share.assign(ranks, RankShare{});
   for (int n = 0; n < nn; ++n)
     if (P.node_rank[n] < ranks) ++P.share[P.node_rank[n]].nodes;
-  for (int z = 0; z < nz; ++z) ++P.share[P.zone_rank[z]].zones;
+  for (int z = 0; z < nz; ++z) ++P.share[P.zone_rank[z]].zones, P.share[P.zone_rank[z]].segments += cz(z);
   // the ghosts and neighbours are those of each rank's part (one rule: rank_meshes)
   for (const RankMesh& m : rank_meshes(P, zn, layers)) {
     RankShare& sh = P.share[m.rank];
@@ -129,6 +158,10 @@ Partition partition_mesh(const std::vector<double>& x, const std::vector<double>
   long long most = 0;
   for (const auto& s : P.share) most = std::max(most, s.zones);
   P.imbalance = nz > 0 ? static_cast<double>(most) / share : 1.0;
+  double cmost = 0.0, call = 0.0;
+  for (const auto& s : P.share) cmost = std::max(cmost, s.segments), call += s.segments;
+  P.contact_imbalance = call > 0.0 ? cmost * ranks / call : 1.0;
+  P.contact = call > 0.0;
   return P;
 }
 
@@ -229,9 +262,16 @@ std::string partition_table(const Partition& p) {
                 "%d bodies split across ranks, ghosts %.2f%% of the zones\n",
                 tz, tn, gz, gn, p.imbalance, p.split_bodies, tz > 0 ? 100.0 * gz / tz : 0.0);
   out += b;
+  if (p.contact) {
+    std::snprintf(b, sizeof b,
+                  "  contact imbalance %.3f (most surface segments on a rank over the mean: the cuts balance the "
+                  "zones and the contact's segments together)\n",
+                  p.contact_imbalance);
+    out += b;
+  }
   std::snprintf(b, sizeof b,
                 "  the busiest rank's exchange: %d messages and %.1f kB a cycle (the ghost nodes' forces, %d B "
-                "a node, twice that in rz; the contact's gathers not counted)\n",
+                "a node, twice that in rz; the contact's own exchange not counted)\n",
                 most_peers, 1e-3 * kHaloBytesPerNode * most_halo, kHaloBytesPerNode);
   out += b;
   return out;

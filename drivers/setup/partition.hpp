@@ -20,6 +20,7 @@ struct RankShare {
   long long zones = 0, nodes = 0;              // owned
   long long ghost_zones = 0, ghost_nodes = 0;  // the one layer it receives
   int bodies = 0;                              // bodies with a zone on this rank
+  double segments = 0.0;                       // surface segments of its zones (with contact)
   int neighbours = 0;  // ranks it exchanges with: those owning a node it holds, or holding one it owns
 };
 
@@ -29,14 +30,17 @@ struct Partition {
   std::vector<int> node_rank;  // per node: its owner (the lowest rank among its zones)
   std::vector<RankShare> share;
   double imbalance = 1.0;      // the most zones on a rank over the mean
+  double contact_imbalance = 1.0;  // the most surface segments on a rank over the mean (with contact)
+  bool contact = false;
   int split_bodies = 0;        // bodies whose zones are on more than one rank
 };
 
 // x, y: node coordinates; zone_nodes: 4 per zone; zone_body: per zone, in [0, num_bodies); layers:
-// the ghost layers the statistics count (rank_meshes).
+// the ghost layers the statistics count (rank_meshes); zone_segments: with contact, each zone's
+// surface segments, the contact's work, balanced beside the zones (empty: the zones alone).
 Partition partition_mesh(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<int>& zone_nodes, const std::vector<int>& zone_body, int num_bodies,
-                         int ranks, int layers = 1);
+                         int ranks, int layers = 1, const std::vector<double>& zone_segments = {});
 
 // One rank's part of the mesh and its exchange. Its zones and nodes are kept in ascending global id,
 // so any per-node list built in zone order (the corner CSR the node forces gather through) is in

@@ -44,13 +44,28 @@ Real shortest_surface_segment(const Mesh& mesh, const Surface& s) {
   return lmin;
 }
 
-Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& p) : p_(p), s_(surface) {
+Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& p) : p_(p) {
   if (p_.search_every < 1 || p_.iterations < 1 || p_.max_candidates < 1)
     throw std::invalid_argument("contact: search_every, iterations and max_candidates must be positive");
-  nb_ = s_.num_boundary_nodes;
   K_ = p_.max_candidates;
-  nseg_ = s_.num_segments;
   cause_ = register_dt_cause("contact");
+  bind(mesh, surface);
+}
+
+void Contact::set_ranks(ContactRanks* ranks, const std::vector<char>& owned) {
+  ranks_ = ranks;
+  auto h = Kokkos::create_mirror_view(own_);
+  for (int i = 0; i < nb_; ++i) h(i) = owned[i];
+  Kokkos::deep_copy(own_, h);
+}
+
+void Contact::bind(const Mesh& mesh, const Surface& surface) {
+  s_ = surface;
+  nb_ = s_.num_boundary_nodes;
+  nseg_ = s_.num_segments;
+  searched_ = false;
+  own_ = View1<char>("contact_owned", nb_);
+  Kokkos::deep_copy(own_, 1);
   topo_.bidx = boundary_index(mesh.num_nodes, s_);
   {  // each segment's neighbours along its body's boundary loop: the vertex's angle decides which
      // side of it is inside (project_on_segment). Of two candidates (a node where the body pinches),
@@ -86,7 +101,7 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   }
   min_seg_ = shortest_surface_segment(mesh, s_);
   const Real lmin = min_seg_;
-  capture_ = p_.capture > 0.0 ? p_.capture : 0.5 * lmin;
+  if (!(capture_ > 0.0)) capture_ = p_.capture > 0.0 ? p_.capture : 0.5 * lmin;  // (a new binding keeps it)
   if (p_.num_groups > 0) {
     topo_.body_group = View1<int>("contact_body_group", p_.body_group.size());
     topo_.group_mask = View1<char>("contact_group_mask", p_.group_mask.size());
@@ -111,7 +126,6 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   cand_.slot_seg = zeros<int>("contact_search_slots", static_cast<size_t>(nb_) * K_);
   cand_.slot_count = zeros<int>("contact_search_count", nb_);
   cand_.first = zeros<int>("contact_cand_first", nb_ + 1);
-  reserve_candidates(0);
   node_.dux = zeros<Real>("contact_dux", nb_);
   node_.duy = zeros<Real>("contact_duy", nb_);
   node_.px = zeros<Real>("contact_px", nb_);
@@ -141,6 +155,12 @@ Contact::Contact(const Mesh& mesh, const Surface& surface, const ContactParams& 
   pairs_.count_scratch = zeros<int>("contact_pair_count", nb_);
   inc_.count_scratch = zeros<int>("contact_inc_count", nb_);
   rebound_.nodes = zeros<int>("contact_rebound_nodes", nb_);
+  node_.wterm = zeros<Real>("contact_node_work", nb_);
+  node_.dke = zeros<Real>("contact_node_rebound_work", nb_);
+  node_.paired = zeros<int>("contact_node_paired", nb_);
+  cand_.capacity = 0;
+  cand_.seg = View1<int>();
+  reserve_candidates(0);
 }
 
 void Contact::reserve_candidates(int n) {

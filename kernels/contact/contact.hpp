@@ -99,9 +99,40 @@ struct ContactStats {
   double stored_energy = 0;  // penalty: the springs' energy at the end of the last step (1/2 K overlap^2)
 };
 
+// The contact over several processes (drivers/run/domain.cpp, under mpirun): each process holds the
+// surfaces near its own nodes and computes every pair among them, but a pair counts in the step's
+// decisions (whether to sweep, when to stop, whether to search), its statistics and its dt vote
+// only on the process that owns its slave node, and each held boundary node that another process
+// owns takes its owner's sums after every sweep. Those nodes' sums are then the one-process run's
+// bits on every process. A one-process run has none of this (set_ranks is never called).
+class ContactRanks {
+ public:
+  virtual ~ContactRanks() = default;
+  virtual void max(std::vector<double>& v) = 0;  // each entry its largest over the processes
+  virtual long long sum(long long v) = 0;        // over the processes
+  // each held boundary node that another process owns takes its owner's values of these fields
+  // (per boundary node of the surface the contact is bound to)
+  virtual void from_owners(const std::vector<View1<Real>>& fields) = 0;
+};
+
 class Contact : public NodeForceContributor {
  public:
   Contact(const Mesh& mesh, const Surface& surface, const ContactParams& p);
+  // Bind to another surface of the same mesh (over processes: the surfaces held here, chosen
+  // again as the bodies move; domain.cpp). What the run has counted (its cycle, the statistics,
+  // the capture distance) is kept; the next step searches.
+  void bind(const Mesh& mesh, const Surface& surface);
+  // Over processes: the exchange, and which of the bound surface's boundary nodes this process owns.
+  void set_ranks(ContactRanks* ranks, const std::vector<char>& owned);
+  bool search_due() const { return !searched_ || cycle_ % p_.search_every == 0; }
+  Real reach() const { return capture_ + skin_; }  // the last search's: capture plus margin
+  const Surface& surface() const { return s_; }
+  // per boundary node, the last step's parts of the contact work (over processes only: the
+  // owners' terms, summed in the one-process order by domain.cpp): the forces' work, the
+  // rebound's kinetic energy change, and whether the node was in a pushing pair (in the rebound's sum)
+  const View1<Real>& work_by_node() const { return node_.wterm; }
+  const View1<Real>& rebound_by_node() const { return node_.dke; }
+  const View1<int>& paired_nodes() const { return node_.paired; }
   const char* name() const override { return "contact_work"; }
   bool adds_forces() const override { return true; }
   void apply(const Mesh& mesh, const ZoneState& zs, Real dt) override;
@@ -132,6 +163,8 @@ class Contact : public NodeForceContributor {
  private:
   ContactParams p_;
   Surface s_;
+  ContactRanks* ranks_ = nullptr;
+  View1<char> own_;  // per boundary node: owned by this process (all, on one process)
   int nb_ = 0, K_ = 0, nseg_ = 0;
   Real capture_ = 0, min_seg_ = 0;
   Real skin_ = 0;                  // the last search's margin (its reach less the capture distance)
@@ -207,6 +240,8 @@ class Contact : public NodeForceContributor {
     View1<Real> load;           // accelerated sweeps: each node's incidence weights over its mass
     View1<Real> spring_dt;      // penalty: each node's load (its selected pairs' weights over its mass)
     View1<Real> spring_dt_out;  // penalty: each node's smallest spring bound / sqrt(K W) this step
+    View1<Real> wterm, dke;     // over processes: each node's work and rebound terms (work_by_node)
+    View1<int> paired;
   } node_;
   DtVote vote_;
   Real work_ = 0;

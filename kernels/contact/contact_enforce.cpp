@@ -51,6 +51,7 @@ KOKKOS_INLINE_FUNCTION void tally_pair(ContactTally& r, Real over, Real vrel, Re
 // over the pairs (built when any pair pushed), reading what the predict pass gathered
 struct PairTally {
   CRUSH_TALLY_REDUCER
+  View1<char> own;  // a pair counts on the process that owns its slave
   View1<int> slave, ia, ib;
   View1<Real> xi, nx, ny, gs, imp, dux, duy, x0, y0, u0, v0;
   View1<int> bnodes;
@@ -58,6 +59,7 @@ struct PairTally {
   Real frac, dt;
   KOKKOS_INLINE_FUNCTION void operator()(const int k, value_type& r) const {
     const int i = slave(k), a = ia(k), b = ib(k);
+    if (!own(i)) return;
     if (imp(k) > 0.0) ++r.active;
     const Real e = xi(k);
     const Real drel = (dux(i) - (1.0 - e) * dux(a) - e * dux(b)) * nx(k) + (duy(i) - (1.0 - e) * duy(a) - e * duy(b)) * ny(k);
@@ -68,12 +70,14 @@ struct PairTally {
 // over the selected slots, when no pair pushed (every impulse 0: the overlap is the predicted one)
 struct SlotTally {
   CRUSH_TALLY_REDUCER
+  View1<char> own;
   View1<int> first, cand, sel, n0, n1, bidx;
   View1<Real> xi, nx, ny, gstar, x0, y0, u0, v0;
   View1<int> bnodes;
   Gid gid0;
   Real frac;
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type& r) const {
+    if (!own(i)) return;
     for (int slot = first(i); slot < first(i + 1); ++slot) {
       if (!sel(slot)) continue;
       const int g = cand(slot), a = bidx(n0(g)), b = bidx(n1(g));
@@ -175,6 +179,7 @@ void Contact::pair_row_sums() {
         for (int q = ioff(i); q < ioff(i + 1); ++q) s += kmath::fabs(iw(q));
         load(i) = kind(i) == kNodeHeld ? 0.0 : s * minv(i);
       });
+  if (ranks_) ranks_->from_owners({load});
   const auto pslave = pairs_.slave, pia = pairs_.ia, pib = pairs_.ib;
   const auto pxi = pairs_.xi, wg = pairs_.wg, pold = pairs_.pold;
   Kokkos::parallel_for(
@@ -221,6 +226,11 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           d2n = bx * bx + by * by > d2n ? bx * bx + by * by : d2n;
         },
         Kokkos::Max<Real>(from_search), Kokkos::Max<Real>(this_step));
+    if (ranks_) {  // every process's nodes decide
+      std::vector<double> m{from_search, this_step};
+      ranks_->max(m);
+      from_search = m[0], this_step = m[1];
+    }
     // a node (and so any point of a segment) that has moved more than half the margin since the
     // search could close a pair the search did not list: search again, from here, with a margin
     // that covers at least this step's motion (the max is exact: the same decision on any threads)
@@ -244,6 +254,8 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const Real capture = capture_, omega = p_.relaxation, back = p_.recovery_speed * dt;
   const auto x0 = node_.x0, y0 = node_.y0, minv = node_.minv, rax = node_.ax, ray = node_.ay;
   const auto kind = node_.kind;
+  const auto own = own_;
+  const bool masked = ranks_ != nullptr;
 
   // 2. project each candidate; per master body keep the nearest (ties: the lower segment id)
   int pushing = 0;  // selected pairs whose predicted gap is below their target: the only ones that push
@@ -285,10 +297,11 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
           const bool best = gstar(slot) < capture && gstar(slot) > -capture &&
                             nearest_of_its_body(i, slot, first, cand, sbody, w, gstar);
           sel(slot) = best ? 1 : 0;
-          if (best && gstar(slot) < gt(slot)) ++need;
+          if (best && gstar(slot) < gt(slot) && own(i)) ++need;
         }
       },
       Kokkos::Sum<int>(pushing));
+  if (ranks_) pushing = static_cast<int>(ranks_->sum(pushing));
   // 3. relaxed Jacobi sweeps: every pair from the same iterate, then every node's sum, in order.
   //    None when no pair would push: every impulse would stay 0 (the same bits, no sweeps).
   //    The sweeps stream the selected pairs and the nodes in them alone (build_pairs); a node in no
@@ -318,8 +331,9 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   const Real c = accel ? 1.0 : omega;
   const NodeSums node_sums_f{act, ioff, inc, kind, iw, inx, iny, pimp, minv, rax, ray, px, py, dux, duy, 1.0, true};
   const int num_active = pairs_.num_active;
-  const auto node_sums = [&node_sums_f, num_active]() {
+  const auto node_sums = [&node_sums_f, num_active, this, dux, duy]() {
     Kokkos::parallel_for("crush::contact_node_sums", zone_policy(num_active), node_sums_f);
+    if (ranks_) ranks_->from_owners({dux, duy});  // the held nodes' sums, their owners'
   };
   Momentum momentum;
   Real beta = 0.0;
@@ -332,7 +346,7 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
                         (duy(i) - (1.0 - e) * duy(ia) - e * duy(ib)) * pny(k);
       const Real gap = pgs(k) + dt * drel;
       const Real y = pimp(k);
-      const Real r = y > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0);
+      const Real r = masked && !own(i) ? 0.0 : (y > 0.0 ? kmath::fabs(pgt(k) - gap) : (pgt(k) > gap ? pgt(k) - gap : 0.0));
       Real p = y + c * (pgt(k) - gap) / (dt * pd(k));
       p = p > 0.0 ? p : 0.0;
       if (accel) {
@@ -343,7 +357,12 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
       }
       return r;
     };
-    const Real moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update);
+    Real moved = jacobi_sweep("crush::contact_impulses", pairs_.count, tol > 0.0, pair_update);
+    if (ranks_ && tol > 0.0) {
+      std::vector<double> m{moved};
+      ranks_->max(m);
+      moved = m[0];
+    }
     ++swept;
     node_sums();
     if (tol > 0.0 && moved <= tol) break;
@@ -370,13 +389,19 @@ void Contact::enforce(const Mesh& mesh, Real dt) {
   //    built, else over the selected slots (no pair pushed: none has an impulse)
   ContactTally r;
   if (sweeps > 0) {
-    PairTally f{pslave, pia, pib, pxi, pnx, pny, pgs, pimp, dux, duy, x0, y0, node_.u0, node_.v0, bnodes,
+    PairTally f{own, pslave, pia, pib, pxi, pnx, pny, pgs, pimp, dux, duy, x0, y0, node_.u0, node_.v0, bnodes,
                 mesh.node_gid_offset, p_.dt_fraction, dt};
     Kokkos::parallel_reduce("crush::contact_stats_dt", RangePolicy(0, pairs_.count), f, r);
   } else {
-    SlotTally f{first, cand, sel, n0, n1, bidx, xi, nx, ny, gstar, x0, y0, node_.u0, node_.v0, bnodes,
+    SlotTally f{own, first, cand, sel, n0, n1, bidx, xi, nx, ny, gstar, x0, y0, node_.u0, node_.v0, bnodes,
                 mesh.node_gid_offset, p_.dt_fraction};
     Kokkos::parallel_reduce("crush::contact_stats_dt", RangePolicy(0, nb), f, r);
+  }
+  if (ranks_) {  // every process's pairs
+    r.active = static_cast<int>(ranks_->sum(r.active));
+    std::vector<double> m{r.pen};
+    ranks_->max(m);
+    r.pen = m[0];
   }
   stats_.active = r.active;
   stats_.max_active = r.active > stats_.max_active ? r.active : stats_.max_active;

@@ -24,12 +24,18 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   //    compatible update charges it to the kinetic energy)
   //    In rz each node's share is weighted by node_work_weight (its kinetic energy moves by that).
   const auto u1 = node_.u1, v1 = node_.v1, ub = node_.ub, vb = node_.vb;
+  const bool masked = ranks_ != nullptr;
+  const auto wterm = node_.wterm, dkes = node_.dke;
+  const auto paired = node_.paired;
+  const auto own = own_;
   const Real work = sum_("crush::contact_work", nb, KOKKOS_LAMBDA(const int i)->Real {
     const int n = bnodes(i);
     dux(i) = duy(i) = 0.0;
     // the end and mean velocities, in boundary order, for the rebound
     u1(i) = st.node_u(n), v1(i) = st.node_v(n), ub(i) = st.node_ubar(n), vb(i) = st.node_vbar(n);
-    return node_work_weight(st, n) * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
+    const Real t = node_work_weight(st, n) * (2.0 * (px(i) * st.node_ubar(n) + py(i) * st.node_vbar(n)));
+    if (masked) wterm(i) = t, dkes(i) = 0.0, paired(i) = 0;  // (the owners' terms, summed by domain.cpp)
+    return t;
   });
   // 2. A pair that pushed this step closed its gap in ubar; the end velocity u = 2 ubar - u_0 then
   //    carries the approach reversed (u_rel -> -u_rel: a node-level bounce that would ring undamped).
@@ -99,8 +105,9 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
   const Real c = accel ? 1.0 : omega;
   // the rebound impulses pull: the slave back along -n, the segment's nodes along +n
   const NodeSums rebound_f{rnodes, ioff, inc, kind, iw, inx, iny, kimp, minv, rax, ray, px, py, dux, duy, -1.0, false};
-  const auto rebound_sums = [&rebound_f, nrn]() {
+  const auto rebound_sums = [&rebound_f, nrn, this, dux, duy]() {
     Kokkos::parallel_for("crush::contact_rebound_sums", RangePolicy(0, nrn), rebound_f);
+    if (ranks_) ranks_->from_owners({dux, duy});  // the held nodes' sums, their owners'
   };
   Momentum momentum;
   Real beta = 0.0;
@@ -114,7 +121,7 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
       const Real vy = v1(i) + duy(i) - (1.0 - e) * (v1(ia) + duy(ia)) - e * (v1(ib) + duy(ib));
       const Real vn = vx * pnx(k) + vy * pny(k), y = kimp(k);
       const Real cap = 2.0 * pimp(k);
-      const Real r = dt * (vn > 0.0 ? (y < cap ? vn : 0.0) : (y > 0.0 ? -vn : 0.0));
+      const Real r = masked && !own(i) ? 0.0 : dt * (vn > 0.0 ? (y < cap ? vn : 0.0) : (y > 0.0 ? -vn : 0.0));
       Real kn = y + c * vn / pd(k);
       kn = kn < 0.0 ? 0.0 : (kn > cap ? cap : kn);
       if (accel) {
@@ -125,7 +132,12 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
       }
       return r;
     };
-    const Real moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
+    Real moved = jacobi_sweep("crush::contact_rebound_impulses", nreb, tol > 0.0, rebound_update);
+    if (ranks_ && tol > 0.0) {
+      std::vector<double> m{moved};
+      ranks_->max(m);
+      moved = m[0];
+    }
     ++swept;
     rebound_sums();
     if (tol > 0.0 && moved <= tol) break;
@@ -145,7 +157,9 @@ void Contact::after_advance(const Mesh& mesh, Real dt) {
     const Real a0 = u1(i), b0 = v1(i), a1 = a0 + dux(i), b1 = b0 + duy(i);
     st.node_u(n) = a1;
     st.node_v(n) = b1;
-    return 0.5 * st.node_mass(n) * ((a1 * a1 - a0 * a0) + (b1 * b1 - b0 * b0));
+    const Real e = 0.5 * st.node_mass(n) * ((a1 * a1 - a0 * a0) + (b1 * b1 - b0 * b0));
+    if (masked) dkes(i) = e, paired(i) = 1;
+    return e;
   });
   work_ = work + dke;
   stats_.enforce_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

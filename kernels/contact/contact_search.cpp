@@ -107,6 +107,11 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
       },
       Kokkos::Min<Real>(xmin), Kokkos::Max<Real>(xmax), Kokkos::Min<Real>(ymin), Kokkos::Max<Real>(ymax),
       Kokkos::Min<Real>(umin), Kokkos::Max<Real>(umax), Kokkos::Min<Real>(vmin), Kokkos::Max<Real>(vmax));
+  if (ranks_) {  // over processes: the whole problem's velocity box (the margin is every process's)
+    std::vector<double> box{-umin, umax, -vmin, vmax};
+    ranks_->max(box);
+    umin = -box[0], umax = box[1], vmin = -box[2], vmax = box[3];
+  }
   // Two nodes' relative velocity is at most twice the largest |v - c| for any fixed c; with c the
   // centre of the velocity box that is half the box's diagonal (a flyer and the plate it pushes,
   // moving together, need no margin for their common speed)
@@ -183,6 +188,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
   const auto gmask = topo_.group_mask;
   const int ng = p_.num_groups;
   const Real reach2 = reach * reach;
+  const auto own = own_;
   int overflow = 0;
   Kokkos::parallel_reduce(
       "crush::contact_candidates", zone_policy(nb),
@@ -226,7 +232,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
         }
         const int m = c < K ? c : K;
         count(i) = m;
-        if (c > K) over = over > c ? over : c;
+        if (c > K && own(i)) over = over > c ? over : c;  // (a held node's owner reports it)
         // in segment order: the node sums then add the same pairs in the same order whatever the
         // search found besides (a restart's fresh search, a wider margin)
         for (int a = 1; a < m; ++a)
@@ -237,6 +243,11 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
           }
       },
       Kokkos::Max<int>(overflow));
+  if (ranks_) {
+    std::vector<double> o{static_cast<double>(overflow)};
+    ranks_->max(o);
+    overflow = static_cast<int>(o[0]);
+  }
   if (overflow > K) {
     // what makes the margin wide: the fastest boundary node (a node flung by a collapsing zone
     // widens every node's margin; a crowded but slow contact is what max_candidates is for)
@@ -246,19 +257,33 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
     const auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), nx);
     const auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), ny);
     const auto hbody = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_body);
+    const auto hown = Kokkos::create_mirror_view_and_copy(HostSpace(), own_);
     int fast = 0;
     Real vmax2 = -1.0;
     for (int i = 0; i < nb; ++i) {
       const int n = hb(i);
       const Real v2 = hu(n) * hu(n) + hv(n) * hv(n);
-      if (v2 > vmax2) vmax2 = v2, fast = n;
+      if (hown(i) && v2 > vmax2) vmax2 = v2, fast = n;
+    }
+    // over processes the fastest of all (ties: the lower node), its place and body from its owner
+    std::vector<double> f{vmax2, static_cast<double>(-fast), hx(fast), hy(fast), static_cast<double>(hbody(fast))};
+    if (ranks_) {
+      std::vector<double> m{vmax2};
+      ranks_->max(m);
+      std::vector<double> id{vmax2 == m[0] ? -static_cast<double>(fast) : -1.0e300};
+      ranks_->max(id);
+      const bool mine = vmax2 == m[0] && -static_cast<double>(fast) == id[0];
+      std::vector<double> g{mine ? f[0] : -1.0e300, id[0], mine ? f[2] : -1.0e300, mine ? f[3] : -1.0e300,
+                            mine ? f[4] : -1.0e300};
+      ranks_->max(g);
+      f = g;
     }
     char where[256];
     std::snprintf(where, sizeof where,
                   "; the search margin is %.3g cm (the capture distance %.3g cm); the fastest boundary node is node %d "
                   "of body %d at (%.6g, %.6g) cm, moving at %.3g cm/us",
-                  reach - capture_, capture_, fast, static_cast<int>(hbody(fast)), hx(fast), hy(fast),
-                  std::sqrt(vmax2));
+                  reach - capture_, capture_, static_cast<int>(-f[1]), static_cast<int>(f[4]), f[2], f[3],
+                  std::sqrt(f[0]));
     failure_ = "contact: a boundary node has " + std::to_string(overflow) +
                " candidate segments within the capture distance plus the search margin, more than "
                "contact.max_candidates = " + std::to_string(K) + " (raise it, or search more often)" + where;
@@ -305,6 +330,13 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
       "crush::contact_master_list", RangePolicy(0, 2 * ncand),
       KOKKOS_LAMBDA(const int e) { mlist(e) = static_cast<int>(mkeys(e) % stride); });
   stats_.candidates = ncand;
+  if (ranks_) {  // the candidates of the slaves this process owns, over every process
+    int mine = 0;
+    Kokkos::parallel_reduce(
+        "crush::contact_owned_candidates", RangePolicy(0, nb),
+        KOKKOS_LAMBDA(const int i, int& c) { c += own(i) ? count(i) : 0; }, mine);
+    stats_.candidates = static_cast<int>(ranks_->sum(mine));
+  }
   ++stats_.searches;
   stats_.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

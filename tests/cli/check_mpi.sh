@@ -6,6 +6,7 @@
 #     mesh with the edge viscosity (two ghost layers), contact (flyer on plate, the 10 x 10 grains),
 #     the sugar continuum cell (planar and rz) with its tracers, and the mesoscale case to 2 us;
 #     on 3 ranks a spherical blast (rz) and a pressure-loaded sphere;
+#     the contact divided: each rank holds less than the whole surface, chosen again as grains move;
 #  2. a checkpoint written on 2 ranks restarts on 3 ranks and on one process, byte-identical;
 #  3. a failure that one rank finds (a NaN in one zone) ends every rank with exit 3, the zone
 #     named once, the failure record the one-process run's;
@@ -57,6 +58,23 @@ for spec in verification/sod verification/sedov verification/saltzman verificati
     same "$work/${name}_one" "$work/${name}_$n" && line="$line np$n:same" || line="$line np$n:DIFFERENT"
   done
   case "$line" in *rc*|*DIFF*) bad "$name:$line" ;; *) ok "$name:$line" ;; esac
+done
+
+# 1b. the contact is divided: on 2 and 4 ranks of the 10 x 10 grains each rank holds fewer boundary
+#     nodes than the whole surface has, and the held surfaces were chosen again as the grains moved
+#     (the same bytes as the one-process run above, through the re-choice)
+for n in 2 4; do
+  python3 - "$work/contact_grains_$n/summary.json" <<'PY' \
+    && ok "contact_grains over $n ranks: the contact divided, its surfaces chosen again" || bad "contact_grains over $n ranks: the contact not divided"
+import json, sys
+s = json.load(open(sys.argv[1]))
+per = s["ranks"]["per_rank"]
+held = [r["contact"]["boundary_nodes_held"] for r in per]
+ghosts = [r["contact"]["of_them_other_ranks"] for r in per]
+owned = sum(h - g for h, g in zip(held, ghosts))
+ok = all(h < owned for h in held) and max(r["contact"]["surface_choices"] for r in per) >= 2
+sys.exit(0 if ok else 1)
+PY
 done
 
 # 2. restart from 2 ranks onto 3, and onto one process: a periodic checkpoint (cycle 200) of a run

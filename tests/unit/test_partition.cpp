@@ -173,3 +173,34 @@ TEST(Partition, TwoLayersHoldEveryZoneBesideTheZonesThatActOnOwnedNodes) {
     else EXPECT_EQ(missing, 0);
   }
 }
+
+TEST(Partition, ALayeredContactProblemIsCutAlongItsLayersSoEveryRankHasItsShareOfBoth) {
+  // a plate of 40 x 30 zones (1200, 140 surface segments) and 200 grains of 3 x 3 zones beside it
+  // (1800 zones, 12 segments each: 2400), the plate and the pack one after the other along x, as
+  // the mesoscale case's layers. Cut across the layers (the longer side), one rank would have the
+  // plate's zones and the other the grains' contact: each phase of the cycle then waits on the
+  // rank with more of it. With the segments balanced beside the zones, the cut runs along the
+  // layers, and each of 2 ranks has about half of both.
+  std::vector<double> x, y;
+  std::vector<int> zn, zb;
+  add_block(x, y, zn, zb, 0, 0.0, 0.0, 40, 30, 0.01);
+  for (int g = 0; g < 200; ++g) add_block(x, y, zn, zb, 1 + g, 0.41 + 0.031 * (g % 20), 0.031 * (g / 20), 3, 3, 0.01);
+  std::vector<double> seg(zb.size(), 0.0);
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 40; ++i) seg[j * 40 + i] = (i == 0) + (i == 39) + (j == 0) + (j == 29);
+  for (int g = 0; g < 200; ++g)
+    for (int k = 0; k < 9; ++k) seg[1200 + 9 * g + k] = (k == 4) ? 0.0 : ((k % 2 == 0) ? 2.0 : 1.0);
+  const Partition cut = partition_mesh(x, y, zn, zb, 201, 2, 1, seg);
+  EXPECT_TRUE(cut.contact);
+  EXPECT_LT(cut.imbalance, 1.05);
+  EXPECT_LT(cut.contact_imbalance, 1.05);
+  for (const auto& s : cut.share) EXPECT_GT(s.segments, 0.45 * 2540.0);
+  // without the segments: across the layers, the zones balanced and the contact far from it
+  const Partition zones_only = partition_mesh(x, y, zn, zb, 201, 2, 1);
+  EXPECT_LT(zones_only.imbalance, 1.05);
+  std::vector<double> per(2, 0.0);
+  for (size_t z = 0; z < zb.size(); ++z) per[zones_only.zone_rank[z]] += seg[z];
+  EXPECT_GT(std::max(per[0], per[1]) / (0.5 * (per[0] + per[1])), 1.3);
+  const Partition again = partition_mesh(x, y, zn, zb, 201, 2, 1, seg);
+  EXPECT_EQ(cut.zone_rank, again.zone_rank);
+}
