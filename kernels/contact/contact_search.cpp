@@ -107,6 +107,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
       },
       Kokkos::Min<Real>(xmin), Kokkos::Max<Real>(xmax), Kokkos::Min<Real>(ymin), Kokkos::Max<Real>(ymax),
       Kokkos::Min<Real>(umin), Kokkos::Max<Real>(umax), Kokkos::Min<Real>(vmin), Kokkos::Max<Real>(vmax));
+  if (!(xmax >= xmin) || !(ymax >= ymin)) xmin = xmax = ymin = ymax = 0.0;  // no boundary node here (over ranks)
   if (ranks_) {  // over processes: the whole problem's velocity box (the margin is every process's)
     std::vector<double> box{-umin, umax, -vmin, vmax};
     ranks_->max(box);
@@ -125,6 +126,7 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
         m = l > m ? l : m;
       },
       Kokkos::Max<Real>(lmax));
+  if (!(lmax > 0.0)) lmax = 0.0;
   // The margin covers the relative motion of two nodes until the next search (dt growing at most
   // 1.2 per step), so a pair that closes in between is already a candidate.
   const int k = p_.search_every;
