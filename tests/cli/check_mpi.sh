@@ -5,7 +5,8 @@
 #     ranks: a shock tube, a blast, Saltzman's piston, an elastic-plastic piston, the polar Noh
 #     mesh with the edge viscosity (two ghost layers), contact (flyer on plate, the 10 x 10 grains),
 #     the sugar continuum cell (planar and rz) with its tracers, and the mesoscale case to 2 us;
-#     on 3 ranks a spherical blast (rz) and a pressure-loaded sphere;
+#     on 3 ranks a spherical blast (rz), a pressure-loaded sphere and the flyer plate in rz (the
+#     divided contact's rz state);
 #     the contact divided: each rank holds less than the whole surface, chosen again as grains move;
 #  2. a checkpoint written on 2 ranks restarts on 3 ranks and on one process, byte-identical;
 #  3. a failure that one rank finds (a NaN in one zone) ends every rank with exit 3, the zone
@@ -45,11 +46,11 @@ PY
 for spec in verification/sod verification/sedov verification/saltzman verification/ep_piston \
             verification/noh_cylindrical verification/contact_impact verification/contact_grains \
             sugar_continuum:time.end=2.0 sugar_continuum_rz:time.end=2.0 sugar_mesoscale:time.end=2.0:mesh.layers.stack.sugar.zones_per_side=3 \
-            verification/sedov_spherical@3 verification/lame_sphere@3; do
+            verification/sedov_spherical@3 verification/lame_sphere@3 verification/contact_impact:geometry=rz@3; do
   counts="1 2 3 4"; case $spec in *@*) counts=${spec#*@}; spec=${spec%@*} ;; esac
   d=${spec%%:*}; sets=()
   if [ "$d" != "$spec" ]; then IFS=':' read -ra kv <<< "${spec#*:}"; for x in "${kv[@]}"; do sets+=(--set "$x"); done; fi
-  name=$(basename "$d")
+  name=$(basename "$d"); case "$spec" in *geometry=rz*) name=${name}_rz ;; esac
   one "$src/inputs/$d.yaml" --out "$work/${name}_one" "${sets[@]}" || { bad "$name: the one-process run failed"; continue; }
   line=""
   for n in $counts; do
