@@ -593,6 +593,28 @@ void DividedContact::bind_held() {
   for (auto& [p, sr] : lists) peers_.push_back(p), send_.push_back(sr.first), recv_.push_back(sr.second);
 }
 
+// The owned boundary nodes' values of the rank's fields (local ids) into G's (ids of G); and G's
+// values of the held boundary nodes back into the rank's fields, for those in its mesh. (Through
+// host mirrors, as the halo's exchange: on a GPU whole fields cross to the host and back, which is
+// right but not fast; packing on the device, for a CUDA-aware MPI, is the step that would change.)
+void DividedContact::to_whole(const std::vector<View1<Real>>& local, const std::vector<View1<Real>>& whole) const {
+  for (size_t f = 0; f < local.size(); ++f) {
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), local[f]);
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), whole[f]);
+    for (int n : owned_bnodes_) hw(n) = hl(local_of_[n]);
+    Kokkos::deep_copy(whole[f], hw);
+  }
+}
+void DividedContact::to_local(const std::vector<View1<Real>>& whole, const std::vector<View1<Real>>& local) const {
+  for (size_t f = 0; f < local.size(); ++f) {
+    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), whole[f]);
+    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), local[f]);
+    for (int n : bnodes_)
+      if (local_of_[n] >= 0) hl(local_of_[n]) = hw(n);
+    Kokkos::deep_copy(local[f], hl);
+  }
+}
+
 void DividedContact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
   const auto t0 = std::chrono::steady_clock::now();
   if (c_->search_due()) choose_surfaces(mesh);
@@ -603,12 +625,7 @@ void DividedContact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
   std::vector<View1<Real>> w = {g.node_x, g.node_y, g.node_u, g.node_v, g.node_fx, g.node_fy};
   if (d_.rz) l.push_back(mesh.node_mass_a), l.push_back(mesh.node_w), w.push_back(g.node_mass_a), w.push_back(g.node_w);
   // the owned boundary nodes' state into G, then the held ones' from their owners
-  for (size_t f = 0; f < l.size(); ++f) {
-    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), l[f]);
-    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), w[f]);
-    for (int n : owned_bnodes_) hw(n) = hl(local_of_[n]);
-    Kokkos::deep_copy(w[f], hw);
-  }
+  to_whole(l, w);
   const auto node = [this](int b) { return bnodes_[b]; };
   exchange(w, node);
   const auto t2 = std::chrono::steady_clock::now();
@@ -624,13 +641,7 @@ void DividedContact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
   }
   // the held nodes' forces, their owners', then this rank's boundary nodes' back into its mesh
   exchange({g.node_fx, g.node_fy}, node);
-  for (const auto& [gl, lo] : std::vector<std::pair<View1<Real>, View1<Real>>>{{g.node_fx, mesh.node_fx}, {g.node_fy, mesh.node_fy}}) {
-    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), gl);
-    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), lo);
-    for (int n : bnodes_)
-      if (local_of_[n] >= 0) hl(local_of_[n]) = hw(n);
-    Kokkos::deep_copy(lo, hl);
-  }
+  to_local({g.node_fx, g.node_fy}, {mesh.node_fx, mesh.node_fy});
   outside_seconds_ += std::chrono::duration<double>(t2 - t1).count() +
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
 }
@@ -640,25 +651,14 @@ void DividedContact::after_advance(const Mesh& mesh, Real dt) {
   Mesh& g = G_.mesh;
   const std::vector<View1<Real>> l = {mesh.node_u, mesh.node_v, mesh.node_ubar, mesh.node_vbar};
   const std::vector<View1<Real>> w = {g.node_u, g.node_v, g.node_ubar, g.node_vbar};
-  for (size_t f = 0; f < l.size(); ++f) {
-    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), l[f]);
-    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), w[f]);
-    for (int n : owned_bnodes_) hw(n) = hl(local_of_[n]);
-    Kokkos::deep_copy(w[f], hw);
-  }
+  to_whole(l, w);
   const auto node = [this](int b) { return bnodes_[b]; };
   exchange(w, node);
   const auto t1 = std::chrono::steady_clock::now();
   c_->after_advance(g, dt);
   const auto t2 = std::chrono::steady_clock::now();
   exchange({g.node_u, g.node_v}, node);  // the rebound's velocities, their owners'
-  for (const auto& [gl, lo] : std::vector<std::pair<View1<Real>, View1<Real>>>{{g.node_u, mesh.node_u}, {g.node_v, mesh.node_v}}) {
-    auto hw = Kokkos::create_mirror_view_and_copy(HostSpace(), gl);
-    auto hl = Kokkos::create_mirror_view_and_copy(HostSpace(), lo);
-    for (int n : bnodes_)
-      if (local_of_[n] >= 0) hl(local_of_[n]) = hw(n);
-    Kokkos::deep_copy(lo, hl);
-  }
+  to_local({g.node_u, g.node_v}, {mesh.node_u, mesh.node_v});
   // the contact work in the one-process order: the owners' terms at their places in the whole
   // boundary (ascending node id), OrderedSum's blocks over it, and the rebound's over the nodes in
   // a pushing pair

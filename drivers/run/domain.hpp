@@ -114,6 +114,8 @@ class DividedContact : public NodeForceContributor, public ContactRanks {
  private:
   void choose_surfaces(const Mesh& mesh);
   void bind_held();
+  void to_whole(const std::vector<View1<Real>>& local, const std::vector<View1<Real>>& whole) const;
+  void to_local(const std::vector<View1<Real>>& whole, const std::vector<View1<Real>>& local) const;
   // per held boundary node b, fields indexed by at(b): the owners' values into the ghosts
   template <class At>
   void exchange(const std::vector<View1<Real>>& fields, const At& at);
