@@ -124,6 +124,10 @@ if(MPI_CXX_FOUND)
   # its ranks take both cores: nothing else beside it (ctest -j2 would oversubscribe them 2x)
   set_tests_properties(Mpi.RanksGiveTheOneProcessBytes PROPERTIES PROCESSORS 2)
 endif()
+# crush check --ranks N --picture FILE: every rank's zones in their own colour; never overwritten.
+add_test(NAME Cli.PartitionPictureShowsEveryRank
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_partition_picture.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch/partition_picture ${CRUSH_TEST_PYTHON})
 # The Python commands on bad input: exit 2 naming the file and key, never a traceback or a hang.
 add_test(NAME Cli.ToolInputErrorsExitTwo
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_tool_input.sh $<TARGET_FILE:crush> ${PROJECT_SOURCE_DIR}

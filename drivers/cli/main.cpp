@@ -63,9 +63,10 @@ const char* command_help(const std::string& cmd) {
            "                  machine use no more than the free cores: a busy core stalls every step)\n"
            "  --quiet         no progress lines\n";
   if (cmd == "check")
-    return "crush check DECK [--set key.path=value ...] [--threads N] [--ranks N]\n"
+    return "crush check DECK [--set key.path=value ...] [--threads N] [--ranks N [--picture FILE.png]]\n"
            "  Validates a deck and its initial state (t = 0) without writing anything; exit 2 names file:line and key.\n"
-           "  --ranks N       also print the partition over N ranks: zones, nodes and ghosts per rank, the imbalance\n";
+           "  --ranks N       also print the partition over N ranks: zones, nodes and ghosts per rank, the imbalance\n"
+           "  --picture F     and draw it: every zone coloured by its rank, into F (a new file: never overwritten)\n";
   if (cmd == "keys")
     return "crush keys [--markdown] [FILTER]\n"
            "  Every deck key (type, units, default, range, meaning), or only those whose path holds FILTER\n"
@@ -88,7 +89,7 @@ void usage_to(std::FILE* to) {
   std::fprintf(to,
                "usage: crush run DECK [--out DIR] [--set key.path=value ...] [--threads N] [--quiet]\n"
                "       crush run --restart CHECKPOINT|RUN_DIR [--out DIR] [--set time.end=...] [--threads N] [--quiet]\n"
-               "       crush check DECK [--set key.path=value ...] [--threads N] [--ranks N]\n"
+               "       crush check DECK [--set key.path=value ...] [--threads N] [--ranks N [--picture FILE.png]]\n"
                "       crush keys [--markdown] [FILTER]                (every deck key, or those whose path holds FILTER)\n"
                "       crush pack SPEC --out DIR                (a grain packing: packing.csv/json/png; see inputs/packing/)\n"
                "       crush fields                             (every state field: entity, units, checkpoint, snapshot)\n"
@@ -274,6 +275,7 @@ struct RunArgs {
   bool allow_new = false;  // --allow-new: a --set may create a named entity the deck lacks
   int threads = 0;  // --threads (0: Kokkos' default, OMP_NUM_THREADS or every core)
   int ranks = 0;    // crush check --ranks N: print the partition over N ranks
+  std::string picture;  // crush check --picture FILE: and draw it
 };
 
 // A whole number in [1, most], all of v; false otherwise.
@@ -305,8 +307,9 @@ int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
     else if (a == "--ranks" && i + 1 < own.size() && r.cmd == "check") {
       if (!parse_count(own[++i], 1000000, r.ranks)) return usage(("--ranks " + own[i] + ": a number of ranks from 1 to 1000000").c_str());
     }
+    else if (a == "--picture" && i + 1 < own.size() && r.cmd == "check") r.picture = own[++i];
     else if (a == "--out" || a == "--set" || a == "--threads" || (a == "--restart" && r.cmd == "run") ||
-             (a == "--ranks" && r.cmd == "check"))
+             ((a == "--ranks" || a == "--picture") && r.cmd == "check"))
       return usage(("option '" + a + "' needs a value").c_str());
     else if (!a.empty() && a[0] == '-') return usage(("unknown option '" + a + "'").c_str());
     else if (r.deck_file.empty()) r.deck_file = a;
@@ -315,6 +318,10 @@ int parse_run_args(const std::vector<std::string>& own, RunArgs& r) {
   if (!r.restart_arg.empty() && !r.deck_file.empty())
     return usage("--restart takes the deck from the checkpoint: give no DECK (change time.end etc. with --set)");
   if (r.deck_file.empty() && r.restart_arg.empty()) return usage("no deck given");
+  if (!r.picture.empty() && r.ranks == 0) return usage("--picture draws the partition: give --ranks N as well");
+  if (!r.picture.empty() && fs::exists(r.picture))
+    return usage(("--picture " + r.picture + ": the file exists; crush does not overwrite it (remove it, or name "
+                  "another)").c_str());
   return 0;
 }
 
@@ -363,6 +370,47 @@ void read_restart_state(RunArgs& a, RunInput& in, Problem& P, RunState& rs) {
                          "is bit-identical only with the same build\n", in.meta.git_hash.c_str(), CRUSH_GIT_HASH);
 }
 
+// crush check --picture: every zone's corners and rank into a scratch folder, drawn by the Python
+// tool plot_partition (tools/crush_tools), the scratch folder removed after. A picture not drawn
+// (no Python, no matplotlib) is said, and the check still passes: the table is printed.
+void draw_partition(const Problem& P, const Partition& part, const std::string& out) {
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.node_y);
+  auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_nodes);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), P.mesh.zone_body);
+  char tmpl[] = "/tmp/crush_partition_XXXXXX";
+  const char* dir = mkdtemp(tmpl);
+  if (!dir) {
+    std::fprintf(stderr, "[crush] partition picture not drawn: no scratch folder in /tmp\n");
+    return;
+  }
+  const fs::path d(dir);
+  {
+    std::FILE* f = std::fopen((d / "zones.csv").c_str(), "w");
+    std::fprintf(f, "x0,y0,x1,y1,x2,y2,x3,y3,rank,body\n");
+    for (int z = 0; z < P.mesh.num_zones; ++z) {
+      for (int k = 0; k < 4; ++k) std::fprintf(f, "%.6g,%.6g,", hx(hz(z, k)), hy(hz(z, k)));
+      std::fprintf(f, "%d,%d\n", part.zone_rank[z], static_cast<int>(hb(z)));
+    }
+    std::fclose(f);
+    std::FILE* m = std::fopen((d / "partition.json").c_str(), "w");
+    double ghosts = 0.0;
+    for (const auto& sh : part.share) ghosts += static_cast<double>(sh.ghost_zones);
+    std::fprintf(m, "{\"ranks\": %d, \"imbalance\": %.6g, \"contact_imbalance\": %.6g, \"contact\": %s, "
+                    "\"split_bodies\": %d, \"ghost_percent\": %.6g, \"zones\": %d}\n",
+                 part.ranks, part.imbalance, part.contact_imbalance, part.contact ? "true" : "false", part.split_bodies,
+                 P.mesh.num_zones > 0 ? 100.0 * ghosts / P.mesh.num_zones : 0.0, P.mesh.num_zones);
+    std::fclose(m);
+  }
+  std::string why;
+  if (run_tool("plot_partition", {d.string(), out}, why) != 0)
+    std::fprintf(stderr, "[crush] partition picture not drawn: %s\n", why.c_str());
+  else
+    std::printf("  the partition drawn in %s\n", out.c_str());
+  std::error_code ec;
+  fs::remove_all(d, ec);
+}
+
 // crush check: the initial state as the run's first step sees it (an inverted or tangled zone, or
 // an EOS out of range at t = 0, fails here rather than at cycle 0 of the run).
 int check_problem(const RunArgs& a, Problem& P) {
@@ -374,6 +422,7 @@ int check_problem(const RunArgs& a, Problem& P) {
   if (a.ranks > 0) {  // the domain decomposition a run over that many ranks would use
     const Partition part = partition_of(P, a.ranks);
     std::fputs(partition_table(part).c_str(), stdout);
+    if (!a.picture.empty()) draw_partition(P, part, a.picture);
   }
   return 0;
 }
