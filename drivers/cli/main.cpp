@@ -422,6 +422,14 @@ int check_problem(const RunArgs& a, Problem& P) {
   if (a.ranks > 0) {  // the domain decomposition a run over that many ranks would use
     const Partition part = partition_of(P, a.ranks);
     std::fputs(partition_table(part).c_str(), stdout);
+    if (P.contact_on) {  // what the divided contact would hold on each rank
+      const ContactHold h = estimate_contact_hold(P, part);
+      long long most = 0, sum = 0, others = 0, total = P.surface.num_boundary_nodes;
+      for (size_t r = 0; r < h.held.size(); ++r) most = std::max(most, h.held[r]), sum += h.held[r], others += h.others[r];
+      std::printf("  the contact's surfaces held a rank (at its first search): %.0f boundary nodes on average, %lld at "
+                  "most, of %lld in all; %.1f%% of those held are other ranks' (work done twice, as ghost zones' is)\n",
+                  static_cast<double>(sum) / part.ranks, most, total, sum > 0 ? 100.0 * others / sum : 0.0);
+    }
     if (!a.picture.empty()) draw_partition(P, part, a.picture);
   }
   return 0;

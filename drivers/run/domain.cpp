@@ -329,6 +329,115 @@ void gather_gauge_nodes(const Problem& L, const Domain& d, Problem& G) {
 
 namespace crush {
 
+std::vector<int> surface_pieces(const Problem& G, int& npieces) {
+  const Surface& s = G.surface;
+  auto h0 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_node0);
+  auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_node1);
+  auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_body);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_y);
+  const int nbody = G.mesh.num_bodies > 0 ? G.mesh.num_bodies : 1;
+  std::vector<int> nseg(nbody, 0);
+  std::vector<double> len(nbody, 0.0);
+  for (int k = 0; k < s.num_segments; ++k) ++nseg[hb(k)], len[hb(k)] += std::hypot(hx(h1(k)) - hx(h0(k)), hy(h1(k)) - hy(h0(k)));
+  std::map<std::array<long long, 3>, int> ids;
+  std::vector<int> piece(s.num_segments);
+  for (int k = 0; k < s.num_segments; ++k) {
+    const int b = hb(k);
+    std::array<long long, 3> key{b, 0, 0};
+    if (nseg[b] > 64) {
+      const double cell = 8.0 * len[b] / nseg[b];
+      key[1] = static_cast<long long>(std::floor(0.5 * (hx(h0(k)) + hx(h1(k))) / cell));
+      key[2] = static_cast<long long>(std::floor(0.5 * (hy(h0(k)) + hy(h1(k))) / cell));
+    }
+    piece[k] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+  }
+  npieces = static_cast<int>(ids.size());
+  return piece;
+}
+
+std::vector<char> pieces_within(const std::vector<double>& box, const std::vector<PieceBox>& part, double h, double lmax) {
+  const double lo = -1.0e300;
+  const int npieces = static_cast<int>(box.size() / 4);
+  std::vector<char> in(npieces, 0);
+  for (const auto& pr : part) in[pr.first] = 1;
+  if (part.empty()) return in;
+  // a grid of the parts' boxes, grown by h
+  double ext = 0.0;
+  for (const auto& pr : part) ext = std::max(ext, std::max(pr.second[1] + pr.second[0], pr.second[3] + pr.second[2]));
+  const double cell = h + std::min(ext, 8.0 * h + lmax);
+  std::unordered_map<long long, std::vector<std::array<double, 4>>> grid;
+  const auto key = [](long long i, long long j) { return i * 2654435761LL + j; };
+  for (const auto& pr : part) {
+    const auto& r = pr.second;
+    const std::array<double, 4> g{-r[0] - h, r[1] + h, -r[2] - h, r[3] + h};  // xmin, xmax, ymin, ymax
+    for (long long i = static_cast<long long>(std::floor(g[0] / cell)); i <= static_cast<long long>(std::floor(g[1] / cell)); ++i)
+      for (long long j = static_cast<long long>(std::floor(g[2] / cell)); j <= static_cast<long long>(std::floor(g[3] / cell)); ++j)
+        grid[key(i, j)].push_back(g);
+  }
+  for (int b = 0; b < npieces; ++b) {
+    const double* q = &box[4 * static_cast<size_t>(b)];
+    if (in[b] || q[1] == lo) continue;  // (a piece with no boundary node: none)
+    const double x0 = -q[0], x1 = q[1], y0 = -q[2], y1 = q[3];
+    for (long long i = static_cast<long long>(std::floor(x0 / cell)); i <= static_cast<long long>(std::floor(x1 / cell)) && !in[b]; ++i)
+      for (long long j = static_cast<long long>(std::floor(y0 / cell)); j <= static_cast<long long>(std::floor(y1 / cell)) && !in[b]; ++j) {
+        const auto it = grid.find(key(i, j));
+        if (it == grid.end()) continue;
+        for (const auto& g : it->second)
+          if (x0 <= g[1] && x1 >= g[0] && y0 <= g[3] && y1 >= g[2]) {
+            in[b] = 1;
+            break;
+          }
+      }
+  }
+  return in;
+}
+
+ContactHold estimate_contact_hold(const Problem& G, const Partition& p) {
+  ContactHold e;
+  if (!G.contact_on) return e;
+  const Surface& s = G.surface;
+  auto h0 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_node0);
+  auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_node1);
+  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_x);
+  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_y);
+  int npieces = 0;
+  const std::vector<int> piece = surface_pieces(G, npieces);
+  const double lo = -1.0e300;
+  std::vector<double> box(4 * static_cast<size_t>(npieces), lo);
+  std::vector<std::vector<PieceBox>> part(p.ranks);  // per rank: the pieces with a node it owns, that part's box
+  std::vector<std::map<int, std::array<double, 4>>> parts(p.ranks);
+  double lmax = 0.0;
+  for (int k = 0; k < s.num_segments; ++k) {
+    lmax = std::max(lmax, std::hypot(hx(h1(k)) - hx(h0(k)), hy(h1(k)) - hy(h0(k))));
+    for (const int n : {static_cast<int>(h0(k)), static_cast<int>(h1(k))}) {
+      const double x = hx(n), y = hy(n);
+      double* q = &box[4 * static_cast<size_t>(piece[k])];
+      q[0] = std::max(q[0], -x), q[1] = std::max(q[1], x), q[2] = std::max(q[2], -y), q[3] = std::max(q[3], y);
+      auto& r = parts[p.node_rank[n]].emplace(piece[k], std::array<double, 4>{lo, lo, lo, lo}).first->second;
+      r[0] = std::max(r[0], -x), r[1] = std::max(r[1], x), r[2] = std::max(r[2], -y), r[3] = std::max(r[3], y);
+    }
+  }
+  // the choice at the first search: the reach of a margin no wider than the capture distance
+  const double capture = G.contact.capture > 0.0 ? G.contact.capture : 0.5 * shortest_surface_segment(G.mesh, s);
+  const double rb = 1.5 * 1.5 * capture, hold = 2.0 * rb + 4.0 * lmax;
+  std::vector<std::vector<int>> nodes_of(npieces);
+  for (int k = 0; k < s.num_segments; ++k) nodes_of[piece[k]].push_back(h0(k)), nodes_of[piece[k]].push_back(h1(k));
+  e.held.assign(p.ranks, 0), e.others.assign(p.ranks, 0);
+  for (int r = 0; r < p.ranks; ++r) {
+    std::vector<PieceBox> mine(parts[r].begin(), parts[r].end());
+    const std::vector<char> in = pieces_within(box, mine, hold, lmax);
+    std::vector<int> held;
+    for (int b = 0; b < npieces; ++b)
+      if (in[b]) held.insert(held.end(), nodes_of[b].begin(), nodes_of[b].end());
+    std::sort(held.begin(), held.end());
+    held.erase(std::unique(held.begin(), held.end()), held.end());
+    e.held[r] = static_cast<long long>(held.size());
+    for (int n : held) e.others[r] += p.node_rank[n] != r ? 1 : 0;
+  }
+  return e;
+}
+
 DividedContact::DividedContact(const Domain& d, Problem& G, std::unique_ptr<Contact> contact)
     : d_(d), G_(G), c_(std::move(contact)), me_(comm::rank()) {
   const Surface& s = G.surface;
@@ -354,30 +463,9 @@ DividedContact::DividedContact(const Domain& d, Problem& G, std::unique_ptr<Cont
     for (std::int64_t n : all)
       place_.push_back(static_cast<int>(std::lower_bound(whole.begin(), whole.end(), static_cast<int>(n)) - whole.begin()));
   }
-  // the pieces the surfaces are held by: a body of at most 64 segments (a grain) whole; a larger one
-  // (a plate, a continuum strip) cut by a grid of 8 of its mean segments, from where it starts,
-  // so a rank holds the part of a plate near its own nodes, not the whole plate
-  auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_x);
-  auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_y);
-  const int nbody = G.mesh.num_bodies > 0 ? G.mesh.num_bodies : 1;
-  std::vector<int> nseg(nbody, 0);
-  std::vector<double> len(nbody, 0.0);
-  for (size_t k = 0; k < seg0_.size(); ++k)
-    ++nseg[seg_body_[k]], len[seg_body_[k]] += std::hypot(hx(seg1_[k]) - hx(seg0_[k]), hy(seg1_[k]) - hy(seg0_[k]));
-  std::map<std::array<long long, 3>, int> ids;
-  piece_of_.resize(seg0_.size());
-  for (size_t k = 0; k < seg0_.size(); ++k) {
-    const int b = seg_body_[k];
-    std::array<long long, 3> key{b, 0, 0};
-    if (nseg[b] > 64) {
-      const double cell = 8.0 * len[b] / nseg[b];
-      key[1] = static_cast<long long>(std::floor(0.5 * (hx(seg0_[k]) + hx(seg1_[k])) / cell));
-      key[2] = static_cast<long long>(std::floor(0.5 * (hy(seg0_[k]) + hy(seg1_[k])) / cell));
-    }
-    const auto it = ids.emplace(key, static_cast<int>(ids.size())).first;
-    piece_of_[k] = it->second;
-  }
-  held_.assign(ids.size(), 0);
+  int npieces = 0;
+  piece_of_ = surface_pieces(G, npieces);
+  held_.assign(npieces, 0);
 }
 
 void DividedContact::max(std::vector<double>& v) {
@@ -445,7 +533,7 @@ void DividedContact::choose_surfaces(const Mesh& mesh) {
       double* q = &box[4 * static_cast<size_t>(piece_of_[k])];
       q[0] = std::max(q[0], -x), q[1] = std::max(q[1], x), q[2] = std::max(q[2], -y), q[3] = std::max(q[3], y);
     }
-  std::vector<std::pair<int, std::array<double, 4>>> part;  // (before the reduction: this rank's parts)
+  std::vector<PieceBox> part;  // (before the reduction: this rank's parts)
   for (int b = 0; b < nbody; ++b)
     if (box[4 * static_cast<size_t>(b) + 1] != lo)
       part.push_back({b, {box[4 * static_cast<size_t>(b)], box[4 * static_cast<size_t>(b) + 1],
@@ -463,45 +551,13 @@ void DividedContact::choose_surfaces(const Mesh& mesh) {
   comm::max_all(box);
   lmax = box[4 * static_cast<size_t>(nbody)];
   const Real reach = box[4 * static_cast<size_t>(nbody) + 1];
+  box.resize(4 * static_cast<size_t>(nbody));
   const Real capture = c_->capture();
   // the reach the choice must cover until the next: half as much again as the last search's (at
   // least 1.5 capture distances, before the first), checked after every search
   const Real rb = 1.5 * std::max(reach, 1.5 * capture);
   const double need = 2.0 * rb + 2.0 * lmax, hold = need + 2.0 * lmax;
-  // the bodies within h of a part owned here: a grid of the parts' boxes, grown by h
-  const auto within = [&](double h) {
-    std::vector<char> in(nbody, 0);
-    for (const auto& pr : part) in[pr.first] = 1;
-    if (part.empty()) return in;
-    double ext = 0.0;
-    for (const auto& pr : part) ext = std::max(ext, std::max(pr.second[1] + pr.second[0], pr.second[3] + pr.second[2]));
-    const double cell = h + std::min(ext, 8.0 * h + lmax);
-    std::unordered_map<long long, std::vector<std::array<double, 4>>> grid;
-    const auto key = [](long long i, long long j) { return i * 2654435761LL + j; };
-    for (const auto& pr : part) {
-      const auto& r = pr.second;
-      const std::array<double, 4> g{-r[0] - h, r[1] + h, -r[2] - h, r[3] + h};  // xmin, xmax, ymin, ymax
-      for (long long i = static_cast<long long>(std::floor(g[0] / cell)); i <= static_cast<long long>(std::floor(g[1] / cell)); ++i)
-        for (long long j = static_cast<long long>(std::floor(g[2] / cell)); j <= static_cast<long long>(std::floor(g[3] / cell)); ++j)
-          grid[key(i, j)].push_back(g);
-    }
-    for (int b = 0; b < nbody; ++b) {
-      const double* q = &box[4 * static_cast<size_t>(b)];
-      if (in[b] || q[1] == lo) continue;  // (a body with no boundary node: none)
-      const double x0 = -q[0], x1 = q[1], y0 = -q[2], y1 = q[3];
-      for (long long i = static_cast<long long>(std::floor(x0 / cell)); i <= static_cast<long long>(std::floor(x1 / cell)) && !in[b]; ++i)
-        for (long long j = static_cast<long long>(std::floor(y0 / cell)); j <= static_cast<long long>(std::floor(y1 / cell)) && !in[b]; ++j) {
-          const auto it = grid.find(key(i, j));
-          if (it == grid.end()) continue;
-          for (const auto& g : it->second)
-            if (x0 <= g[1] && x1 >= g[0] && y0 <= g[3] && y1 >= g[2]) {
-              in[b] = 1;
-              break;
-            }
-        }
-    }
-    return in;
-  };
+  const auto within = [&](double h) { return pieces_within(box, part, h, lmax); };
   const std::vector<char> needed = within(need);
   bool short_of = bnodes_.empty() && choices_ == 0;
   for (int b = 0; b < nbody && !short_of; ++b) short_of = needed[b] && !held_[b];

@@ -10,6 +10,7 @@
 // owned state is gathered into it, so gauges.csv, final_zones.csv, dt_history.csv, the snapshots,
 // the checkpoints and summary.json are written from the same state as a one-process run's.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -44,6 +45,25 @@ int ghost_layers(const Problem& G);
 std::vector<double> partition_segments(const Problem& G);
 // The partition of G over `ranks` ranks, as a run would make it (crush check --ranks prints it).
 Partition partition_of(const Problem& G, int ranks);
+
+// The pieces a rank holds the contact's surfaces by (DividedContact): per segment of G's surface,
+// its piece: a body of at most 64 segments (a grain) whole; a larger one (a plate, a continuum
+// strip) cut by a grid of 8 of its mean segments, from where it starts, so a rank holds the part
+// of a plate near its own nodes, not the whole plate.
+std::vector<int> surface_pieces(const Problem& G, int& npieces);
+// A piece's box as maxima (-xmin, xmax, -ymin, ymax), with its piece id.
+using PieceBox = std::pair<int, std::array<double, 4>>;
+// The pieces within h of the parts (the pieces with a node on a rank, each with that part's box),
+// the parts' own included: box holds every piece's (4 a piece, as maxima; -1e300: no node).
+std::vector<char> pieces_within(const std::vector<double>& box, const std::vector<PieceBox>& part, double h,
+                                double lmax);
+// What the divided contact would hold on each rank of partition p at t = 0 (crush check --ranks):
+// the boundary nodes of the pieces it chooses at its first search, and of those the ones other
+// ranks own. Empty without contact.
+struct ContactHold {
+  std::vector<long long> held, others;
+};
+ContactHold estimate_contact_hold(const Problem& G, const Partition& p);
 
 // This rank's domain (the partition of G over comm::size() ranks) and its part of the problem.
 Domain make_domain(const Problem& G);

@@ -7,7 +7,8 @@
 #     the sugar continuum cell (planar and rz) with its tracers, and the mesoscale case to 2 us;
 #     on 3 ranks a spherical blast (rz), a pressure-loaded sphere and the flyer plate in rz (the
 #     divided contact's rz state);
-#     the contact divided: each rank holds less than the whole surface, chosen again as grains move;
+#     the contact divided: each rank holds less than the whole surface, chosen again as grains move,
+#     and crush check --ranks foresees what it holds;
 #  2. a checkpoint written on 2 ranks restarts on 3 ranks and on one process, byte-identical;
 #  3. a failure that one rank finds (a NaN in one zone) ends every rank with exit 3, the zone
 #     named once, the failure record the one-process run's;
@@ -77,6 +78,20 @@ ok = all(h < owned for h in held) and max(r["contact"]["surface_choices"] for r 
 sys.exit(0 if ok else 1)
 PY
 done
+
+# 1c. crush check --ranks 2 foresees what the divided contact holds: its mean held boundary nodes
+#     within 2% of the 2-rank mesoscale run's (which chose its surfaces once)
+est=$("$exe" check "$src/inputs/sugar_mesoscale.yaml" --set mesh.layers.stack.sugar.zones_per_side=3 --ranks 2 2>/dev/null \
+      | sed -n 's/.*held a rank (at its first search): \([0-9.]*\) boundary nodes on average.*/\1/p')
+python3 - "$work/sugar_mesoscale_2/summary.json" "${est:-0}" <<'PY' \
+  && ok "crush check --ranks 2 foresees the contact's held surfaces ($est boundary nodes a rank)" || bad "crush check's held estimate ($est) against the run"
+import json, sys
+per = json.load(open(sys.argv[1]))["ranks"]["per_rank"]
+run = sum(r["contact"]["boundary_nodes_held"] for r in per) / len(per)
+est = float(sys.argv[2])
+print("held a rank: run", run, "estimate", est)
+sys.exit(0 if est > 0 and abs(est - run) <= 0.02 * run and all(r["contact"]["surface_choices"] == 1 for r in per) else 1)
+PY
 
 # 2. restart from 2 ranks onto 3, and onto one process: a periodic checkpoint (cycle 200) of a run
 #    over 2 ranks, continued to the end (the contact's search cadence and state are rebuilt; its
