@@ -515,9 +515,11 @@ void DividedContact::from_owners(const std::vector<View1<Real>>& fields) {
 // (a slave whose pair touches an owned node, and that slave's own candidates, with the segments
 // beside theirs that the projection reads); the surfaces are held for twice that, and chosen anew
 // only when a piece needed comes from beyond them (on any rank: the exchange lists are every rank's).
-void DividedContact::choose_surfaces(const Mesh& mesh) {
+void DividedContact::choose_surfaces(const Mesh& mesh, Real dt) {
   auto hx = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_x);
   auto hy = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_y);
+  auto hu = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_u);
+  auto hv = Kokkos::create_mirror_view_and_copy(HostSpace(), mesh.node_v);
   const int nbody = static_cast<int>(held_.size());  // (pieces)
   const double lo = -1.0e300;
   // every piece's box, from the boundary nodes on each rank (as maxima: -xmin, xmax, -ymin, ymax;
@@ -546,15 +548,25 @@ void DividedContact::choose_surfaces(const Mesh& mesh) {
     const int la = local_of_[a], lb = local_of_[b];
     lmax = std::max(lmax, std::hypot(hx(lb) - hx(la), hy(lb) - hy(la)));
   }
+  // the boundary nodes' velocity box: the margin of the search that follows this choice
+  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+  for (int g : owned_bnodes_) {
+    const int l = local_of_[g];
+    umin = std::min(umin, hu(l)), umax = std::max(umax, hu(l)), vmin = std::min(vmin, hv(l)), vmax = std::max(vmax, hv(l));
+  }
   box.push_back(lmax);
   box.push_back(c_->reach());
+  box.insert(box.end(), {-umin, umax, -vmin, vmax});
   comm::max_all(box);
-  lmax = box[4 * static_cast<size_t>(nbody)];
-  const Real reach = box[4 * static_cast<size_t>(nbody) + 1];
-  box.resize(4 * static_cast<size_t>(nbody));
+  const size_t at = 4 * static_cast<size_t>(nbody);
+  lmax = box[at];
   const Real capture = c_->capture();
-  // the reach the choice must cover until the next: half as much again as the last search's (at
-  // least 1.5 capture distances, before the first), checked after every search
+  const Real next = capture + search_motion(-box[at + 2], box[at + 3], -box[at + 4], box[at + 5], dt,
+                                            c_->params().search_every);
+  const Real reach = std::max<Real>(box[at + 1], next);
+  box.resize(at);
+  // the reach the choice must cover until the next: half as much again as the larger of the last
+  // search's and the one that follows (at least 1.5 capture distances), checked after every search
   const Real rb = 1.5 * std::max(reach, 1.5 * capture);
   const double need = 2.0 * rb + 2.0 * lmax, hold = need + 2.0 * lmax;
   const auto within = [&](double h) { return pieces_within(box, part, h, lmax); };
@@ -673,7 +685,7 @@ void DividedContact::to_local(const std::vector<View1<Real>>& whole, const std::
 
 void DividedContact::apply(const Mesh& mesh, const ZoneState&, Real dt) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (c_->search_due()) choose_surfaces(mesh);
+  if (c_->search_due()) choose_surfaces(mesh, dt);
   const auto t1 = std::chrono::steady_clock::now();
   choose_seconds_ += std::chrono::duration<double>(t1 - t0).count();
   Mesh& g = G_.mesh;

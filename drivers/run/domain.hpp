@@ -132,7 +132,7 @@ class DividedContact : public NodeForceContributor, public ContactRanks {
   double outside_seconds() const { return outside_seconds_; }
 
  private:
-  void choose_surfaces(const Mesh& mesh);
+  void choose_surfaces(const Mesh& mesh, Real dt);
   void bind_held();
   void to_whole(const std::vector<View1<Real>>& local, const std::vector<View1<Real>>& whole) const;
   void to_local(const std::vector<View1<Real>>& whole, const std::vector<View1<Real>>& local) const;

@@ -37,6 +37,7 @@
 // frictionless wall pushes only along its own normal; the Jacobi relaxation (default 0.5) splits a contact found from both sides between them.
 #pragma once
 #include "core/ordered_sum.hpp"
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -98,6 +99,16 @@ struct ContactStats {
   double search_seconds = 0, enforce_seconds = 0;
   double stored_energy = 0;  // penalty: the springs' energy at the end of the last step (1/2 K overlap^2)
 };
+
+// The search margin's motion: how far two boundary nodes can close before the next search, from the
+// nodes' velocity box (two nodes' relative velocity is at most twice the largest |v - c| for any
+// fixed c; with c the box's centre that is half its diagonal, so a flyer and the plate it pushes,
+// moving together, need no margin for their common speed), the step growing at most 1.2 a step
+// over `every` steps.
+inline Real search_motion(Real umin, Real umax, Real vmin, Real vmax, Real dt, int every) {
+  const Real du = 0.5 * (umax - umin), dv = 0.5 * (vmax - vmin);
+  return 2.0 * std::sqrt(du * du + dv * dv) * dt * every * std::pow(1.2, every);
+}
 
 // The contact over several processes (drivers/run/domain.cpp, under mpirun): each process holds the
 // surfaces near its own nodes and computes every pair among them, but a pair counts in the step's

@@ -113,11 +113,6 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
     ranks_->max(box);
     umin = -box[0], umax = box[1], vmin = -box[2], vmax = box[3];
   }
-  // Two nodes' relative velocity is at most twice the largest |v - c| for any fixed c; with c the
-  // centre of the velocity box that is half the box's diagonal (a flyer and the plate it pushes,
-  // moving together, need no margin for their common speed)
-  const Real du = 0.5 * (umax - umin), dv = 0.5 * (vmax - vmin);
-  const Real vrel = std::sqrt(du * du + dv * dv);
   Kokkos::parallel_reduce(
       "crush::contact_longest_segment", RangePolicy(0, nseg),
       KOKKOS_LAMBDA(const int g, Real& m) {
@@ -127,10 +122,9 @@ void Contact::search(const Mesh& mesh, Real dt, Real min_skin) {
       },
       Kokkos::Max<Real>(lmax));
   if (!(lmax > 0.0)) lmax = 0.0;
-  // The margin covers the relative motion of two nodes until the next search (dt growing at most
-  // 1.2 per step), so a pair that closes in between is already a candidate.
-  const int k = p_.search_every;
-  const Real motion = 2.0 * vrel * dt * k * std::pow(1.2, k);
+  // The margin covers the relative motion of two nodes until the next search (search_motion), so a
+  // pair that closes in between is already a candidate.
+  const Real motion = search_motion(umin, umax, vmin, vmax, dt, p_.search_every);
   const Real reach = capture_ + (motion > min_skin ? motion : min_skin);
   skin_ = reach - capture_;
   {  // where each node is now: enforce() searches again once one has moved half the skin from here

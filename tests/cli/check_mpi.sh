@@ -11,7 +11,8 @@
 #     and crush check --ranks foresees what it holds;
 #  2. a checkpoint written on 2 ranks restarts on 3 ranks and on one process, byte-identical;
 #  3. a failure that one rank finds (a NaN in one zone) ends every rank with exit 3, the zone
-#     named once, the failure record the one-process run's;
+#     named once, the failure record the one-process run's; a contact failure (candidate overflow)
+#     gives the one-process message;
 #  4. what does not run over ranks yet (the penalty contact) is exit 2 with one message, nothing run;
 #  5. a rank killed from outside ends the run in bounded time.
 set -uo pipefail
@@ -92,6 +93,17 @@ est = float(sys.argv[2])
 print("held a rank: run", run, "estimate", est)
 sys.exit(0 if est > 0 and abs(est - run) <= 0.02 * run and all(r["contact"]["surface_choices"] == 1 for r in per) else 1)
 PY
+
+# 1d. a contact failure over ranks is the one-process failure: a search every 12 cycles overflows a
+#     node's candidate slots at cycle 13 (the margin grows with 1.2^12), with the same message (the
+#     fastest boundary node of the whole problem named), exit 3 on every rank
+g=$src/inputs/verification/contact_grains.yaml
+"$exe" run "$g" --out "$work/overflow_one" --threads 1 --quiet --set contact.search_every=12 >"$work/overflow_one.log" 2>&1; rc1=$?
+timeout 300 "${mpi[@]}" -np 2 "$exe" run "$g" --out "$work/overflow_2" --threads 1 --quiet --set contact.search_every=12 >"$work/overflow_2.log" 2>&1; rc2=$?
+m1=$(grep "run FAILED" "$work/overflow_one.log"); m2=$(grep "run FAILED" "$work/overflow_2.log")
+if [ $rc1 -eq 3 ] && [ $rc2 -eq 3 ] && [ -n "$m1" ] && [ "$m1" = "$m2" ] && echo "$m1" | grep -q "candidate segments"; then
+  ok "a contact failure over 2 ranks: exit 3, the one-process message"
+else bad "a contact failure over 2 ranks: rc $rc1 / $rc2; '$m1' / '$m2'"; fi
 
 # 2. restart from 2 ranks onto 3, and onto one process: a periodic checkpoint (cycle 200) of a run
 #    over 2 ranks, continued to the end (the contact's search cadence and state are rebuilt; its
