@@ -90,17 +90,18 @@ class HaloExchange : public NodeForceContributor {
 };
 
 // Contact over ranks, divided: each rank computes the pairs near its own bodies. At each search
-// that falls due it holds the surfaces of every body within reach of the bodies it owns (their boxes
-// from every rank, so the choice follows the motion), two reaches deep: the slaves whose pairs touch
-// a node it owns then have all their candidates, and so its owned nodes' pairs are the
-// one-process run's. The held nodes that other ranks own get their state from their owners each
-// cycle (position, velocity, the whole node force, the accelerating mass; rz its work weight) and
-// their impulse sums after every sweep (ContactRanks::from_owners): one exchange a sweep with
-// each rank it shares surfaces with, the impulses' and the rebound's. The step's decisions
-// (search, sweep, stop), its statistics and its dt vote count each pair on the rank that owns its
-// slave; the contact work is summed from the owners' per-node terms in the one-process order. So
-// gauges, zones and dt are the one-process bits on any rank count. A reach wider than the held
-// surfaces cover stops the run with exit 3 and a message (it never silently differs).
+// that falls due it holds the pieces of surface (a grain whole, a plate in pieces) within two
+// reaches and two segments of the pieces on its own rank (their boxes from every rank, so the choice
+// follows the motion): the slaves whose pairs touch a node it owns then have all their candidates,
+// and so its owned nodes' pairs are the one-process run's. The held nodes that other ranks own get
+// their state from their owners each cycle (position, velocity, the whole node force, the
+// accelerating mass; rz its work weight) and their impulse sums after every sweep
+// (ContactRanks::from_owners): one exchange a sweep with each rank it shares surfaces with, the
+// impulses' and the rebound's. The step's decisions (search, sweep, stop), its statistics and its
+// dt vote count each pair on the rank that owns its slave; the contact work is summed on rank 0
+// from the owners' per-node terms in the one-process order. So gauges, zones and dt are the
+// one-process bits on any rank count. A reach wider than the held surfaces cover stops the run
+// with exit 3 and a message (it never silently differs).
 class DividedContact : public NodeForceContributor, public ContactRanks {
  public:
   DividedContact(const Domain& d, Problem& G, std::unique_ptr<Contact> contact);
