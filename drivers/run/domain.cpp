@@ -393,6 +393,14 @@ std::vector<char> pieces_within(const std::vector<double>& box, const std::vecto
   return in;
 }
 
+HeldReach held_reach(Real reach, Real capture, Real lmax) {
+  HeldReach h;
+  h.reach = 1.5 * std::max(reach, 1.5 * capture);
+  h.need = 2.0 * h.reach + 2.0 * lmax;
+  h.hold = h.need + 2.0 * lmax;
+  return h;
+}
+
 ContactHold estimate_contact_hold(const Problem& G, const Partition& p) {
   ContactHold e;
   if (!G.contact_on) return e;
@@ -405,7 +413,6 @@ ContactHold estimate_contact_hold(const Problem& G, const Partition& p) {
   const std::vector<int> piece = surface_pieces(G, npieces);
   const double lo = -1.0e300;
   std::vector<double> box(4 * static_cast<size_t>(npieces), lo);
-  std::vector<std::vector<PieceBox>> part(p.ranks);  // per rank: the pieces with a node it owns, that part's box
   std::vector<std::map<int, std::array<double, 4>>> parts(p.ranks);
   double lmax = 0.0;
   for (int k = 0; k < s.num_segments; ++k) {
@@ -418,9 +425,9 @@ ContactHold estimate_contact_hold(const Problem& G, const Partition& p) {
       r[0] = std::max(r[0], -x), r[1] = std::max(r[1], x), r[2] = std::max(r[2], -y), r[3] = std::max(r[3], y);
     }
   }
-  // the choice at the first search: the reach of a margin no wider than the capture distance
+  // the choice at the first search, before any margin (as the run's first choice makes it)
   const double capture = G.contact.capture > 0.0 ? G.contact.capture : 0.5 * shortest_surface_segment(G.mesh, s);
-  const double rb = 1.5 * 1.5 * capture, hold = 2.0 * rb + 4.0 * lmax;
+  const double hold = held_reach(capture, capture, lmax).hold;
   std::vector<std::vector<int>> nodes_of(npieces);
   for (int k = 0; k < s.num_segments; ++k) nodes_of[piece[k]].push_back(h0(k)), nodes_of[piece[k]].push_back(h1(k));
   e.held.assign(p.ranks, 0), e.others.assign(p.ranks, 0);
@@ -445,12 +452,10 @@ DividedContact::DividedContact(const Domain& d, Problem& G, std::unique_ptr<Cont
   auto h1 = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_node1);
   auto hb = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_body);
   auto hz = Kokkos::create_mirror_view_and_copy(HostSpace(), s.seg_zone);
-  auto hn = Kokkos::create_mirror_view_and_copy(HostSpace(), G.mesh.node_body);
   seg0_.assign(h0.data(), h0.data() + s.num_segments);
   seg1_.assign(h1.data(), h1.data() + s.num_segments);
   seg_body_.assign(hb.data(), hb.data() + s.num_segments);
   seg_zone_.assign(hz.data(), hz.data() + s.num_segments);
-  node_body_.assign(hn.data(), hn.data() + G.mesh.num_nodes);
   local_of_.assign(G.mesh.num_nodes, -1);
   for (size_t i = 0; i < d.part.nodes.size(); ++i) local_of_[d.part.nodes[i]] = static_cast<int>(i);
   auto hbn = Kokkos::create_mirror_view_and_copy(HostSpace(), s.boundary_nodes);
@@ -486,9 +491,11 @@ void DividedContact::exchange(const std::vector<View1<Real>>& fields, const At& 
   const size_t nf = fields.size();
   std::vector<typename View1<Real>::HostMirror> h;
   for (const auto& f : fields) h.push_back(Kokkos::create_mirror_view_and_copy(HostSpace(), f));
-  std::vector<std::vector<double>> send(peers_.size()), recv(peers_.size());
+  auto& send = send_buf_;
+  auto& recv = recv_buf_;  // (kept from one exchange to the next: no allocation a sweep)
+  send.resize(peers_.size()), recv.resize(peers_.size());
   for (size_t p = 0; p < peers_.size(); ++p) {
-    send[p].reserve(nf * send_[p].size());
+    send[p].clear();
     for (int b : send_[p])
       for (size_t f = 0; f < nf; ++f) send[p].push_back(h[f](at(b)));
     recv[p].resize(nf * recv_[p].size());
@@ -565,15 +572,13 @@ void DividedContact::choose_surfaces(const Mesh& mesh, Real dt) {
                                             c_->params().search_every);
   const Real reach = std::max<Real>(box[at + 1], next);
   box.resize(at);
-  // the reach the choice must cover until the next: half as much again as the larger of the last
-  // search's and the one that follows (at least 1.5 capture distances), checked after every search
-  const Real rb = 1.5 * std::max(reach, 1.5 * capture);
-  const double need = 2.0 * rb + 2.0 * lmax, hold = need + 2.0 * lmax;
+  const HeldReach hr = held_reach(reach, capture, lmax);
+  const double need = hr.need, hold = hr.hold;
   const auto within = [&](double h) { return pieces_within(box, part, h, lmax); };
   const std::vector<char> needed = within(need);
   bool short_of = bnodes_.empty() && choices_ == 0;
   for (int b = 0; b < nbody && !short_of; ++b) short_of = needed[b] && !held_[b];
-  held_reach_ = rb;
+  held_reach_ = hr.reach;
   if (comm::max_all(static_cast<long long>(short_of)) == 0) return;
   held_ = within(hold);
   ++choices_;
@@ -589,7 +594,7 @@ void DividedContact::bind_held() {
   std::vector<int> segs;
   for (size_t k = 0; k < seg0_.size(); ++k)
     if (held_[piece_of_[k]]) segs.push_back(static_cast<int>(k));
-  std::vector<char> body(node_body_.empty() ? 1 : *std::max_element(node_body_.begin(), node_body_.end()) + 1, 0);
+  std::vector<char> body(G_.mesh.num_bodies > 0 ? G_.mesh.num_bodies : 1, 0);
   for (int k : segs) body[seg_body_[k]] = 1;
   held_count_ = 0;
   for (char h : body) held_count_ += h ? 1 : 0;
@@ -749,12 +754,14 @@ void DividedContact::after_advance(const Mesh& mesh, Real dt) {
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
     return;
   }
-  std::vector<double> t(place_.size()), flag(place_.size()), v(place_.size());
+  // (the buffers kept from one step to the next: no allocation a cycle)
+  std::vector<double>&t = work_buf_[0], &v = work_buf_[1], &flag = work_buf_[2], &e = work_buf_[3];
+  t.resize(place_.size()), v.resize(place_.size()), flag.resize(place_.size());
   for (size_t k = 0; k < place_.size(); ++k) {
     const int at = place_[k];
     t[at] = all[3 * k], v[at] = all[3 * k + 1], flag[at] = all[3 * k + 2];
   }
-  std::vector<double> e;
+  e.clear();
   for (size_t k = 0; k < t.size(); ++k)
     if (flag[k] != 0.0) e.push_back(v[k]);
   work_ = OrderedSum::host(t.data(), static_cast<int>(t.size()));

@@ -57,6 +57,16 @@ using PieceBox = std::pair<int, std::array<double, 4>>;
 // the parts' own included: box holds every piece's (4 a piece, as maxima; -1e300: no node).
 std::vector<char> pieces_within(const std::vector<double>& box, const std::vector<PieceBox>& part, double h,
                                 double lmax);
+// The distances the held surfaces are chosen by, from the reach of the last search (or the one
+// about to run), the capture distance and the longest segment: the reach the choice covers (1.5x
+// that, at least 1.5 capture distances; checked after every search), what must be held (two such
+// reaches and two segments: a slave whose pair touches an owned node, that slave's candidates, and
+// the segments beside them that the projection reads), and what is held (two segments more, so the
+// choice is made anew only when a piece needed comes from beyond them).
+struct HeldReach {
+  Real reach = 0.0, need = 0.0, hold = 0.0;
+};
+HeldReach held_reach(Real reach, Real capture, Real lmax);
 // What the divided contact would hold on each rank of partition p at t = 0 (crush check --ranks):
 // the boundary nodes of the pieces it chooses at its first search, and of those the ones other
 // ranks own. Empty without contact.
@@ -144,7 +154,7 @@ class DividedContact : public NodeForceContributor, public ContactRanks {
   Problem& G_;
   std::unique_ptr<Contact> c_;
   int me_ = 0;
-  std::vector<int> seg0_, seg1_, seg_body_, seg_zone_, node_body_;  // the whole surface, host
+  std::vector<int> seg0_, seg1_, seg_body_, seg_zone_;  // the whole surface, host
   std::vector<int> local_of_;        // node of G -> its local id on this rank (-1: none)
   std::vector<int> owned_bnodes_;    // this rank's owned boundary nodes (ids of G)
   std::vector<int> place_;           // rank 0: every rank's, rank after rank: its place in the whole boundary
@@ -156,6 +166,8 @@ class DividedContact : public NodeForceContributor, public ContactRanks {
   std::vector<int> owned_b_;         // owned_bnodes_' indices in it
   std::vector<int> peers_;
   std::vector<std::vector<int>> send_, recv_;  // per peer: boundary indices, in ascending node id
+  std::vector<std::vector<double>> send_buf_, recv_buf_;
+  std::array<std::vector<double>, 4> work_buf_;  // rank 0: the work's terms in the whole boundary's order
   Real work_ = 0.0;
   std::string failure_;
   long long choices_ = 0, values_ = 0, messages_ = 0, exchanges_ = 0;

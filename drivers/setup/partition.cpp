@@ -71,7 +71,9 @@ void bisect(std::vector<Item>& items, std::vector<int> idx, int p0, int p1, std:
   const bool longer_x = (x1 - x0) >= (y1 - y0);
   std::vector<int> a = sorted(longer_x);
   Cut ca = best_cut(items, a, frac);
-  {
+  bool contact = false;
+  for (int i : idx) contact = contact || items[i].c > 0.0;
+  if (contact) {  // (without a second balance the longer side, as always)
     std::vector<int> b = sorted(!longer_x);
     const Cut cb = best_cut(items, b, frac);
     if (cb.off + 0.01 < ca.off) a.swap(b), ca = cb;

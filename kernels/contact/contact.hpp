@@ -137,7 +137,6 @@ class Contact : public NodeForceContributor {
   void set_ranks(ContactRanks* ranks, const std::vector<char>& owned);
   bool search_due() const { return !searched_ || cycle_ % p_.search_every == 0; }
   Real reach() const { return capture_ + skin_; }  // the last search's: capture plus margin
-  const Surface& surface() const { return s_; }
   // per boundary node, the last step's parts of the contact work (over processes only: the
   // owners' terms, summed in the one-process order by domain.cpp): the forces' work, the
   // rebound's kinetic energy change, and whether the node was in a pushing pair (in the rebound's sum)
