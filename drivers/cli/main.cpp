@@ -385,15 +385,23 @@ void draw_partition(const Problem& P, const Partition& part, const std::string& 
     return;
   }
   const fs::path d(dir);
+  std::FILE* f = std::fopen((d / "zones.csv").c_str(), "w");
+  std::FILE* m = std::fopen((d / "partition.json").c_str(), "w");
+  if (!f || !m) {
+    if (f) std::fclose(f);
+    if (m) std::fclose(m);
+    std::fprintf(stderr, "[crush] partition picture not drawn: cannot write its data in %s\n", dir);
+    std::error_code ec;
+    fs::remove_all(d, ec);
+    return;
+  }
   {
-    std::FILE* f = std::fopen((d / "zones.csv").c_str(), "w");
     std::fprintf(f, "x0,y0,x1,y1,x2,y2,x3,y3,rank,body\n");
     for (int z = 0; z < P.mesh.num_zones; ++z) {
       for (int k = 0; k < 4; ++k) std::fprintf(f, "%.6g,%.6g,", hx(hz(z, k)), hy(hz(z, k)));
       std::fprintf(f, "%d,%d\n", part.zone_rank[z], static_cast<int>(hb(z)));
     }
     std::fclose(f);
-    std::FILE* m = std::fopen((d / "partition.json").c_str(), "w");
     double ghosts = 0.0;
     for (const auto& sh : part.share) ghosts += static_cast<double>(sh.ghost_zones);
     std::fprintf(m, "{\"ranks\": %d, \"imbalance\": %.6g, \"contact_imbalance\": %.6g, \"contact\": %s, "
